@@ -1,0 +1,30 @@
+cmake_minimum_required(VERSION 3.20)
+project(bccspline VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "BCC-spline reconstruction and rendering of body-centred cubic volume data in OpenCL")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+option(BUILD_SHARED_LIBS "Build libbccspline as a shared library" ON)
+option(BCCSPLINE_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(BCCSPLINE_BUILD_TOOLS "Build the bccspline command-line program" ON)
+
+include(GNUInstallDirs)
+find_package(OpenCL 3.0 REQUIRED)
+find_package(clFFT REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(cl)
+add_subdirectory(lib)
+if(BCCSPLINE_BUILD_TOOLS)
+  add_subdirectory(host)
+endif()
+if(BCCSPLINE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

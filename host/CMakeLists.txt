@@ -1,0 +1,12 @@
+add_executable(bccspline_cli
+  main.cpp
+  arguments.cpp
+  progress.cpp
+  command_devices.cpp
+  command_filters.cpp
+  command_kernel.cpp
+)
+set_target_properties(bccspline_cli PROPERTIES OUTPUT_NAME bccspline)
+target_link_libraries(bccspline_cli PRIVATE bccspline::bccspline)
+target_compile_options(bccspline_cli PRIVATE -Wall -Wextra -Wpedantic)
+install(TARGETS bccspline_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

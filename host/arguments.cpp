@@ -1,0 +1,82 @@
+#include "arguments.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+#include "bccspline/error.hpp"
+
+namespace bccspline::cli {
+
+Arguments::Arguments(const std::vector<std::string>& tokens, const std::set<std::string>& value_options,
+                     const std::set<std::string>& flag_options) {
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    const std::string& t = tokens[i];
+    // A leading '-' followed by a digit or '.' is a number (a negative coordinate), not an option.
+    bool looks_numeric = t.size() > 1 && t[0] == '-' && (std::isdigit(static_cast<unsigned char>(t[1])) || t[1] == '.');
+    if (t.rfind("--", 0) != 0 || looks_numeric) {
+      positional_.push_back(t);
+      continue;
+    }
+    std::string name = t.substr(2), value;
+    bool inline_value = false;
+    if (auto eq = name.find('='); eq != std::string::npos) {
+      value = name.substr(eq + 1);
+      name = name.substr(0, eq);
+      inline_value = true;
+    }
+    if (flag_options.count(name)) {
+      if (inline_value) throw Error("option --" + name + " takes no value");
+      values_[name] = "1";
+    } else if (value_options.count(name)) {
+      if (!inline_value) {
+        if (i + 1 >= tokens.size()) throw Error("option --" + name + " needs a value");
+        value = tokens[++i];
+      }
+      values_[name] = value;
+    } else {
+      throw Error("unknown option --" + name);
+    }
+  }
+}
+
+std::string Arguments::get(const std::string& name, const std::string& fallback) const {
+  auto it = values_.find(name);
+  return it == values_.end() ? fallback : it->second;
+}
+
+int Arguments::get_int(const std::string& name, int fallback) const {
+  return has(name) ? parse_int(get(name, ""), "--" + name) : fallback;
+}
+
+int parse_int(const std::string& text, const std::string& what) {
+  errno = 0;
+  char* end = nullptr;
+  long v = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || errno == ERANGE || v < -2147483647L || v > 2147483647L)
+    throw Error(what + " expects a whole number, got '" + text + "'");
+  return static_cast<int>(v);
+}
+
+std::array<float, 3> parse_point(const std::string& text) {
+  std::array<float, 3> p{};
+  std::stringstream in(text);
+  std::string part;
+  int n = 0;
+  while (std::getline(in, part, ',')) {
+    if (n == 3) break;
+    errno = 0;
+    char* end = nullptr;
+    double v = std::strtod(part.c_str(), &end);
+    if (part.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
+      throw Error("bad point '" + text + "': expected x,y,z with three finite numbers");
+    p[n++] = static_cast<float>(v);
+  }
+  if (n != 3 || std::count(text.begin(), text.end(), ',') != 2)
+    throw Error("bad point '" + text + "': expected x,y,z with three finite numbers");
+  return p;
+}
+
+}  // namespace bccspline::cli

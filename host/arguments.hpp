@@ -1,0 +1,33 @@
+#pragma once
+#include <array>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace bccspline::cli {
+
+// Command-line arguments of one subcommand: options "--name value" or "--name=value", flags
+// "--name", and positional arguments. Unknown options and missing values are errors.
+class Arguments {
+ public:
+  // value_options take a value; flag_options do not.
+  Arguments(const std::vector<std::string>& tokens, const std::set<std::string>& value_options,
+            const std::set<std::string>& flag_options);
+
+  bool has(const std::string& name) const { return values_.count(name) > 0; }
+  std::string get(const std::string& name, const std::string& fallback) const;
+  int get_int(const std::string& name, int fallback) const;
+  const std::vector<std::string>& positional() const { return positional_; }
+
+ private:
+  std::map<std::string, std::string> values_;
+  std::vector<std::string> positional_;
+};
+
+// Parses "x,y,z" into three finite numbers; throws Error naming the bad text.
+std::array<float, 3> parse_point(const std::string& text);
+// Parses a whole integer; throws Error naming the option.
+int parse_int(const std::string& text, const std::string& what);
+
+}  // namespace bccspline::cli

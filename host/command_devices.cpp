@@ -1,0 +1,21 @@
+#include <cstdio>
+
+#include "arguments.hpp"
+#include "bccspline/bccspline.hpp"
+#include "commands.hpp"
+
+namespace bccspline::cli {
+
+int run_devices(const std::vector<std::string>& args) {
+  Arguments a(args, {}, {});
+  if (!a.positional().empty()) throw Error("devices takes no arguments");
+  std::vector<DeviceInfo> devices = list_devices();
+  std::printf("| platform | index | device | OpenCL | compute units | global memory |\n");
+  std::printf("|---|---|---|---|---|---|\n");
+  for (const DeviceInfo& d : devices)
+    std::printf("| %s | %zu | %s | %s | %u | %.1f GiB |\n", d.platform.c_str(), d.device_index, d.device.c_str(),
+                d.opencl_version.c_str(), d.compute_units, d.global_memory / double(1ull << 30));
+  return 0;
+}
+
+}  // namespace bccspline::cli

@@ -1,0 +1,146 @@
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "arguments.hpp"
+#include "bccspline/bccspline.hpp"
+#include "commands.hpp"
+#include "progress.hpp"
+
+namespace bccspline::cli {
+namespace {
+
+constexpr int kSamplePoints = 10000;
+constexpr unsigned kSeed = 20081;  // fixed, so the report is reproducible
+
+// ∫ of the trilinear interpolant of the table: Σ over the full grid of node value × Δ³, each
+// wedge node standing for its distinct signed permutations (half weight on the box faces).
+double table_integral(const KernelTable& t) {
+  const int half = t.layout.resolution() / 2;
+  const double d3 = std::pow(t.layout.spacing(), 3);
+  double sum = 0.0;
+  for (int i = 0; i <= half; ++i)
+    for (int j = 0; j <= i; ++j)
+      for (int k = 0; k <= j; ++k) {
+        int perms = (i == j && j == k) ? 1 : (i == j || j == k) ? 3 : 6;
+        double weight = perms;
+        for (int c : {i, j, k}) weight *= c == 0 ? 1.0 : (c == half ? 1.0 : 2.0);
+        sum += weight * t.values[TableLayout::index(i, j, k)];
+      }
+  return sum * d3;
+}
+
+// Points uniform in [lo, hi)³.
+std::vector<Point> random_points(float lo, float hi, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(lo, hi);
+  std::vector<Point> p(kSamplePoints);
+  for (auto& x : p) x = {u(rng), u(rng), u(rng)};
+  return p;
+}
+
+// Largest |Σ_p φ(x − p) − 1| over random points, reconstructing a volume of ones on the device
+// (points kept away from the edges, so no clamped sample enters), and the neighbour counts.
+struct PartitionCheck {
+  double max_deviation;
+  int min_neighbours, max_neighbours;
+};
+PartitionCheck partition_of_unity(Context& context, const KernelTable& table) {
+  const int n = 16;
+  Volume ones = Volume::sample(table.filter.lattice(), {n, n, n}, 1.0, {0, 0, 0},
+                               [](double, double, double) { return 1.0; });
+  Reconstructor r(context, table, ones);
+  std::vector<Point> points = random_points(6.0f, 8.0f, kSeed);
+  std::vector<float> v = r.values(points);
+  std::vector<int> counts = r.neighbour_counts(points);
+  PartitionCheck c{0.0, *std::min_element(counts.begin(), counts.end()),
+                   *std::max_element(counts.begin(), counts.end())};
+  for (float x : v) c.max_deviation = std::max(c.max_deviation, std::abs(double(x) - 1.0));
+  return c;
+}
+
+// Largest |lookup − exact| over random points of the bounding box, looked up on the device.
+double lookup_error(Context& context, const KernelTable& table) {
+  float B = static_cast<float>(table.filter.half_width());
+  std::vector<Point> points = random_points(-B, B, kSeed + 1);
+  std::vector<float> v = lookup_table(context, table, points);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Point& p = points[i];
+    worst = std::max(worst, std::abs(v[i] - table.filter.exact_value({p[0], p[1], p[2]})));
+  }
+  return worst;
+}
+
+std::string bytes_text(std::size_t b) {
+  char text[32];
+  if (b >= (1u << 20))
+    std::snprintf(text, sizeof text, "%.2f MiB", b / double(1u << 20));
+  else
+    std::snprintf(text, sizeof text, "%.1f KiB", b / 1024.0);
+  return text;
+}
+
+}  // namespace
+
+// bccspline filters [--table N]: every filter with its table, its cost and its accuracy.
+int run_filters(const std::vector<std::string>& args) {
+  Arguments a(args, {"table", "device"}, {"quiet"});
+  if (!a.positional().empty()) throw Error("filters takes no positional arguments");
+  TableOptions options{a.get_int("table", 256), TableMethod::automatic};
+  validate(options);
+  Context context(a.get("device", ""));
+  std::vector<Filter> filters = Filter::all();
+
+  struct Row {
+    Filter filter;
+    KernelTable table;
+    PartitionCheck pou;
+    double integral;
+  };
+  std::vector<Row> rows;
+  struct Comparison {
+    std::string filter;
+    double exact_error, fft_error, fft_origin;
+  };
+  std::vector<Comparison> comparisons;
+  Progress progress(static_cast<int>(filters.size()) + 2, a.has("quiet"));
+  for (const Filter& f : filters) {
+    progress.step("tabulating " + f.name());
+    KernelTable t = tabulate(context, f, options);
+    rows.push_back({f, t, partition_of_unity(context, t), table_integral(t)});
+  }
+  for (const char* name : {"bcc1", "box-linear"}) {
+    progress.step(std::string("comparing the exact and FFT tables of ") + name);
+    Filter f = Filter::parse(name);
+    const KernelTable& exact = std::find_if(rows.begin(), rows.end(), [&](const Row& r) { return r.filter == f; })->table;
+    KernelTable fft = tabulate(context, f, {options.resolution, TableMethod::fft});
+    comparisons.push_back({name, lookup_error(context, exact), lookup_error(context, fft), fft.lookup({0, 0, 0})});
+  }
+
+  const DeviceInfo& d = context.device();
+  std::printf("Filters on %s (%s), %d³ tables, %d random points (seed %u)\n\n", d.device.c_str(), d.platform.c_str(),
+              options.resolution, kSamplePoints, kSeed);
+  std::printf("| filter | lattice | support box | neighbours | table | table bytes | tabulation s | integral | partition of unity max dev |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  for (const Row& r : rows) {
+    std::string n = std::to_string(r.pou.min_neighbours);
+    if (r.pou.max_neighbours != r.pou.min_neighbours) n += "–" + std::to_string(r.pou.max_neighbours);
+    double B = r.filter.half_width();
+    std::printf("| %s | %s | [−%g, %g]³ | %s | %s | %s | %.3f | %.7f | %.2e |\n", r.filter.name().c_str(),
+                to_string(r.filter.lattice()).c_str(), B, B, n.c_str(), to_string(r.table.method).c_str(),
+                bytes_text(r.table.bytes()).c_str(), r.table.seconds, r.integral, r.pou.max_deviation);
+  }
+  std::printf("\nLargest deviation of the table lookup from the exact kernel (%d random points in the support box):\n\n",
+              kSamplePoints);
+  std::printf("| filter | exact table | FFT table | FFT table at the origin (exact: 1) |\n|---|---|---|---|\n");
+  for (const Comparison& c : comparisons)
+    std::printf("| %s | %.2e | %.2e | %.6f |\n", c.filter.c_str(), c.exact_error, c.fft_error, c.fft_origin);
+  std::printf("\nProgram builds and FFT plan baking: %.2f s (not included in the tabulation times).\n",
+              context.build_seconds());
+  return 0;
+}
+
+}  // namespace bccspline::cli

@@ -1,0 +1,28 @@
+#include <cstdio>
+
+#include "arguments.hpp"
+#include "bccspline/bccspline.hpp"
+#include "commands.hpp"
+
+namespace bccspline::cli {
+
+// bccspline kernel --filter F [--table N] [--method automatic|exact|fft] x,y,z [x,y,z …]
+int run_kernel(const std::vector<std::string>& args) {
+  Arguments a(args, {"filter", "table", "method", "device"}, {"quiet"});
+  if (!a.has("filter")) throw Error("kernel needs --filter F");
+  if (a.positional().empty()) throw Error("kernel needs at least one point x,y,z");
+  Filter filter = Filter::parse(a.get("filter", ""));
+  TableOptions options{a.get_int("table", 256), parse_table_method(a.get("method", "automatic"))};
+  resolve_table_method(filter, options);  // reject bad options before any OpenCL work
+  std::vector<Point> points;
+  for (const std::string& text : a.positional()) points.push_back(parse_point(text));
+
+  Context context(a.get("device", ""));
+  KernelTable table = tabulate(context, filter, options);
+  std::vector<float> values = lookup_table(context, table, points);
+  for (std::size_t i = 0; i < points.size(); ++i)
+    std::printf("%.9g %.9g %.9g %.9g\n", points[i][0], points[i][1], points[i][2], values[i]);
+  return 0;
+}
+
+}  // namespace bccspline::cli

@@ -1,0 +1,51 @@
+#pragma once
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace bccspline {
+
+struct DeviceInfo {
+  std::size_t platform_index = 0;
+  std::size_t device_index = 0;  // within its platform
+  std::string platform;
+  std::string device;
+  std::string opencl_version;    // the device's CL_DEVICE_VERSION
+  unsigned compute_units = 0;
+  unsigned long long global_memory = 0;  // bytes
+  unsigned long long max_allocation = 0; // bytes
+  bool double_precision = false;
+};
+
+// Every OpenCL device of every platform present. Throws Error when there is no platform.
+std::vector<DeviceInfo> list_devices();
+
+// One OpenCL device with its context and in-order queue, and the programs built for it.
+// Programs are built once per context (keyed by source and options) and reused.
+//
+// Selection: "<platform substring>[:<device index or device-name substring>]" (case-insensitive);
+// empty means the BCCSPLINE_DEVICE environment variable, else PoCL's CPU device, else the
+// first device found.
+class Context {
+ public:
+  explicit Context(const std::string& selector = "");
+  ~Context();
+  Context(Context&&) noexcept;
+  Context& operator=(Context&&) noexcept;
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
+
+  const DeviceInfo& device() const;
+  // Seconds this context has spent building programs and baking FFT plans (work that the
+  // timings of tabulation and reconstruction leave out).
+  double build_seconds() const;
+
+  struct Impl;
+  Impl& impl() const { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace bccspline

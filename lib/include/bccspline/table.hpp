@@ -1,0 +1,46 @@
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+#include "bccspline/filter.hpp"
+#include "bccspline/table_layout.hpp"
+
+namespace bccspline {
+
+class Context;
+
+// How a table's samples are obtained.
+//   fft    spectrum on the device, inverse 3D FFT (clFFT), shift/scale/real part
+//   exact  the exact spatial form (bcc0, bcc1, box-linear, cc<n> only)
+//   automatic  exact where the filter has one, fft otherwise
+enum class TableMethod { automatic, exact, fft };
+std::string to_string(TableMethod method);
+TableMethod parse_table_method(const std::string& name);
+
+struct TableOptions {
+  int resolution = 256;                       // R: even, 16 … 512
+  TableMethod method = TableMethod::automatic;
+};
+
+// A tabulated reconstruction kernel (single precision, fundamental wedge: see TableLayout).
+struct KernelTable {
+  Filter filter;
+  TableMethod method;  // never automatic
+  TableLayout layout;
+  std::vector<float> values;
+  double seconds = 0.0;  // wall time of the tabulation (programs already built)
+
+  std::size_t bytes() const { return values.size() * sizeof(float); }
+  // Trilinear lookup on the host (double arithmetic on the float samples); zero outside the box.
+  double lookup(const std::array<double, 3>& y) const;
+};
+
+// Checks a TableOptions/filter pair; throws Error naming the problem.
+TableMethod resolve_table_method(const Filter& filter, const TableOptions& options);
+void validate(const TableOptions& options);
+
+// Tabulates the filter on the context's device.
+KernelTable tabulate(Context& context, const Filter& filter, const TableOptions& options = {});
+
+}  // namespace bccspline

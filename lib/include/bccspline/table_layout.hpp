@@ -1,0 +1,47 @@
+#pragma once
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+namespace bccspline {
+
+// Where each sample of a kernel table lives.
+//
+// A table of resolution R samples φ on the regular grid of spacing Δ = 2B/R over the support's
+// bounding box [−B, B]³. Every filter is invariant under the 48 signed permutations of the
+// axes, so only the fundamental wedge B ≥ x ≥ y ≥ z ≥ 0 is stored: node (i, j, k) with
+// i ≥ j ≥ k ≥ 0, i ≤ R/2. Each row is padded by one node (j ≤ i + 1, k ≤ j + 1, holding the
+// mirrored value) so that every trilinear cell of a point inside the wedge is stored whole:
+// the lookup sorts |y| once and then reads 8 nodes with no further symmetry logic.
+// About (R/2)³/6 floats: 383 173 (1.5 MiB) at R = 256 instead of 16.7 M for the whole box.
+class TableLayout {
+ public:
+  TableLayout() = default;
+  TableLayout(int resolution, double half_width);
+
+  int resolution() const { return resolution_; }
+  double half_width() const { return half_width_; }
+  double spacing() const { return 2.0 * half_width_ / resolution_; }
+  // Nodes per axis of the stored octant, 0 … R/2 (the padding node R/2 + 1 holds 0).
+  int octant_nodes() const { return resolution_ / 2 + 1; }
+  // Number of stored values.
+  std::size_t size() const { return row_start(octant_nodes() + 1); }
+
+  // Linear index of wedge node (i, j, k), i ≥ j ≥ k ≥ 0 (j ≤ i + 1, k ≤ j + 1 for padding).
+  static std::size_t index(std::int64_t i, std::int64_t j, std::int64_t k) {
+    return row_start(i) + static_cast<std::size_t>(j * (j + 3) / 2 + k);
+  }
+  // Index of any node of the full grid (signed, any order), by symmetry.
+  std::size_t symmetric_index(std::int64_t i, std::int64_t j, std::int64_t k) const;
+
+  // First index of x-row i: Σ_{i'<i} (i'+2)(i'+5)/2.
+  static std::size_t row_start(std::int64_t i) {
+    return static_cast<std::size_t>((i * (i - 1) * (2 * i - 1) / 6 + 7 * i * (i - 1) / 2 + 10 * i) / 2);
+  }
+
+ private:
+  int resolution_ = 0;
+  double half_width_ = 0.0;
+};
+
+}  // namespace bccspline

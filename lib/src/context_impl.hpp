@@ -1,0 +1,44 @@
+#pragma once
+#include <map>
+#include <memory>
+#include <string>
+
+#include "bccspline/context.hpp"
+#include "fft_plan.hpp"
+#include "opencl.hpp"
+
+namespace bccspline {
+
+// The OpenCL objects behind a Context, visible to the library's routines only.
+struct Context::Impl {
+  DeviceInfo info;
+  cl::Platform platform;
+  cl::Device device;
+  cl::Context context;
+  cl::CommandQueue queue;
+
+  // A program built from the shared header plus one kernel source, with these build
+  // options; built on first use and kept for the life of the context.
+  const cl::Program& program(const char* source_name, const char* source, const std::string& options);
+  // A kernel from such a program (a fresh cl::Kernel, so callers may set arguments freely).
+  cl::Kernel kernel(const char* source_name, const char* source, const std::string& options,
+                    const char* kernel_name);
+
+  // A device buffer of `bytes`, refusing clearly what the device cannot hold.
+  cl::Buffer buffer(cl_mem_flags flags, std::size_t bytes, const std::string& what,
+                    const void* host = nullptr);
+
+  // The clFFT plan for n³ transforms, baked on first use.
+  detail::FftPlan& fft_plan(int n);
+
+  // Seconds spent building programs and baking FFT plans so far (reported apart from the work itself).
+  double build_seconds = 0.0;
+
+  ~Impl();
+
+ private:
+  std::map<std::string, cl::Program> programs_;
+  std::map<int, std::unique_ptr<detail::FftPlan>> fft_plans_;  // released before the context
+};
+
+}  // namespace bccspline
