@@ -1,7 +1,6 @@
 #include "fft_plan.hpp"
 
 #include <chrono>
-#include <mutex>
 #include <string>
 
 #include "bccspline/error.hpp"
@@ -16,15 +15,17 @@ void check_fft(clfftStatus status, const std::string& what) {
                 (static_cast<int>(status) < 0 ? std::string(" (") + status_name(status) + ")" : ""));
 }
 
-// clFFT needs one process-wide setup before its first plan.
-void ensure_clfft_setup() {
-  static std::once_flag once;
-  std::call_once(once, [] {
+// clFFT needs one process-wide setup before its first plan, and a teardown at exit.
+struct ClfftLibrary {
+  ClfftLibrary() {
     clfftSetupData setup;
     check_fft(clfftInitSetupData(&setup), "initialising its setup data");
     check_fft(clfftSetup(&setup), "setting up");
-  });
-}
+  }
+  ~ClfftLibrary() { clfftTeardown(); }
+};
+
+void ensure_clfft_setup() { static ClfftLibrary library; }
 
 }  // namespace
 

@@ -215,10 +215,7 @@ bool clip(Polytope& poly, const Vec3& n, double b) {
     if (out.n >= 3) poly.faces[kept++].assign(out);
   }
   poly.n_faces = kept;
-  if (!any_inside) {
-    poly.n_faces = 0;
-    return false;
-  }
+  if (!any_inside) return false;
   if (any_outside && cap.n >= 3) {
     if (kept == kMaxFaces) throw Error("truncated_octahedron: clipped polytope has too many faces");
     order_around(cap, n);

@@ -7,8 +7,12 @@ namespace bccspline {
 
 // Where each sample of a kernel table lives.
 //
-// A table of resolution R samples φ on the regular grid of spacing Δ = 2B/R over the support's
-// bounding box [−B, B]³. Every filter is invariant under the 48 signed permutations of the
+// A table of resolution R samples φ on a regular grid of R nodes per axis over the box
+// [−B', B']³ that just contains the support's bounding box [−B, B]³: the spacing is
+// Δ = 1/(2q) with q = ⌊R/(4B)⌋, so Δ divides ½ and every BCC (and CC) lattice point falls on a
+// node. With the lattice on the nodes, Σ_p T(x − p) of the trilinear interpolant T is the
+// trilinear interpolant of Σ_p φ(node − p) = 1: the partition of unity survives tabulation.
+// B' = RΔ/2 ≥ B (equal when 4B divides R, e.g. B = 1, 2 at R = 256). Every filter is invariant under the 48 signed permutations of the
 // axes, so only the fundamental wedge B ≥ x ≥ y ≥ z ≥ 0 is stored: node (i, j, k) with
 // i ≥ j ≥ k ≥ 0, i ≤ R/2. Each row is padded by one node (j ≤ i + 1, k ≤ j + 1, holding the
 // mirrored value) so that every trilinear cell of a point inside the wedge is stored whole:
@@ -17,9 +21,11 @@ namespace bccspline {
 class TableLayout {
  public:
   TableLayout() = default;
-  TableLayout(int resolution, double half_width);
+  // support_half_width: B of the filter; the layout widens it to B' as described above.
+  TableLayout(int resolution, double support_half_width);
 
   int resolution() const { return resolution_; }
+  // B', the half-width of the tabulated box.
   double half_width() const { return half_width_; }
   double spacing() const { return 2.0 * half_width_ / resolution_; }
   // Nodes per axis of the stored octant, 0 … R/2 (the padding node R/2 + 1 holds 0).
