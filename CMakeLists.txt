@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.20)
+cmake_minimum_required(VERSION 3.21)
 project(bccspline VERSION 0.1.0 LANGUAGES CXX
         DESCRIPTION "BCC-spline reconstruction and rendering of body-centred cubic volume data in OpenCL")
 

@@ -1,6 +1,9 @@
 #include "fft_plan.hpp"
 
 #include <chrono>
+#include <cstdlib>
+#include <mutex>
+#include <set>
 #include <string>
 
 #include "bccspline/error.hpp"
@@ -15,25 +18,64 @@ void check_fft(clfftStatus status, const std::string& what) {
                 (static_cast<int>(status) < 0 ? std::string(" (") + status_name(status) + ")" : ""));
 }
 
-// clFFT needs one process-wide setup before its first plan, and a teardown at exit.
-struct ClfftLibrary {
-  ClfftLibrary() {
+// clFFT keeps static state of its own that is destroyed at exit, possibly before a Context
+// that is itself a static object. So the library is set up on the first plan, and an exit
+// handler registered right after the setup (hence run before clFFT's own static destructors)
+// destroys every plan still alive and tears clFFT down; plans destroyed later do nothing.
+struct PlanRegistry {
+  std::mutex mutex;
+  std::set<clfftPlanHandle*> live;
+  bool set_up = false;
+  bool torn_down = false;
+};
+
+PlanRegistry& registry() {
+  static PlanRegistry r;
+  return r;
+}
+
+void tear_down_at_exit() {
+  PlanRegistry& r = registry();
+  std::lock_guard<std::mutex> lock(r.mutex);
+  for (clfftPlanHandle* plan : r.live) {
+    clfftDestroyPlan(plan);
+    *plan = 0;
+  }
+  r.live.clear();
+  clfftTeardown();
+  r.torn_down = true;
+}
+
+void register_plan(clfftPlanHandle* plan) {
+  PlanRegistry& r = registry();
+  std::lock_guard<std::mutex> lock(r.mutex);
+  if (r.torn_down) throw Error("clFFT was already torn down (the process is exiting)");
+  if (!r.set_up) {
     clfftSetupData setup;
     check_fft(clfftInitSetupData(&setup), "initialising its setup data");
     check_fft(clfftSetup(&setup), "setting up");
+    std::atexit(tear_down_at_exit);
+    r.set_up = true;
   }
-  ~ClfftLibrary() { clfftTeardown(); }
-};
+  r.live.insert(plan);
+}
 
-void ensure_clfft_setup() { static ClfftLibrary library; }
+void release_plan(clfftPlanHandle* plan) {
+  PlanRegistry& r = registry();
+  std::lock_guard<std::mutex> lock(r.mutex);
+  if (r.live.erase(plan) && *plan) clfftDestroyPlan(plan);
+  *plan = 0;
+}
 
 }  // namespace
 
 FftPlan::FftPlan(cl::Context& context, cl::CommandQueue& queue, int n) {
-  ensure_clfft_setup();
+  register_plan(&plan_);
   std::size_t lengths[3] = {static_cast<std::size_t>(n), static_cast<std::size_t>(n),
                             static_cast<std::size_t>(n)};
-  check_fft(clfftCreateDefaultPlan(&plan_, context(), CLFFT_3D, lengths), "creating a 3D plan");
+  clfftStatus created = clfftCreateDefaultPlan(&plan_, context(), CLFFT_3D, lengths);
+  if (created != CLFFT_SUCCESS) release_plan(&plan_);
+  check_fft(created, "creating a 3D plan");
   check_fft(clfftSetPlanPrecision(plan_, CLFFT_SINGLE), "setting the precision");
   check_fft(clfftSetLayout(plan_, CLFFT_COMPLEX_INTERLEAVED, CLFFT_COMPLEX_INTERLEAVED), "setting the layout");
   check_fft(clfftSetResultLocation(plan_, CLFFT_INPLACE), "setting in-place");
@@ -49,9 +91,7 @@ FftPlan::FftPlan(cl::Context& context, cl::CommandQueue& queue, int n) {
   }
 }
 
-FftPlan::~FftPlan() {
-  if (plan_) clfftDestroyPlan(&plan_);
-}
+FftPlan::~FftPlan() { release_plan(&plan_); }
 
 void FftPlan::backward(cl::CommandQueue& queue, cl::Buffer& data) {
   cl_command_queue q = queue();

@@ -1,4 +1,8 @@
 #pragma once
+// clFFT.h includes CL/cl.h; say which OpenCL API it should declare.
+#ifndef CL_TARGET_OPENCL_VERSION
+#define CL_TARGET_OPENCL_VERSION 300
+#endif
 #include <clFFT.h>
 
 #include "opencl.hpp"

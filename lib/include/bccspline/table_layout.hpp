@@ -28,10 +28,10 @@ class TableLayout {
   // B', the half-width of the tabulated box.
   double half_width() const { return half_width_; }
   double spacing() const { return 2.0 * half_width_ / resolution_; }
-  // Nodes per axis of the stored octant, 0 … R/2 (the padding node R/2 + 1 holds 0).
+  // Nodes per axis of the stored octant, 0 … R/2 (rows i ≤ R/2; a padding node past R/2 holds 0).
   int octant_nodes() const { return resolution_ / 2 + 1; }
   // Number of stored values.
-  std::size_t size() const { return row_start(octant_nodes() + 1); }
+  std::size_t size() const { return row_start(octant_nodes()); }
 
   // Linear index of wedge node (i, j, k), i ≥ j ≥ k ≥ 0 (j ≤ i + 1, k ≤ j + 1 for padding).
   static std::size_t index(std::int64_t i, std::int64_t j, std::int64_t k) {

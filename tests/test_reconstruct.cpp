@@ -1,0 +1,139 @@
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "support.hpp"
+
+using namespace bccspline;
+using bccspline::testing::context;
+using bccspline::testing::random_points;
+using bccspline::testing::to_double;
+
+namespace {
+
+Volume random_volume(Lattice lattice, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  return Volume::sample(lattice, {12, 10, 11}, 0.25, {-1.2, -1.0, -0.8}, [&](double, double, double) { return u(rng); });
+}
+
+}  // namespace
+
+TEST_CASE("OpenCL reconstruction matches the plain C++ reference", "[reconstruct][reference]") {
+  // Points inside the volume and beyond its edges (clamp to edge).
+  std::vector<Point> points = random_points(1500, -1.6f, 2.0f, 21);
+  for (const char* name : {"bcc0", "bcc1", "bcc2", "bcc3", "box-linear", "box-cubic", "cc0", "cc1", "cc3"}) {
+    INFO(name);
+    Filter f = Filter::parse(name);
+    TableOptions options{64, TableMethod::automatic};
+    KernelTable table = tabulate(context(), f, options);
+    reference::Table ref = reference::tabulate(f, options);
+    Volume volume = random_volume(f.lattice(), 4);
+    Reconstructor r(context(), table, volume);
+    std::vector<float> values = r.values(points);
+    std::vector<Point> gradients = r.gradients(points);
+    double worst = 0.0, worst_gradient = 0.0, gradient_scale = 0.0;
+    int compared = 0;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      auto x = to_double(points[i]);
+      if (f.piecewise_constant()) {
+        // Skip points so close to a cell boundary that float and double disagree on the side.
+        bool near_boundary = false;
+        for (double dx : {-1e-4, 1e-4})
+          for (int d = 0; d < 3; ++d) {
+            auto y = x;
+            y[d] += dx;
+            near_boundary |= reference::reconstruct(ref, volume, y) != reference::reconstruct(ref, volume, x);
+          }
+        if (near_boundary) continue;
+      }
+      ++compared;
+      worst = std::max(worst, std::abs(values[i] - reference::reconstruct(ref, volume, x)));
+      if (!f.piecewise_constant()) {
+        auto g = reference::gradient(ref, volume, x);
+        for (int d = 0; d < 3; ++d) {
+          worst_gradient = std::max(worst_gradient, std::abs(gradients[i][d] - g[d]));
+          gradient_scale = std::max(gradient_scale, std::abs(g[d]));
+        }
+      }
+    }
+    CHECK(compared > 1000);
+    CHECK(worst <= 1e-5);  // values are O(1)
+    if (!f.piecewise_constant()) CHECK(worst_gradient <= 1e-5 * std::max(1.0, gradient_scale) / 0.25 * 4);
+  }
+}
+
+TEST_CASE("reconstruction visits exactly the lattice points in the support", "[reconstruct][neighbours]") {
+  std::vector<Point> points = random_points(3000, -0.5f, 1.5f, 8);
+  for (const Filter& f : Filter::all()) {
+    INFO(f.name());
+    KernelTable table = tabulate(context(), f, {32, TableMethod::automatic});
+    reference::Table ref = reference::tabulate(f, {32, TableMethod::automatic});
+    Volume volume = random_volume(f.lattice(), 2);
+    std::vector<int> counts = Reconstructor(context(), table, volume).neighbour_counts(points);
+    int wrong = 0, reference_wrong = 0;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      wrong += counts[i] != f.neighbours();
+      reference_wrong += reference::neighbour_count(ref, volume, to_double(points[i])) != f.neighbours();
+    }
+    CHECK(wrong == 0);
+    CHECK(reference_wrong == 0);
+  }
+}
+
+TEST_CASE("interpolating filters reproduce the samples at the lattice points", "[reconstruct][interpolation]") {
+  for (const char* name : {"bcc1", "box-linear", "cc1"}) {
+    INFO(name);
+    Filter f = Filter::parse(name);
+    Volume volume = random_volume(f.lattice(), 6);
+    KernelTable table = tabulate(context(), f);
+    std::vector<Point> nodes;
+    std::vector<float> expected;
+    for (int s = 0; s < volume.sublattices(); ++s)
+      for (int k = 2; k < 8; ++k)
+        for (int j = 2; j < 8; ++j)
+          for (int i = 2; i < 8; ++i) {
+            auto p = volume.position(s, i, j, k);
+            nodes.push_back({float(p[0]), float(p[1]), float(p[2])});
+            expected.push_back(volume.samples[volume.index(s, i, j, k)]);
+          }
+    std::vector<float> v = Reconstructor(context(), table, volume).values(nodes);
+    for (std::size_t i = 0; i < v.size(); ++i) CHECK(v[i] == Approx(expected[i]).margin(2e-5));
+  }
+}
+
+TEST_CASE("the central-difference gradient of a linear function is exact", "[reconstruct][gradient]") {
+  // Every filter but the indicators reproduces linear functions (symmetric, partition of unity).
+  for (const char* name : {"bcc1", "bcc3", "box-cubic", "cc3"}) {
+    INFO(name);
+    Filter f = Filter::parse(name);
+    Volume volume = Volume::sample(f.lattice(), {16, 16, 16}, 0.125, {-1, -1, -1},
+                                   [](double x, double y, double z) { return 0.3 * x - 0.7 * y + 0.2 * z + 0.5; });
+    std::vector<Point> points = random_points(2000, -0.4f, 0.4f, 3);
+    Reconstructor r(context(), tabulate(context(), f), volume);
+    std::vector<float> v = r.values(points);
+    std::vector<Point> g = r.gradients(points);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const Point& p = points[i];
+      double tolerance = (f == Filter::parse("bcc1")) ? 4e-3 : 1e-4;
+      CHECK(v[i] == Approx(0.3 * p[0] - 0.7 * p[1] + 0.2 * p[2] + 0.5).margin(tolerance));
+      CHECK(g[i][0] == Approx(0.3).margin(tolerance * 16));
+      CHECK(g[i][1] == Approx(-0.7).margin(tolerance * 16));
+      CHECK(g[i][2] == Approx(0.2).margin(tolerance * 16));
+    }
+  }
+}
+
+TEST_CASE("reconstruction refuses mismatched or malformed input", "[reconstruct][errors]") {
+  KernelTable bcc = tabulate(context(), Filter::parse("bcc1"), {32, TableMethod::automatic});
+  Volume cc = random_volume(Lattice::cc, 1);
+  CHECK_THROWS_WITH(Reconstructor(context(), bcc, cc), Catch::Contains("reconstructs bcc data"));
+  Volume broken = random_volume(Lattice::bcc, 1);
+  broken.samples.pop_back();
+  CHECK_THROWS_WITH(Reconstructor(context(), bcc, broken), Catch::Contains("samples but its dimensions need"));
+  CHECK_THROWS_WITH(Volume::sample(Lattice::bcc, {0, 4, 4}, 1.0, {0, 0, 0}, [](double, double, double) { return 0.0; }),
+                    Catch::Contains("dimensions must be positive"));
+  broken = random_volume(Lattice::bcc, 1);
+  broken.spacing = -1;
+  CHECK_THROWS_WITH(Reconstructor(context(), bcc, broken), Catch::Contains("spacing"));
+  CHECK(Reconstructor(context(), bcc, random_volume(Lattice::bcc, 1)).values({}).empty());
+}
