@@ -10,20 +10,26 @@
 namespace bccspline::reference {
 namespace {
 
-// Calls fn(i, j, k, index) for every stored node of the layout, rows spread over the cores.
+// Calls fn(i) for i = 0 … n − 1 on all cores, interleaved (worker w takes w, w + W, …) so that
+// rows of growing cost are shared evenly.
 template <class Fn>
-void for_each_wedge_node(const TableLayout& layout, Fn fn) {
-  const int rows = layout.octant_nodes();
-  unsigned workers = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
+void parallel_for(int n, Fn fn) {
+  const int workers = static_cast<int>(std::max(1u, std::min(8u, std::thread::hardware_concurrency())));
   std::vector<std::thread> pool;
-  for (unsigned w = 0; w < workers; ++w)
+  for (int w = 0; w < workers; ++w)
     pool.emplace_back([&, w] {
-      // Interleaved rows balance the work: row i holds about i²/2 nodes.
-      for (int i = static_cast<int>(w); i < rows; i += static_cast<int>(workers))
-        for (int j = 0; j <= i + 1; ++j)
-          for (int k = 0; k <= j + 1; ++k) fn(i, j, k, TableLayout::index(i, j, k));
+      for (int i = w; i < n; i += workers) fn(i);
     });
   for (auto& t : pool) t.join();
+}
+
+// Calls fn(i, j, k, index) for every stored node of the layout (row i holds about i²/2 nodes).
+template <class Fn>
+void for_each_wedge_node(const TableLayout& layout, Fn fn) {
+  parallel_for(layout.octant_nodes(), [&](int i) {
+    for (int j = 0; j <= i + 1; ++j)
+      for (int k = 0; k <= j + 1; ++k) fn(i, j, k, TableLayout::index(i, j, k));
+  });
 }
 
 bool power_of_two(int n) { return n > 0 && (n & (n - 1)) == 0; }
@@ -74,20 +80,15 @@ Table tabulate_fft(const Filter& filter, const TableLayout& layout) {
     return grid[(static_cast<std::size_t>(k) * R + j) * R + i];
   };
   // The spectrum is even in every coordinate: evaluate the octant, mirror the rest.
-  std::vector<std::thread> pool;
-  unsigned workers = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
-  for (unsigned w = 0; w < workers; ++w)
-    pool.emplace_back([&, w] {
-      for (int k = static_cast<int>(w); k <= half; k += static_cast<int>(workers))
-        for (int j = 0; j <= half; ++j)
-          for (int i = 0; i <= half; ++i) {
-            double v = filter.spectrum({i * step, j * step, k * step});
-            for (int sk : {k, (R - k) % R})
-              for (int sj : {j, (R - j) % R})
-                for (int si : {i, (R - i) % R}) at(si, sj, sk) = v;
-          }
-    });
-  for (auto& t : pool) t.join();
+  parallel_for(half + 1, [&](int k) {
+    for (int j = 0; j <= half; ++j)
+      for (int i = 0; i <= half; ++i) {
+        double v = filter.spectrum({i * step, j * step, k * step});
+        for (int sk : {k, (R - k) % R})
+          for (int sj : {j, (R - j) % R})
+            for (int si : {i, (R - i) % R}) at(si, sj, sk) = v;
+      }
+  });
   fft3d(grid, R, +1);
 
   Table table{filter, TableMethod::fft, layout, std::vector<double>(layout.size(), 0.0)};

@@ -12,8 +12,10 @@ namespace bccspline {
 // Δ = 1/(2q) with q = ⌊R/(4B)⌋, so Δ divides ½ and every BCC (and CC) lattice point falls on a
 // node. With the lattice on the nodes, Σ_p T(x − p) of the trilinear interpolant T is the
 // trilinear interpolant of Σ_p φ(node − p) = 1: the partition of unity survives tabulation.
-// B' = RΔ/2 ≥ B (equal when 4B divides R, e.g. B = 1, 2 at R = 256). Every filter is invariant under the 48 signed permutations of the
-// axes, so only the fundamental wedge B ≥ x ≥ y ≥ z ≥ 0 is stored: node (i, j, k) with
+// B' = RΔ/2 ≥ B (equal when 4B divides R, e.g. B = 1, 2 at R = 256).
+//
+// Every filter is invariant under the 48 signed permutations of the axes, so only the
+// fundamental wedge B' ≥ x ≥ y ≥ z ≥ 0 is stored: node (i, j, k) with
 // i ≥ j ≥ k ≥ 0, i ≤ R/2. Each row is padded by one node (j ≤ i + 1, k ≤ j + 1, holding the
 // mirrored value) so that every trilinear cell of a point inside the wedge is stored whole:
 // the lookup sorts |y| once and then reads 8 nodes with no further symmetry logic.
