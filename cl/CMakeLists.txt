@@ -6,6 +6,11 @@ set(BCCSPLINE_KERNEL_FILES
   tabulate.cl
   table_lookup.cl
   reconstruct.cl
+  lowpass.cl
+  signals.cl
+  raycast.cl
+  prefilter.cl
+  gradient.cl
 )
 set(generated)
 foreach(file IN LISTS BCCSPLINE_KERNEL_FILES)

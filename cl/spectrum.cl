@@ -63,3 +63,19 @@ __kernel void filter_spectrum(__global float2* grid, int resolution, float step,
   for (int c = 0; c < 8; ++c)
     grid[(zs[c >> 2] * resolution + ys[(c >> 1) & 1]) * resolution + xs[c & 1]] = (float2)(v, 0.0f);
 }
+
+// The spectrum of ∂φ/∂x, iω_x·φ̂(ω), for the derivative tables: purely imaginary, odd in ω_x
+// and even in ω_y, ω_z, so the mirror image across x changes its sign. The Nyquist plane
+// i = R/2 is its own mirror image, where an odd sequence must vanish: it is set to 0, which
+// makes the inverse transform real (its real part is the derivative).
+__kernel void filter_derivative_spectrum(__global float2* grid, int resolution, float step,
+                                         __constant const float* geometry, int tile_count) {
+  int i = get_global_id(0), j = get_global_id(1), k = get_global_id(2);
+  float3 w = step * (float3)((float)i, (float)j, (float)k);
+  float v = 2 * i == resolution ? 0.0f : w.x * spectrum_at(w, geometry, tile_count);
+  int mi = (resolution - i) % resolution, mj = (resolution - j) % resolution, mk = (resolution - k) % resolution;
+  int xs[2] = {i, mi}, ys[2] = {j, mj}, zs[2] = {k, mk};
+  for (int c = 0; c < 8; ++c)
+    grid[(zs[c >> 2] * resolution + ys[(c >> 1) & 1]) * resolution + xs[c & 1]] =
+        (float2)(0.0f, (c & 1) ? -v : v);
+}

@@ -5,6 +5,15 @@ add_executable(bccspline_cli
   command_devices.cpp
   command_filters.cpp
   command_kernel.cpp
+  command_info.cpp
+  command_convert.cpp
+  command_downsample.cpp
+  volume_options.cpp
+  command_error.cpp
+  command_render.cpp
+  command_figures.cpp
+  camera_options.cpp
+  image_outputs.cpp
 )
 set_target_properties(bccspline_cli PROPERTIES OUTPUT_NAME bccspline)
 target_link_libraries(bccspline_cli PRIVATE bccspline::bccspline)

@@ -85,11 +85,11 @@ std::string bytes_text(std::size_t b) {
 
 }  // namespace
 
-// bccspline filters [--table N]: every filter with its table, its cost and its accuracy.
+// bccspline filters [--table-size N]: every filter with its table, its cost and its accuracy.
 int run_filters(const std::vector<std::string>& args) {
-  Arguments a(args, {"table", "device"}, {"quiet"});
+  Arguments a(args, {"table-size", "device"}, {"quiet"});
   if (!a.positional().empty()) throw Error("filters takes no positional arguments");
-  TableOptions options{a.get_int("table", 256), TableMethod::automatic};
+  TableOptions options{a.get_int("table-size", 256), TableMethod::automatic};
   validate(options);
   Context context(a.get("device", ""));
   std::vector<Filter> filters = Filter::all();

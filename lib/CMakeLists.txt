@@ -1,14 +1,40 @@
 add_library(bccspline
   src/context.cpp
+  src/derivative_layout.cpp
+  src/error_figures.cpp
   src/fft_plan.cpp
   src/filter.cpp
+  src/gradient_reconstruct.cpp
   src/reconstruct.cpp
+  src/precise.cpp
   src/reference.cpp
+  src/reference_derivative.cpp
+  src/resample.cpp
+  src/signal.cpp
   src/tabulate.cpp
+  src/tabulate_derivative.cpp
+  src/table_cache.cpp
   src/table_layout.cpp
   src/truncated_octahedron.cpp
   src/version.cpp
   src/volume.cpp
+  src/volume_io.cpp
+  src/volume_io_nifti.cpp
+  src/volume_io_nrrd.cpp
+  src/volume_io_raw.cpp
+  src/atomic_file.cpp
+  src/block_range.cpp
+  src/camera.cpp
+  src/contact_sheet.cpp
+  src/image_io.cpp
+  src/render.cpp
+  src/prefilter.cpp
+  src/prefilter_interpolate.cpp
+  src/prefilter_precise.cpp
+  src/prefilter_quasi.cpp
+  src/prefilter_taps.cpp
+  src/tiled_render.cpp
+  src/transfer_function.cpp
   $<TARGET_OBJECTS:bccspline_kernels>
 )
 add_library(bccspline::bccspline ALIAS bccspline)
@@ -16,6 +42,14 @@ target_include_directories(bccspline PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(bccspline PRIVATE OpenCL::OpenCL clFFT Threads::Threads)
+# Header-only, used inside the library only: not part of the exported link interface.
+target_link_libraries(bccspline PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+# Volume files (volume_io.hpp): niftilib, teem, zlib; private, no public header includes them.
+include(${PROJECT_SOURCE_DIR}/cmake/volume_io_deps.cmake)
+target_include_directories(bccspline SYSTEM PRIVATE ${BCCSPLINE_VOLUME_IO_INCLUDE_DIRS})
+target_link_libraries(bccspline PRIVATE ${BCCSPLINE_VOLUME_IO_LIBRARIES})
+# Image files (image_io.hpp) through OpenImageIO; private, no public header includes it.
+target_link_libraries(bccspline PRIVATE PkgConfig::OIIO)
 target_compile_definitions(bccspline PRIVATE BCCSPLINE_VERSION="${PROJECT_VERSION}")
 target_compile_options(bccspline PRIVATE -Wall -Wextra -Wpedantic)
 set_target_properties(bccspline PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})

@@ -7,8 +7,13 @@ packages=(
   build-essential cmake pkg-config
   pocl-opencl-icd ocl-icd-opencl-dev opencl-c-headers opencl-clhpp-headers
   libclfft-dev
-  libopenimageio-dev
+  libopenimageio-dev fonts-dejavu-core
   catch2
+  libnifti2-dev libteem-dev zlib1g-dev mricron-data
+  clang libclang-rt-14-dev
+  nlohmann-json3-dev
+  libfftw3-dev
+  gnuplot-nox
 )
 
 missing=()

@@ -3,16 +3,34 @@ include(Catch)
 
 add_executable(bccspline_tests
   test_context.cpp
+  test_derivatives.cpp
   test_filters.cpp
+  test_precise.cpp
+  test_prefilter.cpp
   test_reconstruct.cpp
+  test_render.cpp
+  test_resample.cpp
+  test_signals.cpp
+  test_table_cache.cpp
   test_tables.cpp
   test_truncated_octahedron.cpp
+  test_volume_io.cpp
 )
-target_link_libraries(bccspline_tests PRIVATE bccspline::bccspline Catch2::Catch2WithMain OpenCL::OpenCL)
+target_link_libraries(bccspline_tests PRIVATE bccspline::bccspline Catch2::Catch2WithMain OpenCL::OpenCL nlohmann_json::nlohmann_json)
 # The context tests reach the internal OpenCL layer (build failures, refused allocations).
 target_include_directories(bccspline_tests PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
 target_compile_options(bccspline_tests PRIVATE -Wall -Wextra)
-catch_discover_tests(bccspline_tests PROPERTIES TIMEOUT 600)
+# Golden images and transfer functions of the render tests (tests/data/README.md).
+target_compile_definitions(bccspline_tests PRIVATE BCCSPLINE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+# The volume file tests write their NIfTI and gzip input with niftilib's header struct and zlib.
+include(${PROJECT_SOURCE_DIR}/cmake/volume_io_deps.cmake)
+target_include_directories(bccspline_tests SYSTEM PRIVATE ${BCCSPLINE_VOLUME_IO_INCLUDE_DIRS})
+target_link_libraries(bccspline_tests PRIVATE ${BCCSPLINE_VOLUME_IO_LIBRARIES})
+# The on-disk table cache is off for every test: a test must exercise the tabulation of this
+# build, not read a table a user's earlier run (or an older build) left in ~/.cache. The cache
+# tests point BCCSPLINE_CACHE_DIR at a temporary folder of their own.
+set(BCCSPLINE_TEST_ENVIRONMENT "BCCSPLINE_CACHE_DIR=off")
+catch_discover_tests(bccspline_tests PROPERTIES TIMEOUT 600 ENVIRONMENT "${BCCSPLINE_TEST_ENVIRONMENT}")
 
 # The command-line program: output format and clear failures.
 set(cli $<TARGET_FILE:bccspline_cli>)
@@ -20,11 +38,26 @@ set(fails ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_failure.sh)
 add_test(NAME cli.kernel.values COMMAND ${cli} kernel --filter bcc1 0,0,0 0.5,0.5,0.5 0.25,0,0)
 set_tests_properties(cli.kernel.values PROPERTIES
   PASS_REGULAR_EXPRESSION "^0 0 0 1\n0.5 0.5 0.5 0\n0.25 0 0 0.[0-9]+\n$")
+add_test(NAME cli.error.json COMMAND ${cli} error --signal ml --filter bcc1 --resolution 16 --json --points 2000)
+set_tests_properties(cli.error.json PROPERTIES PASS_REGULAR_EXPRESSION
+  "^{\"signal\":\"ml\",\"lattice\":\"bcc\",\"filter\":\"bcc1\",\"resolution\":16,\"samples\":8192,\"rms\":0\\.[0-9]+,\"max\":0\\.[0-9]+,\"grad_mean_deg\":[0-9.]+,\"grad_p95_deg\":[0-9.]+}\n$")
+# bcc1 interpolates, and the origin is a lattice point of every grid: f̃(0) = f(0) = 0.6.
+add_test(NAME cli.reconstruct COMMAND ${cli} reconstruct --signal ml --resolution 16 --filter bcc1 0,0,0 0.1,0.2,0.3)
+set_tests_properties(cli.reconstruct PROPERTIES PASS_REGULAR_EXPRESSION "^0 0 0 0\\.(6|6000000[0-9]+|59999[0-9]+)\n0.1[0-9]* 0.2[0-9]* 0.3[0-9]* 0\\.[0-9]+\n$")
+# Analytic gradients and the precise mode (tests/test_derivatives.cpp, tests/test_precise.cpp).
+add_test(NAME cli.error.analytic COMMAND ${cli} error --signal gauss --filter bcc3 --resolution 16 --gradient analytic
+         --table-size 64 --points 2000 --json)
+set_tests_properties(cli.error.analytic PROPERTIES PASS_REGULAR_EXPRESSION "\"gradient\":\"analytic\"}\n$")
+add_test(NAME cli.reconstruct.precise COMMAND ${cli} reconstruct --signal ml --resolution 16 --filter bcc1 --precise 0,0,0)
+set_tests_properties(cli.reconstruct.precise PROPERTIES PASS_REGULAR_EXPRESSION
+  "^0 0 0 0\\.(6|6000000000000[0-9]*|5999999999999[0-9]*)\n$")
+add_test(NAME cli.error.prefilter COMMAND ${cli} error --signal gauss --filter bcc3 --resolution 8 --json --points 2000 --prefilter quasi --table-size 32)
+set_tests_properties(cli.error.prefilter PROPERTIES PASS_REGULAR_EXPRESSION "\"grad_p95_deg\":[0-9.e-]+,\"prefilter\":\"quasi\"}\n$")
 add_test(NAME cli.devices COMMAND ${cli} devices)
 set_tests_properties(cli.devices PROPERTIES PASS_REGULAR_EXPRESSION "Portable Computing Language")
 add_test(NAME cli.version COMMAND ${cli} version)
 set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^bccspline ${PROJECT_VERSION}\n$")
-add_test(NAME cli.filters COMMAND ${cli} filters --table 32 --quiet)
+add_test(NAME cli.filters COMMAND ${cli} filters --table-size 32 --quiet)
 set_tests_properties(cli.filters PROPERTIES PASS_REGULAR_EXPRESSION "\\| box-cubic \\| bcc \\| \\[−2, 2\\]³ \\| 32 \\|")
 
 foreach(case
@@ -33,11 +66,35 @@ foreach(case
     "bad_point|bad point '0,0'|kernel --filter bcc1 0,0"
     "bad_number|bad point '1,a,2'|kernel --filter bcc1 1,a,2"
     "no_points|at least one point|kernel --filter bcc1"
-    "bad_resolution|resolution 7 is out of range|kernel --filter bcc1 --table 7 0,0,0"
-    "not_a_number|--table expects a whole number|kernel --filter bcc1 --table many 0,0,0"
+    "bad_resolution|resolution 7 is out of range|kernel --filter bcc1 --table-size 7 0,0,0"
+    "not_a_number|--table-size expects a whole number|kernel --filter bcc1 --table-size many 0,0,0"
     "no_exact_form|no exact spatial form|kernel --filter bcc3 --method exact 0,0,0"
     "unknown_device|no OpenCL device matches 'nosuch'|kernel --device nosuch --filter bcc1 0,0,0"
     "unknown_option|unknown option --colour|filters --colour"
+    "unknown_signal|unknown signal 'ml2'|error --signal ml2 --filter bcc1 --resolution 16"
+    "lattice_mismatch|filter bcc1 reconstructs bcc data|error --filter bcc1 --lattice cc --resolution 16"
+    "no_resolution|error needs --resolution N|error --filter bcc1"
+    "table_with_filter|--table measures its own filters|error --table --filter bcc1"
+    "zero_points|--points must be between|error --filter bcc1 --resolution 16 --points 0"
+    "unknown_gradient|unknown gradient 'forward'|error --filter bcc1 --resolution 16 --gradient forward"
+    "gradient_piecewise_constant|piecewise constant|error --filter bcc0 --resolution 16 --gradient analytic"
+    "small_resolution|resolution 1 is out of range|error --filter bcc1 --resolution 1"
+    "reconstruct_no_points|at least one point|reconstruct --filter bcc1 --resolution 16"
+    "unknown_prefilter|unknown prefilter 'cubic'|error --filter bcc3 --resolution 16 --prefilter cubic"
+    "series_without_resolution|a series needs both|error --filter bcc3,cc3 --prefilter quasi"
+    "info_missing|'/nonexistent/v.nii': cannot open: No such file or directory|info /nonexistent/v.nii"
+    "info_unknown_extension|unknown file type|info ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt"
+    "info_raw_size|does not match 10×10×10 voxels of 1 bytes = 1000 bytes|info ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt --dims 10,10,10 --type uint8"
+    "info_raw_type|unknown voxel type 'complex'|info x.raw --dims 1,1,1 --type complex"
+    "info_raw_no_type|raw input needs --type|info x.raw --dims 1,1,1"
+    "info_raw_dims|--dims expects X,Y,Z|info x.raw --dims 1,1 --type uint8"
+    "info_raw_zero|0×1×1 are not all positive|info x.raw --dims 0,1,1 --type uint8"
+    "info_raw_absurd|exceed the limit of 4096 per axis|info x.raw --dims 8192,1,1 --type uint8"
+    "info_raw_endian|--endian expects little or big|info x.raw --dims 1,1,1 --type uint8 --endian middle"
+    "info_type_without_dims|--type applies to raw input only|info x.nrrd --type uint8"
+    "info_no_file|info needs exactly one input file|info"
+    "convert_no_output|convert needs -o OUT.nrrd|convert /usr/share/mricron/templates/ch2.nii.gz"
+    "convert_missing_folder|cannot create a temporary file in '/nonexistent'|convert /usr/share/mricron/templates/ch2.nii.gz -o /nonexistent/out.nrrd"
     "unknown_command|unknown command 'render-all'|render-all")
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)
@@ -46,4 +103,95 @@ foreach(case
   separate_arguments(arguments UNIX_COMMAND "${arguments}")
   add_test(NAME cli.fails.${name} COMMAND ${fails} "${pattern}" ${cli} ${arguments})
 endforeach()
+
+# Volume files: exact info output, NRRD round trip, and no partial output after a failed convert.
+add_test(NAME cli.info.colin27 COMMAND ${cli} info /usr/share/mricron/templates/ch2.nii.gz)
+set_tests_properties(cli.info.colin27 PROPERTIES PASS_REGULAR_EXPRESSION
+  "lattice: cc\ndims: 181 217 181\nspacing: 1\norigin: 0 0 0\nsamples: 7109137\nmin: 0\nmax: 254\nmean: 44.61177[0-9]*\n$")
+foreach(case info_raw convert_roundtrip no_partial_input no_partial_rename no_partial_write)
+  add_test(NAME cli.volume.${case} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/volume_files.sh ${case} ${cli})
+endforeach()
+
+# downsample: the Colin27 brain onto BCC (the output then serves as a BCC input that must be
+# refused), and the clear failures of bad options.
+set(colin /usr/share/mricron/templates/ch2.nii.gz)
+set(colin_bcc ${CMAKE_CURRENT_BINARY_DIR}/colin27_bcc.nrrd)
+add_test(NAME cli.downsample.colin27 COMMAND ${cli} downsample ${colin} --to bcc -o ${colin_bcc} --quiet)
+set_tests_properties(cli.downsample.colin27 PROPERTIES FIXTURES_SETUP colin_bcc
+  PASS_REGULAR_EXPRESSION "^cc 181×217×181 → bcc 90×108×90×2, spacing 1 → 2, ")
+foreach(case
+    "bad_to|unknown target lattice --to 'fcc'|downsample ${colin} --to fcc -o out.nrrd"
+    "no_to|downsample needs --to bcc or --to cc|downsample ${colin} -o out.nrrd"
+    "odd_factor|the factor must be even and at least 2 \\(got 3\\)|downsample ${colin} --to bcc --factor 3 -o out.nrrd"
+    "no_output|downsample needs -o OUT.nrrd|downsample ${colin} --to bcc"
+    "cc_no_size|downsample --to cc needs --size X,Y,Z|downsample ${colin} --to cc -o out.nrrd"
+    "bad_size|bad --size '90,108'|downsample ${colin} --to cc --size 90,108 -o out.nrrd"
+    "size_spacing|does not share one spacing|downsample ${colin} --to cc --size 90,90,90 -o out.nrrd"
+    "big_factor|factor 128 leaves 1 sample\\(s\\) along x|downsample ${colin} --to bcc --factor 128 -o out.nrrd")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 pattern)
+  list(GET parts 2 arguments)
+  separate_arguments(arguments UNIX_COMMAND "${arguments}")
+  add_test(NAME cli.fails.downsample_${name} COMMAND ${fails} "${pattern}" ${cli} ${arguments})
+endforeach()
+add_test(NAME cli.fails.downsample_bcc_input
+  COMMAND ${fails} "needs a CC volume" ${cli} downsample ${colin_bcc} --to bcc -o out.nrrd)
+set_tests_properties(cli.fails.downsample_bcc_input PROPERTIES FIXTURES_REQUIRED colin_bcc)
+
+# Every add_test of this folder above: no user table cache (see catch_discover_tests).
+get_property(_cli_tests DIRECTORY PROPERTY TESTS)
+set_property(TEST ${_cli_tests} APPEND PROPERTY ENVIRONMENT "${BCCSPLINE_TEST_ENVIRONMENT}")
 add_subdirectory(install)
+
+# bccspline render: images of the requested size and format, and clear failures.
+set(render_out ${CMAKE_CURRENT_BINARY_DIR}/render)
+file(MAKE_DIRECTORY ${render_out})
+set(render_ml --signal ml --resolution 16 --filter bcc1 --size 48x32 --quiet)
+add_test(NAME cli.render.iso COMMAND ${cli} render ${render_ml} -o ${render_out}/ml.png
+         --error-image ${render_out}/ml_error.exr --depth-image ${render_out}/ml_depth.exr)
+set_tests_properties(cli.render.iso PROPERTIES
+  PASS_REGULAR_EXPRESSION "ml.png: 48x32 isosurface bcc1, ml 16\\^3x2, [0-9.]+ s, [0-9]+ hits, angular error mean [0-9.]+ deg")
+add_test(NAME cli.render.dvr_devices_all COMMAND ${cli} render --signal gauss --resolution 16 --filter bcc1 --size 32
+         --mode dvr --transfer ${CMAKE_CURRENT_SOURCE_DIR}/data/golden_dvr.tf --devices all --quiet -o ${render_out}/gauss.exr)
+set_tests_properties(cli.render.dvr_devices_all PROPERTIES PASS_REGULAR_EXPRESSION "32x32 dvr bcc1, gauss 16\\^3x2.*devices")
+set(tf_dir ${CMAKE_CURRENT_SOURCE_DIR}/data)
+foreach(case
+    "no_source|render needs either --signal S --resolution N or --volume FILE|--filter bcc1 -o x.png"
+    "no_output|render needs -o IMAGE|--signal ml --resolution 16 --filter bcc1"
+    "bad_extension|unknown image extension '.jpg'|--signal ml --resolution 16 --filter bcc1 -o x.jpg"
+    "depth_png|depth is float data, written as .exr only|--signal ml --resolution 16 --filter bcc1 -o x.png --depth-image d.png"
+    "size_zero|--size expects W or WxH with whole numbers from 1 to 16384, got '0x10'|--signal ml --resolution 16 --filter bcc1 --size 0x10 -o x.png"
+    "size_text|--size expects W or WxH.*'64by64'|--signal ml --resolution 16 --filter bcc1 --size 64by64 -o x.png"
+    "elevation|camera elevation 95.* is out of range|--signal ml --resolution 16 --filter bcc1 --elevation 95 -o x.png"
+    "distance|--distance expects a finite number, got 'far'|--signal ml --resolution 16 --filter bcc1 --distance far -o x.png"
+    "up_parallel|camera up vector .* is parallel to the view direction|--signal ml --resolution 16 --filter bcc1 --position 0,0,5 --up 0,0,1 -o x.png"
+    "position_look_at|camera position and look-at point coincide|--signal ml --resolution 16 --filter bcc1 --position 1,1,1 --look-at 1,1,1 -o x.png"
+    "position_and_orbit|give one or the other|--signal ml --resolution 16 --filter bcc1 --position 3,0,0 --azimuth 10 -o x.png"
+    "bad_position|--position: bad point '3,0'|--signal ml --resolution 16 --filter bcc1 --position 3,0 -o x.png"
+    "projection|--projection expects perspective or orthographic, got 'fisheye'|--signal ml --resolution 16 --filter bcc1 --projection fisheye -o x.png"
+    "fov|field of view 0.* must lie strictly between|--signal ml --resolution 16 --filter bcc1 --fov 0 -o x.png"
+    "mode|unknown render mode 'mip'|--signal ml --resolution 16 --filter bcc1 --mode mip -o x.png"
+    "step|ray step 0 is out of range|--signal ml --resolution 16 --filter bcc1 --step 0 -o x.png"
+    "tf_missing|cannot open transfer function file '/nonexistent/tf.txt'|--signal ml --resolution 16 --filter bcc1 --mode dvr --transfer /nonexistent/tf.txt -o x.png"
+    "tf_order|point 2: value 0.2 does not increase|--signal ml --resolution 16 --filter bcc1 --mode dvr --transfer ${tf_dir}/bad_order.tf -o x.png"
+    "tf_without_dvr|--transfer applies to --mode dvr only|--signal ml --resolution 16 --filter bcc1 --transfer ${tf_dir}/golden_dvr.tf -o x.png"
+    "error_image_dvr|--error-image needs --mode iso|--signal ml --resolution 16 --filter bcc1 --mode dvr -o x.png --error-image e.png"
+    "devices|--devices expects 'all', got 'gpu'|--signal ml --resolution 16 --filter bcc1 --devices gpu -o x.png"
+    "volume_iso|--volume in --mode iso needs --iso V|--volume /usr/share/mricron/templates/ch2.nii.gz --filter cc1 -o x.png"
+    "volume_lattice|bccspline downsample puts CC data on a BCC lattice|--volume /usr/share/mricron/templates/ch2.nii.gz --filter bcc1 --iso 50 -o x.png")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 pattern)
+  list(GET parts 2 arguments)
+  separate_arguments(arguments UNIX_COMMAND "${arguments}")
+  add_test(NAME cli.render.fails.${name} COMMAND ${fails} "${pattern}" ${cli} render ${arguments})
+endforeach()
+
+# bccspline figures, small: every sheet and the table, without the brain.
+add_test(NAME cli.figures.small COMMAND ${cli} figures -o ${render_out}/figures --size 24 --table-size 64
+         --points 1000 --no-brain --quiet)
+set_tests_properties(cli.figures.small PROPERTIES
+  PASS_REGULAR_EXPRESSION "figure4.png, figure5.png, figure_cc.png, table.md, table.json \\(")
+add_test(NAME cli.render.fails.figures_no_output COMMAND ${fails} "figures needs -o DIR" ${cli} figures --size 64)
+add_test(NAME cli.render.fails.figures_size COMMAND ${fails} "--size 8 is out of range" ${cli} figures -o x --size 8)

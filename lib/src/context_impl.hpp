@@ -1,4 +1,5 @@
 #pragma once
+#include <array>
 #include <map>
 #include <memory>
 #include <string>
@@ -28,8 +29,8 @@ struct Context::Impl {
   cl::Buffer buffer(cl_mem_flags flags, std::size_t bytes, const std::string& what,
                     const void* host = nullptr);
 
-  // The clFFT plan for n³ transforms, baked on first use.
-  detail::FftPlan& fft_plan(int n);
+  // The clFFT plan for dims[0]×dims[1]×dims[2] transforms (see fft_plan.hpp), baked on first use.
+  detail::FftPlan& fft_plan(std::array<int, 3> dims);
 
   // Seconds spent building programs and baking FFT plans so far (reported apart from the work itself).
   double build_seconds = 0.0;
@@ -38,7 +39,7 @@ struct Context::Impl {
 
  private:
   std::map<std::string, cl::Program> programs_;
-  std::map<int, std::unique_ptr<detail::FftPlan>> fft_plans_;  // released before the context
+  std::map<std::array<int, 3>, std::unique_ptr<detail::FftPlan>> fft_plans_;  // released before the context
 };
 
 }  // namespace bccspline

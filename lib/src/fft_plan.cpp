@@ -69,19 +69,39 @@ void release_plan(clfftPlanHandle* plan) {
 
 }  // namespace
 
-FftPlan::FftPlan(cl::Context& context, cl::CommandQueue& queue, int n) {
+bool fft_length_supported(int n) {
+  if (n < 1) return false;
+  for (int radix : {2, 3, 5, 7, 11, 13})
+    while (n % radix == 0) n /= radix;
+  return n == 1;
+}
+
+int fft_length_at_least(int n) {
+  if (n < 1) n = 1;
+  while (!fft_length_supported(n)) ++n;
+  return n;
+}
+
+FftPlan::FftPlan(cl::Context& context, cl::CommandQueue& queue, std::array<int, 3> dims) : dims_(dims) {
+  for (int n : dims)
+    if (!fft_length_supported(n))
+      throw Error("clFFT cannot transform length " + std::to_string(n) +
+                  " (lengths must be products of 2, 3, 5, 7, 11 and 13)");
+  const std::string size = std::to_string(dims[0]) + "×" + std::to_string(dims[1]) + "×" + std::to_string(dims[2]);
   register_plan(&plan_);
-  std::size_t lengths[3] = {static_cast<std::size_t>(n), static_cast<std::size_t>(n),
-                            static_cast<std::size_t>(n)};
+  std::size_t lengths[3] = {static_cast<std::size_t>(dims[0]), static_cast<std::size_t>(dims[1]),
+                            static_cast<std::size_t>(dims[2])};
   clfftStatus created = clfftCreateDefaultPlan(&plan_, context(), CLFFT_3D, lengths);
   if (created != CLFFT_SUCCESS) release_plan(&plan_);
-  check_fft(created, "creating a 3D plan");
+  check_fft(created, "creating a " + size + " plan");
   check_fft(clfftSetPlanPrecision(plan_, CLFFT_SINGLE), "setting the precision");
   check_fft(clfftSetLayout(plan_, CLFFT_COMPLEX_INTERLEAVED, CLFFT_COMPLEX_INTERLEAVED), "setting the layout");
   check_fft(clfftSetResultLocation(plan_, CLFFT_INPLACE), "setting in-place");
+  // Raw sums both ways: callers apply the one normalisation their mathematics needs.
+  check_fft(clfftSetPlanScale(plan_, CLFFT_FORWARD, 1.0f), "setting the forward scale");
   check_fft(clfftSetPlanScale(plan_, CLFFT_BACKWARD, 1.0f), "setting the backward scale");
   cl_command_queue q = queue();
-  check_fft(clfftBakePlan(plan_, 1, &q, nullptr, nullptr), "baking the plan");
+  check_fft(clfftBakePlan(plan_, 1, &q, nullptr, nullptr), "baking the " + size + " plan");
   std::size_t scratch_bytes = 0;
   check_fft(clfftGetTmpBufSize(plan_, &scratch_bytes), "querying the scratch size");
   if (scratch_bytes > 0) {
@@ -93,26 +113,32 @@ FftPlan::FftPlan(cl::Context& context, cl::CommandQueue& queue, int n) {
 
 FftPlan::~FftPlan() { release_plan(&plan_); }
 
+void FftPlan::forward(cl::CommandQueue& queue, cl::Buffer& data) {
+  transform(queue, data, CLFFT_FORWARD, "running the forward transform");
+}
+
 void FftPlan::backward(cl::CommandQueue& queue, cl::Buffer& data) {
+  transform(queue, data, CLFFT_BACKWARD, "running the inverse transform");
+}
+
+void FftPlan::transform(cl::CommandQueue& queue, cl::Buffer& data, clfftDirection direction, const char* what) {
   cl_command_queue q = queue();
   cl_mem buffer = data();
   cl_mem scratch = scratch_() ? scratch_() : nullptr;
-  check_fft(clfftEnqueueTransform(plan_, CLFFT_BACKWARD, 1, &q, 0, nullptr, nullptr, &buffer, nullptr,
-                                  scratch),
-            "running the inverse transform");
+  check_fft(clfftEnqueueTransform(plan_, direction, 1, &q, 0, nullptr, nullptr, &buffer, nullptr, scratch), what);
 }
 
 }  // namespace bccspline::detail
 
 namespace bccspline {
 
-detail::FftPlan& Context::Impl::fft_plan(int n) {
-  auto it = fft_plans_.find(n);
+detail::FftPlan& Context::Impl::fft_plan(std::array<int, 3> dims) {
+  auto it = fft_plans_.find(dims);
   if (it != fft_plans_.end()) return *it->second;
   auto start = std::chrono::steady_clock::now();
-  auto plan = std::make_unique<detail::FftPlan>(context, queue, n);
+  auto plan = std::make_unique<detail::FftPlan>(context, queue, dims);
   build_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return *fft_plans_.emplace(n, std::move(plan)).first->second;
+  return *fft_plans_.emplace(dims, std::move(plan)).first->second;
 }
 
 }  // namespace bccspline

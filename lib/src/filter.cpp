@@ -43,6 +43,12 @@ double bspline(int n, double t) {
   return sum / factorial;
 }
 
+// d/dt βⁿ(t) = βⁿ⁻¹(t + ½) − βⁿ⁻¹(t − ½) (n ≥ 1). At the knots of β¹ (where β⁰ takes its
+// boundary value ½) this is the mean of the one-sided derivatives.
+double bspline_derivative(int n, double t) { return bspline(n - 1, t + 0.5) - bspline(n - 1, t - 0.5); }
+
+double sign(double v) { return v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0); }
+
 }  // namespace
 
 std::string to_string(Lattice lattice) { return lattice == Lattice::bcc ? "bcc" : "cc"; }
@@ -186,6 +192,54 @@ double Filter::exact_value(const std::array<double, 3>& y) const {
       return bspline(order_, y[0]) * bspline(order_, y[1]) * bspline(order_, y[2]);
   }
   return 0.0;
+}
+
+std::array<double, 3> Filter::exact_gradient(const std::array<double, 3>& y) const {
+  if (!has_exact_spatial_form())
+    throw Error("filter " + name() + " has no exact derivative; tabulate its derivative by FFT");
+  if (piecewise_constant())
+    throw Error("filter " + name() + " is piecewise constant: its derivative is zero almost everywhere");
+  switch (family_) {
+    case Family::tensor_bspline: {
+      std::array<double, 3> b{}, d{};
+      for (int i = 0; i < 3; ++i) {
+        b[i] = bspline(order_, y[i]);
+        d[i] = bspline_derivative(order_, y[i]);
+      }
+      return {d[0] * b[1] * b[2], b[0] * d[1] * b[2], b[0] * b[1] * d[2]};
+    }
+    case Family::box_spline: {
+      // φ = 1 − (|y_a| + |y_b|) for the two largest |y|: gradient −sign(y) on those two axes.
+      // Where the smallest ties with the middle one, both pairs meet: the mean of the two. On
+      // the support's boundary, the mean of the inside gradient and 0.
+      const double gauge = max_pair_sum(y);
+      if (gauge > 1.0) return {0.0, 0.0, 0.0};
+      const double side = gauge == 1.0 ? 0.5 : 1.0;
+      std::array<double, 3> a{std::abs(y[0]), std::abs(y[1]), std::abs(y[2])};
+      std::array<double, 3> weight{1.0, 1.0, 1.0};
+      int smallest = 0;
+      for (int i = 1; i < 3; ++i)
+        if (a[i] < a[smallest]) smallest = i;
+      int tied = -1;
+      for (int i = 0; i < 3; ++i)
+        if (i != smallest && a[i] == a[smallest]) tied = i;
+      weight[smallest] = 0.0;
+      if (tied >= 0) weight[smallest] = weight[tied] = 0.5;
+      return {-side * weight[0] * sign(y[0]), -side * weight[1] * sign(y[1]), -side * weight[2] * sign(y[2])};
+    }
+    case Family::bcc_spline: {
+      const double step = 1e-5;
+      std::array<double, 3> g{};
+      for (int i = 0; i < 3; ++i) {
+        std::array<double, 3> plus = y, minus = y;
+        plus[i] += step;
+        minus[i] -= step;
+        g[i] = (exact_value(plus) - exact_value(minus)) / (2.0 * step);
+      }
+      return g;
+    }
+  }
+  return {0.0, 0.0, 0.0};
 }
 
 }  // namespace bccspline

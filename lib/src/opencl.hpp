@@ -23,4 +23,9 @@ extern const char* const spectrum_cl;
 extern const char* const tabulate_cl;
 extern const char* const table_lookup_cl;
 extern const char* const reconstruct_cl;
+extern const char* const lowpass_cl;
+extern const char* const signals_cl;
+extern const char* const raycast_cl;
+extern const char* const prefilter_cl;
+extern const char* const gradient_cl;
 }  // namespace bccspline::kernels

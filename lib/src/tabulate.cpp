@@ -7,8 +7,11 @@
 #include "bccspline/reference.hpp"
 #include "bccspline/table.hpp"
 #include "bccspline/truncated_octahedron.hpp"
+#include "bccspline/version.hpp"
 #include "context_impl.hpp"
 #include "filter_program.hpp"
+#include "packed_tiles.hpp"
+#include "table_cache.hpp"
 #include "trilinear.hpp"
 
 namespace bccspline {
@@ -54,7 +57,7 @@ double KernelTable::lookup(const std::array<double, 3>& y) const {
   return detail::trilinear_lookup(layout, values, y);
 }
 
-namespace {
+namespace detail {
 
 // The truncated octahedron's tiling as the spectrum kernel reads it: the six generators, then
 // for each tile the signs σ_l of its centre Σ_{l∉B} σ_l g_l/2, its edge mask and its volume.
@@ -94,6 +97,12 @@ std::vector<float> packed_tiles() {
   return packed;
 }
 
+}  // namespace detail
+
+namespace {
+
+using detail::packed_tiles;
+
 KernelTable tabulate_by_fft(Context::Impl& cl, const Filter& filter, const TableLayout& layout) {
   const int R = layout.resolution();
   const double B = layout.half_width();
@@ -103,7 +112,7 @@ KernelTable tabulate_by_fft(Context::Impl& cl, const Filter& filter, const Table
   // Build everything before the clock starts: compilation is reported apart.
   cl::Kernel spectrum = cl.kernel("spectrum.cl", kernels::spectrum_cl, options, "filter_spectrum");
   cl::Kernel tabulate = cl.kernel("tabulate.cl", kernels::tabulate_cl, "", "tabulate_from_grid");
-  detail::FftPlan& plan = cl.fft_plan(R);
+  detail::FftPlan& plan = cl.fft_plan({R, R, R});
 
   auto start = std::chrono::steady_clock::now();
   cl::Buffer grid = cl.buffer(CL_MEM_READ_WRITE, grid_points * 2 * sizeof(float),
@@ -144,19 +153,43 @@ KernelTable tabulate_by_fft(Context::Impl& cl, const Filter& filter, const Table
 
 }  // namespace
 
-KernelTable tabulate(Context& context, const Filter& filter, const TableOptions& options) {
-  TableMethod method = resolve_table_method(filter, options);
-  TableLayout layout(options.resolution, filter.half_width());
+namespace {
+
+KernelTable compute_table(Context& context, const Filter& filter, TableMethod method, const TableLayout& layout) {
   if (method == TableMethod::fft) return tabulate_by_fft(context.impl(), filter, layout);
 
   // Exact spatial forms are evaluated on the host in double precision (the bcc1 overlap volume
   // needs polytope clipping, which has no place in a kernel), then rounded to float.
   auto start = std::chrono::steady_clock::now();
-  reference::Table exact = reference::tabulate(filter, {options.resolution, TableMethod::exact});
+  reference::Table exact = reference::tabulate(filter, {layout.resolution(), TableMethod::exact});
   KernelTable result{filter, TableMethod::exact, layout,
                      std::vector<float>(exact.values.begin(), exact.values.end()), 0.0};
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
+}
+
+}  // namespace
+
+KernelTable tabulate(Context& context, const Filter& filter, const TableOptions& options) {
+  TableMethod method = resolve_table_method(filter, options);
+  TableLayout layout(options.resolution, filter.half_width());
+  // The cache is looked at before any program is built or FFT plan baked: a warm start
+  // skips the compilation too.
+  std::optional<std::filesystem::path> file;
+  if (options.use_cache) {
+    if (auto directory = detail::table_cache_directory())
+      file = detail::table_cache_file(*directory, filter, method, options.resolution, version());
+  }
+  if (file) {
+    auto start = std::chrono::steady_clock::now();
+    if (auto cached = detail::read_cached_table(*file, filter, method, layout, version())) {
+      cached->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      return std::move(*cached);
+    }
+  }
+  KernelTable table = compute_table(context, filter, method, layout);
+  if (file) detail::write_cached_table(*file, table, version());
+  return table;
 }
 
 }  // namespace bccspline

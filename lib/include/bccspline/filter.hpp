@@ -56,6 +56,13 @@ class Filter {
   double spectrum(const std::array<double, 3>& omega) const;
   // The exact spatial value φ(y); only for has_exact_spatial_form() filters (Error otherwise).
   double exact_value(const std::array<double, 3>& y) const;
+  // The exact gradient ∇φ(y) for bcc1, box-linear and cc<n> (Error otherwise, and for the
+  // piecewise-constant bcc0 and cc0). cc<n>: products of exact B-spline derivatives;
+  // box-linear: the constant gradient of each linear piece; bcc1 (a piecewise cubic whose
+  // derivative has no closed form here): the symmetric difference quotient of the exact overlap
+  // volume with step 1e-5, within about 1e-9 except within 1e-5 of a kink. Where the gradient
+  // jumps (on a kink), the mean of the one-sided values.
+  std::array<double, 3> exact_gradient(const std::array<double, 3>& y) const;
 
   bool operator==(const Filter& o) const { return family_ == o.family_ && order_ == o.order_; }
   bool operator!=(const Filter& o) const { return !(*this == o); }

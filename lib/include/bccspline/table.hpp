@@ -21,6 +21,9 @@ TableMethod parse_table_method(const std::string& name);
 struct TableOptions {
   int resolution = 256;                       // R: even, 16 … 512
   TableMethod method = TableMethod::automatic;
+  // Read and write the on-disk table cache (see tabulate). False always tabulates, e.g. to
+  // time the tabulation itself.
+  bool use_cache = true;
 };
 
 // A tabulated reconstruction kernel (single precision, fundamental wedge: see TableLayout).
@@ -29,7 +32,8 @@ struct KernelTable {
   TableMethod method;  // never automatic
   TableLayout layout;
   std::vector<float> values;
-  double seconds = 0.0;  // wall time of the tabulation (programs already built)
+  double seconds = 0.0;  // wall time of the tabulation (programs already built), or of the cache read
+  bool from_cache = false;  // read from the on-disk cache instead of tabulated
 
   std::size_t bytes() const { return values.size() * sizeof(float); }
   // Trilinear lookup on the host (double arithmetic on the float samples); zero outside the box.
@@ -40,7 +44,10 @@ struct KernelTable {
 TableMethod resolve_table_method(const Filter& filter, const TableOptions& options);
 void validate(const TableOptions& options);
 
-// Tabulates the filter on the context's device.
+// Tabulates the filter on the context's device, or reads it from the on-disk cache of earlier
+// processes: the folder $BCCSPLINE_CACHE_DIR, else $XDG_CACHE_HOME/bccspline, else
+// ~/.cache/bccspline; BCCSPLINE_CACHE_DIR=off disables it. Files are keyed by filter, method,
+// resolution and library version; a corrupt or mismatching file is ignored and rewritten.
 KernelTable tabulate(Context& context, const Filter& filter, const TableOptions& options = {});
 
 }  // namespace bccspline

@@ -1,0 +1,113 @@
+#include "device_runs.hpp"
+
+#include <chrono>
+
+#include "bccspline/error.hpp"
+#include "context_impl.hpp"
+#include "filter_program.hpp"
+#include "timing.hpp"
+
+namespace bccspline::kernels {
+extern const char* const lookup_raw_cl;
+extern const char* const box_loop_cl;
+}
+
+namespace bccspline::bench {
+namespace {
+
+constexpr int lookups_per_item = 8;  // LOOKUPS in lookup_raw.cl
+constexpr std::size_t group = 64;
+
+cl::NDRange padded(std::size_t n) { return cl::NDRange((n + group - 1) / group * group); }
+
+double run_seconds(Context::Impl& cl, cl::Kernel& k, cl::NDRange global, int repeats, const char* what) {
+  return median_seconds(repeats, [&] {
+    detail::check(cl.queue.enqueueNDRangeKernel(k, cl::NullRange, global), std::string("running ") + what);
+    detail::check(cl.queue.finish(), std::string("finishing ") + what);
+  });
+}
+
+}  // namespace
+
+double raw_lookup_rate(Context& context, const KernelTable& table, const std::string& pattern, long long lookups,
+                       int repeats) {
+  if (pattern != "coherent" && pattern != "random") throw Error("unknown lookup pattern '" + pattern + "'");
+  Context::Impl& cl = context.impl();
+  // Whole layers of the 256 × 256 raster of lookup_coherent.
+  const long long layers = std::max(1LL, lookups / lookups_per_item / 65536);
+  const std::size_t items = static_cast<std::size_t>(layers) * 65536;
+  cl::Kernel k = cl.kernel("lookup_raw.cl", kernels::lookup_raw_cl, "",
+                           pattern == "coherent" ? "lookup_coherent" : "lookup_random");
+  cl::Buffer t = cl.buffer(CL_MEM_READ_ONLY, table.bytes(), "the kernel table", table.values.data());
+  cl::Buffer out = cl.buffer(CL_MEM_WRITE_ONLY, items * sizeof(float), "the lookup sums");
+  k.setArg(0, t);
+  k.setArg(1, static_cast<float>(1.0 / table.layout.spacing()));
+  k.setArg(2, table.layout.resolution() / 2);
+  k.setArg(3, static_cast<float>(table.filter.half_width()));
+  k.setArg(4, static_cast<int>(layers));
+  k.setArg(5, out);
+  double s = run_seconds(cl, k, cl::NDRange(items), repeats, "the raw lookups");
+  return static_cast<double>(items) * lookups_per_item / s;
+}
+
+struct DeviceReconstruction::Impl {
+  Context::Impl* cl = nullptr;
+  cl::Kernel kernel;
+  // Kept alive while the kernel may run: setting a kernel argument does not retain the buffer.
+  cl::Buffer volume, table, points, result;
+  std::size_t count = 0;
+};
+
+DeviceReconstruction::DeviceReconstruction(Context& context, const KernelTable& table, const Volume& volume,
+                                           const std::vector<Point>& points, bool box_loop)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.cl = &context.impl();
+  m.count = points.size();
+  // The arguments of reconstruct_values in cl/reconstruct.cl, as Reconstructor sets them.
+  const std::string options = detail::filter_build_options(table.filter);
+  m.kernel = box_loop ? m.cl->kernel("box_loop.cl", kernels::box_loop_cl, options, "reconstruct_values_box_loop")
+                      : m.cl->kernel("reconstruct.cl", kernels::reconstruct_cl, options, "reconstruct_values");
+  m.volume = m.cl->buffer(CL_MEM_READ_ONLY, volume.samples.size() * sizeof(float), "the volume",
+                              volume.samples.data());
+  m.table = m.cl->buffer(CL_MEM_READ_ONLY, table.bytes(), "the kernel table", table.values.data());
+  m.points = m.cl->buffer(CL_MEM_READ_ONLY, points.size() * sizeof(Point), "the points", points.data());
+  m.result = m.cl->buffer(CL_MEM_WRITE_ONLY, points.size() * sizeof(float), "the values");
+  m.kernel.setArg(0, m.volume);
+  m.kernel.setArg(1, cl_int4{{volume.dims[0], volume.dims[1], volume.dims[2], 0}});
+  m.kernel.setArg(2, cl_float4{{static_cast<float>(volume.origin[0]), static_cast<float>(volume.origin[1]),
+                                static_cast<float>(volume.origin[2]), static_cast<float>(volume.spacing)}});
+  m.kernel.setArg(3, m.table);
+  m.kernel.setArg(4, static_cast<float>(1.0 / table.layout.spacing()));
+  m.kernel.setArg(5, table.layout.resolution() / 2);
+  m.kernel.setArg(6, m.points);
+  m.kernel.setArg(7, m.result);
+  m.kernel.setArg(8, static_cast<cl_uint>(points.size()));
+}
+
+DeviceReconstruction::~DeviceReconstruction() = default;
+
+double DeviceReconstruction::seconds(int repeats) {
+  return run_seconds(*impl_->cl, impl_->kernel, padded(impl_->count), repeats, "reconstruct_values");
+}
+
+std::vector<float> DeviceReconstruction::values() {
+  std::vector<float> v(impl_->count);
+  detail::check(impl_->cl->queue.enqueueReadBuffer(impl_->result, CL_TRUE, 0, v.size() * sizeof(float), v.data()),
+                "reading the values");
+  return v;
+}
+
+double clfft_backward_seconds(Context& context, int n, int repeats) {
+  Context::Impl& cl = context.impl();
+  detail::FftPlan& plan = cl.fft_plan({n, n, n});
+  const std::size_t bytes = static_cast<std::size_t>(n) * n * n * 2 * sizeof(float);
+  std::vector<float> zeros(static_cast<std::size_t>(n) * n * n * 2, 0.0f);
+  cl::Buffer grid = cl.buffer(CL_MEM_READ_WRITE, bytes, "the FFT grid", zeros.data());
+  return median_seconds(repeats, [&] {
+    plan.backward(cl.queue, grid);
+    detail::check(cl.queue.finish(), "finishing the FFT");
+  });
+}
+
+}  // namespace bccspline::bench

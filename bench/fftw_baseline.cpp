@@ -1,0 +1,42 @@
+#include "fftw_baseline.hpp"
+
+#include <fftw3.h>
+
+#include <chrono>
+#include <cmath>
+#include <vector>
+
+#include "bccspline/error.hpp"
+#include "timing.hpp"
+
+namespace bccspline::bench {
+
+double fftw_backward_seconds(int n, int threads, int repeats) {
+  static bool threads_ready = fftwf_init_threads() != 0;
+  if (!threads_ready) throw Error("FFTW's threads could not be initialised");
+  fftwf_plan_with_nthreads(threads);
+  const std::size_t count = static_cast<std::size_t>(n) * n * n;
+  fftwf_complex* data = fftwf_alloc_complex(count);
+  if (!data) throw Error("FFTW could not allocate the " + std::to_string(n) + "³ grid");
+  fftwf_plan plan = fftwf_plan_dft_3d(n, n, n, data, data, FFTW_BACKWARD, FFTW_MEASURE);
+  // A smooth, even input like a spectrum (the figures do not depend on the values, but
+  // denormals or NaNs would).
+  auto fill = [&] {
+    for (std::size_t i = 0; i < count; ++i) {
+      data[i][0] = static_cast<float>(std::exp(-1e-6 * static_cast<double>(i % 4096)));
+      data[i][1] = 0.0f;
+    }
+  };
+  std::vector<double> t;
+  for (int r = 0; r < repeats + 1; ++r) {
+    fill();
+    auto start = std::chrono::steady_clock::now();
+    fftwf_execute(plan);
+    if (r > 0) t.push_back(seconds_since(start));
+  }
+  fftwf_destroy_plan(plan);
+  fftwf_free(data);
+  return median(t);
+}
+
+}  // namespace bccspline::bench

@@ -1,0 +1,10 @@
+#pragma once
+
+namespace bccspline::bench {
+
+// Median seconds of FFTW's in-place, single-precision, complex backward 3D transform of n³
+// values on `threads` threads: the transform the FFT tabulation path runs with clFFT. The plan
+// (FFTW_MEASURE) is made before timing, as the clFFT plan is baked before tabulation is timed.
+double fftw_backward_seconds(int n, int threads, int repeats);
+
+}  // namespace bccspline::bench

@@ -1,0 +1,188 @@
+#include "suites.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "bccspline/table.hpp"
+#include "cpu_reconstruct.hpp"
+#include "device_runs.hpp"
+#include "fftw_baseline.hpp"
+#include "timing.hpp"
+#include "workloads.hpp"
+
+namespace bccspline::bench {
+namespace {
+
+void progress(const std::string& what) { std::fprintf(stderr, "bccspline-bench: %s\n", what.c_str()); }
+
+std::string cpu_baseline_name() {
+  return "C++ reference loop (OpenMP, " + std::to_string(cpu_threads()) + " threads, -O3 -march=native)";
+}
+
+// The reconstruction access patterns and the raw-lookup pattern each is held against.
+const char* ceiling_pattern(const std::string& pattern) { return pattern == "ray" ? "coherent" : "random"; }
+
+// Published throughputs of sisl (per core), the figures the box splines are held against.
+struct PublishedFigure {
+  const char* filter;
+  const char* what;
+  double per_core;  // samples/s
+};
+// The upper end of each published range, so that the ratios are lower bounds.
+const PublishedFigure sisl_figures[] = {
+    {"box-linear", "sisl linear box spline, 10 M samples/s per core (published)", 10e6},
+    {"box-cubic", "sisl quintic box spline, 8-11 k samples/s per core (published, upper end)", 11e3},
+    {"cc1", "sisl CC trilinear 81^3, 110 M samples/s per core (published)", 110e6},
+};
+
+}  // namespace
+
+bool Run::wants(const std::string& prefix) const {
+  const std::string& only = options.only;
+  return only.empty() || prefix.rfind(only, 0) == 0 || only.rfind(prefix, 0) == 0;
+}
+
+void tabulate_rows(Run& run) {
+  const Options& o = run.options;
+  for (int n : o.tabulate_sizes) {
+    if (!run.wants("tabulate/") && !run.wants("fft/")) continue;
+    const int fftw_threads = 2;
+    progress("FFTW and clFFT " + std::to_string(n) + "³");
+    double fftw = fftw_backward_seconds(n, fftw_threads, o.repeats);
+    std::string fftw_name = "FFTW " + std::to_string(fftw_threads) + " threads, float, backward c2c " +
+                            std::to_string(n) + "^3 (host)";
+    run.report.add({"fft/fftw/" + std::to_string(n), run.device, fftw, "s", std::nullopt, std::nullopt, {}, fftw_name});
+    double before = run.context.build_seconds();
+    double clfft = clfft_backward_seconds(run.context, n, o.repeats);
+    run.report.add({"fft/clfft/" + std::to_string(n), run.device, clfft, "s", fftw_name, fftw / clfft,
+                    {{"plan_seconds", run.context.build_seconds() - before}},
+                    "the transform alone, plan baked before"});
+
+    for (const char* name : {"bcc1", "bcc3", "box-linear", "box-cubic"}) {
+      std::string row = std::string("tabulate/") + name + "/" + std::to_string(n);
+      if (!run.wants(row)) continue;
+      progress(row);
+      Filter f = Filter::parse(name);
+      TableOptions options{n, TableMethod::fft, false};
+      // The first call builds the programs and bakes the plan: reported apart.
+      double build_before = run.context.build_seconds();
+      tabulate(run.context, f, options);
+      double compile = run.context.build_seconds() - build_before;
+      double s = median_seconds(o.repeats, [&] { tabulate(run.context, f, options); }, false);
+      run.report.add({row, run.device, s, "s", fftw_name, fftw / s, {{"compile_seconds", compile}},
+                      "spectrum + clFFT + table, kernel compile apart"});
+      run.report.add({row + "/compile", run.device, compile, "s", std::nullopt, std::nullopt, {},
+                      "program builds and plan baking of the first call (0: built already)"});
+    }
+  }
+}
+
+void lookup_rows(Run& run) {
+  const Options& o = run.options;
+  // All wedge tables of one resolution have the same size; bcc3's box is [−2, 2]³.
+  KernelTable table = tabulate(run.context, Filter::parse("bcc3"), {o.table_size, TableMethod::fft});
+  for (const char* pattern : {"coherent", "random"}) {
+    std::string row = "lookup/raw/" + std::to_string(o.table_size) + "/" + pattern;
+    if (!run.wants(row)) continue;
+    progress(row);
+    double rate = raw_lookup_rate(run.context, table, pattern, o.raw_lookups, o.repeats);
+    run.report.add({row, run.device, rate, "lookups/s", std::nullopt, std::nullopt,
+                    {{"table_bytes", static_cast<double>(table.bytes())}}, "trilinear, wedge table"});
+  }
+}
+
+void reconstruct_rows(Run& run) {
+  const Options& o = run.options;
+  const char* filters[] = {"bcc1", "bcc3", "box-linear", "box-cubic", "cc1", "cc3"};
+  const char* patterns[] = {"random", "ray"};
+  std::map<std::string, double> rate;  // "<filter>/<pattern>" → samples/s
+  const std::string cpu_name = cpu_baseline_name();
+
+  for (const char* name : filters) {
+    std::string stem = std::string("reconstruct/") + name;
+    if (!run.wants(stem) && !run.wants("memory/") && !run.wants("cost-ratio/") && !run.wants("sisl/") &&
+        !run.wants("vs-cc1/") && !run.wants("ceiling/"))
+      continue;
+    Filter f = Filter::parse(name);
+    KernelTable table = tabulate(run.context, f, {o.table_size, TableMethod::automatic});
+    Volume volume = marschner_lobb_volume(f.lattice(), o.volume_size);
+    const std::string lattice_text = f.lattice() == Lattice::bcc
+                                         ? std::to_string(o.volume_size) + "^3x2"
+                                         : std::to_string(volume.dims[0]) + "^3";
+    run.report.add({std::string("memory/") + name + "/table", run.device, static_cast<double>(table.bytes()),
+                    "bytes", std::nullopt, std::nullopt, {}, "R = " + std::to_string(o.table_size) + " wedge"});
+    run.report.add({std::string("memory/") + name + "/volume", run.device,
+                    static_cast<double>(volume.samples.size() * sizeof(float)), "bytes", std::nullopt, std::nullopt,
+                    {}, "ML " + lattice_text});
+
+    for (const char* pattern : patterns) {
+      std::string row = stem + "/" + pattern;
+      progress(row);
+      std::vector<Point> points = reconstruction_points(pattern, o.points, o.volume_size);
+      DeviceReconstruction device(run.context, table, volume, points);
+      double s = device.seconds(o.repeats);
+      std::vector<float> values = device.values();
+      // For cc<n> the library's loop is branch-free; bench/box_loop.cl keeps the branching loop
+      // it had before (and still runs for the BCC filters), to show the difference.
+      const bool has_box_loop_row = f.family() == Filter::Family::tensor_bspline;
+      double box_s = has_box_loop_row ? DeviceReconstruction(run.context, table, volume, points, true).seconds(o.repeats) : 0.0;
+      std::vector<float> cpu_values;
+      double cpu_s = median_seconds(o.repeats, [&] { cpu_reconstruct(table, volume, points, cpu_values); });
+      double worst = 0.0;
+      for (std::size_t i = 0; i < values.size(); ++i)
+        worst = std::max(worst, static_cast<double>(std::abs(values[i] - cpu_values[i])));
+
+      const double n = static_cast<double>(points.size());
+      const double r = n / s, cpu_r = n / cpu_s;
+      rate[std::string(name) + "/" + pattern] = r;
+      std::map<std::string, double> extra{{"baseline_value", cpu_r},
+                                          {"lookups_per_sample", static_cast<double>(f.neighbours())},
+                                          {"max_abs_difference", worst},
+                                          {"points", n}};
+      if (has_box_loop_row) extra["boxloop_value"] = n / box_s;
+      std::string raw_name = "lookup/raw/" + std::to_string(o.table_size) + "/" + ceiling_pattern(pattern);
+      const Row* raw = run.report.find(run.device, raw_name);
+      if (raw) extra["ceiling_fraction"] = r * f.neighbours() / raw->value;
+      char note[160];
+      std::snprintf(note, sizeof note, "ML %s, %s, %d lookups/sample, |device - C++| <= %.1e", lattice_text.c_str(),
+                    pattern, f.neighbours(), worst);
+      run.report.add({row, run.device, r, "samples/s", cpu_name, r / cpu_r, extra, note});
+      run.report.add({"reconstruct-cpp/" + std::string(name) + "/" + pattern, run.device, cpu_r, "samples/s",
+                      std::nullopt, std::nullopt, {}, cpu_name});
+      if (has_box_loop_row)
+        run.report.add({"reconstruct-boxloop/" + std::string(name) + "/" + pattern, run.device, n / box_s,
+                        "samples/s", std::nullopt, std::nullopt, {}, "device, the branching loop used before"});
+      if (raw)
+        run.report.add({std::string("ceiling/") + name + "/" + pattern, run.device, extra["ceiling_fraction"],
+                        "fraction", std::nullopt, std::nullopt, {{"lookups_per_second", r * f.neighbours()}},
+                        "samples/s x lookups/sample over " + raw_name});
+    }
+  }
+
+  // Derived rows: the comparisons between filters and with the published sisl figures.
+  const double cores = std::max(1u, run.context.device().compute_units);
+  for (const char* pattern : patterns) {
+    auto has = [&](const std::string& k) { return rate.count(k + "/" + pattern) > 0; };
+    auto get = [&](const std::string& k) { return rate.at(k + "/" + pattern); };
+    if (has("cc1"))
+      for (const char* name : filters)
+        if (std::string(name) != "cc1" && has(name))
+          run.report.add({std::string("vs-cc1/") + name + "/" + pattern, run.device, get(name), "samples/s",
+                          std::string("reconstruct/cc1/") + pattern, get(name) / get("cc1"), {},
+                          "CC trilinear (81^3) is what a user would pick instead"});
+    for (const PublishedFigure& p : sisl_figures)
+      if (has(p.filter))
+        run.report.add({std::string("sisl/") + p.filter + "/" + pattern, run.device, get(p.filter) / cores,
+                        "samples/s", std::string(p.what), get(p.filter) / cores / p.per_core,
+                        {{"baseline_value", p.per_core}, {"cores", cores}}, "per core of this device"});
+    for (auto [bcc, box] : {std::pair{"bcc1", "box-linear"}, std::pair{"bcc3", "box-cubic"}})
+      if (has(bcc) && has(box))
+        run.report.add({std::string("cost-ratio/") + bcc + "-" + box + "/" + pattern, run.device, get(box) / get(bcc),
+                        "x", std::nullopt, std::nullopt, {},
+                        std::string("time per sample of ") + bcc + " over " + box + " (paper: about 2)"});
+  }
+}
+
+}  // namespace bccspline::bench

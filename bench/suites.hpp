@@ -1,0 +1,37 @@
+#pragma once
+#include <string>
+
+#include "bccspline/context.hpp"
+#include "options.hpp"
+#include "report.hpp"
+
+// The row families of bench/README.md, each measured on one device and added to the report.
+namespace bccspline::bench {
+
+struct Run {
+  Context& context;
+  const Options& options;
+  Report& report;
+  std::string device;    // the name the rows carry
+  std::string selector;  // what selects this device (--device), for child processes
+
+  // Whether rows named `prefix…` are asked for (--only).
+  bool wants(const std::string& prefix) const;
+};
+
+// tabulate/<filter>/<N> (+ /compile), fft/clfft/<N>, fft/fftw/<N>
+void tabulate_rows(Run& run);
+// lookup/raw/<N>/<coherent|random>
+void lookup_rows(Run& run);
+// reconstruct/…, reconstruct-cpp/…, ceiling/…, vs-cc1/…, sisl/…, cost-ratio/…, memory/…
+void reconstruct_rows(Run& run);
+// render/<filter>/iso (ML 64³×2) and render/<filter>/dvr (the brain): seconds per frame
+void render_rows(Run& run);
+// startup/cold, startup/warm, startup/first: fresh processes getting their tables
+void startup_rows(Run& run);
+
+// The child process of startup_rows: `bccspline-bench --startup-probe SELECTOR RESOLUTION`
+// creates a context and gets the tables of bcc1, bcc3, box-linear and box-cubic.
+int startup_probe(const std::string& selector, int resolution);
+
+}  // namespace bccspline::bench

@@ -1,0 +1,260 @@
+// Ray casting of a reconstructed volume (lib/include/bccspline/render.hpp). The program is
+// built with the filter's options, so every value comes from reconstruct_at of common.clh, the
+// code the resampler uses.
+//
+// Positions are marched in lattice units u = (x − origin)/h, where the volume is indexed; the ray
+// parameter t stays in world units, so depth is a world distance. Samples sit at
+// t_k = t_enter + k·step·h; a hit is the first sign change of f̃ − iso between t_{k−1} and t_k.
+//
+// Empty-space skipping: blocks[] holds, per block of block_dims.w³ lattice cells (2³), what the
+// host found from the samples under the filter's support (every filter here is non-negative, up
+// to the tables' accuracy, so f̃ lies between their minimum and maximum):
+//   isosurface: +1 f̃ > iso everywhere in the block, −1 f̃ < iso, 0 evaluate
+//   dvr:        1 the transfer function is transparent over the block's range, 0 evaluate
+// A skipped sample is given the block's sign without a lookup, and the march jumps to the last
+// sample inside the block; the samples are the same t_k as without skipping, so is the image.
+
+#define VOLUME_PARAMS __global const float *volume, int4 dims, __global const float *table, float inv_spacing, int half_res
+#define VOLUME_ARGS volume, dims, table, inv_spacing, half_res
+
+inline float value_at(VOLUME_PARAMS, float3 u) {
+  int visited;
+  return reconstruct_at(volume, dims, u, table, inv_spacing, half_res, &visited);
+}
+
+// ∂f̃/∂u by central differences with offset ½ in lattice units (h/2, CONVENTIONS.md); the world
+// gradient is this divided by h (the quotient's denominator 2·(h/2)).
+inline float3 gradient_at(VOLUME_PARAMS, float3 u) {
+  float3 d;
+  d.x = value_at(VOLUME_ARGS, u + (float3)(0.5f, 0.0f, 0.0f)) - value_at(VOLUME_ARGS, u - (float3)(0.5f, 0.0f, 0.0f));
+  d.y = value_at(VOLUME_ARGS, u + (float3)(0.0f, 0.5f, 0.0f)) - value_at(VOLUME_ARGS, u - (float3)(0.0f, 0.5f, 0.0f));
+  d.z = value_at(VOLUME_ARGS, u + (float3)(0.0f, 0.0f, 0.5f)) - value_at(VOLUME_ARGS, u - (float3)(0.0f, 0.0f, 0.5f));
+  return d;
+}
+
+// Work-items walk the image in 8×8 tiles, so a work-group's rays are neighbours in both
+// directions and share the volume and table entries they read. g is the pixel's index in the
+// output (row-major within the band of rows).
+inline bool tile_pixel(size_t id, int width, int rows, int row0, int *px, int *py, int *g) {
+  int tiles_x = (width + 7) / 8;
+  int tile = (int)(id / 64), in = (int)(id % 64);
+  int x = (tile % tiles_x) * 8 + in % 8, y = (tile / tiles_x) * 8 + in / 8;
+  if (x >= width || y >= rows) return false;
+  *px = x;
+  *py = row0 + y;
+  *g = y * width + x;
+  return true;
+}
+
+// The primary ray of pixel (px, py). right and up are scaled on the host to half the image's
+// extent: at unit distance for perspective views, in world units for orthographic ones.
+inline void camera_ray(int px, int py, int width, int height, float4 position, float4 forward, float4 right,
+                       float4 up, int perspective, float3 *o, float3 *d) {
+  float sx = 2.0f * ((float)px + 0.5f) / (float)width - 1.0f;
+  float sy = 1.0f - 2.0f * ((float)py + 0.5f) / (float)height;
+  if (perspective) {
+    *o = position.xyz;
+    *d = normalize(forward.xyz + sx * right.xyz + sy * up.xyz);
+  } else {
+    *o = position.xyz + sx * right.xyz + sy * up.xyz;
+    *d = forward.xyz;
+  }
+}
+
+// The part [t0, t1] of the ray inside the box (slab method); false when it misses or lies behind.
+inline bool clip_ray(float3 o, float3 d, float3 lo, float3 hi, float *t0, float *t1) {
+  float3 inv = 1.0f / d;  // ±inf for axis-parallel rays: the slab test still works
+  float3 ta = (lo - o) * inv, tb = (hi - o) * inv;
+  float3 tn = fmin(ta, tb), tf = fmax(ta, tb);
+  // 0·inf is NaN when o lies on a slab plane of an axis-parallel ray; fmax/fmin drop NaNs.
+  float enter = fmax(fmax(tn.x, tn.y), fmax(tn.z, 0.0f));
+  float leave = fmin(fmin(tf.x, tf.y), tf.z);
+  *t0 = enter;
+  *t1 = leave;
+  return enter <= leave;
+}
+
+inline int block_state(__global const char *blocks, int4 bdims, float3 u) {
+  int3 b = convert_int3(floor(u / (float)bdims.w));
+  if (b.x < 0 || b.y < 0 || b.z < 0 || b.x >= bdims.x || b.y >= bdims.y || b.z >= bdims.z) return 0;
+  return blocks[(b.z * bdims.y + b.y) * bdims.x + b.x];
+}
+
+// Where the ray uo + t·ud leaves the block holding u.
+inline float block_exit(int4 bdims, float3 u, float3 uo, float3 ud) {
+  float3 lo = floor(u / (float)bdims.w) * (float)bdims.w;
+  float3 bound = lo + (float3)((float)bdims.w);
+  float3 exit_bound = (float3)(ud.x > 0.0f ? bound.x : lo.x, ud.y > 0.0f ? bound.y : lo.y, ud.z > 0.0f ? bound.z : lo.z);
+  float3 t = (exit_bound - uo) / ud;  // +inf or NaN on axes the ray does not move along
+  float e = INFINITY;
+  if (ud.x != 0.0f) e = fmin(e, t.x);
+  if (ud.y != 0.0f) e = fmin(e, t.y);
+  if (ud.z != 0.0f) e = fmin(e, t.z);
+  return e;
+}
+
+// Blinn–Phong with a headlight: light, view and half vector all point back along the ray.
+// shading = (ambient, diffuse, specular, shininess).
+inline float3 shade(float3 base, float3 normal, float3 d, float4 shading) {
+  float3 n = dot(normal, d) > 0.0f ? -normal : normal;  // two-sided
+  float lambert = fmax(dot(n, -d), 0.0f);
+  return base * (shading.x + shading.y * lambert) + (float3)(shading.z * pow(lambert, shading.w));
+}
+
+__kernel void raycast_iso(VOLUME_PARAMS, float4 origin_h, __global const char *blocks, int4 block_dims,
+                          int skipping, float4 box_lo, float4 box_hi, float4 cam_position, float4 cam_forward,
+                          float4 cam_right, float4 cam_up, int perspective, int width, int height, int row0,
+                          int rows, float iso, float step, float tolerance, int signal_kind, float4 surface,
+                          float4 shading, float4 background, __global float4 *color, __global float *depth,
+                          __global float *angle) {
+  int px, py, g;
+  if (!tile_pixel(get_global_id(0), width, rows, row0, &px, &py, &g)) return;
+  float h = origin_h.w;
+  float3 o, d;
+  camera_ray(px, py, width, height, cam_position, cam_forward, cam_right, cam_up, perspective, &o, &d);
+  color[g] = (float4)(background.xyz, 0.0f);
+  depth[g] = NAN;
+  angle[g] = NAN;
+  float t0, t1;
+  if (!clip_ray(o, d, box_lo.xyz, box_hi.xyz, &t0, &t1)) return;
+
+  float3 uo = (o - origin_h.xyz) / h, ud = d / h;
+  float dt = step * h;
+  int n = (int)floor((t1 - t0) / dt);
+  int prev_sign = 0;
+  float prev_value = 0.0f;
+  bool prev_known = false;
+  int hit_k = -1;
+  float cur_value = 0.0f;
+  bool cur_known = false;
+  for (int k = 0; k <= n; ++k) {
+    float t = t0 + (float)k * dt;
+    float3 u = uo + t * ud;
+    int state = skipping ? block_state(blocks, block_dims, u) : 0;
+    int sign;
+    float v = 0.0f;
+    if (state == 0) {
+      v = value_at(VOLUME_ARGS, u) - iso;
+      sign = v >= 0.0f ? 1 : -1;
+    } else {
+      sign = state;
+    }
+    if (k > 0 && sign != prev_sign) {
+      hit_k = k;
+      cur_value = v;
+      cur_known = state == 0;
+      break;
+    }
+    prev_sign = sign;
+    prev_value = v;
+    prev_known = state == 0;
+    if (state != 0) {
+      // Every sample up to the block's exit has the block's sign: jump to the last of them
+      // (kept clear of the exit by 1e-3 of a step against rounding).
+      int last = (int)floor((block_exit(block_dims, u, uo, ud) - t0) / dt - 1e-3f);
+      if (last > k) k = min(last, n);
+    }
+  }
+  if (hit_k < 0) return;
+
+  // Refinement within [t_{k−1}, t_k], in offsets from t_{k−1} (small numbers, fine resolution).
+  float ta = t0 + (float)(hit_k - 1) * dt;
+  float3 ua = uo + ta * ud;
+  float f_lo = prev_known ? prev_value : value_at(VOLUME_ARGS, ua) - iso;
+  float f_hi = cur_known ? cur_value : value_at(VOLUME_ARGS, uo + (t0 + (float)hit_k * dt) * ud) - iso;
+  // The Illinois variant of regula falsi: a secant step inside the bracket [lo, hi] (offsets from
+  // t_{k−1}) that keeps the sign change; when the same end moves twice in a row, the value at the
+  // other end is halved, so both ends close in (superlinear, about 5 evaluations from ½h to
+  // 1e-4 h, where bisection needs 13). It stops once the bracket is below the tolerance.
+  float lo = 0.0f, hi = dt, tol = tolerance * h;
+  int moved = 0;  // which end moved last: −1 lo, +1 hi
+  for (int it = 0; it < 64 && hi - lo > tol; ++it) {
+    float x = lo + (hi - lo) * (f_lo / (f_lo - f_hi));
+    // Every eighth step bisects, and a secant point stuck at an end is pulled inside: the bracket
+    // shrinks whatever the function does.
+    if ((it & 7) == 7 || !(x > lo && x < hi)) x = 0.5f * (lo + hi);
+    float f_x = value_at(VOLUME_ARGS, ua + x * ud) - iso;
+    if (f_x == 0.0f) {
+      lo = hi = x;
+      f_lo = f_hi = 0.0f;
+      break;
+    }
+    if ((f_x >= 0.0f) == (f_lo >= 0.0f)) {  // the signs of the march (v ≥ 0 counts as above)
+      lo = x;
+      f_lo = f_x;
+      if (moved == -1) f_hi *= 0.5f;
+      moved = -1;
+    } else {
+      hi = x;
+      f_hi = f_x;
+      if (moved == 1) f_lo *= 0.5f;
+      moved = 1;
+    }
+  }
+  // The final secant step inside the bracket (its values may be halved ones: a point in
+  // [lo, hi] either way, within the tolerance).
+  float w = f_lo != f_hi ? clamp(f_lo / (f_lo - f_hi), 0.0f, 1.0f) : 0.5f;
+  float offset = lo + w * (hi - lo);
+  float3 uh = ua + offset * ud;
+  float3 grad = gradient_at(VOLUME_ARGS, uh) / h;
+  float3 normal = length(grad) > 0.0f ? normalize(grad) : -d;
+  color[g] = (float4)(shade(surface.xyz, normal, d, shading), 1.0f);
+  depth[g] = ta + offset;
+  if (signal_kind >= 0) {
+    float3 exact = signal_gradient(signal_kind, origin_h.xyz + h * uh);
+    // atan2(|a×b|, a·b) keeps its accuracy at small angles, where acos of the cosine does not.
+    angle[g] = degrees(atan2(length(cross(grad, exact)), dot(grad, exact)));
+  }
+}
+
+// Front-to-back emission–absorption: C += (1 − A)·α·c, A += (1 − A)·α, until A ≥ termination.
+// The transfer function comes as tf_size RGBA entries over [tf_range.x, tf_range.y], linearly
+// interpolated; α is per h and corrected for the step as 1 − (1 − α)^step.
+__kernel void raycast_dvr(VOLUME_PARAMS, float4 origin_h, __global const char *blocks, int4 block_dims,
+                          int skipping, float4 box_lo, float4 box_hi, float4 cam_position, float4 cam_forward,
+                          float4 cam_right, float4 cam_up, int perspective, int width, int height, int row0,
+                          int rows, float step, __global const float4 *tf, int tf_size, float2 tf_range,
+                          float termination, float4 shading, float4 background, __global float4 *color,
+                          __global float *depth, __global float *angle) {
+  int px, py, g;
+  if (!tile_pixel(get_global_id(0), width, rows, row0, &px, &py, &g)) return;
+  float h = origin_h.w;
+  float3 o, d;
+  camera_ray(px, py, width, height, cam_position, cam_forward, cam_right, cam_up, perspective, &o, &d);
+  color[g] = (float4)(background.xyz, 0.0f);
+  depth[g] = NAN;
+  angle[g] = NAN;
+  float t0, t1;
+  if (!clip_ray(o, d, box_lo.xyz, box_hi.xyz, &t0, &t1)) return;
+
+  float3 uo = (o - origin_h.xyz) / h, ud = d / h;
+  float dt = step * h;
+  int n = (int)floor((t1 - t0) / dt);
+  float3 sum = (float3)(0.0f);
+  float alpha_sum = 0.0f;
+  float first = NAN;
+  float scale = (float)(tf_size - 1) / (tf_range.y - tf_range.x);
+  for (int k = 0; k <= n; ++k) {
+    float t = t0 + (float)k * dt;
+    float3 u = uo + t * ud;
+    if (skipping && block_state(blocks, block_dims, u) != 0) {
+      int last = (int)floor((block_exit(block_dims, u, uo, ud) - t0) / dt - 1e-3f);
+      if (last > k) k = min(last, n);
+      continue;
+    }
+    float v = value_at(VOLUME_ARGS, u);
+    float x = clamp((v - tf_range.x) * scale, 0.0f, (float)(tf_size - 1));
+    int i = min((int)x, tf_size - 2);
+    float4 c = mix(tf[i], tf[i + 1], x - (float)i);
+    float a = 1.0f - pow(1.0f - clamp(c.w, 0.0f, 1.0f), step);
+    if (a <= 1e-5f) continue;
+    float3 grad = gradient_at(VOLUME_ARGS, u);
+    float3 lit = length(grad) > 0.0f ? shade(c.xyz, normalize(grad), d, shading) : c.xyz * shading.x;
+    if (isnan(first)) first = t;
+    sum += (1.0f - alpha_sum) * a * lit;
+    alpha_sum += (1.0f - alpha_sum) * a;
+    if (alpha_sum >= termination) break;
+  }
+  color[g] = (float4)(sum + (1.0f - alpha_sum) * background.xyz, alpha_sum);
+  depth[g] = first;
+}

@@ -1,0 +1,26 @@
+#pragma once
+#include <set>
+#include <string>
+
+#include "arguments.hpp"
+#include "bccspline/camera.hpp"
+
+namespace bccspline::cli {
+
+// The options that place the camera:
+//   --projection perspective|orthographic   (default perspective)
+//   --position X,Y,Z --look-at X,Y,Z --up X,Y,Z       an explicit camera, or
+//   --azimuth DEG --elevation DEG --distance D        an orbit around --look-at (default origin)
+//   --fov DEG            perspective: vertical field of view (default 35)
+//   --view-height H      orthographic: image height in world units (default 3.2)
+// Without any placement the default view (azimuth 30°, elevation 35°, distance 5) is used.
+std::set<std::string> camera_value_options();
+// Builds and validates the camera; throws Error naming the option and its value.
+bccspline::Camera camera_from(const Arguments& args);
+
+// "W" or "WxH" (a square image for "W"); throws Error naming --size and the text.
+std::array<int, 2> parse_size(const std::string& text);
+// A finite number; throws Error naming the option.
+double parse_number(const std::string& text, const std::string& what);
+
+}  // namespace bccspline::cli

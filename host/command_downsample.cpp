@@ -1,0 +1,81 @@
+#include <chrono>
+#include <cstdio>
+#include <sstream>
+
+#include "arguments.hpp"
+#include "bccspline/bccspline.hpp"
+#include "commands.hpp"
+#include "progress.hpp"
+#include "volume_options.hpp"
+
+namespace bccspline::cli {
+namespace {
+
+// "X,Y,Z" → three whole numbers; throws Error naming the text.
+std::array<int, 3> parse_size(const std::string& text) {
+  std::array<int, 3> size{};
+  std::stringstream in(text);
+  std::string part;
+  int n = 0;
+  while (std::getline(in, part, ',')) {
+    if (n == 3) break;
+    size[n++] = parse_int(part, "--size");
+  }
+  if (n != 3 || std::getline(in, part) || text.empty() || text.back() == ',')
+    throw Error("bad --size '" + text + "': expected X,Y,Z with three whole numbers");
+  return size;
+}
+
+std::string describe(const Volume& v) {
+  std::string d = std::to_string(v.dims[0]) + "×" + std::to_string(v.dims[1]) + "×" + std::to_string(v.dims[2]);
+  return to_string(v.lattice) + " " + d + (v.lattice == Lattice::bcc ? "×2" : "");
+}
+
+}  // namespace
+
+// bccspline downsample IN --to bcc [--factor F] -o OUT
+// bccspline downsample IN --to cc --size X,Y,Z -o OUT
+int run_downsample(const std::vector<std::string>& args) {
+  // Arguments knows only long options; -o is the usual spelling of --output.
+  std::vector<std::string> tokens = args;
+  for (std::string& t : tokens)
+    if (t == "-o") t = "--output";
+  std::set<std::string> options = volume_value_options();
+  options.insert({"output", "to", "factor", "size", "device"});
+  Arguments a(tokens, options, {"quiet"});
+  if (a.positional().size() != 1) throw Error("downsample needs exactly one input file");
+  if (!a.has("output") || a.get("output", "").empty()) throw Error("downsample needs -o OUT.nrrd");
+  if (!a.has("to")) throw Error("downsample needs --to bcc or --to cc");
+  const std::string to = a.get("to", "");
+  if (to != "bcc" && to != "cc") throw Error("unknown target lattice --to '" + to + "' (expected bcc or cc)");
+  // Check the options before reading anything.
+  int factor = 2;
+  std::array<int, 3> size{};
+  if (to == "bcc") {
+    if (a.has("size")) throw Error("--size is for --to cc; --to bcc takes --factor");
+    factor = a.get_int("factor", 2);
+    if (factor < 2 || factor % 2 != 0)
+      throw Error("the factor must be even and at least 2 (got " + std::to_string(factor) + ")");
+  } else {
+    if (a.has("factor")) throw Error("--factor is for --to bcc; --to cc takes --size X,Y,Z");
+    if (!a.has("size")) throw Error("downsample --to cc needs --size X,Y,Z");
+    size = parse_size(a.get("size", ""));
+  }
+
+  Progress progress(3, a.has("quiet"));
+  progress.step("reading " + a.positional()[0]);
+  Volume in = load_volume(a.positional()[0], a);
+  if (in.lattice != Lattice::cc) throw Error("downsample needs a CC volume; " + a.positional()[0] + " is BCC");
+  Context context(a.get("device", ""));
+  progress.step("low-pass filtering on " + context.device().device);
+  auto start = std::chrono::steady_clock::now();
+  Volume out = to == "bcc" ? downsample_to_bcc(context, in, factor) : resample_cc(context, in, size);
+  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  progress.step("writing " + a.get("output", ""));
+  write_volume(out, a.get("output", ""));
+  std::printf("%s → %s, spacing %.9g → %.9g, %.3f s (of which %.3f s building kernels and FFT plans)\n",
+              describe(in).c_str(), describe(out).c_str(), in.spacing, out.spacing, seconds, context.build_seconds());
+  return 0;
+}
+
+}  // namespace bccspline::cli

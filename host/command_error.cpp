@@ -1,0 +1,151 @@
+#include <cstdio>
+
+#include "arguments.hpp"
+#include "bccspline/bccspline.hpp"
+#include "commands.hpp"
+#include "progress.hpp"
+
+namespace bccspline::cli {
+namespace {
+
+// --lattice only confirms what the filter implies (every filter belongs to one lattice).
+void check_lattice(const Arguments& a, const Filter& filter) {
+  if (!a.has("lattice")) return;
+  Lattice wanted = parse_lattice(a.get("lattice", ""));
+  if (wanted != filter.lattice())
+    throw Error("filter " + filter.name() + " reconstructs " + to_string(filter.lattice()) +
+                " data; --lattice " + to_string(wanted) + " needs a " + to_string(wanted) + " filter");
+}
+
+ErrorOptions error_options(const Arguments& a) {
+  ErrorOptions o;
+  int points = a.get_int("points", static_cast<int>(o.points));
+  if (points < 1 || points > 50000000) throw Error("--points must be between 1 and 50000000");
+  o.points = static_cast<std::size_t>(points);
+  o.seed = static_cast<std::uint64_t>(a.get_int("seed", static_cast<int>(o.seed)));
+  std::string gradient = a.get("gradient", "central");
+  if (gradient != "central" && gradient != "analytic")
+    throw Error("unknown gradient '" + gradient + "' (expected central or analytic)");
+  o.analytic_gradient = gradient == "analytic";
+  o.precise = a.has("precise");
+  o.prefilter = parse_prefilter(a.get("prefilter", "none"));
+  return o;
+}
+
+// "a,b,c" → {"a", "b", "c"}.
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> items;
+  std::size_t start = 0;
+  for (std::size_t comma; (comma = text.find(',', start)) != std::string::npos; start = comma + 1)
+    items.push_back(text.substr(start, comma - start));
+  items.push_back(text.substr(start));
+  return items;
+}
+
+// --filter F1,F2,… and/or --resolution N1,N2,…: every filter at every resolution, orders between
+// successive ones. The resolutions are BCC N; CC filters are measured at M = round(2^{1/3} N),
+// the equal sample count.
+std::vector<ErrorSeries> list_series(const Arguments& a) {
+  std::vector<int> bcc;
+  for (const std::string& n : split_list(a.get("resolution", ""))) bcc.push_back(parse_int(n, "--resolution"));
+  std::vector<ErrorSeries> series;
+  for (const std::string& name : split_list(a.get("filter", ""))) {
+    Filter filter = Filter::parse(name);
+    check_lattice(a, filter);
+    ErrorSeries s{filter.name(), {}};
+    for (int n : bcc) s.resolutions.push_back(filter.lattice() == Lattice::cc ? equal_sample_count_resolution(n) : n);
+    series.push_back(s);
+  }
+  return series;
+}
+
+}  // namespace
+
+// bccspline error --signal S --filter F --resolution N [--lattice bcc|cc] [--gradient central|analytic]
+//                 [--precise] [--json]
+// bccspline error --table [--signal S] [--json]
+// bccspline error --filter F1,F2,… --resolution N1,N2,… [--json]   (a convergence series)
+// all with [--prefilter none|interp|quasi]
+int run_error(const std::vector<std::string>& args) {
+  Arguments a(args,
+              {"signal", "filter", "resolution", "lattice", "table-size", "method", "points", "seed", "device", "gradient",
+               "prefilter"},
+              {"table", "json", "quiet", "precise"});
+  if (!a.positional().empty()) throw Error("error takes no positional arguments (got '" + a.positional()[0] + "')");
+  Signal signal = Signal::parse(a.get("signal", "ml"));
+  TableOptions table_options{a.get_int("table-size", 256), parse_table_method(a.get("method", "automatic"))};
+  validate(table_options);
+  ErrorOptions options = error_options(a);
+
+  bool listed = a.get("filter", "").find(',') != std::string::npos ||
+                a.get("resolution", "").find(',') != std::string::npos;
+  if (a.has("table") || listed) {
+    if (a.has("table") && (a.has("filter") || a.has("resolution") || a.has("lattice")))
+      throw Error("--table measures its own filters and resolutions; drop --filter, --resolution and --lattice");
+    if (listed && (!a.has("filter") || !a.has("resolution")))
+      throw Error("a series needs both --filter F1,F2,… and --resolution N1,N2,…");
+    std::vector<ErrorSeries> series = a.has("table") ? paper_error_series() : list_series(a);
+    int total = 0;
+    for (const ErrorSeries& s : series) total += 1 + static_cast<int>(s.resolutions.size());
+    Context context(a.get("device", ""));
+    Progress progress(total, a.has("quiet"));
+    std::vector<ErrorFigures> rows = measure_error_series(
+        context, signal, series, table_options, options,
+        [&progress](int, int, const std::string& what) { progress.step(what); });
+    std::fputs((a.has("json") ? to_json(rows) + "\n" : to_markdown(rows)).c_str(), stdout);
+    return 0;
+  }
+
+  if (!a.has("filter")) throw Error("error needs --filter F (or --table)");
+  if (!a.has("resolution")) throw Error("error needs --resolution N");
+  Filter filter = Filter::parse(a.get("filter", ""));
+  check_lattice(a, filter);
+  resolve_table_method(filter, table_options);
+  int resolution = a.get_int("resolution", 0);
+  Context context(a.get("device", ""));
+  KernelTable table = tabulate(context, filter, table_options);
+  ErrorFigures f = measure_error(context, signal, table, resolution, options);
+  if (a.has("json")) {
+    std::printf("%s\n", to_json(f).c_str());
+  } else {
+    std::fputs(to_markdown({f}).c_str(), stdout);
+  }
+  return 0;
+}
+
+// bccspline reconstruct --signal S --resolution N --filter F [--lattice bcc|cc] x,y,z [x,y,z …]
+int run_reconstruct(const std::vector<std::string>& args) {
+  Arguments a(args, {"signal", "filter", "resolution", "lattice", "table-size", "method", "device"},
+              {"quiet", "precise"});
+  if (!a.has("filter")) throw Error("reconstruct needs --filter F");
+  if (!a.has("resolution")) throw Error("reconstruct needs --resolution N");
+  if (a.positional().empty()) throw Error("reconstruct needs at least one point x,y,z");
+  Signal signal = Signal::parse(a.get("signal", "ml"));
+  Filter filter = Filter::parse(a.get("filter", ""));
+  check_lattice(a, filter);
+  TableOptions table_options{a.get_int("table-size", 256), parse_table_method(a.get("method", "automatic"))};
+  resolve_table_method(filter, table_options);
+  int resolution = a.get_int("resolution", 0);
+  std::vector<Point> points;
+  for (const std::string& text : a.positional()) points.push_back(parse_point(text));
+
+  if (a.has("precise")) {
+    // Double precision on the host (precise.hpp): 17 significant digits.
+    PreciseKernel kernel(filter);
+    PreciseReconstructor reconstructor(kernel, sample_signal_precise(signal, signal_grid(filter, resolution)));
+    std::vector<double> values = reconstructor.values(points);
+    for (std::size_t i = 0; i < points.size(); ++i)
+      std::printf("%.9g %.9g %.9g %.17g\n", points[i][0], points[i][1], points[i][2], values[i]);
+    return 0;
+  }
+  Context context(a.get("device", ""));
+  KernelTable table = tabulate(context, filter, table_options);
+  Volume volume = sample_signal(context, signal, signal_grid(filter, resolution));
+  Reconstructor reconstructor(context, table, volume);
+  std::vector<float> values = reconstructor.values(points);
+  for (std::size_t i = 0; i < points.size(); ++i)
+    std::printf("%.9g %.9g %.9g %.9g\n", points[i][0], points[i][1], points[i][2], values[i]);
+  return 0;
+}
+
+}  // namespace bccspline::cli

@@ -1,0 +1,213 @@
+#include <cmath>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "arguments.hpp"
+#include "bccspline/bccspline.hpp"
+#include "commands.hpp"
+#include "progress.hpp"
+
+namespace bccspline::cli {
+namespace {
+
+constexpr const char* kBrain = "/usr/share/mricron/templates/ch2.nii.gz";
+
+std::string format(const char* spec, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, spec, v);
+  return buf;
+}
+
+// The RGB view of a rendered colour image (misses are already the background).
+Image rgb_of(const Image& rgba) {
+  Image rgb(rgba.width, rgba.height, 3);
+  for (std::size_t i = 0, n = static_cast<std::size_t>(rgba.width) * rgba.height; i < n; ++i)
+    for (int c = 0; c < 3; ++c) rgb.pixels[3 * i + c] = rgba.pixels[4 * i + c];
+  return rgb;
+}
+
+void write_text(const std::filesystem::path& path, const std::string& text) {
+  std::filesystem::path tmp = path;
+  tmp += ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    if (!out) throw Error("cannot write '" + path.string() + "'");
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+class Figures {
+ public:
+  Figures(Context& context, const std::filesystem::path& dir, int size, const TableOptions& table,
+          const ErrorOptions& error, Progress& progress)
+      : context_(context), dir_(dir), size_(size), table_options_(table), error_options_(error), progress_(progress) {}
+
+  // A comparison sheet of Marschner–Lobb: one row of shaded isosurfaces per filter, then one
+  // row of angular-error images per filter, one column per resolution (the paper's layout).
+  void ml_sheet(const std::string& name, const std::string& title, const std::vector<std::string>& filters,
+                const std::vector<int>& resolutions) {
+    std::filesystem::create_directories(dir_ / name);
+    std::vector<Panel> shaded, errors;
+    for (const std::string& f : filters)
+      for (int n : resolutions) {
+        Filter filter = Filter::parse(f);
+        std::string res = std::to_string(n) + (filter.lattice() == Lattice::bcc ? "^3x2" : "^3");
+        progress_.step(name + ": " + f + " at " + res);
+        Volume v = sample_signal(context_, Signal::parse("ml"), signal_grid(filter, n));
+        Renderer renderer(context_, table(f), v);
+        RenderOptions o;
+        o.width = o.height = size_;
+        o.bounds = Box{};
+        o.reference = Signal::parse("ml");
+        RenderResult r = renderer.render(default_camera(), o);
+        std::string label = f + "  " + res + "  mean " + format("%.2f", r.error_stats.mean_deg) + " deg";
+        std::string stem = f + "_" + std::to_string(n);
+        Image colour = rgb_of(r.color), error = angular_error_view(r.error);
+        write_image((dir_ / name / (stem + "_iso.png")).string(), colour);
+        write_image((dir_ / name / (stem + "_error.png")).string(), error);
+        write_image((dir_ / name / (stem + "_error.exr")).string(), r.error);
+        shaded.push_back({colour, label});
+        errors.push_back({error, label});
+      }
+    std::vector<Panel> all = shaded;
+    all.insert(all.end(), errors.begin(), errors.end());
+    SheetOptions s;
+    s.columns = static_cast<int>(resolutions.size());
+    s.title = title;
+    write_image((dir_ / (name + ".png")).string(), contact_sheet(all, s));
+    written_.push_back(name + ".png");
+  }
+
+  // The error table of the paper's comparison.
+  void table_files() {
+    auto rows = measure_error_series(context_, Signal::parse("ml"), paper_error_series(), table_options_, error_options_,
+                                     [&](int, int, const std::string& what) { progress_.step("error table: " + what); });
+    write_text(dir_ / "table.md", to_markdown(rows));
+    write_text(dir_ / "table.json", to_json(rows) + "\n");
+    written_.push_back("table.md");
+    written_.push_back("table.json");
+  }
+
+  // Figure 6: the Colin27 brain put on a BCC lattice by the ideal low-pass filter (spacing
+  // 2 mm, 90×108×90×2) and its isosurface at the skin under four filters.
+  bool brain(double iso) {
+    if (!std::filesystem::exists(kBrain)) {
+      std::fprintf(stderr, "bccspline figures: Figure 6 skipped: %s is missing (package mricron-data)\n", kBrain);
+      return false;
+    }
+    progress_.step("figure6: downsampling the Colin27 brain onto BCC");
+    Volume bcc = downsample_to_bcc(context_, read_volume(kBrain), 2);
+    std::filesystem::create_directories(dir_ / "figure6");
+    Vec3 centre;
+    double radius = 0.0;
+    for (int a = 0; a < 3; ++a) {
+      double extent = bcc.spacing * (bcc.dims[a] - 1);
+      centre[a] = bcc.origin[a] + extent / 2.0;
+      radius += extent * extent / 4.0;
+    }
+    radius = std::sqrt(radius);
+    // From the front left, a little above: the NIfTI axes are x right, y anterior, z superior.
+    Camera camera = Camera::orbit(120.0, 20.0, 3.2 * radius, centre);
+    camera.fov_deg = 36.0;
+    std::string res = std::to_string(bcc.dims[0]) + "x" + std::to_string(bcc.dims[1]) + "x" +
+                      std::to_string(bcc.dims[2]) + "x2";
+    std::vector<Panel> panels;
+    for (const char* f : {"bcc1", "box-linear", "bcc3", "box-cubic"}) {
+      progress_.step(std::string("figure6: ") + f);
+      Renderer renderer(context_, table(f), bcc);
+      RenderOptions o;
+      o.width = o.height = size_;
+      o.iso_value = iso;
+      RenderResult r = renderer.render(camera, o);
+      Image colour = rgb_of(r.color);
+      write_image((dir_ / "figure6" / (std::string(f) + "_iso.png")).string(), colour);
+      panels.push_back({colour, std::string(f) + "  " + res + "  iso " + format("%g", iso)});
+    }
+    SheetOptions s;
+    s.columns = 2;
+    s.title = "Figure 6: Colin27 T1 MRI on BCC (ideal FCC low-pass, 2 mm), isosurface";
+    write_image((dir_ / "figure6.png").string(), contact_sheet(panels, s));
+    written_.push_back("figure6.png");
+    return true;
+  }
+
+  const std::vector<std::string>& written() const { return written_; }
+
+ private:
+  const KernelTable& table(const std::string& name) {
+    auto it = tables_.find(name);
+    if (it == tables_.end()) it = tables_.emplace(name, tabulate(context_, Filter::parse(name), table_options_)).first;
+    return it->second;
+  }
+
+  Context& context_;
+  std::filesystem::path dir_;
+  int size_;
+  TableOptions table_options_;
+  ErrorOptions error_options_;
+  Progress& progress_;
+  std::map<std::string, KernelTable> tables_;
+  std::vector<std::string> written_;
+};
+
+}  // namespace
+
+// bccspline figures -o DIR [--size N] [--table-size N] [--points P] [--brain-iso V] [--no-brain]
+//   [--device SEL]
+int run_figures(const std::vector<std::string>& raw_args) {
+  std::vector<std::string> args;
+  for (const std::string& t : raw_args) args.push_back(t == "-o" ? "--output" : t);
+  Arguments a(args, {"output", "size", "table-size", "device", "brain-iso", "points"}, {"quiet", "no-brain"});
+  if (!a.positional().empty()) throw Error("figures takes no positional arguments, got '" + a.positional()[0] + "'");
+  if (!a.has("output")) throw Error("figures needs -o DIR");
+  int size = a.get_int("size", 512);
+  if (size < 16 || size > 4096) throw Error("--size " + std::to_string(size) + " is out of range (16 … 4096)");
+  TableOptions table{a.get_int("table-size", 256), TableMethod::automatic};
+  validate(table);
+  ErrorOptions error;
+  int points = a.get_int("points", static_cast<int>(error.points));
+  if (points < 1000 || points > 100000000)
+    throw Error("--points " + std::to_string(points) + " is out of range (1000 … 100000000)");
+  error.points = static_cast<std::size_t>(points);
+  double brain_iso = 70.0;
+  if (a.has("brain-iso")) {
+    char* end = nullptr;
+    std::string text = a.get("brain-iso", "");
+    brain_iso = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !std::isfinite(brain_iso))
+      throw Error("--brain-iso expects a finite number, got '" + text + "'");
+  }
+  std::filesystem::path dir = a.get("output", "");
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    throw Error("cannot create the output folder '" + dir.string() + "'" + (ec ? ": " + ec.message() : ""));
+
+  auto start = std::chrono::steady_clock::now();
+  Context context(a.get("device", ""));
+  bool brain = !a.has("no-brain");
+  // 6 + 6 + 6 renders, 18 error measurements, and the brain's downsampling and 4 renders.
+  Progress progress(36 + (brain ? 5 : 0), a.has("quiet"));
+  Figures figures(context, dir, size, table, error, progress);
+  std::vector<int> bcc{32, 64, 96}, cc;
+  for (int n : bcc) cc.push_back(equal_sample_count_resolution(n));
+  figures.ml_sheet("figure4", "Figure 4: Marschner-Lobb, bcc1 and box-linear (shaded isosurface, angular error 0-30 deg)",
+                   {"bcc1", "box-linear"}, bcc);
+  figures.ml_sheet("figure5", "Figure 5: Marschner-Lobb, bcc3 and box-cubic (shaded isosurface, angular error 0-30 deg)",
+                   {"bcc3", "box-cubic"}, bcc);
+  figures.ml_sheet("figure_cc", "CC at equal sample count: cc1 and cc3 (shaded isosurface, angular error 0-30 deg)",
+                   {"cc1", "cc3"}, cc);
+  figures.table_files();
+  if (brain) figures.brain(brain_iso);
+  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::string list;
+  for (const std::string& f : figures.written()) list += (list.empty() ? "" : ", ") + f;
+  std::printf("figures in %s: %s (%.1f s)\n", dir.string().c_str(), list.c_str(), seconds);
+  return 0;
+}
+
+}  // namespace bccspline::cli

@@ -1,0 +1,136 @@
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+
+#include "arguments.hpp"
+#include "bccspline/bccspline.hpp"
+#include "camera_options.hpp"
+#include "commands.hpp"
+#include "image_outputs.hpp"
+#include "progress.hpp"
+#include "volume_options.hpp"
+
+namespace bccspline::cli {
+
+// bccspline render (--signal S --resolution N | --volume FILE) --filter F [--mode iso|dvr]
+//   [--iso V] [--size W[xH]] [--step S] [--transfer FILE] [camera options] -o IMAGE
+//   [--error-image IMAGE] [--depth-image IMAGE.exr] [--table-size N] [--no-skipping]
+//   [--device SEL | --devices all]
+int run_render(const std::vector<std::string>& raw_args) {
+  // "-o FILE" is the short form of --output.
+  std::vector<std::string> args;
+  for (const std::string& t : raw_args) args.push_back(t == "-o" ? "--output" : t);
+  std::set<std::string> values{"signal", "resolution", "volume", "filter", "mode", "iso", "size", "step",
+                               "transfer", "output", "error-image", "depth-image", "table-size", "device", "devices"};
+  for (const std::string& o : camera_value_options()) values.insert(o);
+  for (const std::string& o : volume_value_options()) values.insert(o);
+  Arguments a(args, values, {"quiet", "no-skipping"});
+  if (!a.positional().empty()) throw Error("render takes no positional arguments, got '" + a.positional()[0] + "'");
+
+  // Everything that can be checked without a device is checked first.
+  bool analytic = a.has("signal"), scanned = a.has("volume");
+  if (analytic == scanned) throw Error("render needs either --signal S --resolution N or --volume FILE");
+  if (analytic && !a.has("resolution")) throw Error("--signal needs --resolution N (BCC N³×2 or CC N³ over [−1, 1]³)");
+  if (scanned && a.has("resolution")) throw Error("--resolution applies to --signal only");
+  if (!a.has("filter")) throw Error("render needs --filter F");
+  if (!a.has("output")) throw Error("render needs -o IMAGE (.png or .exr)");
+  check_image_path(a.get("output", ""), "-o");
+  if (a.has("error-image")) check_image_path(a.get("error-image", ""), "--error-image");
+  if (a.has("depth-image")) check_image_path(a.get("depth-image", ""), "--depth-image", true);
+  Filter filter = Filter::parse(a.get("filter", ""));
+  TableOptions table_options{a.get_int("table-size", 256), TableMethod::automatic};
+  resolve_table_method(filter, table_options);
+
+  RenderOptions options;
+  options.mode = parse_render_mode(a.get("mode", "iso"));
+  if (a.has("size")) {
+    auto s = parse_size(a.get("size", ""));
+    options.width = s[0];
+    options.height = s[1];
+  }
+  if (a.has("step")) options.step = parse_number(a.get("step", ""), "--step");
+  if (a.has("iso")) options.iso_value = parse_number(a.get("iso", ""), "--iso");
+  options.empty_space_skipping = !a.has("no-skipping");
+  if (a.has("transfer")) {
+    if (options.mode != RenderMode::dvr) throw Error("--transfer applies to --mode dvr only");
+    options.transfer = TransferFunction::read(a.get("transfer", ""));
+  }
+  if (a.has("error-image") && !analytic) throw Error("--error-image needs an analytic --signal (its exact gradient)");
+  if (a.has("error-image") && options.mode != RenderMode::isosurface) throw Error("--error-image needs --mode iso");
+  if (a.has("devices") && a.get("devices", "") != "all")
+    throw Error("--devices expects 'all', got '" + a.get("devices", "") + "'");
+  if (a.has("devices") && a.has("device")) throw Error("--device and --devices all exclude each other");
+  Camera camera = camera_from(a);
+
+  std::optional<Signal> signal;
+  int resolution = 0;
+  if (analytic) {
+    signal = Signal::parse(a.get("signal", ""));
+    resolution = a.get_int("resolution", 0);
+    if (resolution < 2 || resolution > 1024)
+      throw Error("--resolution " + std::to_string(resolution) + " is out of range (2 … 1024)");
+    if (!a.has("iso")) options.iso_value = signal->iso_value();
+    options.bounds = Box{};  // analytic signals are rendered on [−1, 1]³ only
+    options.reference = signal;
+  }
+  Volume volume;
+  if (scanned) {
+    volume = load_volume(a.get("volume", ""), a);
+    if (volume.lattice != filter.lattice())
+      throw Error("--filter " + filter.name() + " reconstructs " + to_string(filter.lattice()) + " data, but '" +
+                  a.get("volume", "") + "' is " + to_string(volume.lattice) +
+                  (volume.lattice == Lattice::cc ? " (bccspline downsample puts CC data on a BCC lattice)" : ""));
+    if (options.mode == RenderMode::isosurface && !a.has("iso"))
+      throw Error("--volume in --mode iso needs --iso V (the isovalue)");
+    if (options.mode == RenderMode::dvr && !a.has("transfer")) {
+      auto [lo, hi] = std::minmax_element(volume.samples.begin(), volume.samples.end());
+      options.transfer = TransferFunction::ramp(*lo + 0.3 * (*hi - *lo), *hi);
+    }
+  }
+  options.validate();
+
+  bool quiet = a.has("quiet");
+  Progress progress(a.has("devices") ? 4 : 3, quiet);
+  RenderResult result;
+  double frame_seconds = 0.0;
+  std::string devices_used;
+  if (a.has("devices")) {
+    progress.step("opening every OpenCL device");
+    TiledRenderer tiled = TiledRenderer::all_devices(filter, table_options);
+    progress.step("sampling and uploading the volume");
+    if (analytic) tiled.load_signal(*signal, resolution);
+    else tiled.load_volume(volume);
+    progress.step("rendering on " + std::to_string(tiled.devices()) + " devices");
+    result = tiled.render(camera, options);
+    frame_seconds = result.seconds;
+    devices_used = std::to_string(tiled.devices()) + " devices";
+  } else {
+    Context context(a.get("device", ""));
+    progress.step("tabulating " + filter.name());
+    KernelTable table = tabulate(context, filter, table_options);
+    if (analytic) volume = sample_signal(context, *signal, signal_grid(filter, resolution));
+    progress.step("building the ray caster");
+    Renderer renderer(context, table, volume);
+    progress.step("rendering");
+    result = renderer.render(camera, options);
+    frame_seconds = result.seconds;
+    devices_used = context.device().device;
+  }
+  write_color(a.get("output", ""), result.color);
+  if (a.has("error-image")) write_error(a.get("error-image", ""), result.error);
+  if (a.has("depth-image")) write_depth(a.get("depth-image", ""), result.depth);
+
+  std::string what = analytic ? signal->name() + " " + std::to_string(resolution) +
+                                    (filter.lattice() == Lattice::bcc ? "^3x2" : "^3")
+                              : a.get("volume", "");
+  std::printf("%s: %dx%d %s %s, %s, %.3f s", a.get("output", "").c_str(), options.width, options.height,
+              options.mode == RenderMode::isosurface ? "isosurface" : "dvr", filter.name().c_str(), what.c_str(),
+              frame_seconds);
+  if (options.reference && options.mode == RenderMode::isosurface)
+    std::printf(", %zu hits, angular error mean %.3f deg, p95 %.3f deg", result.error_stats.hits,
+                result.error_stats.mean_deg, result.error_stats.p95_deg);
+  std::printf(" (%s)\n", devices_used.c_str());
+  return 0;
+}
+
+}  // namespace bccspline::cli

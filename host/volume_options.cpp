@@ -1,0 +1,59 @@
+#include "volume_options.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+#include <vector>
+
+#include "bccspline/error.hpp"
+#include "bccspline/volume_io.hpp"
+
+namespace bccspline::cli {
+namespace {
+
+std::array<int, 3> parse_dims(const std::string& text) {
+  std::vector<std::string> parts;
+  std::stringstream in(text);
+  std::string part;
+  while (std::getline(in, part, ',')) parts.push_back(part);
+  if (parts.size() != 3 || text.back() == ',')
+    throw Error("--dims expects X,Y,Z (three whole numbers), got '" + text + "'");
+  std::array<int, 3> dims{};
+  for (int d = 0; d < 3; ++d) dims[d] = parse_int(parts[d], "--dims");
+  return dims;
+}
+
+double parse_spacing(const std::string& text) {
+  errno = 0;
+  char* end = nullptr;
+  double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v) || !(v > 0.0))
+    throw Error("--spacing expects a positive number, got '" + text + "'");
+  return v;
+}
+
+}  // namespace
+
+std::set<std::string> volume_value_options() { return {"dims", "type", "endian", "spacing"}; }
+
+Volume load_volume(const std::string& path, const Arguments& args) {
+  if (!args.has("dims")) {
+    for (const char* raw_only : {"type", "endian", "spacing"})
+      if (args.has(raw_only))
+        throw Error(std::string("--") + raw_only + " applies to raw input only (give --dims X,Y,Z as well)");
+    return read_volume(path);
+  }
+  if (!args.has("type")) throw Error("raw input needs --type uint8|uint16|int16|float32 with --dims");
+  RawFormat format;
+  format.dims = parse_dims(args.get("dims", ""));
+  format.type = parse_voxel_type(args.get("type", ""));
+  std::string endian = args.get("endian", "little");
+  if (endian != "little" && endian != "big")
+    throw Error("--endian expects little or big, got '" + endian + "'");
+  format.big_endian = endian == "big";
+  format.spacing = args.has("spacing") ? parse_spacing(args.get("spacing", "")) : 1.0;
+  return read_raw(path, format);
+}
+
+}  // namespace bccspline::cli

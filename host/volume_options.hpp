@@ -1,0 +1,20 @@
+#pragma once
+#include <set>
+#include <string>
+
+#include "arguments.hpp"
+#include "bccspline/volume.hpp"
+
+namespace bccspline::cli {
+
+// The options that describe an input volume:
+//   --dims X,Y,Z --type uint8|uint16|int16|float32 --endian little|big --spacing H
+// --dims makes the input a headerless raw file (--type is then required; --endian defaults to
+// little, --spacing to 1); without it the file is read by its extension (.nii, .nii.gz, .nrrd,
+// .nhdr), and the raw-only options are refused.
+std::set<std::string> volume_value_options();
+
+// Reads the volume at `path` as the options in `args` say; throws Error naming the problem.
+bccspline::Volume load_volume(const std::string& path, const Arguments& args);
+
+}  // namespace bccspline::cli

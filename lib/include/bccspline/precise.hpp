@@ -1,0 +1,99 @@
+#pragma once
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "bccspline/filter.hpp"
+#include "bccspline/reconstruct.hpp"
+#include "bccspline/signal.hpp"
+#include "bccspline/volume.hpp"
+
+// Precise reconstruction: f̃ and ∇f̃ in double precision on the host, with kernel evaluation
+// that contributes less than 1e-8 to f̃ (see README, "Precise mode"). It runs on all cores
+// with std::thread, not on the OpenCL device.
+namespace bccspline {
+
+struct PreciseOptions {
+  // Resolution R of the double-precision tables of the filters without an exact spatial form
+  // (bcc2…bcc5, box-cubic): the grid of TableLayout (even, 16 … 512). The others are
+  // evaluated exactly. At 128, bcc3 on gauss at N = 16 differs from R = 256 by at most 3.4e-9
+  // (RMS 1.9e-10); the tables take about 6 s (R = 256: 1.7e-10, but about 45 s).
+  int table_resolution = 128;
+  // Also tabulate ∂φ/∂y₀ (needed for PreciseKernel::gradient and analytic gradients).
+  bool derivatives = false;
+  // The tables sum the kernel's Fourier series up to |k_d| = oversampling·R/2 (the FFT tables
+  // stop at R/2): the spectrum's tail is what limits a table's accuracy at its nodes.
+  int spectral_oversampling = 2;
+};
+
+// φ(y) and ∇φ(y) (units of h) in double precision.
+//   exact  bcc0, bcc1, box-linear, cc<n>: Filter::exact_value and Filter::exact_gradient
+//   table  bcc2…bcc5, box-cubic: double tables of φ (and ∂φ/∂y₀) at the nodes of the
+//          resolution-R grid, summed from the Fourier series with twice the FFT tables'
+//          frequencies (see spectral_oversampling), read by tricubic Lagrange interpolation
+//          (4 nodes per axis, error O(Δ⁴)). Because the lattice lies on the table's nodes, a
+//          reconstruction from such a table is the same tricubic interpolation, on the grid
+//          of spacing Δ·h, of the exact f̃: the kernel's contribution to the error of f̃ is
+//          O((Δh)⁴) for a smooth signal.
+// Zero outside the support (the tabulated kernels: outside reach(), see precise.cpp). Cheap to
+// copy (the tables are shared).
+class PreciseKernel {
+ public:
+  explicit PreciseKernel(const Filter& filter, const PreciseOptions& options = {});
+
+  const Filter& filter() const { return filter_; }
+  bool exact() const { return !tables_; }
+  bool has_derivatives() const { return derivatives_; }
+  // Half-width of the box outside which value() and gradient() are 0: B for the exact kernels,
+  // B' + 2Δ for the tabulated ones (the tricubic stencil's reach past the table's box).
+  double reach() const;
+  double value(const std::array<double, 3>& y) const;
+  // Throws Error unless the kernel was built with options.derivatives.
+  std::array<double, 3> gradient(const std::array<double, 3>& y) const;
+
+  struct Tables;
+
+ private:
+  Filter filter_;
+  bool derivatives_ = false;
+  std::shared_ptr<const Tables> tables_;  // null for the exact filters
+};
+
+// Samples in double precision on a lattice (the layout and geometry of Volume).
+struct PreciseVolume {
+  Lattice lattice = Lattice::bcc;
+  std::array<int, 3> dims{0, 0, 0};
+  double spacing = 1.0;
+  std::array<double, 3> origin{0.0, 0.0, 0.0};
+  std::vector<double> samples;  // sub-lattice major, then z, y, x (as Volume)
+
+  int sublattices() const { return lattice == Lattice::bcc ? 2 : 1; }
+  // The volume's samples, widened to double.
+  static PreciseVolume from(const Volume& volume);
+};
+
+// The signal sampled on the grid in double precision on the host (the same points as
+// sample_signal, without its float rounding).
+PreciseVolume sample_signal_precise(const Signal& signal, const SignalGrid& grid);
+
+// f̃(x) = Σ_p f(p) φ((x − p)/h) and its gradients, over the lattice points in the support
+// (clamped to the edge as Reconstructor), in double precision on the host.
+class PreciseReconstructor {
+ public:
+  PreciseReconstructor(PreciseKernel kernel, PreciseVolume volume);
+
+  std::vector<double> values(const std::vector<Point>& points) const;
+  // Central differences with offset h/2 (CONVENTIONS.md), as Reconstructor::gradients.
+  std::vector<std::array<double, 3>> gradients(const std::vector<Point>& points) const;
+  // Σ_p f(p) ∇φ((x − p)/h)/h; the kernel needs options.derivatives.
+  std::vector<std::array<double, 3>> analytic_gradients(const std::vector<Point>& points) const;
+
+  double value(const std::array<double, 3>& x) const;
+  std::array<double, 3> analytic_gradient(const std::array<double, 3>& x) const;
+
+ private:
+  PreciseKernel kernel_;
+  PreciseVolume volume_;
+};
+
+}  // namespace bccspline

@@ -1,0 +1,116 @@
+#pragma once
+#include <array>
+#include <cstddef>
+#include <memory>
+#include <optional>
+
+#include "bccspline/camera.hpp"
+#include "bccspline/image.hpp"
+#include "bccspline/signal.hpp"
+#include "bccspline/table.hpp"
+#include "bccspline/transfer_function.hpp"
+#include "bccspline/volume.hpp"
+
+namespace bccspline {
+
+class Context;
+
+enum class RenderMode {
+  isosurface,  // the first crossing of the isovalue, shaded
+  dvr          // emission–absorption through a transfer function, shaded
+};
+RenderMode parse_render_mode(const std::string& name);  // "iso" or "dvr"
+
+// An axis-aligned box in world coordinates.
+struct Box {
+  Vec3 lo{-1.0, -1.0, -1.0};
+  Vec3 hi{1.0, 1.0, 1.0};
+};
+
+// Blinn–Phong with a headlight (the light sits at the eye, so the half vector is the view
+// direction). Two-sided: the normal is turned towards the viewer.
+struct Shading {
+  std::array<float, 3> color{0.9f, 0.88f, 0.82f};  // surface colour (isosurface mode)
+  float ambient = 0.12f;
+  float diffuse = 0.75f;
+  float specular = 0.35f;
+  float shininess = 40.0f;
+};
+
+struct RenderOptions {
+  int width = 512;
+  int height = 512;
+  RenderMode mode = RenderMode::isosurface;
+  double iso_value = 0.5;
+  // The ray-marching step, in units of the volume's spacing h. Isosurface mode looks for a sign
+  // change of f̃ − iso between successive samples, so features thinner than a step can be missed.
+  double step = 0.5;
+  // Isosurface mode: a crossing is refined by bisection until its bracket is below this (in
+  // units of h), then by one secant step inside the final bracket.
+  double refine_tolerance = 1e-4;
+  // Where rays are cast (world coordinates): by default the box of the volume's samples.
+  std::optional<Box> bounds;
+  // An analytic signal: the angle between ∇f̃ and its exact gradient at every hit goes into the
+  // error image (isosurface mode only).
+  std::optional<Signal> reference;
+  // Skips blocks of 2³ lattice cells in which f̃ cannot reach the isovalue (or, in DVR mode,
+  // where the transfer function is transparent), judged from the samples under the filter's
+  // support. The image is the same with and without it.
+  bool empty_space_skipping = true;
+  Shading shading;
+  std::array<float, 3> background{0.0f, 0.0f, 0.0f};
+  TransferFunction transfer;  // DVR mode
+  // DVR: a ray stops once its accumulated opacity exceeds this.
+  double termination_opacity = 0.99;
+
+  // Throws Error naming the bad option (size, step, tolerance, iso value, bounds, transfer function).
+  void validate() const;
+};
+
+// Statistics of the angular error over the pixels whose ray hit the surface.
+struct ErrorStatistics {
+  std::size_t hits = 0;
+  double mean_deg = 0.0;
+  double p95_deg = 0.0;  // the value at rank ⌈0.95·n⌉ of the sorted angles
+};
+
+struct RenderResult {
+  Image color;  // RGBA; alpha is 1 where a ray hit (isosurface) or its accumulated opacity (DVR)
+  Image depth;  // 1 channel: ray distance to the hit (from the eye, or from the image plane for
+                //   orthographic views); NaN where the ray missed
+  Image error;  // 1 channel: angular error in degrees at hits; NaN elsewhere or without reference
+  ErrorStatistics error_stats;
+  double seconds = 0.0;  // device time of the frame (programs already built)
+};
+
+// The view of an angular-error image: 0° black, `white_deg` and above white, pixels without a
+// value in `background` (a blue, distinct from every grey).
+Image angular_error_view(const Image& angles, double white_deg = 30.0,
+                         const std::array<float, 3>& background = {0.12f, 0.2f, 0.42f});
+// Statistics of the finite pixels of an angle image.
+ErrorStatistics error_statistics(const Image& angles);
+
+// Ray casting of a volume on one device, reconstructing with a kernel table by the same
+// table-lookup code as Reconstructor (reconstruct_at in cl/common.clh). The volume and the
+// table are uploaded once; each render() casts one frame.
+class Renderer {
+ public:
+  Renderer(Context& context, const KernelTable& table, const Volume& volume);
+  ~Renderer();
+  Renderer(Renderer&&) noexcept;
+  Renderer& operator=(Renderer&&) noexcept;
+
+  RenderResult render(const Camera& camera, const RenderOptions& options);
+  // Rows [row_begin, row_end) of the frame only, as images of that many rows (error_stats
+  // over those rows); a frame is split this way over several devices.
+  RenderResult render_rows(const Camera& camera, const RenderOptions& options, int row_begin, int row_end);
+
+  const Volume& volume() const;
+  double spacing() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace bccspline

@@ -1,0 +1,68 @@
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+#include "bccspline/filter.hpp"
+#include "bccspline/volume.hpp"
+
+namespace bccspline {
+
+class Context;
+
+// Analytic test signals on [−1, 1]³ with their exact gradients (CONVENTIONS.md).
+//   ml      Marschner–Lobb, f_M = 6, α = 0.25; isosurface f = 0.5
+//   gauss   exp(−4|x|²); isosurface f = 0.5
+//   sphere  |x| (the distance to the origin); isosurface f = 0.5, a sphere of radius ½
+//   linear  0.5 + 0.2x − 0.3y + 0.4z: reproduced exactly by every filter but bcc0 and cc0
+class Signal {
+ public:
+  enum class Kind { marschner_lobb = 0, gauss = 1, sphere = 2, linear = 3 };
+
+  explicit Signal(Kind kind) : kind_(kind) {}
+  // Parses "ml", "gauss", "sphere" or "linear"; throws Error otherwise.
+  static Signal parse(const std::string& name);
+  static std::vector<Signal> all();
+
+  Kind kind() const { return kind_; }
+  std::string name() const;
+  // The isovalue at which the signal is rendered.
+  double iso_value() const { return 0.5; }
+
+  double value(const std::array<double, 3>& x) const;
+  std::array<double, 3> gradient(const std::array<double, 3>& x) const;
+
+ private:
+  Kind kind_;
+};
+
+// Where an analytic signal is sampled for a measurement at resolution N (BCC N³×2 or CC M³ over
+// [−1, 1]³, h = 2/N). The lattice is treated as infinite (CONVENTIONS.md): the volume extends
+// `margin` spacings beyond the cube on every side, so that reconstruction anywhere in the cube,
+// and at the h/2 offsets of its central-difference gradient, never reaches the clamped edge.
+struct SignalGrid {
+  Lattice lattice = Lattice::bcc;
+  int resolution = 0;
+  int margin = 0;
+
+  double spacing() const { return 2.0 / resolution; }
+  // Points per axis of each sub-lattice: the N + 1 positions of [−1, 1] plus the margins.
+  int points_per_axis() const { return resolution + 1 + 2 * margin; }
+  double origin() const { return -1.0 - margin * spacing(); }
+  // Samples of the lattice per unit cube of [−1, 1]³: 2N³ for BCC, M³ for CC.
+  long long nominal_samples() const;
+};
+
+// The margin a filter needs: its support's half-width plus the h/2 of the gradient offsets.
+int sampling_margin(const Filter& filter);
+// The grid for sampling `signal` for reconstruction with `filter` at resolution N.
+SignalGrid signal_grid(const Filter& filter, int resolution);
+
+// Samples the signal on the grid on the device (single precision). Throws Error for a
+// resolution below 2 or above 1024.
+Volume sample_signal(Context& context, const Signal& signal, const SignalGrid& grid);
+
+// M = round(2^{1/3} N): the CC resolution with as many samples as BCC N³×2.
+int equal_sample_count_resolution(int bcc_resolution);
+
+}  // namespace bccspline

@@ -1,0 +1,43 @@
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bccspline/render.hpp"
+
+namespace bccspline {
+
+// A frame split over several OpenCL devices. Each device has its own Context (context, queue,
+// programs), its own kernel table and its own copy of the volume; the frame is cut into bands of
+// rows that the devices take from a shared queue as they finish the previous one, so a device
+// renders in proportion to its measured speed. Every pixel is computed exactly as by a single
+// Renderer, so the image is the same whichever device renders which band (for devices that
+// compute alike; the same device opened twice certainly does).
+class TiledRenderer {
+ public:
+  // One device per selector (Context's syntax); the same selector twice opens the device twice.
+  TiledRenderer(const std::vector<std::string>& selectors, const Filter& filter, const TableOptions& table = {});
+  // Every OpenCL device present. Throws Error when there is none.
+  static TiledRenderer all_devices(const Filter& filter, const TableOptions& table = {});
+  ~TiledRenderer();
+  TiledRenderer(TiledRenderer&&) noexcept;
+  TiledRenderer& operator=(TiledRenderer&&) noexcept;
+
+  // The data to render: an analytic signal sampled on every device (signal_grid of the filter at
+  // `resolution`), or a volume uploaded to every device.
+  void load_signal(const Signal& signal, int resolution);
+  void load_volume(const Volume& volume);
+
+  // Renders the whole frame; `seconds` is the wall time of the frame.
+  RenderResult render(const Camera& camera, const RenderOptions& options);
+
+  int devices() const;
+  // Rows each device rendered in the last frame, in device order.
+  const std::vector<int>& rows_rendered() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace bccspline

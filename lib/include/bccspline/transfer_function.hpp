@@ -1,0 +1,40 @@
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+namespace bccspline {
+
+// A 1D transfer function for direct volume rendering: control points (value, r, g, b, α) sorted
+// by value, linearly interpolated between them and held constant beyond the first and the last.
+// α is the opacity of a slab one lattice spacing h thick; the ray caster corrects it for its
+// step s (in units of h) as 1 − (1 − α)^s, so images do not depend on the step's size.
+struct TransferFunction {
+  struct ControlPoint {
+    double value = 0.0;
+    std::array<double, 3> color{1.0, 1.0, 1.0};
+    double opacity = 0.0;
+  };
+  std::vector<ControlPoint> points;
+
+  // Colour and opacity at a value (zero opacity, black, for an empty function).
+  std::array<double, 4> at(double value) const;
+  // Checks: at least one point, values finite and strictly increasing, colours and opacities in
+  // [0, 1]. Throws Error naming the point (by its position, counting from 1).
+  void validate() const;
+
+  // Parses a transfer-function file, either
+  //   text:  one control point per line, "value r g b alpha" (whitespace or commas between them),
+  //          '#' starts a comment, blank lines are ignored; or
+  //   JSON:  {"points": [{"value": v, "color": [r, g, b], "opacity": a}, ...]}
+  //          or [[v, r, g, b, a], ...]
+  // (JSON when the first non-blank character is '{' or '['). Throws Error naming the file, the
+  // line or point and the problem.
+  static TransferFunction parse(const std::string& text, const std::string& source_name);
+  static TransferFunction read(const std::string& path);
+
+  // A grey ramp from `lo` (transparent) to `hi` (opacity 0.2 per h), for a first look at data.
+  static TransferFunction ramp(double lo, double hi);
+};
+
+}  // namespace bccspline

@@ -1,0 +1,411 @@
+#include <catch2/catch.hpp>
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+
+#include "support.hpp"
+
+using namespace bccspline;
+using bccspline::testing::context;
+
+namespace {
+
+// Tables are cached per filter: tabulating bcc3 twice would dominate the tests' time.
+const KernelTable& table_of(const std::string& name, int resolution = 128) {
+  static std::map<std::string, KernelTable> tables;
+  std::string key = name + "@" + std::to_string(resolution);
+  auto it = tables.find(key);
+  if (it == tables.end())
+    it = tables.emplace(key, tabulate(context(), Filter::parse(name), {resolution, TableMethod::automatic})).first;
+  return it->second;
+}
+
+Volume signal_volume(const std::string& signal, const std::string& filter, int n) {
+  return sample_signal(context(), Signal::parse(signal), signal_grid(Filter::parse(filter), n));
+}
+
+// Looks along −z from z = 3 over the square [−v/2, v/2]² of the xy plane.
+Camera top_view(Projection projection, double view_height = 1.6) {
+  Camera c;
+  c.projection = projection;
+  c.position = {0.0, 0.0, 3.0};
+  c.look_at = {0.0, 0.0, 0.0};
+  c.up = {0.0, 1.0, 0.0};
+  c.view_height = view_height;
+  c.fov_deg = 30.0;
+  return c;
+}
+
+RenderOptions analytic_options(const std::string& signal, int size) {
+  RenderOptions o;
+  o.width = o.height = size;
+  o.bounds = Box{};
+  o.reference = Signal::parse(signal);
+  o.iso_value = 0.5;
+  return o;
+}
+
+// The world position of pixel (px, py) on the image plane of top_view(orthographic).
+std::array<double, 2> plane_position(int px, int py, int size, double view_height) {
+  double sx = 2.0 * (px + 0.5) / size - 1.0, sy = 1.0 - 2.0 * (py + 0.5) / size;
+  return {sx * view_height / 2.0, sy * view_height / 2.0};
+}
+
+bool same_bits(const Image& a, const Image& b) {
+  if (a.width != b.width || a.height != b.height || a.channels != b.channels) return false;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+    float x = a.pixels[i], y = b.pixels[i];
+    if (std::isnan(x) != std::isnan(y) || (!std::isnan(x) && x != y)) return false;
+  }
+  return true;
+}
+
+std::string temp_dir() {
+  static std::string dir = [] {
+    char pattern[] = "/tmp/bccspline-render-XXXXXX";
+    const char* d = mkdtemp(pattern);
+    REQUIRE(d != nullptr);
+    return std::string(d);
+  }();
+  return dir;
+}
+
+}  // namespace
+
+TEST_CASE("orthographic rays hit the sphere |x| = 0.5 at its exact depth", "[render]") {
+  // bcc1 at 32³×2 (h = 1/16) reconstructs |x| near r = ½ to O(h²); the depth error grows at
+  // grazing incidence, so the check is confined to r < 0.45 where the slope is below 2.3.
+  const int size = 48;
+  const double view = 1.6;
+  Volume v = signal_volume("sphere", "bcc1", 32);
+  Renderer r(context(), table_of("bcc1", 256), v);
+  RenderResult res = r.render(top_view(Projection::orthographic, view), analytic_options("sphere", size));
+  double worst = 0.0;
+  int checked = 0;
+  for (int py = 0; py < size; ++py)
+    for (int px = 0; px < size; ++px) {
+      auto [x, y] = plane_position(px, py, size, view);
+      double rr = x * x + y * y;
+      float depth = res.depth.at(px, py, 0);
+      if (rr < 0.45 * 0.45) {
+        REQUIRE(std::isfinite(depth));
+        worst = std::max(worst, std::fabs(depth - (3.0 - std::sqrt(0.25 - rr))));
+        ++checked;
+      } else if (rr > 0.53 * 0.53) {
+        INFO("pixel " << px << "," << py << " beyond the sphere");
+        REQUIRE(std::isnan(depth));
+        REQUIRE(res.color.at(px, py, 3) == 0.0f);
+      }
+    }
+  CHECK(checked > 500);
+  INFO("largest depth error " << worst);
+  CHECK(worst < 0.6 / (16 * 16));  // 0.54 h² measured
+  // Converging at second order (4.2× at h/2, measured; a 128 table would stall at 2e-3).
+  Volume fine = signal_volume("sphere", "bcc1", 64);
+  Renderer r2(context(), table_of("bcc1", 256), fine);
+  RenderResult res2 = r2.render(top_view(Projection::orthographic, view), analytic_options("sphere", size));
+  double worst2 = 0.0;
+  for (int py = 0; py < size; ++py)
+    for (int px = 0; px < size; ++px) {
+      auto [x, y] = plane_position(px, py, size, view);
+      double rr = x * x + y * y;
+      if (rr < 0.45 * 0.45) worst2 = std::max(worst2, std::fabs(res2.depth.at(px, py, 0) - (3.0 - std::sqrt(0.25 - rr))));
+    }
+  INFO("at 64³×2: " << worst2);
+  CHECK(worst2 < worst / 3.0);
+}
+
+TEST_CASE("perspective rays hit the sphere at the ray-sphere intersection", "[render]") {
+  const int size = 40;
+  Camera cam = top_view(Projection::perspective);
+  Volume v = signal_volume("sphere", "bcc1", 32);
+  Renderer r(context(), table_of("bcc1", 256), v);
+  RenderResult res = r.render(cam, analytic_options("sphere", size));
+  double half = std::tan(cam.fov_deg * 3.14159265358979 / 360.0), worst = 0.0;
+  int checked = 0;
+  for (int py = 0; py < size; ++py)
+    for (int px = 0; px < size; ++px) {
+      double sx = (2.0 * (px + 0.5) / size - 1.0) * half, sy = (1.0 - 2.0 * (py + 0.5) / size) * half;
+      // Ray from (0, 0, 3) along normalize(sx, sy, −1) (right = +x, up = +y for this view).
+      double len = std::sqrt(sx * sx + sy * sy + 1.0);
+      double dz = -1.0 / len;
+      double b = 3.0 * dz, c = 9.0 - 0.25;  // |o + t d|² = r²: t² + 2(o·d)t + |o|² − r² = 0
+      double disc = b * b - c;
+      // Keep to rays well inside the silhouette (the perpendicular distance below 0.43).
+      if (disc > 0.25 - 0.43 * 0.43) {
+        double t = -b - std::sqrt(disc);
+        worst = std::max(worst, std::fabs(res.depth.at(px, py, 0) - t));
+        ++checked;
+      }
+    }
+  CHECK(checked > 300);
+  INFO("largest distance error " << worst);
+  CHECK(worst < 0.6 / (16 * 16));
+}
+
+TEST_CASE("the linear signal: exact plane and a black error image for every filter but bcc0 and cc0", "[render]") {
+  // 0.2x − 0.3y + 0.4z = 0 is the isosurface f = ½; along −z from z = 3 it is hit at depth
+  // 3 − (0.3y − 0.2x)/0.4. Every filter of order ≥ 1 reproduces linear functions, so the
+  // gradient's direction is exact up to the tables' accuracy.
+  const int size = 24;
+  const double view = 1.6;
+  for (const char* name : {"bcc1", "bcc2", "bcc3", "box-linear", "box-cubic", "cc1", "cc2", "cc3"}) {
+    INFO(name);
+    Volume v = signal_volume("linear", name, 12);
+    // Tables from exact spatial forms are cheap at 256; box-linear needs it (README: its table
+    // errs by up to Δ/4 where trilinear cells straddle its interior kinks, Δ the table spacing).
+    Filter f = Filter::parse(name);
+    Renderer r(context(), table_of(name, f.has_exact_spatial_form() ? 256 : 128), v);
+    RenderResult res = r.render(top_view(Projection::orthographic, view), analytic_options("linear", size));
+    REQUIRE(res.error_stats.hits == static_cast<std::size_t>(size * size));
+    double worst_depth = 0.0, worst_angle = 0.0;
+    for (int py = 0; py < size; ++py)
+      for (int px = 0; px < size; ++px) {
+        auto [x, y] = plane_position(px, py, size, view);
+        worst_depth = std::max(worst_depth, std::fabs(res.depth.at(px, py, 0) - (3.0 - (0.3 * y - 0.2 * x) / 0.4)));
+        worst_angle = std::max(worst_angle, static_cast<double>(res.error.at(px, py, 0)));
+      }
+    INFO("depth error " << worst_depth << ", angle " << worst_angle << "°");
+    // box-linear's exact table still errs by about 2e-3 of the peak where trilinear cells
+    // straddle its interior kinks (README, "Known limits"); the others reproduce the plane to
+    // single precision.
+    bool kinked = f.name() == "box-linear";
+    CHECK(worst_depth < (kinked ? 8e-3 : 1e-4));
+    CHECK(worst_angle < (kinked ? 0.11 : 0.005));
+    // In the 8-bit view (30° = white) that is below one step of 255: black.
+    Image view_image = angular_error_view(res.error);
+    float brightest = *std::max_element(view_image.pixels.begin(), view_image.pixels.end());
+    CHECK(brightest < 1.0f / 255.0f);
+  }
+}
+
+TEST_CASE("the same frame twice, with and without empty-space skipping, and split over two contexts", "[render]") {
+  const int size = 40;
+  Volume v = signal_volume("ml", "bcc1", 16);
+  Renderer r(context(), table_of("bcc1"), v);
+  RenderOptions o = analytic_options("ml", size);
+  Camera cam = default_camera();
+  RenderResult a = r.render(cam, o), b = r.render(cam, o);
+  REQUIRE(a.error_stats.hits > 200);
+  CHECK(same_bits(a.color, b.color));
+  CHECK(same_bits(a.depth, b.depth));
+  CHECK(same_bits(a.error, b.error));
+
+  RenderOptions no_skip = o;
+  no_skip.empty_space_skipping = false;
+  RenderResult c = r.render(cam, no_skip);
+  CHECK(same_bits(a.color, c.color));
+  CHECK(same_bits(a.depth, c.depth));
+  CHECK(same_bits(a.error, c.error));
+
+  // The device opened twice: each context has its own queue, table and volume.
+  TiledRenderer tiled({"", ""}, Filter::parse("bcc1"), {128, TableMethod::automatic});
+  REQUIRE(tiled.devices() == 2);
+  tiled.load_signal(Signal::parse("ml"), 16);
+  RenderResult t = tiled.render(cam, o);
+  CHECK(same_bits(a.color, t.color));
+  CHECK(same_bits(a.depth, t.depth));
+  CHECK(same_bits(a.error, t.error));
+  CHECK(t.error_stats.hits == a.error_stats.hits);
+  CHECK(tiled.rows_rendered()[0] + tiled.rows_rendered()[1] == size);
+
+  RenderResult band = r.render_rows(cam, o, 10, 17);
+  REQUIRE(band.color.height == 7);
+  for (int x = 0; x < size; ++x) CHECK(band.color.at(x, 3, 0) == a.color.at(x, 13, 0));
+}
+
+TEST_CASE("direct volume rendering: opacity, early termination and skipping", "[render]") {
+  const int size = 32;
+  Volume v = signal_volume("gauss", "bcc1", 16);
+  Renderer r(context(), table_of("bcc1"), v);
+  RenderOptions o = analytic_options("gauss", size);
+  o.mode = RenderMode::dvr;
+  o.reference.reset();
+  o.transfer = TransferFunction::parse("0.2 1 0.5 0 0\n0.9 1 1 1 0.3\n", "test");
+  Camera cam = default_camera();
+  RenderResult a = r.render(cam, o);
+  // The centre ray crosses the bright core: mostly opaque; a corner ray misses the box.
+  CHECK(a.color.at(size / 2, size / 2, 3) > 0.8f);
+  CHECK(a.color.at(0, 0, 3) == 0.0f);
+  RenderOptions no_skip = o;
+  no_skip.empty_space_skipping = false;
+  CHECK(same_bits(a.color, r.render(cam, no_skip).color));
+  // A transfer function that is transparent everywhere leaves the background.
+  o.transfer = TransferFunction::parse("0 1 1 1 0\n1 1 1 1 0\n", "test");
+  RenderResult empty = r.render(cam, o);
+  for (float alpha : empty.color.pixels) CHECK(alpha >= 0.0f);
+  for (int i = 0; i < size * size; ++i) CHECK(empty.color.pixels[4 * i + 3] == 0.0f);
+}
+
+TEST_CASE("golden images: isosurface and volume rendering", "[render]") {
+  // Generated once with the commands in tests/data/README.md; a difference beyond the tolerance
+  // means the renderer's output changed (or a device computes markedly differently).
+  struct Case {
+    const char* file;
+    RenderMode mode;
+  };
+  for (Case c : {Case{"golden_iso_ml_bcc1_16.png", RenderMode::isosurface}, Case{"golden_dvr_gauss_bcc1_16.png", RenderMode::dvr}}) {
+    INFO(c.file);
+    Image golden = read_image(std::string(BCCSPLINE_TEST_DATA) + "/" + c.file);
+    REQUIRE(golden.width == 64);
+    REQUIRE(golden.height == 64);
+    REQUIRE(golden.channels == 3);
+    bool iso = c.mode == RenderMode::isosurface;
+    Volume v = signal_volume(iso ? "ml" : "gauss", "bcc1", 16);
+    Renderer r(context(), table_of("bcc1", 256), v);
+    RenderOptions o = analytic_options(iso ? "ml" : "gauss", 64);
+    o.mode = c.mode;
+    if (!iso) o.transfer = TransferFunction::read(std::string(BCCSPLINE_TEST_DATA) + "/golden_dvr.tf");
+    RenderResult res = r.render(default_camera(), o);
+    double total = 0.0, worst = 0.0;
+    for (int y = 0; y < 64; ++y)
+      for (int x = 0; x < 64; ++x)
+        for (int ch = 0; ch < 3; ++ch) {
+          double mine = std::lround(std::min(1.0f, std::max(0.0f, res.color.at(x, y, ch))) * 255.0f) / 255.0;
+          double d = std::fabs(mine - golden.at(x, y, ch));
+          total += d;
+          worst = std::max(worst, d);
+        }
+    double mean = total / (64 * 64 * 3);
+    INFO("mean difference " << mean << ", largest " << worst);
+    CHECK(mean < 1.0 / 255.0);
+    CHECK(worst < 0.25);
+  }
+}
+
+TEST_CASE("images written and read back through OpenImageIO", "[render][image]") {
+  Image rgb(37, 21, 3);
+  for (std::size_t i = 0; i < rgb.pixels.size(); ++i) rgb.pixels[i] = static_cast<float>(i % 256) / 255.0f;
+  std::string png = temp_dir() + "/rgb.png";
+  write_image(png, rgb);
+  Image back = read_image(png);
+  REQUIRE(back.width == 37);
+  REQUIRE(back.height == 21);
+  REQUIRE(back.channels == 3);
+  for (std::size_t i = 0; i < rgb.pixels.size(); ++i) REQUIRE(back.pixels[i] == Approx(rgb.pixels[i]).margin(1e-6));
+
+  Image data(5, 3, 1);
+  for (std::size_t i = 0; i < data.pixels.size(); ++i) data.pixels[i] = 1.5f * static_cast<float>(i) - 4.25f;
+  data.pixels[7] = NAN;
+  std::string exr = temp_dir() + "/data.EXR";
+  write_image(exr, data);
+  Image f = read_image(exr);
+  REQUIRE(f.channels == 1);
+  REQUIRE(f.width == 5);
+  for (std::size_t i = 0; i < data.pixels.size(); ++i) {
+    if (i == 7) CHECK(std::isnan(f.pixels[i]));
+    else CHECK(f.pixels[i] == data.pixels[i]);
+  }
+
+  // A rendered frame: the sizes come out as asked, the error view in its own colours.
+  Volume v = signal_volume("ml", "bcc1", 16);
+  Renderer r(context(), table_of("bcc1"), v);
+  RenderOptions o = analytic_options("ml", 24);
+  o.height = 16;
+  RenderResult res = r.render(default_camera(), o);
+  write_image(temp_dir() + "/frame.png", angular_error_view(res.error));
+  Image frame = read_image(temp_dir() + "/frame.png");
+  CHECK(frame.width == 24);
+  CHECK(frame.height == 16);
+  CHECK(frame.at(0, 0, 2) == Approx(std::lround(0.42f * 255) / 255.0).margin(1e-6));  // a miss: background blue
+
+  CHECK_THROWS_WITH(write_image(temp_dir() + "/x.jpg", rgb), Catch::Contains("unknown extension '.jpg'"));
+  CHECK_THROWS_WITH(write_image(temp_dir() + "/no/such/dir/x.png", rgb), Catch::Contains("cannot write image"));
+  CHECK_THROWS_WITH(write_image(temp_dir() + "/empty.png", Image()), Catch::Contains("empty"));
+  CHECK_THROWS_WITH(read_image(temp_dir() + "/missing.png"), Catch::Contains("cannot read image"));
+  // Nothing but the finished files is left behind (no temporary files).
+  std::string listing = temp_dir() + "/listing.txt";
+  REQUIRE(std::system(("ls -A " + temp_dir() + " > " + listing).c_str()) == 0);
+  std::ifstream in(listing);
+  std::string name;
+  while (in >> name) CHECK(name.find(".tmp") == std::string::npos);
+}
+
+TEST_CASE("bad cameras, options and transfer functions fail clearly", "[render]") {
+  CHECK_THROWS_WITH(Camera::orbit(0, 95, 5), Catch::Contains("elevation"));
+  CHECK_THROWS_WITH(Camera::orbit(0, 10, -1), Catch::Contains("distance"));
+  Camera c;
+  c.position = c.look_at;
+  CHECK_THROWS_WITH(c.validate(), Catch::Contains("coincide"));
+  c = Camera();
+  c.up = {0.0, 0.0, 2.0};  // parallel to the view from (0, 0, 6) to the origin
+  CHECK_THROWS_WITH(c.validate(), Catch::Contains("parallel"));
+  c = Camera();
+  c.fov_deg = 180;
+  CHECK_THROWS_WITH(c.validate(), Catch::Contains("field of view"));
+
+  RenderOptions o;
+  o.width = 0;
+  CHECK_THROWS_WITH(o.validate(), Catch::Contains("image size 0x512"));
+  o = RenderOptions();
+  o.step = 0;
+  CHECK_THROWS_WITH(o.validate(), Catch::Contains("ray step"));
+  o = RenderOptions();
+  o.mode = RenderMode::dvr;
+  CHECK_THROWS_WITH(o.validate(), Catch::Contains("no control points"));
+  CHECK_THROWS_WITH(parse_render_mode("mip"), Catch::Contains("unknown render mode 'mip'"));
+
+  CHECK_THROWS_WITH(TransferFunction::parse("0 1 1 1\n", "tf"), Catch::Contains("line 1: expected 5 numbers"));
+  CHECK_THROWS_WITH(TransferFunction::parse("0 1 1 1 0\n1 1 x 1 0\n", "tf"), Catch::Contains("line 2: 'x' is not a number"));
+  CHECK_THROWS_WITH(TransferFunction::parse("1 1 1 1 0\n0 1 1 1 0\n", "tf"), Catch::Contains("does not increase"));
+  CHECK_THROWS_WITH(TransferFunction::parse("0 1 1 1 1.5\n", "tf"), Catch::Contains("opacity 1.5"));
+  CHECK_THROWS_WITH(TransferFunction::parse("{\"points\": [[0, 1, 1]]}", "tf"), Catch::Contains("point 1"));
+  CHECK_THROWS_WITH(TransferFunction::parse("[{\"value\": 0}]", "tf"), Catch::Contains("point 1"));
+  CHECK_THROWS_WITH(TransferFunction::parse("{\"points\": [", "tf"), Catch::Contains("not valid JSON"));
+  CHECK_THROWS_WITH(TransferFunction::read("/nonexistent/tf.txt"), Catch::Contains("cannot open"));
+
+  TransferFunction j = TransferFunction::parse(
+      "{\"points\": [{\"value\": 0, \"color\": [1, 0, 0], \"opacity\": 0}, {\"value\": 2, \"color\": [0, 0, 1], "
+      "\"opacity\": 0.5}]}",
+      "tf");
+  auto mid = j.at(1.0);
+  CHECK(mid[0] == Approx(0.5));
+  CHECK(mid[2] == Approx(0.5));
+  CHECK(mid[3] == Approx(0.25));
+  CHECK(j.at(-5)[3] == 0.0);
+  CHECK(j.at(5)[3] == 0.5);
+
+  Volume cc = signal_volume("ml", "cc1", 8);
+  CHECK_THROWS_WITH(Renderer(context(), table_of("bcc1"), cc), Catch::Contains("but the volume is cc"));
+}
+
+TEST_CASE("error statistics over the hit pixels", "[render]") {
+  Image a(4, 1, 1);
+  a.pixels = {1.0f, NAN, 3.0f, 8.0f};
+  ErrorStatistics s = error_statistics(a);
+  CHECK(s.hits == 3);
+  CHECK(s.mean_deg == Approx(4.0));
+  CHECK(s.p95_deg == Approx(8.0));  // rank ⌈0.95·3⌉ = 3 of 1, 3, 8
+}
+
+TEST_CASE("contact sheets: panels in rows, a label under each", "[render][image]") {
+  Image red(40, 30, 3), blue(40, 30, 3);
+  for (int y = 0; y < 30; ++y)
+    for (int x = 0; x < 40; ++x) {
+      red.at(x, y, 0) = 1.0f;
+      blue.at(x, y, 2) = 1.0f;
+    }
+  SheetOptions o;
+  o.columns = 2;
+  o.gap = 4;
+  o.label_height = 20;
+  o.font_size = 12;
+  Image sheet = contact_sheet({{red, "bcc1 32^3x2"}, {blue, "b"}, {red, "c"}}, o);
+  REQUIRE(sheet.width == 4 + 2 * (40 + 4));
+  REQUIRE(sheet.height == 4 + 2 * (30 + 20 + 4));
+  // Panels where the layout puts them; the third on the second row, first column.
+  CHECK(sheet.at(4 + 20, 4 + 15, 0) == 1.0f);
+  CHECK(sheet.at(4 + 44 + 20, 4 + 15, 2) == 1.0f);
+  CHECK(sheet.at(4 + 20, 4 + 54 + 15, 0) == 1.0f);
+  // Some text was drawn in the first label strip (dark pixels on the white background).
+  float darkest = 1.0f;
+  for (int y = 4 + 30; y < 4 + 30 + 20; ++y)
+    for (int x = 4; x < 4 + 40; ++x) darkest = std::min(darkest, sheet.at(x, y, 1));
+  CHECK(darkest < 0.5f);
+  CHECK_THROWS_WITH(contact_sheet({}), Catch::Contains("at least one panel"));
+  SheetOptions bad = o;
+  bad.font = "/nonexistent/font.ttf";
+  CHECK_THROWS_WITH(contact_sheet({{red, "x"}}, bad), Catch::Contains("/nonexistent/font.ttf"));
+}
