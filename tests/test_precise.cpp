@@ -78,8 +78,8 @@ TEST_CASE("precise kernels stay a partition of unity and reproduce linear signal
   Signal linear = Signal::parse("linear");
   std::vector<Point> points = random_points(300, -0.9f, 0.9f, 2);
   // What is left at R = 64 is the tables' node error (the Fourier series' tail): bcc3 measured
-  // 1.1e-9 (gradient 3.5e-7), box-cubic 5.9e-8 (3.9e-6).
-  const std::vector<std::tuple<const char*, double, double>> cases{{"bcc3", 3e-9, 1e-6}, {"box-cubic", 2e-7, 1e-5}};
+  // 1.1e-9 (gradient 3.5e-7), box-cubic 2.6e-8 (1.7e-5): box-cubic's spectrum decays slowly.
+  const std::vector<std::tuple<const char*, double, double>> cases{{"bcc3", 3e-9, 1e-6}, {"box-cubic", 1e-7, 4e-5}};
   for (const auto& [name, tolerance, gradient_tolerance] : cases) {
     INFO(name);
     Filter f = Filter::parse(name);

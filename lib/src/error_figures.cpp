@@ -177,14 +177,16 @@ std::vector<ErrorFigures> measure_error_series(Context& context, const Signal& s
     Filter filter = Filter::parse(s.filter);
     if (progress) progress(++step, total, "tabulating " + filter.name());
     KernelTable table = tabulate(context, filter, table_options);
-    const ErrorFigures* previous = nullptr;
+    const std::size_t first = rows.size();  // an index: push_back may move the rows
     for (int n : s.resolutions) {
       if (progress) progress(++step, total, filter.name() + " at " + std::to_string(n));
-      rows.push_back(measure_error(context, signal, table, n, options));
-      ErrorFigures& row = rows.back();
-      if (previous && previous->resolution < n && row.rms > 0.0)
-        row.order = std::log(previous->rms / row.rms) / std::log(static_cast<double>(n) / previous->resolution);
-      previous = &rows.back();
+      ErrorFigures row = measure_error(context, signal, table, n, options);
+      if (rows.size() > first) {
+        const ErrorFigures& previous = rows.back();
+        if (previous.resolution < n && row.rms > 0.0)
+          row.order = std::log(previous.rms / row.rms) / std::log(static_cast<double>(n) / previous.resolution);
+      }
+      rows.push_back(std::move(row));
     }
   }
   return rows;
