@@ -28,11 +28,13 @@ std::vector<std::string> selectors(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  Report report;
+  std::string out;
+  Options o;
+  int status = 0;
   try {
     if (argc == 4 && std::strcmp(argv[1], "--startup-probe") == 0) return startup_probe(argv[2], std::stoi(argv[3]));
-    Options o = parse_options(argc, argv);
-    Report report;
-    std::string out;
+    o = parse_options(argc, argv);
     for (const std::string& selector : selectors(o)) {
       Context context(selector);
       const DeviceInfo& info = context.device();
@@ -47,15 +49,20 @@ int main(int argc, char** argv) {
       out += "## " + info.device + " (" + info.platform + ", " + std::to_string(info.compute_units) +
              " compute units)\n\n" + report.markdown(info.device) + "\n";
     }
-    std::fputs(out.c_str(), stdout);
-    if (!o.json.empty()) {
-      std::ofstream f(o.json);
-      f << report.json();
-      if (!f) throw Error("cannot write " + o.json);
-    }
-    return 0;
   } catch (const std::exception& e) {
+    // The rows measured so far are still printed and written: a long run is not lost to a late failure.
     std::fprintf(stderr, "bccspline-bench: %s\n", e.what());
-    return 1;
+    if (out.empty() && !report.rows().empty()) out = report.markdown(report.rows().front().device);
+    status = 1;
   }
+  std::fputs(out.c_str(), stdout);
+  if (!o.json.empty()) {
+    std::ofstream f(o.json);
+    f << report.json();
+    if (!f) {
+      std::fprintf(stderr, "bccspline-bench: cannot write %s\n", o.json.c_str());
+      status = 1;
+    }
+  }
+  return status;
 }

@@ -28,7 +28,9 @@ fs::path fresh_directory(const std::string& stem) {
 
 // Wall seconds of this program run as a startup probe with the given environment additions.
 double timed_probe(const std::string& selector, int resolution, const std::vector<std::string>& environment) {
-  std::string self = fs::read_symlink("/proc/self/exe").string();
+  // /proc/self/exe rather than its target, which stops existing if the program is rebuilt
+  // while it runs.
+  const std::string self = "/proc/self/exe";
   std::string res = std::to_string(resolution);
   auto start = std::chrono::steady_clock::now();
   pid_t pid = fork();
