@@ -57,7 +57,7 @@ class Figures {
         Filter filter = Filter::parse(f);
         std::string res = std::to_string(n) + (filter.lattice() == Lattice::bcc ? "^3x2" : "^3");
         progress_.step(name + ": " + f + " at " + res);
-        Volume v = sample_signal(context_, Signal::parse("ml"), signal_grid(filter, n));
+        Volume v = sample_coefficients(context_, Signal::parse("ml"), table(f), n, error_options_.prefilter);
         Renderer renderer(context_, table(f), v);
         RenderOptions o;
         o.width = o.height = size_;
@@ -118,7 +118,10 @@ class Figures {
     std::vector<Panel> panels;
     for (const char* f : {"bcc1", "box-linear", "bcc3", "box-cubic"}) {
       progress_.step(std::string("figure6: ") + f);
-      Renderer renderer(context_, table(f), bcc);
+      Volume coefficients = error_options_.prefilter == Prefilter::none
+                                ? bcc
+                                : prefilter(context_, bcc, table(f), error_options_.prefilter);
+      Renderer renderer(context_, table(f), coefficients);
       RenderOptions o;
       o.width = o.height = size_;
       o.iso_value = iso;
@@ -156,12 +159,12 @@ class Figures {
 
 }  // namespace
 
-// bccspline figures -o DIR [--size N] [--table-size N] [--points P] [--brain-iso V] [--no-brain]
+// bccspline figures -o DIR [--size N] [--table-size N] [--points P] [--prefilter P] [--brain-iso V] [--no-brain]
 //   [--device SEL]
 int run_figures(const std::vector<std::string>& raw_args) {
   std::vector<std::string> args;
   for (const std::string& t : raw_args) args.push_back(t == "-o" ? "--output" : t);
-  Arguments a(args, {"output", "size", "table-size", "device", "brain-iso", "points"}, {"quiet", "no-brain"});
+  Arguments a(args, {"output", "size", "table-size", "device", "brain-iso", "points", "prefilter"}, {"quiet", "no-brain"});
   if (!a.positional().empty()) throw Error("figures takes no positional arguments, got '" + a.positional()[0] + "'");
   if (!a.has("output")) throw Error("figures needs -o DIR");
   int size = a.get_int("size", 512);
@@ -173,6 +176,8 @@ int run_figures(const std::vector<std::string>& raw_args) {
   if (points < 1000 || points > 100000000)
     throw Error("--points " + std::to_string(points) + " is out of range (1000 … 100000000)");
   error.points = static_cast<std::size_t>(points);
+  // One prefilter for the whole set: the renders and the error table use the same coefficients.
+  error.prefilter = parse_prefilter(a.get("prefilter", "none"));
   double brain_iso = 70.0;
   if (a.has("brain-iso")) {
     char* end = nullptr;

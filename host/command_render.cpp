@@ -15,13 +15,14 @@ namespace bccspline::cli {
 // bccspline render (--signal S --resolution N | --volume FILE) --filter F [--mode iso|dvr]
 //   [--iso V] [--size W[xH]] [--step S] [--transfer FILE] [camera options] -o IMAGE
 //   [--error-image IMAGE] [--depth-image IMAGE.exr] [--table-size N] [--no-skipping]
-//   [--device SEL | --devices all]
+//   [--prefilter none|interp|quasi] [--device SEL | --devices all]
 int run_render(const std::vector<std::string>& raw_args) {
   // "-o FILE" is the short form of --output.
   std::vector<std::string> args;
   for (const std::string& t : raw_args) args.push_back(t == "-o" ? "--output" : t);
   std::set<std::string> values{"signal", "resolution", "volume", "filter", "mode", "iso", "size", "step",
-                               "transfer", "output", "error-image", "depth-image", "table-size", "device", "devices"};
+                               "transfer", "output", "error-image", "depth-image", "table-size", "device", "devices",
+                               "prefilter"};
   for (const std::string& o : camera_value_options()) values.insert(o);
   for (const std::string& o : volume_value_options()) values.insert(o);
   Arguments a(args, values, {"quiet", "no-skipping"});
@@ -61,6 +62,7 @@ int run_render(const std::vector<std::string>& raw_args) {
     throw Error("--devices expects 'all', got '" + a.get("devices", "") + "'");
   if (a.has("devices") && a.has("device")) throw Error("--device and --devices all exclude each other");
   Camera camera = camera_from(a);
+  Prefilter prefilter_kind = parse_prefilter(a.get("prefilter", "none"));
 
   std::optional<Signal> signal;
   int resolution = 0;
@@ -98,8 +100,8 @@ int run_render(const std::vector<std::string>& raw_args) {
     progress.step("opening every OpenCL device");
     TiledRenderer tiled = TiledRenderer::all_devices(filter, table_options);
     progress.step("sampling and uploading the volume");
-    if (analytic) tiled.load_signal(*signal, resolution);
-    else tiled.load_volume(volume);
+    if (analytic) tiled.load_signal(*signal, resolution, prefilter_kind);
+    else tiled.load_volume(volume, prefilter_kind);
     progress.step("rendering on " + std::to_string(tiled.devices()) + " devices");
     result = tiled.render(camera, options);
     frame_seconds = result.seconds;
@@ -108,7 +110,11 @@ int run_render(const std::vector<std::string>& raw_args) {
     Context context(a.get("device", ""));
     progress.step("tabulating " + filter.name());
     KernelTable table = tabulate(context, filter, table_options);
-    if (analytic) volume = sample_signal(context, *signal, signal_grid(filter, resolution));
+    if (analytic) {
+      volume = sample_coefficients(context, *signal, table, resolution, prefilter_kind);
+    } else if (prefilter_kind != Prefilter::none) {
+      volume = prefilter(context, volume, table, prefilter_kind);
+    }
     progress.step("building the ray caster");
     Renderer renderer(context, table, volume);
     progress.step("rendering");

@@ -139,10 +139,6 @@ add_test(NAME cli.fails.downsample_bcc_input
   COMMAND ${fails} "needs a CC volume" ${cli} downsample ${colin_bcc} --to bcc -o out.nrrd)
 set_tests_properties(cli.fails.downsample_bcc_input PROPERTIES FIXTURES_REQUIRED colin_bcc)
 
-# Every add_test of this folder above: no user table cache (see catch_discover_tests).
-get_property(_cli_tests DIRECTORY PROPERTY TESTS)
-set_property(TEST ${_cli_tests} APPEND PROPERTY ENVIRONMENT "${BCCSPLINE_TEST_ENVIRONMENT}")
-add_subdirectory(install)
 
 # bccspline render: images of the requested size and format, and clear failures.
 set(render_out ${CMAKE_CURRENT_BINARY_DIR}/render)
@@ -155,6 +151,13 @@ set_tests_properties(cli.render.iso PROPERTIES
 add_test(NAME cli.render.dvr_devices_all COMMAND ${cli} render --signal gauss --resolution 16 --filter bcc1 --size 32
          --mode dvr --transfer ${CMAKE_CURRENT_SOURCE_DIR}/data/golden_dvr.tf --devices all --quiet -o ${render_out}/gauss.exr)
 set_tests_properties(cli.render.dvr_devices_all PROPERTIES PASS_REGULAR_EXPRESSION "32x32 dvr bcc1, gauss 16\\^3x2.*devices")
+# Interpolating prefilter on the way into the ray caster, on one device and on all of them.
+add_test(NAME cli.render.prefilter COMMAND ${cli} render --signal ml --resolution 16 --filter bcc3 --size 32
+         --prefilter interp --quiet -o ${render_out}/prefiltered.png)
+set_tests_properties(cli.render.prefilter PROPERTIES PASS_REGULAR_EXPRESSION "32x32 isosurface bcc3, ml 16\\^3x2")
+add_test(NAME cli.render.prefilter_devices_all COMMAND ${cli} render --signal ml --resolution 16 --filter bcc3 --size 32
+         --prefilter quasi --devices all --quiet -o ${render_out}/prefiltered_all.png)
+set_tests_properties(cli.render.prefilter_devices_all PROPERTIES PASS_REGULAR_EXPRESSION "32x32 isosurface bcc3, ml 16\\^3x2.*devices")
 set(tf_dir ${CMAKE_CURRENT_SOURCE_DIR}/data)
 foreach(case
     "no_source|render needs either --signal S --resolution N or --volume FILE|--filter bcc1 -o x.png"
@@ -178,6 +181,7 @@ foreach(case
     "tf_without_dvr|--transfer applies to --mode dvr only|--signal ml --resolution 16 --filter bcc1 --transfer ${tf_dir}/golden_dvr.tf -o x.png"
     "error_image_dvr|--error-image needs --mode iso|--signal ml --resolution 16 --filter bcc1 --mode dvr -o x.png --error-image e.png"
     "devices|--devices expects 'all', got 'gpu'|--signal ml --resolution 16 --filter bcc1 --devices gpu -o x.png"
+    "prefilter|unknown prefilter 'spline'|--signal ml --resolution 16 --filter bcc3 --prefilter spline -o x.png"
     "volume_iso|--volume in --mode iso needs --iso V|--volume /usr/share/mricron/templates/ch2.nii.gz --filter cc1 -o x.png"
     "volume_lattice|bccspline downsample puts CC data on a BCC lattice|--volume /usr/share/mricron/templates/ch2.nii.gz --filter bcc1 --iso 50 -o x.png")
   string(REPLACE "|" ";" parts "${case}")
@@ -195,3 +199,9 @@ set_tests_properties(cli.figures.small PROPERTIES
   PASS_REGULAR_EXPRESSION "figure4.png, figure5.png, figure_cc.png, table.md, table.json \\(")
 add_test(NAME cli.render.fails.figures_no_output COMMAND ${fails} "figures needs -o DIR" ${cli} figures --size 64)
 add_test(NAME cli.render.fails.figures_size COMMAND ${fails} "--size 8 is out of range" ${cli} figures -o x --size 8)
+add_test(NAME cli.render.fails.figures_prefilter COMMAND ${fails} "unknown prefilter 'best'" ${cli} figures -o x --prefilter best)
+
+# Every add_test of this folder above: no user table cache (see catch_discover_tests).
+get_property(_cli_tests DIRECTORY PROPERTY TESTS)
+set_property(TEST ${_cli_tests} APPEND PROPERTY ENVIRONMENT "${BCCSPLINE_TEST_ENVIRONMENT}")
+add_subdirectory(install)

@@ -52,15 +52,21 @@ TiledRenderer& TiledRenderer::operator=(TiledRenderer&&) noexcept = default;
 int TiledRenderer::devices() const { return static_cast<int>(impl_->devices.size()); }
 const std::vector<int>& TiledRenderer::rows_rendered() const { return impl_->rows; }
 
-void TiledRenderer::load_signal(const Signal& signal, int resolution) {
+void TiledRenderer::load_signal(const Signal& signal, int resolution, Prefilter prefilter_kind) {
   for (auto& d : impl_->devices) {
-    Volume v = sample_signal(*d.context, signal, signal_grid(d.table->filter, resolution));
+    Volume v = sample_coefficients(*d.context, signal, *d.table, resolution, prefilter_kind);
     d.renderer.emplace(*d.context, *d.table, v);
   }
 }
 
-void TiledRenderer::load_volume(const Volume& volume) {
-  for (auto& d : impl_->devices) d.renderer.emplace(*d.context, *d.table, volume);
+void TiledRenderer::load_volume(const Volume& volume, Prefilter prefilter_kind) {
+  for (auto& d : impl_->devices) {
+    if (prefilter_kind == Prefilter::none) {
+      d.renderer.emplace(*d.context, *d.table, volume);
+    } else {
+      d.renderer.emplace(*d.context, *d.table, prefilter(*d.context, volume, *d.table, prefilter_kind));
+    }
+  }
 }
 
 RenderResult TiledRenderer::render(const Camera& camera, const RenderOptions& options) {

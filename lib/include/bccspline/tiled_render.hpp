@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "bccspline/prefilter.hpp"
 #include "bccspline/render.hpp"
 
 namespace bccspline {
@@ -23,10 +24,11 @@ class TiledRenderer {
   TiledRenderer(TiledRenderer&&) noexcept;
   TiledRenderer& operator=(TiledRenderer&&) noexcept;
 
-  // The data to render: an analytic signal sampled on every device (signal_grid of the filter at
-  // `resolution`), or a volume uploaded to every device.
-  void load_signal(const Signal& signal, int resolution);
-  void load_volume(const Volume& volume);
+  // The data to render: an analytic signal sampled on every device (sample_coefficients of the
+  // filter at `resolution`), or a volume uploaded to every device, either prefiltered on each
+  // device (prefilter.hpp) unless `prefilter` is none.
+  void load_signal(const Signal& signal, int resolution, Prefilter prefilter = Prefilter::none);
+  void load_volume(const Volume& volume, Prefilter prefilter = Prefilter::none);
 
   // Renders the whole frame; `seconds` is the wall time of the frame.
   RenderResult render(const Camera& camera, const RenderOptions& options);
