@@ -7,7 +7,6 @@
 #include "bccspline/table.hpp"
 #include "bccspline/volume_io.hpp"
 #include "suites.hpp"
-#include "timing.hpp"
 #include "workloads.hpp"
 
 namespace bccspline::bench {
@@ -16,12 +15,14 @@ namespace {
 // The brain of TOOLCHAIN-NOTES.md (Debian's mricron-data): Colin27, 181×217×181 at 1 mm.
 const char* const brain_path = "/usr/share/mricron/templates/ch2.nii.gz";
 
-// Median device seconds of one frame (the first frame, which builds the programs, untimed).
-double frame_seconds(Renderer& renderer, const Camera& camera, const RenderOptions& options, int repeats) {
-  renderer.render(camera, options);
-  std::vector<double> t;
-  for (int i = 0; i < repeats; ++i) t.push_back(renderer.render(camera, options).seconds);
-  return median(t);
+// Device seconds of one frame. A small frame first builds the programs; the full frame is timed
+// once only, since a DVR frame of the brain takes tens of seconds on a CPU device and the
+// whole run has to stay within minutes.
+double frame_seconds(Renderer& renderer, const Camera& camera, const RenderOptions& options) {
+  RenderOptions small = options;
+  small.width = small.height = 16;
+  renderer.render(camera, small);
+  return renderer.render(camera, options).seconds;
 }
 
 Camera view_of(const Volume& v) {
@@ -53,7 +54,7 @@ void render_rows(Run& run) {
     RenderOptions options;
     options.width = options.height = side;
     options.mode = RenderMode::isosurface;
-    double s = frame_seconds(renderer, Camera::orbit(30.0, 35.0, 5.0), options, o.repeats);
+    double s = frame_seconds(renderer, Camera::orbit(30.0, 35.0, 5.0), options);
     run.report.add({row, run.device, s, "s", std::nullopt, std::nullopt, {},
                     std::to_string(side) + "^2 frame, ML, iso 0.5, step h/2, device time"});
   }
@@ -78,7 +79,7 @@ void render_rows(Run& run) {
     options.width = options.height = side;
     options.mode = RenderMode::dvr;
     options.transfer = TransferFunction::ramp(*lo + 0.3 * (*hi - *lo), *hi);
-    double s = frame_seconds(renderer, view_of(v), options, o.repeats);
+    double s = frame_seconds(renderer, view_of(v), options);
     std::string dims = std::to_string(v.dims[0]) + "x" + std::to_string(v.dims[1]) + "x" + std::to_string(v.dims[2]) +
                        (f.lattice() == Lattice::bcc ? "x2" : "");
     run.report.add({row, run.device, s, "s", std::nullopt, std::nullopt, {},

@@ -4,7 +4,7 @@
 #   (b) each volume reader's libFuzzer target for a bounded time (build-fuzz/, clang,
 #       BCCSPLINE_FUZZ=ON), failing on any crash, leak or sanitizer report.
 # Arguments go to the first ctest run. BCCSPLINE_SKIP_HARDENING=1 stops after it;
-# BCCSPLINE_FUZZ_SECONDS (default 45) is each fuzzer's time.
+# BCCSPLINE_FUZZ_SECONDS (default 60) is each fuzzer's time; the three run side by side.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 jobs=$(nproc)
@@ -42,20 +42,33 @@ stage "fuzz build (build-fuzz/, clang, BCCSPLINE_FUZZ=ON)"
 cmake -S "$root" -B "$root/build-fuzz" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DBCCSPLINE_FUZZ=ON -DBCCSPLINE_BUILD_TESTS=OFF -DBCCSPLINE_BUILD_TOOLS=OFF -DBCCSPLINE_BUILD_BENCH=OFF >/dev/null
 cmake --build "$root/build-fuzz" -j"$jobs" --target fuzz_nifti fuzz_nrrd fuzz_raw
+# The three fuzzers run side by side (each is single-threaded), so the stage takes about one
+# fuzzing time in all; each log is shown only when its fuzzer fails.
+seconds="${BCCSPLINE_FUZZ_SECONDS:-60}"
+stage "fuzz_nifti, fuzz_nrrd, fuzz_raw side by side for $seconds s each"
+pids=()
 for name in nifti nrrd raw; do
-  stage "fuzz_$name for ${BCCSPLINE_FUZZ_SECONDS:-45} s"
   corpus="$root/build-fuzz/corpus/$name" artifacts="$root/build-fuzz/artifacts/$name/"
   mkdir -p "$corpus" "$artifacts"
   dict=()
   if [ -f "$root/fuzz/$name.dict" ]; then dict=(-dict="$root/fuzz/$name.dict"); fi
   # New inputs go to build-fuzz/corpus/ (kept between runs); the seeds in fuzz/corpus/ are only read.
-  if ! (cd "$root/build-fuzz" && "$root/build-fuzz/fuzz/fuzz_$name" "${dict[@]}" \
-      -max_total_time="${BCCSPLINE_FUZZ_SECONDS:-45}" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
-      -artifact_prefix="$artifacts" "$corpus" "$root/fuzz/corpus/$name" >"$root/build-fuzz/fuzz_$name.log" 2>&1); then
-    tail -n 60 "$root/build-fuzz/fuzz_$name.log"
-    echo "fuzz_$name found a problem: the input is in $artifacts (full log: build-fuzz/fuzz_$name.log)" >&2
-    exit 1
-  fi
-  grep -E '^(Done|stat::number_of_executed_units)' "$root/build-fuzz/fuzz_$name.log" || true
+  (cd "$root/build-fuzz" && exec "$root/build-fuzz/fuzz/fuzz_$name" "${dict[@]}" \
+      -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+      -artifact_prefix="$artifacts" "$corpus" "$root/fuzz/corpus/$name" >"$root/build-fuzz/fuzz_$name.log" 2>&1) &
+  pids+=($!)
 done
+failed=0
+names=(nifti nrrd raw)
+for k in 0 1 2; do
+  name=${names[$k]}
+  if wait "${pids[$k]}"; then
+    echo "fuzz_$name: $(grep -E '^stat::number_of_executed_units' "$root/build-fuzz/fuzz_$name.log" || echo 'done')"
+  else
+    tail -n 60 "$root/build-fuzz/fuzz_$name.log"
+    echo "fuzz_$name found a problem: the input is in $root/build-fuzz/artifacts/$name/ (log: build-fuzz/fuzz_$name.log)" >&2
+    failed=1
+  fi
+done
+[ "$failed" = 0 ] || exit 1
 stage "done: all stages passed"

@@ -12,8 +12,12 @@ namespace bccspline {
 namespace {
 
 int text_width(const std::string& text, int font_size, const std::string& font) {
+  if (text.empty()) return 0;
   OIIO::ROI size = OIIO::ImageBufAlgo::text_size(text, font_size, font);
-  return size.defined() ? size.width() : 0;
+  // text_size returns inverted bounds (xbegin = INT_MAX, xend = INT_MIN) for text with no ink;
+  // ROI::width() would overflow on them.
+  if (!size.defined() || size.xend <= size.xbegin) return 0;
+  return size.width();
 }
 
 // The largest font size up to `wanted` at which every text fits into `width` pixels.
