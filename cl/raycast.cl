@@ -14,8 +14,11 @@
 // A skipped sample is given the block's sign without a lookup, and the march jumps to the last
 // sample inside the block; the samples are the same t_k as without skipping, so is the image.
 
-#define VOLUME_PARAMS __global const float *volume, int4 dims, __global const float *table, float inv_spacing, int half_res
-#define VOLUME_ARGS volume, dims, table, inv_spacing, half_res
+// The derivative table (derivative_table.hpp) is read only when the program is built with
+// -DANALYTIC_GRADIENT=1; otherwise the host passes any buffer and zeros.
+#define VOLUME_PARAMS __global const float *volume, int4 dims, __global const float *table, float inv_spacing, int half_res, \
+                      __global const float *derivative, float d_inv_spacing, int d_half_res, int d_plane_size
+#define VOLUME_ARGS volume, dims, table, inv_spacing, half_res, derivative, d_inv_spacing, d_half_res, d_plane_size
 
 inline float value_at(VOLUME_PARAMS, float3 u) {
   int visited;
@@ -23,13 +26,18 @@ inline float value_at(VOLUME_PARAMS, float3 u) {
 }
 
 // ∂f̃/∂u by central differences with offset ½ in lattice units (h/2, CONVENTIONS.md); the world
-// gradient is this divided by h (the quotient's denominator 2·(h/2)).
+// gradient is this divided by h (the quotient's denominator 2·(h/2)). With ANALYTIC_GRADIENT,
+// the exact ∂f̃/∂u = Σ_p f(p)∇φ(u − p) from the derivative table instead (same units).
 inline float3 gradient_at(VOLUME_PARAMS, float3 u) {
+#if ANALYTIC_GRADIENT
+  return reconstruct_gradient_at(volume, dims, u, derivative, d_inv_spacing, d_half_res, d_plane_size);
+#else
   float3 d;
   d.x = value_at(VOLUME_ARGS, u + (float3)(0.5f, 0.0f, 0.0f)) - value_at(VOLUME_ARGS, u - (float3)(0.5f, 0.0f, 0.0f));
   d.y = value_at(VOLUME_ARGS, u + (float3)(0.0f, 0.5f, 0.0f)) - value_at(VOLUME_ARGS, u - (float3)(0.0f, 0.5f, 0.0f));
   d.z = value_at(VOLUME_ARGS, u + (float3)(0.0f, 0.0f, 0.5f)) - value_at(VOLUME_ARGS, u - (float3)(0.0f, 0.0f, 0.5f));
   return d;
+#endif
 }
 
 // Work-items walk the image in 8×8 tiles, so a work-group's rays are neighbours in both

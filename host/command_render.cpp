@@ -15,14 +15,14 @@ namespace bccspline::cli {
 // bccspline render (--signal S --resolution N | --volume FILE) --filter F [--mode iso|dvr]
 //   [--iso V] [--size W[xH]] [--step S] [--transfer FILE] [camera options] -o IMAGE
 //   [--error-image IMAGE] [--depth-image IMAGE.exr] [--table-size N] [--no-skipping]
-//   [--prefilter none|interp|quasi] [--device SEL | --devices all]
+//   [--prefilter none|interp|quasi] [--gradient central|analytic] [--device SEL | --devices all]
 int run_render(const std::vector<std::string>& raw_args) {
   // "-o FILE" is the short form of --output.
   std::vector<std::string> args;
   for (const std::string& t : raw_args) args.push_back(t == "-o" ? "--output" : t);
   std::set<std::string> values{"signal", "resolution", "volume", "filter", "mode", "iso", "size", "step",
                                "transfer", "output", "error-image", "depth-image", "table-size", "device", "devices",
-                               "prefilter"};
+                               "prefilter", "gradient"};
   for (const std::string& o : camera_value_options()) values.insert(o);
   for (const std::string& o : volume_value_options()) values.insert(o);
   Arguments a(args, values, {"quiet", "no-skipping"});
@@ -52,6 +52,13 @@ int run_render(const std::vector<std::string>& raw_args) {
   if (a.has("step")) options.step = parse_number(a.get("step", ""), "--step");
   if (a.has("iso")) options.iso_value = parse_number(a.get("iso", ""), "--iso");
   options.empty_space_skipping = !a.has("no-skipping");
+  std::string gradient = a.get("gradient", "central");
+  if (gradient != "central" && gradient != "analytic")
+    throw Error("--gradient expects central or analytic, got '" + gradient + "'");
+  options.analytic_gradient = gradient == "analytic";
+  if (options.analytic_gradient && filter.piecewise_constant())
+    throw Error("--gradient analytic needs a derivative table, and " + filter.name() +
+                " (an indicator) has none: use central differences");
   if (a.has("transfer")) {
     if (options.mode != RenderMode::dvr) throw Error("--transfer applies to --mode dvr only");
     options.transfer = TransferFunction::read(a.get("transfer", ""));

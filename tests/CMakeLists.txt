@@ -151,6 +151,11 @@ set_tests_properties(cli.render.iso PROPERTIES
 add_test(NAME cli.render.dvr_devices_all COMMAND ${cli} render --signal gauss --resolution 16 --filter bcc1 --size 32
          --mode dvr --transfer ${CMAKE_CURRENT_SOURCE_DIR}/data/golden_dvr.tf --devices all --quiet -o ${render_out}/gauss.exr)
 set_tests_properties(cli.render.dvr_devices_all PROPERTIES PASS_REGULAR_EXPRESSION "32x32 dvr bcc1, gauss 16\\^3x2.*devices")
+# Analytic gradients from the derivative table: exact for a linear signal, so the error image is black.
+add_test(NAME cli.render.analytic_gradient COMMAND ${cli} render --signal linear --resolution 8 --filter bcc3 --size 32
+         --gradient analytic --quiet -o ${render_out}/analytic.png)
+set_tests_properties(cli.render.analytic_gradient PROPERTIES
+  PASS_REGULAR_EXPRESSION "isosurface bcc3, linear 8\\^3x2, [0-9.]+ s, [1-9][0-9]* hits, angular error mean 0\\.0[0-9]* deg, p95 0\\.0")
 # Interpolating prefilter on the way into the ray caster, on one device and on all of them.
 add_test(NAME cli.render.prefilter COMMAND ${cli} render --signal ml --resolution 16 --filter bcc3 --size 32
          --prefilter interp --quiet -o ${render_out}/prefiltered.png)
@@ -182,6 +187,8 @@ foreach(case
     "error_image_dvr|--error-image needs --mode iso|--signal ml --resolution 16 --filter bcc1 --mode dvr -o x.png --error-image e.png"
     "devices|--devices expects 'all', got 'gpu'|--signal ml --resolution 16 --filter bcc1 --devices gpu -o x.png"
     "prefilter|unknown prefilter 'spline'|--signal ml --resolution 16 --filter bcc3 --prefilter spline -o x.png"
+    "gradient|--gradient expects central or analytic, got 'exact'|--signal ml --resolution 16 --filter bcc3 --gradient exact -o x.png"
+    "gradient_indicator|bcc0 .an indicator. has none|--signal ml --resolution 16 --filter bcc0 --gradient analytic -o x.png"
     "volume_iso|--volume in --mode iso needs --iso V|--volume /usr/share/mricron/templates/ch2.nii.gz --filter cc1 -o x.png"
     "volume_lattice|bccspline downsample puts CC data on a BCC lattice|--volume /usr/share/mricron/templates/ch2.nii.gz --filter bcc1 --iso 50 -o x.png")
   string(REPLACE "|" ";" parts "${case}")

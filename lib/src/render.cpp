@@ -1,10 +1,14 @@
 #include "bccspline/render.hpp"
 
+#include "bccspline/derivative_table.hpp"
+#include "gradient_program.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 
 #include "bccspline/context.hpp"
 #include "bccspline/error.hpp"
@@ -100,8 +104,24 @@ Image angular_error_view(const Image& angles, double white_deg, const std::array
 
 struct Renderer::Impl {
   explicit Impl(const Filter& f) : filter(f) {}
+  Context* context = nullptr;
   Context::Impl* cl = nullptr;
   Filter filter;
+  int table_resolution = 0;
+  // The derivative table, tabulated on the first frame that asks for analytic gradients.
+  std::optional<cl::Buffer> derivative;
+  float d_inv_spacing = 0.0f;
+  int d_half_res = 0, d_plane_size = 0;
+
+  void ensure_derivative() {
+    if (derivative) return;
+    DerivativeTable d = tabulate_derivative(*context, filter, {table_resolution, TableMethod::automatic});
+    derivative = cl->buffer(CL_MEM_READ_ONLY, d.values.size() * sizeof(float),
+                            "the derivative table of " + filter.name(), d.values.data());
+    d_inv_spacing = static_cast<float>(1.0 / d.layout.spacing());
+    d_half_res = d.layout.resolution() / 2;
+    d_plane_size = static_cast<int>(d.layout.plane_size());
+  }
   Volume volume;  // the samples are kept for the block ranges; the device holds its own copy
   std::string options;
   cl::Buffer samples;
@@ -144,7 +164,9 @@ Renderer::Renderer(Context& context, const KernelTable& table, const Volume& vol
     throw Error("filter " + table.filter.name() + " reconstructs " + to_string(table.filter.lattice()) +
                 " data, but the volume is " + to_string(volume.lattice));
   Impl& m = *impl_;
+  m.context = &context;
   m.cl = &context.impl();
+  m.table_resolution = table.layout.resolution();
   m.volume = volume;
   m.options = detail::filter_build_options(table.filter);
   m.samples = m.cl->buffer(CL_MEM_READ_ONLY, volume.samples.size() * sizeof(float), "the volume samples",
@@ -198,13 +220,21 @@ RenderResult Renderer::render_rows(const Camera& camera, const RenderOptions& o,
   cl::Buffer transfer;
 
   bool iso = o.mode == RenderMode::isosurface;
-  cl::Kernel k = m.cl->kernel("raycast.cl", kernels::raycast_cl, m.options, iso ? "raycast_iso" : "raycast_dvr");
+  if (o.analytic_gradient) m.ensure_derivative();
+  const std::string options = o.analytic_gradient
+                                  ? detail::gradient_build_options(m.filter) + " -DANALYTIC_GRADIENT=1"
+                                  : m.options + " -DANALYTIC_GRADIENT=0";
+  cl::Kernel k = m.cl->kernel("raycast.cl", kernels::raycast_cl, options, iso ? "raycast_iso" : "raycast_dvr");
   int a = 0;
   k.setArg(a++, m.samples);
   k.setArg(a++, m.dims);
   k.setArg(a++, m.table);
   k.setArg(a++, m.inv_spacing);
   k.setArg(a++, m.half_res);
+  k.setArg(a++, o.analytic_gradient ? *m.derivative : m.table);
+  k.setArg(a++, m.d_inv_spacing);
+  k.setArg(a++, m.d_half_res);
+  k.setArg(a++, m.d_plane_size);
   k.setArg(a++, m.origin_h);
   k.setArg(a++, blocks);
   k.setArg(a++, cl_int4{{m.ranges.blocks[0], m.ranges.blocks[1], m.ranges.blocks[2], m.ranges.size}});

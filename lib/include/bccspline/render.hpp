@@ -57,6 +57,10 @@ struct RenderOptions {
   // where the transfer function is transparent), judged from the samples under the filter's
   // support. The image is the same with and without it.
   bool empty_space_skipping = true;
+  // The normal (and the error image's ∇f̃) from the filter's derivative table (the exact
+  // gradient of f̃, derivative_table.hpp) instead of central differences with offset h/2.
+  // Not for the piecewise-constant filters.
+  bool analytic_gradient = false;
   Shading shading;
   std::array<float, 3> background{0.0f, 0.0f, 0.0f};
   TransferFunction transfer;  // DVR mode
