@@ -90,6 +90,8 @@ int run_filters(const std::vector<std::string>& args) {
   Arguments a(args, {"table-size", "device"}, {"quiet"});
   if (!a.positional().empty()) throw Error("filters takes no positional arguments");
   TableOptions options{a.get_int("table-size", 256), TableMethod::automatic};
+  // The report times the tabulation itself: a table read back from the disk cache would time the read.
+  options.use_cache = false;
   validate(options);
   Context context(a.get("device", ""));
   std::vector<Filter> filters = Filter::all();
