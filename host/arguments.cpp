@@ -79,4 +79,10 @@ std::array<float, 3> parse_point(const std::string& text) {
   return p;
 }
 
+int table_size(const Arguments& arguments) {
+  if (arguments.has("table") && arguments.has("table-size"))
+    throw Error("--table and --table-size name the same option; give one");
+  return arguments.has("table") ? arguments.get_int("table", 256) : arguments.get_int("table-size", 256);
+}
+
 }  // namespace bccspline::cli

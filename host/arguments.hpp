@@ -25,6 +25,10 @@ class Arguments {
   std::vector<std::string> positional_;
 };
 
+// The kernel table resolution of --table-size N (default 256). The commands whose --table is
+// not a flag (filters, kernel) also take --table N for it; giving both is an error.
+int table_size(const Arguments& arguments);
+
 // Parses "x,y,z" into three finite numbers; throws Error naming the bad text.
 std::array<float, 3> parse_point(const std::string& text);
 // Parses a whole integer; throws Error naming the option.

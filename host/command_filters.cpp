@@ -86,10 +86,11 @@ std::string bytes_text(std::size_t b) {
 }  // namespace
 
 // bccspline filters [--table-size N]: every filter with its table, its cost and its accuracy.
+// (--table N is accepted as the same option.)
 int run_filters(const std::vector<std::string>& args) {
-  Arguments a(args, {"table-size", "device"}, {"quiet"});
+  Arguments a(args, {"table-size", "table", "device"}, {"quiet"});
   if (!a.positional().empty()) throw Error("filters takes no positional arguments");
-  TableOptions options{a.get_int("table-size", 256), TableMethod::automatic};
+  TableOptions options{table_size(a), TableMethod::automatic};
   // The report times the tabulation itself: a table read back from the disk cache would time the read.
   options.use_cache = false;
   validate(options);

@@ -8,11 +8,11 @@ namespace bccspline::cli {
 
 // bccspline kernel --filter F [--table-size N] [--method automatic|exact|fft] x,y,z [x,y,z …]
 int run_kernel(const std::vector<std::string>& args) {
-  Arguments a(args, {"filter", "table-size", "method", "device"}, {"quiet"});
+  Arguments a(args, {"filter", "table-size", "table", "method", "device"}, {"quiet"});
   if (!a.has("filter")) throw Error("kernel needs --filter F");
   if (a.positional().empty()) throw Error("kernel needs at least one point x,y,z");
   Filter filter = Filter::parse(a.get("filter", ""));
-  TableOptions options{a.get_int("table-size", 256), parse_table_method(a.get("method", "automatic"))};
+  TableOptions options{table_size(a), parse_table_method(a.get("method", "automatic"))};
   resolve_table_method(filter, options);  // reject bad options before any OpenCL work
   std::vector<Point> points;
   for (const std::string& text : a.positional()) points.push_back(parse_point(text));

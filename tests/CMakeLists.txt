@@ -58,6 +58,9 @@ set_tests_properties(cli.devices PROPERTIES PASS_REGULAR_EXPRESSION "Portable Co
 add_test(NAME cli.version COMMAND ${cli} version)
 set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^bccspline ${PROJECT_VERSION}\n$")
 add_test(NAME cli.filters COMMAND ${cli} filters --table-size 32 --quiet)
+# --table N, the name the filter report was specified with, is the same option.
+add_test(NAME cli.filters.table_alias COMMAND ${cli} filters --table 32 --quiet)
+set_tests_properties(cli.filters.table_alias PROPERTIES PASS_REGULAR_EXPRESSION "\\| bcc3 \\| bcc \\| \\[−2, 2\\]³ \\| 64 \\| fft \\|")
 set_tests_properties(cli.filters PROPERTIES PASS_REGULAR_EXPRESSION "\\| box-cubic \\| bcc \\| \\[−2, 2\\]³ \\| 32 \\|")
 
 foreach(case
