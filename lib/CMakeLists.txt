@@ -3,6 +3,7 @@ add_library(bccspline
   src/derivative_layout.cpp
   src/error_figures.cpp
   src/fft_plan.cpp
+  src/fft_tabulation.cpp
   src/filter.cpp
   src/gradient_reconstruct.cpp
   src/reconstruct.cpp

@@ -10,7 +10,7 @@
 #include "bccspline/version.hpp"
 #include "context_impl.hpp"
 #include "filter_program.hpp"
-#include "packed_tiles.hpp"
+#include "fft_tabulation.hpp"
 #include "table_cache.hpp"
 #include "trilinear.hpp"
 
@@ -57,97 +57,21 @@ double KernelTable::lookup(const std::array<double, 3>& y) const {
   return detail::trilinear_lookup(layout, values, y);
 }
 
-namespace detail {
-
-// The truncated octahedron's tiling as the spectrum kernel reads it: the six generators, then
-// for each tile the signs σ_l of its centre Σ_{l∉B} σ_l g_l/2, its edge mask and its volume.
-std::vector<float> packed_tiles() {
-  const auto& g = truncated_octahedron::generators();
-  std::vector<float> packed;
-  for (const auto& v : g)
-    for (double c : v) packed.push_back(static_cast<float>(c));
-  auto same = [](const truncated_octahedron::Vec3& a, const truncated_octahedron::Vec3& b) {
-    return std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]) < 1e-12;
-  };
-  for (const auto& tile : truncated_octahedron::tiling()) {
-    std::array<int, 6> edge{}, others{};
-    int n_others = 0;
-    for (int l = 0; l < 6; ++l) {
-      for (const auto& e : tile.edges)
-        if (same(e, g[l])) edge[l] = 1;
-      if (!edge[l]) others[n_others++] = l;
-    }
-    if (n_others != 3) throw Error("internal: a truncated-octahedron tile is not spanned by three generators");
-    std::array<float, 6> sigma{};
-    bool found = false;
-    for (int signs = 0; signs < 8 && !found; ++signs) {
-      truncated_octahedron::Vec3 c{0, 0, 0};
-      for (int o = 0; o < 3; ++o)
-        for (int d = 0; d < 3; ++d) c[d] += ((signs >> o) & 1 ? 0.5 : -0.5) * g[others[o]][d];
-      if (same(c, tile.centre)) {
-        found = true;
-        for (int o = 0; o < 3; ++o) sigma[others[o]] = (signs >> o) & 1 ? 1.0f : -1.0f;
-      }
-    }
-    if (!found) throw Error("internal: a truncated-octahedron tile centre is not a half-sum of generators");
-    for (float v : sigma) packed.push_back(v);
-    for (int v : edge) packed.push_back(static_cast<float>(v));
-    packed.push_back(static_cast<float>(tile.volume));
-  }
-  return packed;
-}
-
-}  // namespace detail
 
 namespace {
 
-using detail::packed_tiles;
-
 KernelTable tabulate_by_fft(Context::Impl& cl, const Filter& filter, const TableLayout& layout) {
-  const int R = layout.resolution();
-  const double B = layout.half_width();
-  const std::size_t grid_points = static_cast<std::size_t>(R) * R * R;
-  const std::string options = detail::filter_build_options(filter);
-
-  // Build everything before the clock starts: compilation is reported apart.
-  cl::Kernel spectrum = cl.kernel("spectrum.cl", kernels::spectrum_cl, options, "filter_spectrum");
-  cl::Kernel tabulate = cl.kernel("tabulate.cl", kernels::tabulate_cl, "", "tabulate_from_grid");
-  detail::FftPlan& plan = cl.fft_plan({R, R, R});
-
-  auto start = std::chrono::steady_clock::now();
-  cl::Buffer grid = cl.buffer(CL_MEM_READ_WRITE, grid_points * 2 * sizeof(float),
-                              "the " + std::to_string(R) + "³ spectrum grid of " + filter.name());
-  std::vector<float> tiles = packed_tiles();
-  cl::Buffer tile_buffer = cl.buffer(CL_MEM_READ_ONLY, tiles.size() * sizeof(float),
-                                     "the truncated-octahedron tiles", tiles.data());
-  cl::Buffer table = cl.buffer(CL_MEM_WRITE_ONLY, layout.size() * sizeof(float),
-                               "the kernel table of " + filter.name());
-
-  // Frequency spacing: the grid's spatial period is the bounding box width 2B.
-  const float step = static_cast<float>(M_PI / B);
-  spectrum.setArg(0, grid);
-  spectrum.setArg(1, R);
-  spectrum.setArg(2, step);
-  spectrum.setArg(3, tile_buffer);
-  spectrum.setArg(4, static_cast<int>(truncated_octahedron::tiling().size()));
-  detail::check(cl.queue.enqueueNDRangeKernel(spectrum, cl::NullRange, cl::NDRange(R / 2 + 1, R / 2 + 1, R / 2 + 1)),
-                "evaluating the spectrum of " + filter.name());
-
-  plan.backward(cl.queue, grid);
-
-  const int half = R / 2;
-  const float scale = static_cast<float>(1.0 / std::pow(2.0 * B, 3));
-  tabulate.setArg(0, grid);
-  tabulate.setArg(1, R);
-  tabulate.setArg(2, scale);
-  tabulate.setArg(3, table);
-  detail::check(cl.queue.enqueueNDRangeKernel(tabulate, cl::NullRange, cl::NDRange(half + 1, half + 2, half + 3)),
-                "tabulating " + filter.name());
-
-  KernelTable result{filter, TableMethod::fft, layout, std::vector<float>(layout.size()), 0.0};
-  detail::check(cl.queue.enqueueReadBuffer(table, CL_TRUE, 0, layout.size() * sizeof(float), result.values.data()),
-                "reading the kernel table of " + filter.name());
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const int half = layout.resolution() / 2;
+  detail::FftTabulation job{"filter_spectrum",
+                            "tabulate_from_grid",
+                            "kernel table",
+                            layout.resolution(),
+                            layout.half_width(),
+                            layout.size(),
+                            cl::NDRange(half + 1, half + 2, half + 3),
+                            {}};
+  KernelTable result{filter, TableMethod::fft, layout, {}, 0.0};
+  result.values = detail::run_fft_tabulation(cl, filter, job, result.seconds);
   return result;
 }
 
