@@ -82,6 +82,40 @@ inline bool clip_ray(float3 o, float3 d, float3 lo, float3 hi, float *t0, float 
   return enter <= leave;
 }
 
+// A pixel's primary ray, clipped to the box and in lattice units: u(t) = uo + t·ud, sampled at
+// t0 + k·dt for k = 0…n.
+typedef struct {
+  int g;          // the pixel's index in the band of rows
+  float3 d;       // the world direction (unit)
+  float3 uo, ud;  // origin and direction in lattice units
+  float t0, dt;   // entry distance and step, world units
+  int n;
+} Ray;
+
+// The set-up both ray casters share: the pixel of work-item `id`, written as a miss (background,
+// NaN depth and angle) until the caster finds better, and its ray. False when the work-item has
+// no pixel or the ray misses the box.
+inline bool begin_ray(size_t id, int width, int height, int row0, int rows, float4 cam_position,
+                      float4 cam_forward, float4 cam_right, float4 cam_up, int perspective, float4 box_lo,
+                      float4 box_hi, float4 origin_h, float step, float4 background, __global float4 *color,
+                      __global float *depth, __global float *angle, Ray *r) {
+  int px, py;
+  if (!tile_pixel(id, width, rows, row0, &px, &py, &r->g)) return false;
+  float3 o;
+  camera_ray(px, py, width, height, cam_position, cam_forward, cam_right, cam_up, perspective, &o, &r->d);
+  color[r->g] = (float4)(background.xyz, 0.0f);
+  depth[r->g] = NAN;
+  angle[r->g] = NAN;
+  float t1;
+  if (!clip_ray(o, r->d, box_lo.xyz, box_hi.xyz, &r->t0, &t1)) return false;
+  float h = origin_h.w;
+  r->uo = (o - origin_h.xyz) / h;
+  r->ud = r->d / h;
+  r->dt = step * h;
+  r->n = (int)floor((t1 - r->t0) / r->dt);
+  return true;
+}
+
 inline int block_state(__global const char *blocks, int4 bdims, float3 u) {
   int3 b = convert_int3(floor(u / (float)bdims.w));
   if (b.x < 0 || b.y < 0 || b.z < 0 || b.x >= bdims.x || b.y >= bdims.y || b.z >= bdims.z) return 0;
@@ -115,20 +149,13 @@ __kernel void raycast_iso(VOLUME_PARAMS, float4 origin_h, __global const char *b
                           int rows, float iso, float step, float tolerance, int signal_kind, float4 surface,
                           float4 shading, float4 background, __global float4 *color, __global float *depth,
                           __global float *angle) {
-  int px, py, g;
-  if (!tile_pixel(get_global_id(0), width, rows, row0, &px, &py, &g)) return;
-  float h = origin_h.w;
-  float3 o, d;
-  camera_ray(px, py, width, height, cam_position, cam_forward, cam_right, cam_up, perspective, &o, &d);
-  color[g] = (float4)(background.xyz, 0.0f);
-  depth[g] = NAN;
-  angle[g] = NAN;
-  float t0, t1;
-  if (!clip_ray(o, d, box_lo.xyz, box_hi.xyz, &t0, &t1)) return;
-
-  float3 uo = (o - origin_h.xyz) / h, ud = d / h;
-  float dt = step * h;
-  int n = (int)floor((t1 - t0) / dt);
+  Ray r;
+  if (!begin_ray(get_global_id(0), width, height, row0, rows, cam_position, cam_forward, cam_right, cam_up,
+                 perspective, box_lo, box_hi, origin_h, step, background, color, depth, angle, &r))
+    return;
+  int g = r.g, n = r.n;
+  float h = origin_h.w, t0 = r.t0, dt = r.dt;
+  float3 d = r.d, uo = r.uo, ud = r.ud;
   int prev_sign = 0;
   float prev_value = 0.0f;
   bool prev_known = false;
@@ -224,20 +251,13 @@ __kernel void raycast_dvr(VOLUME_PARAMS, float4 origin_h, __global const char *b
                           int rows, float step, __global const float4 *tf, int tf_size, float2 tf_range,
                           float termination, float4 shading, float4 background, __global float4 *color,
                           __global float *depth, __global float *angle) {
-  int px, py, g;
-  if (!tile_pixel(get_global_id(0), width, rows, row0, &px, &py, &g)) return;
-  float h = origin_h.w;
-  float3 o, d;
-  camera_ray(px, py, width, height, cam_position, cam_forward, cam_right, cam_up, perspective, &o, &d);
-  color[g] = (float4)(background.xyz, 0.0f);
-  depth[g] = NAN;
-  angle[g] = NAN;
-  float t0, t1;
-  if (!clip_ray(o, d, box_lo.xyz, box_hi.xyz, &t0, &t1)) return;
-
-  float3 uo = (o - origin_h.xyz) / h, ud = d / h;
-  float dt = step * h;
-  int n = (int)floor((t1 - t0) / dt);
+  Ray r;
+  if (!begin_ray(get_global_id(0), width, height, row0, rows, cam_position, cam_forward, cam_right, cam_up,
+                 perspective, box_lo, box_hi, origin_h, step, background, color, depth, angle, &r))
+    return;
+  int g = r.g, n = r.n;
+  float h = origin_h.w, t0 = r.t0, dt = r.dt;
+  float3 d = r.d, uo = r.uo, ud = r.ud;
   float3 sum = (float3)(0.0f);
   float alpha_sum = 0.0f;
   float first = NAN;
