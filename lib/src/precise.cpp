@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "bccspline/error.hpp"
+#include "lattice_check.hpp"
 #include "bccspline/table_layout.hpp"
 #include "parallel_for.hpp"
 
@@ -303,9 +304,7 @@ std::vector<T> map_points(const std::vector<Point>& points, Fn fn) {
 PreciseReconstructor::PreciseReconstructor(PreciseKernel kernel, PreciseVolume volume)
     : kernel_(std::move(kernel)), volume_(std::move(volume)) {
   const Filter& f = kernel_.filter();
-  if (f.lattice() != volume_.lattice)
-    throw Error("filter " + f.name() + " reconstructs " + to_string(f.lattice()) + " data, but the volume is " +
-                to_string(volume_.lattice));
+  detail::require_lattice(f, volume_.lattice);
   if (volume_.dims[0] < 1 || volume_.dims[1] < 1 || volume_.dims[2] < 1 || !(volume_.spacing > 0.0))
     throw Error("a precise volume needs positive dims and spacing");
   const std::size_t expected = static_cast<std::size_t>(volume_.dims[0]) * volume_.dims[1] * volume_.dims[2] *

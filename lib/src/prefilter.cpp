@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "bccspline/error.hpp"
+#include "lattice_check.hpp"
 #include "prefilter_detail.hpp"
 
 namespace bccspline {
@@ -13,9 +14,7 @@ namespace {
 
 void check_volume(const Volume& samples, const Filter& filter) {
   samples.validate();
-  if (samples.lattice != filter.lattice())
-    throw Error("prefilter: filter " + filter.name() + " reconstructs " + to_string(filter.lattice()) +
-                " data, but the volume is " + to_string(samples.lattice));
+  detail::require_lattice(filter, samples.lattice, "prefilter: ");
   const char* axes = "xyz";
   for (int a = 0; a < 3; ++a)
     if (samples.dims[a] < 2)

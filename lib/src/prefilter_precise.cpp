@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "bccspline/error.hpp"
+#include "lattice_check.hpp"
 #include "bccspline/prefilter.hpp"
 #include "prefilter_detail.hpp"
 
@@ -65,9 +66,7 @@ Volume to_float(const PreciseVolume& v, const std::vector<double>& values) {
 
 PreciseVolume prefilter(Context& context, const PreciseVolume& samples, const PreciseKernel& kernel, Prefilter prefilter) {
   const Filter& filter = kernel.filter();
-  if (samples.lattice != filter.lattice())
-    throw Error("prefilter: filter " + filter.name() + " reconstructs " + to_string(filter.lattice()) +
-                " data, but the volume is " + to_string(samples.lattice));
+  detail::require_lattice(filter, samples.lattice, "prefilter: ");
   for (int n : samples.dims)
     if (n < 2) throw Error("prefilter: the mirror extension needs at least 2 samples along each axis");
   PreciseVolume out = samples;

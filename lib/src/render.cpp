@@ -14,6 +14,7 @@
 #include "bccspline/error.hpp"
 #include "block_range.hpp"
 #include "context_impl.hpp"
+#include "device_volume.hpp"
 #include "filter_program.hpp"
 
 namespace bccspline {
@@ -124,10 +125,8 @@ struct Renderer::Impl {
   }
   Volume volume;  // the samples are kept for the block ranges; the device holds its own copy
   std::string options;
-  cl::Buffer samples;
+  detail::DeviceVolume samples;
   cl::Buffer table;
-  cl_int4 dims{};
-  cl_float4 origin_h{};
   float inv_spacing = 0.0f;
   int half_res = 0;
   detail::BlockRanges ranges;
@@ -159,22 +158,15 @@ struct Renderer::Impl {
 
 Renderer::Renderer(Context& context, const KernelTable& table, const Volume& volume)
     : impl_(std::make_unique<Impl>(table.filter)) {
-  volume.validate();
-  if (table.filter.lattice() != volume.lattice)
-    throw Error("filter " + table.filter.name() + " reconstructs " + to_string(table.filter.lattice()) +
-                " data, but the volume is " + to_string(volume.lattice));
   Impl& m = *impl_;
   m.context = &context;
   m.cl = &context.impl();
+  m.samples = detail::DeviceVolume(*m.cl, volume, table.filter);
   m.table_resolution = table.layout.resolution();
   m.volume = volume;
   m.options = detail::filter_build_options(table.filter);
-  m.samples = m.cl->buffer(CL_MEM_READ_ONLY, volume.samples.size() * sizeof(float), "the volume samples",
-                           volume.samples.data());
   m.table = m.cl->buffer(CL_MEM_READ_ONLY, table.values.size() * sizeof(float),
                          "the kernel table of " + table.filter.name(), table.values.data());
-  m.dims = {{volume.dims[0], volume.dims[1], volume.dims[2], 0}};
-  m.origin_h = f4(volume.origin, volume.spacing);
   m.inv_spacing = static_cast<float>(1.0 / table.layout.spacing());
   m.half_res = table.layout.resolution() / 2;
   m.ranges = detail::block_ranges(volume, table.filter, 2);
@@ -226,8 +218,8 @@ RenderResult Renderer::render_rows(const Camera& camera, const RenderOptions& o,
                                   : m.options + " -DANALYTIC_GRADIENT=0";
   cl::Kernel k = m.cl->kernel("raycast.cl", kernels::raycast_cl, options, iso ? "raycast_iso" : "raycast_dvr");
   int a = 0;
-  k.setArg(a++, m.samples);
-  k.setArg(a++, m.dims);
+  k.setArg(a++, m.samples.samples);
+  k.setArg(a++, m.samples.dims);
   k.setArg(a++, m.table);
   k.setArg(a++, m.inv_spacing);
   k.setArg(a++, m.half_res);
@@ -235,7 +227,7 @@ RenderResult Renderer::render_rows(const Camera& camera, const RenderOptions& o,
   k.setArg(a++, m.d_inv_spacing);
   k.setArg(a++, m.d_half_res);
   k.setArg(a++, m.d_plane_size);
-  k.setArg(a++, m.origin_h);
+  k.setArg(a++, m.samples.origin_h);
   k.setArg(a++, blocks);
   k.setArg(a++, cl_int4{{m.ranges.blocks[0], m.ranges.blocks[1], m.ranges.blocks[2], m.ranges.size}});
   k.setArg(a++, static_cast<cl_int>(o.empty_space_skipping ? 1 : 0));
