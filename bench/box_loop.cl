@@ -1,5 +1,5 @@
 // The reconstruction loop of cl/common.clh with a branch per candidate: every candidate of the
-// box CANDIDATE_LO … CANDIDATE_HI tested with in_support, the table read for those inside.
+// box CANDIDATE_LO … CANDIDATE_HI tested with in_table_support, the table read for those inside.
 // The library still runs it for the BCC filters; for cc<n> it now runs a branch-free loop, and
 // the rows reconstruct-boxloop/cc… measure this one beside it. Same arguments as
 // reconstruct_values in cl/reconstruct.cl.
@@ -21,7 +21,7 @@ inline float reconstruct_box_loop(__global const float* volume, int4 dims, float
         __global const float* row = samples + (iz * dims.y + iy) * dims.x;
         for (int mx = CANDIDATE_LO; mx <= CANDIDATE_HI; ++mx) {
           float3 y = t - (float3)((float)mx, (float)my, (float)mz);
-          if (in_support(y)) sum += row[clamp(b.x + mx, 0, dims.x - 1)] * kernel_weight(table, y, inv_spacing, half_res);
+          if (in_table_support(y, inv_spacing)) sum += row[clamp(b.x + mx, 0, dims.x - 1)] * kernel_weight(table, y, inv_spacing, half_res);
         }
       }
     }

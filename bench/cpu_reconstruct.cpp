@@ -33,17 +33,21 @@ inline float table_lookup(const float* table, float y0, float y1, float y2, floa
   return lerp(lerp(v00, v01, fy), lerp(v10, v11, fy), fx);
 }
 
-// The open supports of Filter::in_support, in float.
+// in_table_support of cl/common.clh, in float: the cells of the table's interpolant that hold
+// a non-zero weight (for cc<n>, the open support itself). inv = 1/Δ.
 template <Filter::Family F, int TwoB>
-inline bool in_support(float y0, float y1, float y2) {
+inline bool in_table_support(float y0, float y1, float y2, float inv) {
   constexpr float B = TwoB * 0.5f;
   float a0 = std::abs(y0), a1 = std::abs(y1), a2 = std::abs(y2);
-  if constexpr (F == Filter::Family::bcc_spline)
-    return std::max(std::max(a0, a1), a2) < B && a0 + a1 + a2 < 1.5f * B;
-  else if constexpr (F == Filter::Family::box_spline)
-    return a0 + a1 + a2 - std::min(std::min(a0, a1), a2) < B;
-  else
+  if constexpr (F == Filter::Family::tensor_bspline) {
     return std::max(std::max(a0, a1), a2) < B;
+  } else {
+    float c0 = std::floor(a0 * inv), c1 = std::floor(a1 * inv), c2 = std::floor(a2 * inv), nodes = B * inv;
+    if constexpr (F == Filter::Family::bcc_spline)
+      return std::max(std::max(c0, c1), c2) < nodes && c0 + c1 + c2 < 1.5f * nodes;
+    else
+      return c0 + c1 + c2 - std::min(std::min(c0, c1), c2) < nodes;
+  }
 }
 
 template <Filter::Family F, int TwoB, int Sublattices>
@@ -77,7 +81,7 @@ void run(const KernelTable& table, const Volume& volume, const std::vector<Point
           const float* row = base + (static_cast<long>(iz) * ny + iy) * nx;
           for (int mx = lo; mx <= hi; ++mx) {
             float y0 = t0 - mx, y1 = t1 - my, y2 = t2 - mz;
-            if (!in_support<F, TwoB>(y0, y1, y2)) continue;
+            if (!in_table_support<F, TwoB>(y0, y1, y2, inv)) continue;
             int ix = std::clamp(i0 + mx, 0, nx - 1);
             sum += row[ix] * table_lookup(t, y0, y1, y2, inv, half);
           }

@@ -136,18 +136,22 @@ void reconstruct_rows(Run& run) {
 
       const double n = static_cast<double>(points.size());
       const double r = n / s, cpu_r = n / cpu_s;
+      // The support's points plus the table's band (neighbours.hpp), counted on these points.
+      double lookups = 0.0;
+      for (int c : Reconstructor(run.context, table, volume).neighbour_counts(points)) lookups += c;
+      lookups /= n;
       rate[std::string(name) + "/" + pattern] = r;
       std::map<std::string, double> extra{{"baseline_value", cpu_r},
-                                          {"lookups_per_sample", static_cast<double>(f.neighbours())},
+                                          {"lookups_per_sample", lookups},
                                           {"max_abs_difference", worst},
                                           {"points", n}};
       if (has_box_loop_row) extra["boxloop_value"] = n / box_s;
       std::string raw_name = "lookup/raw/" + std::to_string(o.table_size) + "/" + ceiling_pattern(pattern);
       const Row* raw = run.report.find(run.device, raw_name);
-      if (raw) extra["ceiling_fraction"] = r * f.neighbours() / raw->value;
+      if (raw) extra["ceiling_fraction"] = r * lookups / raw->value;
       char note[160];
-      std::snprintf(note, sizeof note, "ML %s, %s, %d lookups/sample, |device - C++| <= %.1e", lattice_text.c_str(),
-                    pattern, f.neighbours(), worst);
+      std::snprintf(note, sizeof note, "ML %s, %s, %.2f lookups/sample, |device - C++| <= %.1e", lattice_text.c_str(),
+                    pattern, lookups, worst);
       run.report.add({row, run.device, r, "samples/s", cpu_name, r / cpu_r, extra, note});
       run.report.add({"reconstruct-cpp/" + std::string(name) + "/" + pattern, run.device, cpu_r, "samples/s",
                       std::nullopt, std::nullopt, {}, cpu_name});
@@ -156,7 +160,7 @@ void reconstruct_rows(Run& run) {
                         "samples/s", std::nullopt, std::nullopt, {}, "device, the branching loop used before"});
       if (raw)
         run.report.add({std::string("ceiling/") + name + "/" + pattern, run.device, extra["ceiling_fraction"],
-                        "fraction", std::nullopt, std::nullopt, {{"lookups_per_second", r * f.neighbours()}},
+                        "fraction", std::nullopt, std::nullopt, {{"lookups_per_second", r * lookups}},
                         "samples/s x lookups/sample over " + raw_name});
     }
   }

@@ -29,6 +29,9 @@ ErrorOptions error_options(const Arguments& a) {
   o.analytic_gradient = gradient == "analytic";
   o.precise = a.has("precise");
   o.prefilter = parse_prefilter(a.get("prefilter", "none"));
+  o.neighbours = parse_neighbours(a.get("neighbours", "table"));
+  if (o.precise && o.neighbours != Neighbours::table)
+    throw Error("--neighbours applies to the device path; --precise always sums every point with a non-zero weight");
   return o;
 }
 
@@ -62,14 +65,14 @@ std::vector<ErrorSeries> list_series(const Arguments& a) {
 }  // namespace
 
 // bccspline error --signal S --filter F --resolution N [--lattice bcc|cc] [--gradient central|analytic]
-//                 [--precise] [--json]
+//                 [--precise] [--json] [--neighbours table|filter]
 // bccspline error --table [--signal S] [--json]
 // bccspline error --filter F1,F2,… --resolution N1,N2,… [--json]   (a convergence series)
 // all with [--prefilter none|interp|quasi]
 int run_error(const std::vector<std::string>& args) {
   Arguments a(args,
               {"signal", "filter", "resolution", "lattice", "table-size", "method", "points", "seed", "device", "gradient",
-               "prefilter"},
+               "prefilter", "neighbours"},
               {"table", "json", "quiet", "precise"});
   if (!a.positional().empty()) throw Error("error takes no positional arguments (got '" + a.positional()[0] + "')");
   Signal signal = Signal::parse(a.get("signal", "ml"));
@@ -113,9 +116,10 @@ int run_error(const std::vector<std::string>& args) {
   return 0;
 }
 
-// bccspline reconstruct --signal S --resolution N --filter F [--lattice bcc|cc] x,y,z [x,y,z …]
+// bccspline reconstruct --signal S --resolution N --filter F [--lattice bcc|cc] [--neighbours table|filter]
+//                       x,y,z [x,y,z …]
 int run_reconstruct(const std::vector<std::string>& args) {
-  Arguments a(args, {"signal", "filter", "resolution", "lattice", "table-size", "method", "device"},
+  Arguments a(args, {"signal", "filter", "resolution", "lattice", "table-size", "method", "device", "neighbours"},
               {"quiet", "precise"});
   if (!a.has("filter")) throw Error("reconstruct needs --filter F");
   if (!a.has("resolution")) throw Error("reconstruct needs --resolution N");
@@ -128,8 +132,11 @@ int run_reconstruct(const std::vector<std::string>& args) {
   int resolution = a.get_int("resolution", 0);
   std::vector<Point> points;
   for (const std::string& text : a.positional()) points.push_back(parse_point(text));
+  Neighbours neighbours = parse_neighbours(a.get("neighbours", "table"));
 
   if (a.has("precise")) {
+    if (neighbours != Neighbours::table)
+      throw Error("--neighbours applies to the device path; --precise always sums every point with a non-zero weight");
     // Double precision on the host (precise.hpp): 17 significant digits.
     PreciseKernel kernel(filter);
     PreciseReconstructor reconstructor(kernel, sample_signal_precise(signal, signal_grid(filter, resolution)));
@@ -141,7 +148,7 @@ int run_reconstruct(const std::vector<std::string>& args) {
   Context context(a.get("device", ""));
   KernelTable table = tabulate(context, filter, table_options);
   Volume volume = sample_signal(context, signal, signal_grid(filter, resolution));
-  Reconstructor reconstructor(context, table, volume);
+  Reconstructor reconstructor(context, table, volume, neighbours);
   std::vector<float> values = reconstructor.values(points);
   for (std::size_t i = 0; i < points.size(); ++i)
     std::printf("%.9g %.9g %.9g %.9g\n", points[i][0], points[i][1], points[i][2], values[i]);

@@ -45,17 +45,20 @@ std::vector<Point> random_points(float lo, float hi, unsigned seed) {
 // (points kept away from the edges, so no clamped sample enters), and the neighbour counts.
 struct PartitionCheck {
   double max_deviation;
+  double mean_neighbours;
   int min_neighbours, max_neighbours;
 };
-PartitionCheck partition_of_unity(Context& context, const KernelTable& table) {
+PartitionCheck partition_of_unity(Context& context, const KernelTable& table, Neighbours neighbours) {
   const int n = 16;
   Volume ones = Volume::sample(table.filter.lattice(), {n, n, n}, 1.0, {0, 0, 0},
                                [](double, double, double) { return 1.0; });
-  Reconstructor r(context, table, ones);
+  Reconstructor r(context, table, ones, neighbours);
   std::vector<Point> points = random_points(6.0f, 8.0f, kSeed);
   std::vector<float> v = r.values(points);
   std::vector<int> counts = r.neighbour_counts(points);
-  PartitionCheck c{0.0, *std::min_element(counts.begin(), counts.end()),
+  double total = 0.0;
+  for (int c : counts) total += c;
+  PartitionCheck c{0.0, total / counts.size(), *std::min_element(counts.begin(), counts.end()),
                    *std::max_element(counts.begin(), counts.end())};
   for (float x : v) c.max_deviation = std::max(c.max_deviation, std::abs(double(x) - 1.0));
   return c;
@@ -100,7 +103,7 @@ int run_filters(const std::vector<std::string>& args) {
   struct Row {
     Filter filter;
     KernelTable table;
-    PartitionCheck pou;
+    PartitionCheck pou, pou_support_only;
     double integral;
   };
   std::vector<Row> rows;
@@ -113,7 +116,8 @@ int run_filters(const std::vector<std::string>& args) {
   for (const Filter& f : filters) {
     progress.step("tabulating " + f.name());
     KernelTable t = tabulate(context, f, options);
-    rows.push_back({f, t, partition_of_unity(context, t), table_integral(t)});
+    rows.push_back({f, t, partition_of_unity(context, t, Neighbours::table),
+                    partition_of_unity(context, t, Neighbours::filter), table_integral(t)});
   }
   for (const char* name : {"bcc1", "box-linear"}) {
     progress.step(std::string("comparing the exact and FFT tables of ") + name);
@@ -126,15 +130,20 @@ int run_filters(const std::vector<std::string>& args) {
   const DeviceInfo& d = context.device();
   std::printf("Filters on %s (%s), %d³ tables, %d random points (seed %u)\n\n", d.device.c_str(), d.platform.c_str(),
               options.resolution, kSamplePoints, kSeed);
-  std::printf("| filter | lattice | support box | neighbours | table | table bytes | tabulation s | integral | partition of unity max dev |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| filter | lattice | support box | neighbours in the support | with the table's band: mean, range "
+              "| table | table bytes | tabulation s | integral | partition of unity max dev | the same, support only |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Row& r : rows) {
-    std::string n = std::to_string(r.pou.min_neighbours);
-    if (r.pou.max_neighbours != r.pou.min_neighbours) n += "–" + std::to_string(r.pou.max_neighbours);
+    char band[64];
+    std::snprintf(band, sizeof band, "%.2f, %d–%d", r.pou.mean_neighbours, r.pou.min_neighbours, r.pou.max_neighbours);
+    std::string support = std::to_string(r.pou_support_only.min_neighbours);
+    if (r.pou_support_only.max_neighbours != r.pou_support_only.min_neighbours)
+      support += "–" + std::to_string(r.pou_support_only.max_neighbours);
     double B = r.filter.half_width();
-    std::printf("| %s | %s | [−%g, %g]³ | %s | %s | %s | %.3f | %.7f | %.2e |\n", r.filter.name().c_str(),
-                to_string(r.filter.lattice()).c_str(), B, B, n.c_str(), to_string(r.table.method).c_str(),
-                bytes_text(r.table.bytes()).c_str(), r.table.seconds, r.integral, r.pou.max_deviation);
+    std::printf("| %s | %s | [−%g, %g]³ | %s | %s | %s | %s | %.3f | %.7f | %.2e | %.2e |\n", r.filter.name().c_str(),
+                to_string(r.filter.lattice()).c_str(), B, B, support.c_str(), band, to_string(r.table.method).c_str(),
+                bytes_text(r.table.bytes()).c_str(), r.table.seconds, r.integral, r.pou.max_deviation,
+                r.pou_support_only.max_deviation);
   }
   std::printf("\nLargest deviation of the table lookup from the exact kernel (%d random points in the support box):\n\n",
               kSamplePoints);

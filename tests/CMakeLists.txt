@@ -60,7 +60,7 @@ set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^bccspline 
 add_test(NAME cli.filters COMMAND ${cli} filters --table-size 32 --quiet)
 # --table N, the name the filter report was specified with, is the same option.
 add_test(NAME cli.filters.table_alias COMMAND ${cli} filters --table 32 --quiet)
-set_tests_properties(cli.filters.table_alias PROPERTIES PASS_REGULAR_EXPRESSION "\\| bcc3 \\| bcc \\| \\[−2, 2\\]³ \\| 64 \\| fft \\|")
+set_tests_properties(cli.filters.table_alias PROPERTIES PASS_REGULAR_EXPRESSION "\\| bcc3 \\| bcc \\| \\[−2, 2\\]³ \\| 64 \\| [0-9.]+, [0-9]+–[0-9]+ \\| fft \\|")
 set_tests_properties(cli.filters PROPERTIES PASS_REGULAR_EXPRESSION "\\| box-cubic \\| bcc \\| \\[−2, 2\\]³ \\| 32 \\|")
 
 foreach(case
@@ -84,6 +84,8 @@ foreach(case
     "small_resolution|resolution 1 is out of range|error --filter bcc1 --resolution 1"
     "reconstruct_no_points|at least one point|reconstruct --filter bcc1 --resolution 16"
     "unknown_prefilter|unknown prefilter 'cubic'|error --filter bcc3 --resolution 16 --prefilter cubic"
+    "unknown_neighbours|unknown neighbour set 'all'|error --filter bcc1 --resolution 16 --neighbours all"
+    "neighbours_precise|--neighbours applies to the device path|reconstruct --filter bcc1 --resolution 16 --precise --neighbours filter 0,0,0"
     "series_without_resolution|a series needs both|error --filter bcc3,cc3 --prefilter quasi"
     "info_missing|'/nonexistent/v.nii': cannot open: No such file or directory|info /nonexistent/v.nii"
     "info_unknown_extension|unknown file type|info ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt"

@@ -62,21 +62,51 @@ TEST_CASE("OpenCL reconstruction matches the plain C++ reference", "[reconstruct
   }
 }
 
-TEST_CASE("reconstruction visits exactly the lattice points in the support", "[reconstruct][neighbours]") {
+TEST_CASE("reconstruction visits exactly the lattice points in the support, or where the table is non-zero",
+          "[reconstruct][neighbours]") {
   std::vector<Point> points = random_points(3000, -0.5f, 1.5f, 8);
   for (const Filter& f : Filter::all()) {
     INFO(f.name());
     KernelTable table = tabulate(context(), f, {32, TableMethod::automatic});
     reference::Table ref = reference::tabulate(f, {32, TableMethod::automatic});
     Volume volume = random_volume(f.lattice(), 2);
-    std::vector<int> counts = Reconstructor(context(), table, volume).neighbour_counts(points);
-    int wrong = 0, reference_wrong = 0;
+    std::vector<int> support = Reconstructor(context(), table, volume, Neighbours::filter).neighbour_counts(points);
+    std::vector<int> band = Reconstructor(context(), table, volume, Neighbours::table).neighbour_counts(points);
+    int wrong = 0, reference_wrong = 0, band_wrong = 0, reference_band_wrong = 0, band_extra = 0;
+    const int reach = static_cast<int>(std::ceil(f.half_width())) + 1;
     for (std::size_t i = 0; i < points.size(); ++i) {
-      wrong += counts[i] != f.neighbours();
-      reference_wrong += reference::neighbour_count(ref, volume, to_double(points[i])) != f.neighbours();
+      auto x = to_double(points[i]);
+      wrong += support[i] != f.neighbours();
+      reference_wrong += reference::neighbour_count(ref, volume, x, Neighbours::filter) != f.neighbours();
+      // Independently: the lattice points around x where the table's interpolant (the host
+      // lookup, which knows nothing of supports) is non-zero; the indicators are exact.
+      int non_zero = 0;
+      for (int s = 0; s < volume.sublattices(); ++s) {
+        auto p0 = volume.position(s, 0, 0, 0);
+        std::array<double, 3> u{};
+        for (int d = 0; d < 3; ++d) u[d] = std::floor((x[d] - p0[d]) / volume.spacing);
+        for (int k = -reach; k <= reach; ++k)
+          for (int j = -reach; j <= reach; ++j)
+            for (int l = -reach; l <= reach; ++l) {
+              std::array<double, 3> y{(x[0] - p0[0]) / volume.spacing - (u[0] + l),
+                                      (x[1] - p0[1]) / volume.spacing - (u[1] + j),
+                                      (x[2] - p0[2]) / volume.spacing - (u[2] + k)};
+              non_zero += f.piecewise_constant() ? f.in_support(y) : table.lookup(y) != 0.0;
+            }
+      }
+      band_wrong += band[i] != non_zero;
+      reference_band_wrong += reference::neighbour_count(ref, volume, x, Neighbours::table) != non_zero;
+      band_extra += band[i] - support[i];
     }
     CHECK(wrong == 0);
     CHECK(reference_wrong == 0);
+    CHECK(band_wrong == 0);
+    CHECK(reference_band_wrong == 0);
+    // Only the filters whose support has faces oblique to the table grid have a band.
+    if (f.family() == Filter::Family::tensor_bspline || f.piecewise_constant())
+      CHECK(band_extra == 0);
+    else
+      CHECK(band_extra > 0);
   }
 }
 

@@ -35,10 +35,11 @@ double integral(const KernelTable& t) {
   return sum * std::pow(t.layout.spacing(), 3);
 }
 
-// Σ_p φ(x − p) over the lattice points in the support, on the device (a volume of ones).
-std::vector<float> partition_sums(const KernelTable& table, const std::vector<Point>& points) {
+// Σ_p φ(x − p) over the lattice points reconstruction visits, on the device (a volume of ones).
+std::vector<float> partition_sums(const KernelTable& table, const std::vector<Point>& points,
+                                  Neighbours neighbours = Neighbours::table) {
   Volume ones = Volume::sample(table.filter.lattice(), {16, 16, 16}, 1.0, {0, 0, 0}, [](double, double, double) { return 1.0; });
-  Reconstructor r(context(), table, ones);
+  Reconstructor r(context(), table, ones, neighbours);
   return r.values(points);
 }
 
@@ -56,15 +57,17 @@ TEST_CASE("partition of unity at random points with 256³ tables", "[table][part
   std::vector<Point> points = random_points(10000, 6.0f, 8.0f, 11);
   for (const Filter& f : Filter::all()) {
     INFO(f.name());
-    std::vector<float> sums = partition_sums(device_table(f.name()), points);
-    double worst = 0.0;
-    for (float s : sums) worst = std::max(worst, std::abs(s - 1.0));
-    // bcc1 and box-linear vanish linearly at support faces that cut table cells diagonally: a
-    // cell straddling a face interpolates a small non-zero value just outside the support,
-    // which reconstruction (visiting only the lattice points inside the support) leaves out.
-    // The full sum over every lattice point is exact; see the next test.
+    double worst = 0.0, worst_support_only = 0.0;
+    for (float s : partition_sums(device_table(f.name()), points)) worst = std::max(worst, std::abs(s - 1.0));
+    for (float s : partition_sums(device_table(f.name()), points, Neighbours::filter))
+      worst_support_only = std::max(worst_support_only, std::abs(s - 1.0));
+    CHECK(worst <= 1e-4);
+    // Visiting the support alone drops the band of the table's interpolant: bcc1 and box-linear
+    // vanish linearly at faces that cut table cells obliquely, so a cell straddling a face
+    // interpolates a non-zero value just outside; the smoother filters lose next to nothing.
     bool straddles = f == Filter::parse("bcc1") || f == Filter::parse("box-linear");
-    CHECK(worst <= (straddles ? 4e-3 : 1e-4));
+    CHECK(worst_support_only <= (straddles ? 4e-3 : 1e-4));
+    if (straddles) CHECK(worst_support_only > 1e-4);
   }
 }
 

@@ -56,6 +56,7 @@ nlohmann::ordered_json json_of(const ErrorFigures& f) {
   if (f.analytic_gradient) j["gradient"] = "analytic";
   if (f.precise) j["precise"] = true;
   if (f.prefilter != Prefilter::none) j["prefilter"] = to_string(f.prefilter);
+  if (f.neighbours != Neighbours::table) j["neighbours"] = to_string(f.neighbours);
   return j;
 }
 
@@ -68,9 +69,9 @@ std::string format(const char* spec, double v) {
 // f̃ and ∇f̃ at the points on the device; ∇f̃ by central differences or, analytic, from the
 // derivative table at the kernel table's resolution.
 void reconstruct_on_device(Context& context, const KernelTable& table, const Volume& volume,
-                           const std::vector<Point>& points, bool analytic, std::vector<double>& values,
-                           std::vector<std::array<double, 3>>& gradients) {
-  Reconstructor reconstructor(context, table, volume);
+                           const std::vector<Point>& points, bool analytic, Neighbours neighbours,
+                           std::vector<double>& values, std::vector<std::array<double, 3>>& gradients) {
+  Reconstructor reconstructor(context, table, volume, neighbours);
   std::vector<float> v = reconstructor.values(points);
   values.assign(v.begin(), v.end());
   std::vector<Point> g;
@@ -125,7 +126,8 @@ ErrorFigures measure_error(Context& context, const Signal& signal, const KernelT
   } else {
     Volume volume = sample_signal(context, signal, grid);
     if (options.prefilter != Prefilter::none) volume = prefilter(context, volume, table, options.prefilter);
-    reconstruct_on_device(context, table, volume, points, options.analytic_gradient, values, gradients);
+    reconstruct_on_device(context, table, volume, points, options.analytic_gradient, options.neighbours, values,
+                          gradients);
   }
 
   ErrorFigures f;
@@ -136,6 +138,7 @@ ErrorFigures measure_error(Context& context, const Signal& signal, const KernelT
   f.analytic_gradient = options.analytic_gradient;
   f.precise = options.precise;
   f.prefilter = options.prefilter;
+  if (!options.precise) f.neighbours = options.neighbours;
   f.samples = grid.nominal_samples();
   double sum_squares = 0.0;
   std::vector<double> angles;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include "bccspline/error.hpp"
 #include "bccspline/truncated_octahedron.hpp"
@@ -159,6 +160,26 @@ bool Filter::in_support(const std::array<double, 3>& y) const {
       return max_pair_sum(y) < B;
     case Family::tensor_bspline:
       return linf < B;
+  }
+  return false;
+}
+
+bool Filter::node_in_support(const std::array<long long, 3>& n, long long nodes_per_unit) const {
+  long long a = std::llabs(n[0]), b = std::llabs(n[1]), c = std::llabs(n[2]);
+  // 2B·nodes_per_unit is an integer: B is a multiple of ½.
+  const long long two_b = std::llround(2.0 * half_width() * static_cast<double>(nodes_per_unit));
+  const long long twice_linf = 2 * std::max({a, b, c});
+  if (piecewise_constant()) {
+    if (family_ == Family::tensor_bspline) return twice_linf <= two_b;
+    return twice_linf <= two_b && 4 * (a + b + c) <= 3 * two_b;
+  }
+  switch (family_) {
+    case Family::bcc_spline:
+      return twice_linf < two_b && 4 * (a + b + c) < 3 * two_b;
+    case Family::box_spline:
+      return 2 * (a + b + c - std::min({a, b, c})) < two_b;
+    case Family::tensor_bspline:
+      return twice_linf < two_b;
   }
   return false;
 }

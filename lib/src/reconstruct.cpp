@@ -44,12 +44,21 @@ struct Reconstructor::Impl {
   }
 };
 
-Reconstructor::Reconstructor(Context& context, const KernelTable& table, const Volume& volume)
+std::string to_string(Neighbours neighbours) { return neighbours == Neighbours::table ? "table" : "filter"; }
+
+Neighbours parse_neighbours(const std::string& name) {
+  if (name == "table") return Neighbours::table;
+  if (name == "filter") return Neighbours::filter;
+  throw Error("unknown neighbour set '" + name + "' (expected table or filter)");
+}
+
+Reconstructor::Reconstructor(Context& context, const KernelTable& table, const Volume& volume, Neighbours neighbours)
     : impl_(std::make_unique<Impl>(table.filter)) {
   Impl& m = *impl_;
   m.cl = &context.impl();
   m.volume = detail::DeviceVolume(*m.cl, volume, table.filter);
-  m.options = detail::filter_build_options(table.filter);
+  m.options = detail::filter_build_options(table.filter) +
+              (neighbours == Neighbours::table ? " -DTABLE_SUPPORT=1" : " -DTABLE_SUPPORT=0");
   m.table = m.cl->buffer(CL_MEM_READ_ONLY, table.values.size() * sizeof(float),
                          "the kernel table of " + table.filter.name(), table.values.data());
   m.inv_spacing = static_cast<float>(1.0 / table.layout.spacing());

@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "bccspline/error.hpp"
+#include "support_mask.hpp"
 #include "trilinear.hpp"
 
 namespace bccspline::reference {
@@ -97,6 +98,7 @@ Table tabulate_fft(const Filter& filter, const TableLayout& layout) {
     if (i > half || j > half || k > half) return;
     table.values[index] = at(i, j, k).real() * scale;
   });
+  detail::zero_outside_support(filter, layout, table.values);
   return table;
 }
 
@@ -120,18 +122,27 @@ Table tabulate(const Filter& filter, const TableOptions& options) {
   return method == TableMethod::exact ? tabulate_exact(filter, layout) : tabulate_fft(filter, layout);
 }
 
-double kernel_value(const Table& table, const Vec3& y) {
-  if (!table.filter.in_support(y)) return 0.0;
+bool visits(const Table& table, const Vec3& y, Neighbours neighbours) {
+  const Filter& f = table.filter;
+  if (neighbours == Neighbours::filter || f.piecewise_constant()) return f.in_support(y);
+  const long long per_unit = table.layout.nodes_per_unit();
+  std::array<long long, 3> corner{};  // the node of y's table cell nearest the origin
+  for (int d = 0; d < 3; ++d) corner[d] = static_cast<long long>(std::floor(std::abs(y[d]) * per_unit));
+  return f.node_in_support(corner, per_unit);
+}
+
+double kernel_value(const Table& table, const Vec3& y, Neighbours neighbours) {
+  if (!visits(table, y, neighbours)) return 0.0;
   if (table.filter.piecewise_constant()) return table.filter.exact_value(y);
   return table.lookup(y);
 }
 
 namespace {
 
-// Σ over the lattice points p with (x − p)/h in the support; visit(f(p), y) for each.
+// Σ over the lattice points p that reconstruction visits; visit(f(p), y) for each, y = (x − p)/h.
 template <class Visit>
-void for_each_neighbour(const Filter& filter, const Volume& volume, const Vec3& x, Visit visit) {
-  const double B = filter.half_width();
+void for_each_neighbour(const Table& table, Neighbours neighbours, const Volume& volume, const Vec3& x, Visit visit) {
+  const double B = table.filter.half_width();
   const int lo = static_cast<int>(std::floor(-B)) + 1, hi = static_cast<int>(std::ceil(B));
   for (int s = 0; s < volume.sublattices(); ++s) {
     double u[3], t[3];
@@ -145,7 +156,7 @@ void for_each_neighbour(const Filter& filter, const Volume& volume, const Vec3& 
       for (int my = lo; my <= hi; ++my)
         for (int mx = lo; mx <= hi; ++mx) {
           Vec3 y{t[0] - mx, t[1] - my, t[2] - mz};
-          if (!filter.in_support(y)) continue;
+          if (!visits(table, y, neighbours)) continue;
           int i = std::clamp(b[0] + mx, 0, volume.dims[0] - 1);
           int j = std::clamp(b[1] + my, 0, volume.dims[1] - 1);
           int k = std::clamp(b[2] + mz, 0, volume.dims[2] - 1);
@@ -156,28 +167,28 @@ void for_each_neighbour(const Filter& filter, const Volume& volume, const Vec3& 
 
 }  // namespace
 
-double reconstruct(const Table& table, const Volume& volume, const Vec3& x) {
+double reconstruct(const Table& table, const Volume& volume, const Vec3& x, Neighbours neighbours) {
   double sum = 0.0;
-  for_each_neighbour(table.filter, volume, x,
-                     [&](double f, const Vec3& y) { sum += f * kernel_value(table, y); });
+  for_each_neighbour(table, neighbours, volume, x,
+                     [&](double f, const Vec3& y) { sum += f * kernel_value(table, y, neighbours); });
   return sum;
 }
 
-Vec3 gradient(const Table& table, const Volume& volume, const Vec3& x) {
+Vec3 gradient(const Table& table, const Volume& volume, const Vec3& x, Neighbours neighbours) {
   const double s = 0.5 * volume.spacing;
   Vec3 g{};
   for (int d = 0; d < 3; ++d) {
     Vec3 plus = x, minus = x;
     plus[d] += s;
     minus[d] -= s;
-    g[d] = (reconstruct(table, volume, plus) - reconstruct(table, volume, minus)) / (2.0 * s);
+    g[d] = (reconstruct(table, volume, plus, neighbours) - reconstruct(table, volume, minus, neighbours)) / (2.0 * s);
   }
   return g;
 }
 
-int neighbour_count(const Table& table, const Volume& volume, const Vec3& x) {
+int neighbour_count(const Table& table, const Volume& volume, const Vec3& x, Neighbours neighbours) {
   int n = 0;
-  for_each_neighbour(table.filter, volume, x, [&](double, const Vec3&) { ++n; });
+  for_each_neighbour(table, neighbours, volume, x, [&](double, const Vec3&) { ++n; });
   return n;
 }
 

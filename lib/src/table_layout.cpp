@@ -19,6 +19,7 @@ TableLayout::TableLayout(int resolution, double support_half_width) : resolution
   // Δ = 1/(2q): the largest spacing that puts the lattice on the nodes and still covers [−B, B].
   int q = static_cast<int>(std::floor(resolution / (4.0 * support_half_width) + 1e-9));
   half_width_ = resolution / (4.0 * q);
+  nodes_per_unit_ = 2LL * q;
 }
 
 std::size_t TableLayout::symmetric_index(std::int64_t i, std::int64_t j, std::int64_t k) const {

@@ -11,6 +11,7 @@
 #include "context_impl.hpp"
 #include "filter_program.hpp"
 #include "fft_tabulation.hpp"
+#include "support_mask.hpp"
 #include "table_cache.hpp"
 #include "trilinear.hpp"
 
@@ -72,6 +73,7 @@ KernelTable tabulate_by_fft(Context::Impl& cl, const Filter& filter, const Table
                             {}};
   KernelTable result{filter, TableMethod::fft, layout, {}, 0.0};
   result.values = detail::run_fft_tabulation(cl, filter, job, result.seconds);
+  detail::zero_outside_support(filter, layout, result.values);
   return result;
 }
 

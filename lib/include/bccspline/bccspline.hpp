@@ -11,6 +11,7 @@
 #include "bccspline/gradient_reconstruct.hpp"
 #include "bccspline/image.hpp"
 #include "bccspline/image_io.hpp"
+#include "bccspline/neighbours.hpp"
 #include "bccspline/precise.hpp"
 #include "bccspline/prefilter.hpp"
 #include "bccspline/reconstruct.hpp"

@@ -30,6 +30,7 @@ struct ErrorFigures {
   std::size_t gradient_points = 0;  // how many points that was
   std::optional<double> order;      // log(rms₁/rms₂)/log(N₂/N₁) against the previous resolution
   Prefilter prefilter = Prefilter::none;  // how the samples became coefficients
+  Neighbours neighbours = Neighbours::table;  // which lattice points the device path visited
 };
 
 struct ErrorOptions {
@@ -46,6 +47,9 @@ struct ErrorOptions {
   // Prefiltered reconstruction (prefilter.hpp). The sampled volume is widened by
   // prefilter_margin() spacings so that the mirror extension does not reach the cube.
   Prefilter prefilter = Prefilter::none;
+  // The lattice points the device path visits (neighbours.hpp); the precise path always sums
+  // every point with a non-zero weight.
+  Neighbours neighbours = Neighbours::table;
 };
 
 // The measurement points: uniform in [−1, 1]³ from std::mt19937_64 seeded with `seed`, each

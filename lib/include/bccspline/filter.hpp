@@ -52,6 +52,9 @@ class Filter {
   // True when y (in units of h) lies in the interior of the support (closed support for the
   // piecewise-constant filters).
   bool in_support(const std::array<double, 3>& y) const;
+  // The same test for the grid point n / nodes_per_unit (a table node, nodes_per_unit = 1/Δ),
+  // in exact integer arithmetic: nodes on a face of the support are outside.
+  bool node_in_support(const std::array<long long, 3>& n, long long nodes_per_unit) const;
   // The Fourier transform φ̂(ω) of CONVENTIONS.md, exact, in double precision.
   double spectrum(const std::array<double, 3>& omega) const;
   // The exact spatial value φ(y); only for has_exact_spatial_form() filters (Error otherwise).

@@ -3,6 +3,7 @@
 #include <memory>
 #include <vector>
 
+#include "bccspline/neighbours.hpp"
 #include "bccspline/table.hpp"
 #include "bccspline/volume.hpp"
 
@@ -13,12 +14,14 @@ class Context;
 using Point = std::array<float, 3>;
 
 // f̃(x) = Σ_p f(p) φ((x − p)/h), by trilinear lookups in a kernel table, visiting only the
-// lattice points inside the filter's support (8 for bcc1, 64 for bcc3, 4 for box-linear,
-// 32 for box-cubic). Samples outside the volume are clamped to the edge.
+// lattice points with a non-zero weight (see Neighbours): inside the support 8 for bcc1, 64 for
+// bcc3, 4 for box-linear, 32 for box-cubic, plus by default the few in the table's band.
+// Samples outside the volume are clamped to the edge.
 // The gradient is taken by central differences on f̃ with offset h/2 (CONVENTIONS.md).
 class Reconstructor {
  public:
-  Reconstructor(Context& context, const KernelTable& table, const Volume& volume);
+  Reconstructor(Context& context, const KernelTable& table, const Volume& volume,
+                Neighbours neighbours = Neighbours::table);
   ~Reconstructor();
   Reconstructor(Reconstructor&&) noexcept;
   Reconstructor& operator=(Reconstructor&&) noexcept;

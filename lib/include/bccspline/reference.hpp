@@ -3,6 +3,7 @@
 #include <complex>
 #include <vector>
 
+#include "bccspline/neighbours.hpp"
 #include "bccspline/table.hpp"
 #include "bccspline/volume.hpp"
 
@@ -30,13 +31,18 @@ Table tabulate(const Filter& filter, const TableOptions& options = {});
 // Σ a e^{+2πi k·m/n} (the unscaled inverse), sign = −1 the forward transform.
 void fft3d(std::vector<std::complex<double>>& data, int n, int sign);
 
+// True when reconstruction visits the lattice point p for y = (x − p)/h: Filter::in_support,
+// or for Neighbours::table the band of the table's trilinear interpolant around it (the test of
+// cl/common.clh, here on the node indices in 64-bit integers).
+bool visits(const Table& table, const Vec3& y, Neighbours neighbours = Neighbours::table);
+
 // Kernel value as reconstruction uses it: exact indicator for the piecewise-constant
-// filters, table lookup for the others, zero outside the support.
-double kernel_value(const Table& table, const Vec3& y);
+// filters, table lookup for the others, zero where reconstruction visits no point.
+double kernel_value(const Table& table, const Vec3& y, Neighbours neighbours = Neighbours::table);
 
 // f̃(x) and its central-difference gradient (offset h/2), as Reconstructor computes them.
-double reconstruct(const Table& table, const Volume& volume, const Vec3& x);
-Vec3 gradient(const Table& table, const Volume& volume, const Vec3& x);
-int neighbour_count(const Table& table, const Volume& volume, const Vec3& x);
+double reconstruct(const Table& table, const Volume& volume, const Vec3& x, Neighbours neighbours = Neighbours::table);
+Vec3 gradient(const Table& table, const Volume& volume, const Vec3& x, Neighbours neighbours = Neighbours::table);
+int neighbour_count(const Table& table, const Volume& volume, const Vec3& x, Neighbours neighbours = Neighbours::table);
 
 }  // namespace bccspline::reference

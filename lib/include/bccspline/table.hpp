@@ -27,6 +27,9 @@ struct TableOptions {
 };
 
 // A tabulated reconstruction kernel (single precision, fundamental wedge: see TableLayout).
+// Nodes outside the filter's open support (faces included) hold 0, whatever the method: an FFT
+// table's ringing there is dropped, so the trilinear interpolant vanishes beyond the band
+// described at Neighbours.
 struct KernelTable {
   Filter filter;
   TableMethod method;  // never automatic

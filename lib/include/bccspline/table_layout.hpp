@@ -30,6 +30,8 @@ class TableLayout {
   // B', the half-width of the tabulated box.
   double half_width() const { return half_width_; }
   double spacing() const { return 2.0 * half_width_ / resolution_; }
+  // 1/Δ = 2q, an integer.
+  long long nodes_per_unit() const { return nodes_per_unit_; }
   // Nodes per axis of the stored octant, 0 … R/2 (rows i ≤ R/2; a padding node past R/2 holds 0).
   int octant_nodes() const { return resolution_ / 2 + 1; }
   // Number of stored values.
@@ -50,6 +52,7 @@ class TableLayout {
  private:
   int resolution_ = 0;
   double half_width_ = 0.0;
+  long long nodes_per_unit_ = 0;
 };
 
 }  // namespace bccspline
