@@ -4,6 +4,7 @@ set(BCCSPLINE_KERNEL_FILES
   common.clh
   spectrum.cl
   tabulate.cl
+  octant_transform.cl
   table_lookup.cl
   reconstruct.cl
   lowpass.cl

@@ -2,6 +2,7 @@
 #include <array>
 #include <map>
 #include <memory>
+#include <utility>
 #include <string>
 
 #include "bccspline/context.hpp"
@@ -31,6 +32,8 @@ struct Context::Impl {
 
   // The clFFT plan for dims[0]×dims[1]×dims[2] transforms (see fft_plan.hpp), baked on first use.
   detail::FftPlan& fft_plan(std::array<int, 3> dims);
+  // The plan for `count` 1D Hermitian-to-real transforms of `length` (FftPlan::RealLines), baked on first use.
+  detail::FftPlan& fft_line_plan(int length, int count);
 
   // Seconds spent building programs and baking FFT plans so far (reported apart from the work itself).
   double build_seconds = 0.0;
@@ -40,6 +43,7 @@ struct Context::Impl {
  private:
   std::map<std::string, cl::Program> programs_;
   std::map<std::array<int, 3>, std::unique_ptr<detail::FftPlan>> fft_plans_;  // released before the context
+  std::map<std::pair<int, int>, std::unique_ptr<detail::FftPlan>> fft_line_plans_;
 };
 
 }  // namespace bccspline

@@ -82,21 +82,42 @@ int fft_length_at_least(int n) {
   return n;
 }
 
-FftPlan::FftPlan(cl::Context& context, cl::CommandQueue& queue, std::array<int, 3> dims) : dims_(dims) {
-  for (int n : dims)
+FftPlan::FftPlan(cl::Context& context, cl::CommandQueue& queue, std::array<int, 3> dims)
+    : FftPlan(context, queue, dims, false) {}
+
+FftPlan::FftPlan(cl::Context& context, cl::CommandQueue& queue, RealLines lines)
+    : FftPlan(context, queue, {lines.length, lines.count, 1}, true) {}
+
+FftPlan::FftPlan(cl::Context& context, cl::CommandQueue& queue, std::array<int, 3> dims, bool real_lines)
+    : dims_(dims) {
+  if (real_lines && (dims[1] < 1 || dims[0] % 2 != 0))
+    throw Error("a batch of real lines needs at least one line of even length");
+  for (int n : real_lines ? std::array<int, 3>{dims[0], 1, 1} : dims)
     if (!fft_length_supported(n))
       throw Error("clFFT cannot transform length " + std::to_string(n) +
                   " (lengths must be products of 2, 3, 5, 7, 11 and 13)");
-  const std::string size = std::to_string(dims[0]) + "×" + std::to_string(dims[1]) + "×" + std::to_string(dims[2]);
+  const std::string size = real_lines
+                               ? std::to_string(dims[1]) + " real lines of " + std::to_string(dims[0])
+                               : std::to_string(dims[0]) + "×" + std::to_string(dims[1]) + "×" + std::to_string(dims[2]);
   register_plan(&plan_);
   std::size_t lengths[3] = {static_cast<std::size_t>(dims[0]), static_cast<std::size_t>(dims[1]),
                             static_cast<std::size_t>(dims[2])};
-  clfftStatus created = clfftCreateDefaultPlan(&plan_, context(), CLFFT_3D, lengths);
+  clfftStatus created = clfftCreateDefaultPlan(&plan_, context(), real_lines ? CLFFT_1D : CLFFT_3D, lengths);
   if (created != CLFFT_SUCCESS) release_plan(&plan_);
   check_fft(created, "creating a " + size + " plan");
   check_fft(clfftSetPlanPrecision(plan_, CLFFT_SINGLE), "setting the precision");
-  check_fft(clfftSetLayout(plan_, CLFFT_COMPLEX_INTERLEAVED, CLFFT_COMPLEX_INTERLEAVED), "setting the layout");
-  check_fft(clfftSetResultLocation(plan_, CLFFT_INPLACE), "setting in-place");
+  if (real_lines) {
+    std::size_t unit = 1;
+    check_fft(clfftSetLayout(plan_, CLFFT_HERMITIAN_INTERLEAVED, CLFFT_REAL), "setting the layout");
+    check_fft(clfftSetResultLocation(plan_, CLFFT_OUTOFPLACE), "setting out-of-place");
+    check_fft(clfftSetPlanBatchSize(plan_, lengths[1]), "setting the batch size");
+    check_fft(clfftSetPlanInStride(plan_, CLFFT_1D, &unit), "setting the input stride");
+    check_fft(clfftSetPlanOutStride(plan_, CLFFT_1D, &unit), "setting the output stride");
+    check_fft(clfftSetPlanDistance(plan_, lengths[0] / 2 + 1, lengths[0]), "setting the line distances");
+  } else {
+    check_fft(clfftSetLayout(plan_, CLFFT_COMPLEX_INTERLEAVED, CLFFT_COMPLEX_INTERLEAVED), "setting the layout");
+    check_fft(clfftSetResultLocation(plan_, CLFFT_INPLACE), "setting in-place");
+  }
   // Raw sums both ways: callers apply the one normalisation their mathematics needs.
   check_fft(clfftSetPlanScale(plan_, CLFFT_FORWARD, 1.0f), "setting the forward scale");
   check_fft(clfftSetPlanScale(plan_, CLFFT_BACKWARD, 1.0f), "setting the backward scale");
@@ -114,18 +135,26 @@ FftPlan::FftPlan(cl::Context& context, cl::CommandQueue& queue, std::array<int, 
 FftPlan::~FftPlan() { release_plan(&plan_); }
 
 void FftPlan::forward(cl::CommandQueue& queue, cl::Buffer& data) {
-  transform(queue, data, CLFFT_FORWARD, "running the forward transform");
+  transform(queue, data, nullptr, CLFFT_FORWARD, "running the forward transform");
 }
 
 void FftPlan::backward(cl::CommandQueue& queue, cl::Buffer& data) {
-  transform(queue, data, CLFFT_BACKWARD, "running the inverse transform");
+  transform(queue, data, nullptr, CLFFT_BACKWARD, "running the inverse transform");
 }
 
-void FftPlan::transform(cl::CommandQueue& queue, cl::Buffer& data, clfftDirection direction, const char* what) {
+void FftPlan::backward(cl::CommandQueue& queue, cl::Buffer& half_spectra, cl::Buffer& real_lines) {
+  transform(queue, half_spectra, &real_lines, CLFFT_BACKWARD, "running the inverse transforms of the lines");
+}
+
+void FftPlan::transform(cl::CommandQueue& queue, cl::Buffer& data, cl::Buffer* out, clfftDirection direction,
+                        const char* what) {
   cl_command_queue q = queue();
   cl_mem buffer = data();
+  cl_mem output = out ? (*out)() : nullptr;
   cl_mem scratch = scratch_() ? scratch_() : nullptr;
-  check_fft(clfftEnqueueTransform(plan_, direction, 1, &q, 0, nullptr, nullptr, &buffer, nullptr, scratch), what);
+  check_fft(clfftEnqueueTransform(plan_, direction, 1, &q, 0, nullptr, nullptr, &buffer, out ? &output : nullptr,
+                                  scratch),
+            what);
 }
 
 }  // namespace bccspline::detail
@@ -139,6 +168,15 @@ detail::FftPlan& Context::Impl::fft_plan(std::array<int, 3> dims) {
   auto plan = std::make_unique<detail::FftPlan>(context, queue, dims);
   build_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return *fft_plans_.emplace(dims, std::move(plan)).first->second;
+}
+
+detail::FftPlan& Context::Impl::fft_line_plan(int length, int count) {
+  auto it = fft_line_plans_.find({length, count});
+  if (it != fft_line_plans_.end()) return *it->second;
+  auto start = std::chrono::steady_clock::now();
+  auto plan = std::make_unique<detail::FftPlan>(context, queue, detail::FftPlan::RealLines{length, count});
+  build_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return *fft_line_plans_.emplace(std::make_pair(length, count), std::move(plan)).first->second;
 }
 
 }  // namespace bccspline

@@ -25,6 +25,14 @@ class FftPlan {
  public:
   // Throws Error when a length is not supported (see fft_length_supported) or clFFT refuses.
   FftPlan(cl::Context& context, cl::CommandQueue& queue, std::array<int, 3> dims);
+  // A batch of `count` 1D inverse transforms from Hermitian half-spectra (length/2 + 1 complex
+  // values per line, lines one after another) to `length` real values per line (one after
+  // another), out of place: one axis of a separable transform of real data. dims() is
+  // {length, count, 1}; run it with backward(queue, half_spectra, real_lines).
+  struct RealLines {
+    int length, count;
+  };
+  FftPlan(cl::Context& context, cl::CommandQueue& queue, RealLines lines);
   ~FftPlan();
   FftPlan(const FftPlan&) = delete;
   FftPlan& operator=(const FftPlan&) = delete;
@@ -32,9 +40,12 @@ class FftPlan {
   const std::array<int, 3>& dims() const { return dims_; }
   void forward(cl::CommandQueue& queue, cl::Buffer& data);
   void backward(cl::CommandQueue& queue, cl::Buffer& data);
+  void backward(cl::CommandQueue& queue, cl::Buffer& half_spectra, cl::Buffer& real_lines);  // RealLines plans
 
  private:
-  void transform(cl::CommandQueue& queue, cl::Buffer& data, clfftDirection direction, const char* what);
+  FftPlan(cl::Context& context, cl::CommandQueue& queue, std::array<int, 3> dims, bool real_lines);
+  void transform(cl::CommandQueue& queue, cl::Buffer& data, cl::Buffer* out, clfftDirection direction,
+                 const char* what);
 
   std::array<int, 3> dims_;
   clfftPlanHandle plan_ = 0;

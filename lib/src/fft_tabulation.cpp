@@ -3,6 +3,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "bccspline/error.hpp"
 #include "bccspline/truncated_octahedron.hpp"
@@ -16,7 +17,11 @@ std::vector<float> packed_tiles() {
   const auto& g = truncated_octahedron::generators();
   std::vector<float> packed;
   for (const auto& v : g)
-    for (double c : v) packed.push_back(static_cast<float>(c));
+    for (double c : v) {
+      // The spectrum kernel builds the phases ω·g_l/2 from the axis phases of ω_d/8.
+      if (c != 0.0 && std::abs(c) != 0.25) throw Error("internal: a generator component is not 0 or ±¼");
+      packed.push_back(static_cast<float>(c));
+    }
   auto same = [](const truncated_octahedron::Vec3& a, const truncated_octahedron::Vec3& b) {
     return std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]) < 1e-12;
   };
@@ -48,40 +53,80 @@ std::vector<float> packed_tiles() {
   return packed;
 }
 
+std::string spectrum_build_options(const Filter& filter) {
+  std::string options = filter_build_options(filter);
+  if (filter.family() != Filter::Family::bcc_spline) return options;
+  // The tiling, compiled into the BCC spectrum kernels (cl/spectrum.cl).
+  options += " -DTO_TILES=" + std::to_string(truncated_octahedron::tiling().size()) + " -DTO_GEOMETRY=";
+  const std::vector<float> tiles = packed_tiles();
+  for (std::size_t i = 0; i < tiles.size(); ++i) {
+    char number[32];
+    std::snprintf(number, sizeof number, "%s%.9ef", i ? "," : "", tiles[i]);
+    options += number;
+  }
+  return options;
+}
 
 std::vector<float> run_fft_tabulation(Context::Impl& cl, const Filter& filter, const FftTabulation& job,
                                       double& seconds) {
-  const int R = job.resolution;
+  const int R = job.resolution, H = R / 2;
   const double B = job.half_width;
-  const std::size_t grid_points = static_cast<std::size_t>(R) * R * R;
+  // Every pass of the octant transform (cl/octant_transform.cl) takes (R/2 + 1)² half-spectra of
+  // R/2 + 1 complex values to as many lines of R reals.
+  const int lines = (H + 1) * (H + 1);
   const std::string what = std::string(job.what) + " of " + filter.name();
 
   // Build everything before the clock starts: compilation is reported apart.
-  cl::Kernel spectrum = cl.kernel("spectrum.cl", kernels::spectrum_cl, filter_build_options(filter), job.spectrum_kernel);
+  cl::Kernel spectrum = cl.kernel("spectrum.cl", kernels::spectrum_cl, spectrum_build_options(filter), job.spectrum_kernel);
+  cl::Kernel gather = cl.kernel("octant_transform.cl", kernels::octant_transform_cl, "", "gather_next_axis");
   cl::Kernel tabulate = cl.kernel("tabulate.cl", kernels::tabulate_cl, "", job.tabulate_kernel);
-  FftPlan& plan = cl.fft_plan({R, R, R});
+  FftPlan& plan = cl.fft_line_plan(R, lines);
 
   auto start = std::chrono::steady_clock::now();
-  cl::Buffer grid = cl.buffer(CL_MEM_READ_WRITE, grid_points * 2 * sizeof(float),
-                              "the " + std::to_string(R) + "³ spectrum grid of the " + what);
-  std::vector<float> tiles = packed_tiles();
-  cl::Buffer tile_buffer = cl.buffer(CL_MEM_READ_ONLY, tiles.size() * sizeof(float),
-                                     "the truncated-octahedron tiles", tiles.data());
+  const std::string lines_text = std::to_string(lines) + " lines for the " + what;
+  cl::Buffer spectra = cl.buffer(CL_MEM_READ_WRITE, static_cast<std::size_t>(lines) * (H + 1) * 2 * sizeof(float),
+                                 "the half-spectra of " + lines_text);
+  cl::Buffer real = cl.buffer(CL_MEM_READ_WRITE, static_cast<std::size_t>(lines) * R * sizeof(float),
+                              "the real " + lines_text);
+  const double step = M_PI / B;
+  std::vector<float> trig;  // see cl/spectrum.cl: cos, sin of f·step·n for f = 1/8, 1/4, 1/2
+  for (int n = 0; n <= H; ++n)
+    for (double f : {0.125, 0.25, 0.5}) {
+      trig.push_back(static_cast<float>(std::cos(f * step * n)));
+      trig.push_back(static_cast<float>(std::sin(f * step * n)));
+    }
+  cl::Buffer trig_buffer = cl.buffer(CL_MEM_READ_ONLY, trig.size() * sizeof(float), "the axis phases", trig.data());
   cl::Buffer table = cl.buffer(CL_MEM_WRITE_ONLY, job.table_size * sizeof(float), "the " + what);
 
   // Frequency spacing: the grid's spatial period is the bounding box width 2B′.
-  spectrum.setArg(0, grid);
+  spectrum.setArg(0, spectra);
   spectrum.setArg(1, R);
-  spectrum.setArg(2, static_cast<float>(M_PI / B));
-  spectrum.setArg(3, tile_buffer);
-  spectrum.setArg(4, static_cast<int>(truncated_octahedron::tiling().size()));
-  check(cl.queue.enqueueNDRangeKernel(spectrum, cl::NullRange, cl::NDRange(R / 2 + 1, R / 2 + 1, R / 2 + 1)),
+  spectrum.setArg(2, static_cast<float>(step));
+  spectrum.setArg(3, trig_buffer);
+  // R/2 + 1 is odd: round the ranges up (PoCL would otherwise pick tiny work-groups).
+  const int octant_x = (H + 1 + 15) / 16 * 16;
+  check(cl.queue.enqueueNDRangeKernel(spectrum, cl::NullRange, cl::NDRange(octant_x, H + 1, H + 1)),
         "evaluating the spectrum for the " + what);
+  plan.backward(cl.queue, spectra, real);  // along x: line (ky, kz), output m_x
 
-  plan.backward(cl.queue, grid);
+  // Along y: line (m_x, kz) from (kz, ky, m_x); then along z: line (m_x, m_y) from (kz, m_x, m_y).
+  const int line_stride = R, plane_stride = (H + 1) * R;
+  auto next_axis = [&](int stride_a, int stride_b, int stride_k, const char* axis) {
+    gather.setArg(0, real);
+    gather.setArg(1, spectra);
+    gather.setArg(2, R);
+    gather.setArg(3, stride_a);
+    gather.setArg(4, stride_b);
+    gather.setArg(5, stride_k);
+    check(cl.queue.enqueueNDRangeKernel(gather, cl::NullRange, cl::NDRange(octant_x, H + 1, H + 1)),
+          std::string("gathering the ") + axis + " lines of the " + what);
+    plan.backward(cl.queue, spectra, real);
+  };
+  next_axis(1, plane_stride, line_stride, "y");
+  next_axis(line_stride, 1, plane_stride, "z");
 
   cl_uint a = 0;
-  tabulate.setArg(a++, grid);
+  tabulate.setArg(a++, real);
   tabulate.setArg(a++, R);
   tabulate.setArg(a++, static_cast<float>(1.0 / std::pow(2.0 * B, 3)));
   for (int v : job.layout_arguments) tabulate.setArg(a++, v);

@@ -11,11 +11,16 @@ namespace bccspline::detail {
 // generators (18 floats), then per tile the signs σ_l of its centre, its edge mask and its
 // volume (13 floats).
 std::vector<float> packed_tiles();
+// The build options of cl/spectrum.cl for `filter`: the filter's, and for the BCC-splines the
+// tiling compiled in.
+std::string spectrum_build_options(const Filter& filter);
 
 // One FFT tabulation (the path value and derivative tables share): a spectrum kernel of
-// cl/spectrum.cl fills the R³ frequency grid ω = (π/B′)·k from its octant, clFFT's backward
-// transform gives the periodised function, and a kernel of cl/tabulate.cl reads the table's
-// nodes, scaled by 1/(2B′)³, into `table_size` floats.
+// cl/spectrum.cl samples the octant of the frequency grid ω = (π/B′)·k, the inverse DFT is
+// taken one axis at a time from the octant alone (cl/octant_transform.cl, batches of 1D clFFT
+// backward transforms: the spectrum's mirror symmetry makes the full R³ transform four times
+// more work than needed), and a kernel of cl/tabulate.cl reads the table's nodes, scaled by
+// 1/(2B′)³, into `table_size` floats.
 struct FftTabulation {
   const char* spectrum_kernel;   // e.g. "filter_spectrum"
   const char* tabulate_kernel;   // e.g. "tabulate_from_grid"

@@ -21,6 +21,7 @@ namespace bccspline::kernels {
 extern const char* const common_clh;
 extern const char* const spectrum_cl;
 extern const char* const tabulate_cl;
+extern const char* const octant_transform_cl;
 extern const char* const table_lookup_cl;
 extern const char* const reconstruct_cl;
 extern const char* const lowpass_cl;

@@ -35,7 +35,7 @@ std::uint64_t fnv1a(const void* data, std::size_t n, std::uint64_t h = 146959810
 std::uint64_t source_fingerprint(TableMethod method) {
   if (method != TableMethod::fft) return 0;
   std::uint64_t h = 1469598103934665603ull;
-  for (const char* s : {kernels::common_clh, kernels::spectrum_cl, kernels::tabulate_cl}) h = fnv1a(s, std::strlen(s), h);
+  for (const char* s : {kernels::common_clh, kernels::spectrum_cl, kernels::octant_transform_cl, kernels::tabulate_cl}) h = fnv1a(s, std::strlen(s), h);
   return h;
 }
 
