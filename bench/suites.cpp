@@ -54,6 +54,11 @@ void tabulate_rows(Run& run) {
     std::string fftw_name = "FFTW " + std::to_string(fftw_threads) + " threads, float, backward c2c " +
                             std::to_string(n) + "^3 (host)";
     run.report.add({"fft/fftw/" + std::to_string(n), run.device, fftw, "s", std::nullopt, std::nullopt, {}, fftw_name});
+    double fftw_even = fftw_even_backward_seconds(n, fftw_threads, o.repeats);
+    const std::string octant = std::to_string(n / 2 + 1) + "^3";
+    run.report.add({"fft/fftw-even/" + std::to_string(n), run.device, fftw_even, "s", std::nullopt, std::nullopt, {},
+                    "FFTW " + std::to_string(fftw_threads) + " threads, float, DCT-I (REDFT00) of the " + octant +
+                        " octant: what the octant transform computes"});
     double before = run.context.build_seconds();
     double clfft = clfft_backward_seconds(run.context, n, o.repeats);
     run.report.add({"fft/clfft/" + std::to_string(n), run.device, clfft, "s", fftw_name, fftw / clfft,
@@ -71,8 +76,9 @@ void tabulate_rows(Run& run) {
       tabulate(run.context, f, options);
       double compile = run.context.build_seconds() - build_before;
       double s = median_seconds(o.repeats, [&] { tabulate(run.context, f, options); }, false);
-      run.report.add({row, run.device, s, "s", fftw_name, fftw / s, {{"compile_seconds", compile}},
-                      "spectrum + clFFT + table, kernel compile apart"});
+      run.report.add({row, run.device, s, "s", fftw_name, fftw / s,
+                      {{"compile_seconds", compile}, {"fftw_even_ratio", fftw_even / s}},
+                      "spectrum + octant clFFT + table, kernel compile apart"});
       run.report.add({row + "/compile", run.device, compile, "s", std::nullopt, std::nullopt, {},
                       "program builds and plan baking of the first call (0: built already)"});
     }

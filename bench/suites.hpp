@@ -19,7 +19,7 @@ struct Run {
   bool wants(const std::string& prefix) const;
 };
 
-// tabulate/<filter>/<N> (+ /compile), fft/clfft/<N>, fft/fftw/<N>
+// tabulate/<filter>/<N> (+ /compile), fft/clfft/<N>, fft/fftw/<N>, fft/fftw-even/<N>
 void tabulate_rows(Run& run);
 // lookup/raw/<N>/<coherent|random>
 void lookup_rows(Run& run);

@@ -174,6 +174,46 @@ TEST_CASE("3D FFT plans of non-power-of-two sizes agree with a direct DFT, both 
   CHECK_THROWS_WITH(cl.fft_plan({17, 8, 8}), Catch::Contains("cannot transform length 17"));
 }
 
+TEST_CASE("batches of Hermitian-to-real line transforms agree with a direct sum, unscaled", "[fft]") {
+  Context::Impl& cl = testing::context().impl();
+  for (int length : {12, 16}) {
+    INFO(length);
+    const int lines = 7, half = length / 2;
+    std::mt19937 rng(length);
+    std::uniform_real_distribution<double> u(-1, 1);
+    // Half-spectra F(0 … L/2) of real lines: F(0) and F(L/2) real, the rest any complex number.
+    std::vector<cd> spectra(static_cast<std::size_t>(lines) * (half + 1));
+    for (int l = 0; l < lines; ++l)
+      for (int k = 0; k <= half; ++k)
+        spectra[l * (half + 1) + k] = {u(rng), (k == 0 || k == half) ? 0.0 : u(rng)};
+    std::vector<float> packed;
+    for (const cd& z : spectra) {
+      packed.push_back(static_cast<float>(z.real()));
+      packed.push_back(static_cast<float>(z.imag()));
+    }
+    cl::Buffer in = cl.buffer(CL_MEM_READ_WRITE, packed.size() * sizeof(float), "test half-spectra", packed.data());
+    cl::Buffer out = cl.buffer(CL_MEM_READ_WRITE, static_cast<std::size_t>(lines) * length * sizeof(float), "test lines");
+    detail::FftPlan& plan = cl.fft_line_plan(length, lines);
+    CHECK(&plan == &cl.fft_line_plan(length, lines));  // baked once
+    plan.backward(cl.queue, in, out);
+    std::vector<float> got(static_cast<std::size_t>(lines) * length);
+    REQUIRE(cl.queue.enqueueReadBuffer(out, CL_TRUE, 0, got.size() * sizeof(float), got.data()) == CL_SUCCESS);
+    double worst = 0.0;
+    for (int l = 0; l < lines; ++l)
+      for (int n = 0; n < length; ++n) {
+        // f(n) = Σ_{k=0}^{L−1} F(k) e^{2πikn/L} with F(L − k) = F(k)*.
+        cd sum = 0.0;
+        for (int k = 0; k < length; ++k) {
+          cd F = k <= half ? spectra[l * (half + 1) + k] : std::conj(spectra[l * (half + 1) + length - k]);
+          sum += F * std::polar(1.0, 2.0 * M_PI * k * n / length);
+        }
+        worst = std::max(worst, std::abs(got[l * length + n] - sum.real()));
+      }
+    CHECK(worst < 1e-5 * length);
+  }
+  CHECK_THROWS_WITH(cl.fft_line_plan(17, 3), Catch::Contains("of even length"));
+}
+
 TEST_CASE("the FCC pass-band kernel matches a plain evaluation of the rhombic dodecahedron", "[resample]") {
   for (auto [P, factor] : {std::pair<std::array<int, 3>, int>{{24, 20, 18}, 2}, {{16, 16, 16}, 4}, {{15, 21, 10}, 2}}) {
     std::vector<float> weights = detail::fcc_passband(testing::context(), P, factor);
