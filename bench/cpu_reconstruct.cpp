@@ -42,9 +42,11 @@ inline bool in_table_support(float y0, float y1, float y2, float inv) {
   if constexpr (F == Filter::Family::tensor_bspline) {
     return std::max(std::max(a0, a1), a2) < B;
   } else {
-    float c0 = std::floor(a0 * inv), c1 = std::floor(a1 * inv), c2 = std::floor(a2 * inv), nodes = B * inv;
+    // Truncation is floor for these non-negative values.
+    int c0 = static_cast<int>(a0 * inv), c1 = static_cast<int>(a1 * inv), c2 = static_cast<int>(a2 * inv);
+    int nodes = static_cast<int>(B * inv);
     if constexpr (F == Filter::Family::bcc_spline)
-      return std::max(std::max(c0, c1), c2) < nodes && c0 + c1 + c2 < 1.5f * nodes;
+      return std::max(std::max(c0, c1), c2) < nodes && 2 * (c0 + c1 + c2) < 3 * nodes;
     else
       return c0 + c1 + c2 - std::min(std::min(c0, c1), c2) < nodes;
   }
