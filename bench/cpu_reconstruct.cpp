@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "bccspline/error.hpp"
+#include "bccspline/reference.hpp"
 
 namespace bccspline::bench {
 namespace {
@@ -97,6 +98,17 @@ void run(const KernelTable& table, const Volume& volume, const std::vector<Point
 }  // namespace
 
 int cpu_threads() { return omp_get_max_threads(); }
+
+void reference_reconstruct(const KernelTable& table, const Volume& volume, const std::vector<Point>& points,
+                           std::vector<double>& values) {
+  const reference::Table ref{table.filter, table.method, table.layout,
+                             std::vector<double>(table.values.begin(), table.values.end())};
+  const long n = static_cast<long>(points.size());
+  values.resize(points.size());
+#pragma omp parallel for schedule(static)
+  for (long p = 0; p < n; ++p)
+    values[p] = reference::reconstruct(ref, volume, {points[p][0], points[p][1], points[p][2]});
+}
 
 void cpu_reconstruct(const KernelTable& table, const Volume& volume, const std::vector<Point>& points,
                      std::vector<float>& values) {

@@ -16,6 +16,12 @@ namespace bccspline::bench {
 void cpu_reconstruct(const KernelTable& table, const Volume& volume, const std::vector<Point>& points,
                      std::vector<float>& values);
 
+// The library's own plain C++ reference path (reference::reconstruct: double precision, the
+// generic loop the tests check the device against) over the points, on all cores with OpenMP,
+// with the device's float table converted to double. Much slower than cpu_reconstruct.
+void reference_reconstruct(const KernelTable& table, const Volume& volume, const std::vector<Point>& points,
+                           std::vector<double>& values);
+
 // Threads the OpenMP baselines use.
 int cpu_threads();
 

@@ -18,7 +18,8 @@ namespace {
 void progress(const std::string& what) { std::fprintf(stderr, "bccspline-bench: %s\n", what.c_str()); }
 
 std::string cpu_baseline_name() {
-  return "C++ reference loop (OpenMP, " + std::to_string(cpu_threads()) + " threads, -O3 -march=native)";
+  return "tuned C++ float loop, same algorithm (OpenMP, " + std::to_string(cpu_threads()) +
+         " threads, -O3 -march=native)";
 }
 
 // The reconstruction access patterns and the raw-lookup pattern each is held against.
@@ -105,6 +106,8 @@ void reconstruct_rows(Run& run) {
   const char* patterns[] = {"random", "ray"};
   std::map<std::string, double> rate;  // "<filter>/<pattern>" → samples/s
   const std::string cpu_name = cpu_baseline_name();
+  const std::string reference_name = "C++ reference path reference::reconstruct (double, OpenMP, " +
+                                     std::to_string(cpu_threads()) + " threads, library -O3)";
 
   for (const char* name : filters) {
     std::string stem = std::string("reconstruct/") + name;
@@ -140,6 +143,15 @@ void reconstruct_rows(Run& run) {
       for (std::size_t i = 0; i < values.size(); ++i)
         worst = std::max(worst, static_cast<double>(std::abs(values[i] - cpu_values[i])));
 
+      // The library's double-precision reference path, on the first 1/16 of the points (it is slow).
+      std::vector<Point> reference_points(points.begin(), points.begin() + points.size() / 16);
+      std::vector<double> reference_values;
+      double ref_s = median_seconds(1, [&] { reference_reconstruct(table, volume, reference_points, reference_values); });
+      const double ref_r = static_cast<double>(reference_points.size()) / ref_s;
+      double reference_worst = 0.0;
+      for (std::size_t i = 0; i < reference_values.size(); ++i)
+        reference_worst = std::max(reference_worst, std::abs(values[i] - reference_values[i]));
+
       const double n = static_cast<double>(points.size());
       const double r = n / s, cpu_r = n / cpu_s;
       // The support's points plus the table's band (neighbours.hpp), counted on these points.
@@ -147,7 +159,10 @@ void reconstruct_rows(Run& run) {
       for (int c : Reconstructor(run.context, table, volume).neighbour_counts(points)) lookups += c;
       lookups /= n;
       rate[std::string(name) + "/" + pattern] = r;
-      std::map<std::string, double> extra{{"baseline_value", cpu_r},
+      std::map<std::string, double> extra{{"baseline_value", ref_r},
+                                          {"tuned_cpp_value", cpu_r},
+                                          {"tuned_cpp_ratio", r / cpu_r},
+                                          {"reference_max_abs_difference", reference_worst},
                                           {"lookups_per_sample", lookups},
                                           {"max_abs_difference", worst},
                                           {"points", n}};
@@ -158,9 +173,13 @@ void reconstruct_rows(Run& run) {
       char note[160];
       std::snprintf(note, sizeof note, "ML %s, %s, %.2f lookups/sample, |device - C++| <= %.1e", lattice_text.c_str(),
                     pattern, lookups, worst);
-      run.report.add({row, run.device, r, "samples/s", cpu_name, r / cpu_r, extra, note});
+      run.report.add({row, run.device, r, "samples/s", reference_name, r / ref_r, extra, note});
+      run.report.add({"reconstruct-ref/" + std::string(name) + "/" + pattern, run.device, ref_r, "samples/s",
+                      std::nullopt, std::nullopt, {}, reference_name});
       run.report.add({"reconstruct-cpp/" + std::string(name) + "/" + pattern, run.device, cpu_r, "samples/s",
                       std::nullopt, std::nullopt, {}, cpu_name});
+      run.report.add({"vs-tuned-cpp/" + std::string(name) + "/" + pattern, run.device, r, "samples/s", cpu_name,
+                      r / cpu_r, {}, "the device against the same loop hand-tuned in C++"});
       if (has_box_loop_row)
         run.report.add({"reconstruct-boxloop/" + std::string(name) + "/" + pattern, run.device, n / box_s,
                         "samples/s", std::nullopt, std::nullopt, {}, "device, the branching loop used before"});
