@@ -34,62 +34,75 @@ inline float table_lookup(const float* table, float y0, float y1, float y2, floa
   return lerp(lerp(v00, v01, fy), lerp(v10, v11, fy), fx);
 }
 
-// in_table_support of cl/common.clh, in float: the cells of the table's interpolant that hold
-// a non-zero weight (for cc<n>, the open support itself). inv = 1/Δ.
+// rank_combination_outside of cl/common.clh: the candidates whose smallest possible distances
+// already leave the support.
 template <Filter::Family F, int TwoB>
-inline bool in_table_support(float y0, float y1, float y2, float inv) {
-  constexpr float B = TwoB * 0.5f;
-  float a0 = std::abs(y0), a1 = std::abs(y1), a2 = std::abs(y2);
-  if constexpr (F == Filter::Family::tensor_bspline) {
-    return std::max(std::max(a0, a1), a2) < B;
-  } else {
-    // Truncation is floor for these non-negative values.
-    int c0 = static_cast<int>(a0 * inv), c1 = static_cast<int>(a1 * inv), c2 = static_cast<int>(a2 * inv);
-    int nodes = static_cast<int>(B * inv);
-    if constexpr (F == Filter::Family::bcc_spline)
-      return std::max(std::max(c0, c1), c2) < nodes && 2 * (c0 + c1 + c2) < 3 * nodes;
-    else
-      return c0 + c1 + c2 - std::min(std::min(c0, c1), c2) < nodes;
-  }
+constexpr bool rank_combination_outside(int rx, int ry, int rz) {
+  if constexpr (F == Filter::Family::bcc_spline)
+    return std::max(std::max(rx, ry), rz) >= TwoB || 2 * (rx + ry + rz) >= 3 * TwoB;
+  else
+    return rx + ry + rz - std::min(std::min(rx, ry), rz) >= TwoB;
+}
+
+// The band test of cl/common.clh on the table cells c (node indices); nodes = B/Δ.
+template <Filter::Family F>
+inline bool cells_inside(int cx, int cy, int cz, int nodes) {
+  if constexpr (F == Filter::Family::bcc_spline)
+    return std::max(std::max(cx, cy), cz) < nodes && 2 * (cx + cy + cz) < 3 * nodes;
+  else if constexpr (F == Filter::Family::box_spline)
+    return cx + cy + cz - std::min(std::min(cx, cy), cz) < nodes;
+  else
+    return std::max(std::max(cx, cy), cz) < nodes;
 }
 
 template <Filter::Family F, int TwoB, int Sublattices>
 void run(const KernelTable& table, const Volume& volume, const std::vector<Point>& points, std::vector<float>& out) {
-  // Candidates m with t − m in (−B, B) for t ∈ [0, 1): floor(−B) + 1 … ceil(B).
+  // Candidates m with t − m in (−B, B) for t ∈ [0, 1): floor(−B) + 1 … ceil(B), taken in order
+  // of distance per axis as reconstruct_ranked does (cc<n>: all of them).
   constexpr int lo = TwoB % 2 == 0 ? 1 - TwoB / 2 : -(TwoB / 2), hi = (TwoB + 1) / 2;
-  const float* t = table.values.data();
+  constexpr int C = hi - lo + 1;
+  const float* tab = table.values.data();
   const float* samples = volume.samples.data();
   const float inv = static_cast<float>(1.0 / table.layout.spacing());
   const int half = table.layout.resolution() / 2;
-  const int nx = volume.dims[0], ny = volume.dims[1], nz = volume.dims[2];
-  const long sub = static_cast<long>(nx) * ny * nz;
-  const float ox = static_cast<float>(volume.origin[0]), oy = static_cast<float>(volume.origin[1]),
-              oz = static_cast<float>(volume.origin[2]), h = static_cast<float>(volume.spacing);
+  const int nodes = static_cast<int>(TwoB * 0.5f * inv);
+  const int dims[3] = {volume.dims[0], volume.dims[1], volume.dims[2]};
+  const long sub = static_cast<long>(dims[0]) * dims[1] * dims[2];
+  const float origin[3] = {static_cast<float>(volume.origin[0]), static_cast<float>(volume.origin[1]),
+                           static_cast<float>(volume.origin[2])};
+  const float h = static_cast<float>(volume.spacing);
   const long n = static_cast<long>(points.size());
   out.resize(points.size());
 #pragma omp parallel for schedule(static)
   for (long p = 0; p < n; ++p) {
-    const float u0 = (points[p][0] - ox) / h, u1 = (points[p][1] - oy) / h, u2 = (points[p][2] - oz) / h;
     float sum = 0.0f;
     for (int s = 0; s < Sublattices; ++s) {
-      float v0 = u0 - 0.5f * s, v1 = u1 - 0.5f * s, v2 = u2 - 0.5f * s;
-      float b0 = std::floor(v0), b1 = std::floor(v1), b2 = std::floor(v2);
-      float t0 = v0 - b0, t1 = v1 - b1, t2 = v2 - b2;
-      int i0 = static_cast<int>(b0), i1 = static_cast<int>(b1), i2 = static_cast<int>(b2);
-      const float* base = samples + s * sub;
-      for (int mz = lo; mz <= hi; ++mz) {
-        int iz = std::clamp(i2 + mz, 0, nz - 1);
-        for (int my = lo; my <= hi; ++my) {
-          int iy = std::clamp(i1 + my, 0, ny - 1);
-          const float* row = base + (static_cast<long>(iz) * ny + iy) * nx;
-          for (int mx = lo; mx <= hi; ++mx) {
-            float y0 = t0 - mx, y1 = t1 - my, y2 = t2 - mz;
-            if (!in_table_support<F, TwoB>(y0, y1, y2, inv)) continue;
-            int ix = std::clamp(i0 + mx, 0, nx - 1);
-            sum += row[ix] * table_lookup(t, y0, y1, y2, inv, half);
-          }
+      float d[C][3];
+      int c[C][3], m[C][3];
+      for (int axis = 0; axis < 3; ++axis) {
+        const float v = (points[p][axis] - origin[axis]) / h - 0.5f * s;
+        const float base = std::floor(v), t = v - base;
+        const int b = static_cast<int>(base), near = t >= 0.5f;
+        for (int r = 0; r < C; ++r) {
+          int k = (r & 1) ? (r + 1) / 2 : -(r / 2);
+          if constexpr (F == Filter::Family::tensor_bspline) k = lo + r;  // no ranking: every candidate
+          const int mr = F == Filter::Family::tensor_bspline ? k : (near ? 1 - k : k);
+          d[r][axis] = std::abs(t - static_cast<float>(mr));
+          c[r][axis] = static_cast<int>(d[r][axis] * inv);
+          m[r][axis] = std::clamp(b + mr, 0, dims[axis] - 1);
         }
       }
+      const float* base = samples + s * sub;
+      for (int rz = 0; rz < C; ++rz)
+        for (int ry = 0; ry < C; ++ry) {
+          const float* row = base + (static_cast<long>(m[rz][2]) * dims[1] + m[ry][1]) * dims[0];
+          for (int rx = 0; rx < C; ++rx) {
+            if constexpr (F != Filter::Family::tensor_bspline)
+              if (rank_combination_outside<F, TwoB>(rx, ry, rz)) continue;
+            if (!cells_inside<F>(c[rx][0], c[ry][1], c[rz][2], nodes)) continue;
+            sum += row[m[rx][0]] * table_lookup(tab, d[rx][0], d[ry][1], d[rz][2], inv, half);
+          }
+        }
     }
     out[p] = sum;
   }

@@ -7,11 +7,12 @@
 
 namespace bccspline::bench {
 
-// The plain C++ baseline of reconstruction: f̃(x) = Σ_p f(p) φ((x − p)/h) with the same float
-// table and the same loop as the library's reference path (every candidate around ⌊u⌋ tested
-// against the support, the table read for those inside), in single precision like the device,
-// on all cores with OpenMP, compiled -O3 -march=native. The filter is a template parameter, so
-// the compiler sees the candidate loops and the support test as constants.
+// The hand-tuned C++ baseline of reconstruction: f̃(x) = Σ_p f(p) φ((x − p)/h) with the same
+// float table and the same algorithm as the device (reconstruct_ranked of cl/common.clh:
+// candidates ranked by distance per axis, the combinations that cannot reach the support
+// dropped, the band test on table cells, the table read for those that pass), in single
+// precision, on all cores with OpenMP, compiled -O3 -march=native. The filter is a template
+// parameter, so the compiler sees the candidate loops and the tests as constants.
 // Only the filters with a table lookup (not bcc0, cc0); throws Error otherwise.
 void cpu_reconstruct(const KernelTable& table, const Volume& volume, const std::vector<Point>& points,
                      std::vector<float>& values);
