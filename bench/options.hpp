@@ -10,7 +10,7 @@ struct Options {
   std::string json;          // --json FILE
   bool smoke = false;        // --smoke: every row at toy sizes, for CI
   int repeats = 3;           // --repeats N: each measurement is repeated, the median reported
-  std::string only;          // --only PREFIX: rows whose name starts with it (and what they need)
+  std::string only;          // --only P1,P2,…: rows whose name starts with one of them (and what they need)
 
   // Sizes; --smoke shrinks them.
   int table_size = 256;             // the tables reconstruction and lookup/raw use

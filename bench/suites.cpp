@@ -41,8 +41,18 @@ const PublishedFigure sisl_figures[] = {
 }  // namespace
 
 bool Run::wants(const std::string& prefix) const {
-  const std::string& only = options.only;
-  return only.empty() || prefix.rfind(only, 0) == 0 || only.rfind(prefix, 0) == 0;
+  if (options.only.empty()) return true;
+  // A comma-separated list of prefixes: a row is wanted when any of them is a prefix of it, or
+  // (for the families that produce it) it is a prefix of one of them.
+  std::size_t start = 0;
+  while (start <= options.only.size()) {
+    std::size_t comma = options.only.find(',', start);
+    std::string only = options.only.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    if (!only.empty() && (prefix.rfind(only, 0) == 0 || only.rfind(prefix, 0) == 0)) return true;
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return false;
 }
 
 void tabulate_rows(Run& run) {
