@@ -112,10 +112,12 @@ void run(const KernelTable& table, const Volume& volume, const std::vector<Point
 
 int cpu_threads() { return omp_get_max_threads(); }
 
-void reference_reconstruct(const KernelTable& table, const Volume& volume, const std::vector<Point>& points,
+reference::Table to_reference_table(const KernelTable& table) {
+  return {table.filter, table.method, table.layout, std::vector<double>(table.values.begin(), table.values.end())};
+}
+
+void reference_reconstruct(const reference::Table& ref, const Volume& volume, const std::vector<Point>& points,
                            std::vector<double>& values) {
-  const reference::Table ref{table.filter, table.method, table.layout,
-                             std::vector<double>(table.values.begin(), table.values.end())};
   const long n = static_cast<long>(points.size());
   values.resize(points.size());
 #pragma omp parallel for schedule(static)

@@ -2,6 +2,7 @@
 #include <vector>
 
 #include "bccspline/reconstruct.hpp"
+#include "bccspline/reference.hpp"
 #include "bccspline/table.hpp"
 #include "bccspline/volume.hpp"
 
@@ -17,10 +18,13 @@ namespace bccspline::bench {
 void cpu_reconstruct(const KernelTable& table, const Volume& volume, const std::vector<Point>& points,
                      std::vector<float>& values);
 
+// The device's float table in double, for the reference path.
+reference::Table to_reference_table(const KernelTable& table);
+
 // The library's own plain C++ reference path (reference::reconstruct: double precision, the
-// generic loop the tests check the device against) over the points, on all cores with OpenMP,
-// with the device's float table converted to double. Much slower than cpu_reconstruct.
-void reference_reconstruct(const KernelTable& table, const Volume& volume, const std::vector<Point>& points,
+// generic loop the tests check the device against) over the points, on all cores with OpenMP.
+// Much slower than cpu_reconstruct.
+void reference_reconstruct(const reference::Table& table, const Volume& volume, const std::vector<Point>& points,
                            std::vector<double>& values);
 
 // Threads the OpenMP baselines use.

@@ -135,6 +135,7 @@ void reconstruct_rows(Run& run) {
     run.report.add({std::string("memory/") + name + "/volume", run.device,
                     static_cast<double>(volume.samples.size() * sizeof(float)), "bytes", std::nullopt, std::nullopt,
                     {}, "ML " + lattice_text});
+    const reference::Table reference_table = to_reference_table(table);
 
     for (const char* pattern : patterns) {
       std::string row = stem + "/" + pattern;
@@ -156,7 +157,7 @@ void reconstruct_rows(Run& run) {
       // The library's double-precision reference path, on the first 1/16 of the points (it is slow).
       std::vector<Point> reference_points(points.begin(), points.begin() + points.size() / 16);
       std::vector<double> reference_values;
-      double ref_s = median_seconds(1, [&] { reference_reconstruct(table, volume, reference_points, reference_values); });
+      double ref_s = median_seconds(1, [&] { reference_reconstruct(reference_table, volume, reference_points, reference_values); });
       const double ref_r = static_cast<double>(reference_points.size()) / ref_s;
       double reference_worst = 0.0;
       for (std::size_t i = 0; i < reference_values.size(); ++i)

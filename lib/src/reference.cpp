@@ -131,10 +131,18 @@ bool visits(const Table& table, const Vec3& y, Neighbours neighbours) {
   return f.node_in_support(corner, per_unit);
 }
 
-double kernel_value(const Table& table, const Vec3& y, Neighbours neighbours) {
-  if (!visits(table, y, neighbours)) return 0.0;
+namespace {
+
+// The weight of a visited point: exact for the indicators, the table lookup otherwise.
+double visited_weight(const Table& table, const Vec3& y) {
   if (table.filter.piecewise_constant()) return table.filter.exact_value(y);
   return table.lookup(y);
+}
+
+}  // namespace
+
+double kernel_value(const Table& table, const Vec3& y, Neighbours neighbours) {
+  return visits(table, y, neighbours) ? visited_weight(table, y) : 0.0;
 }
 
 namespace {
@@ -170,7 +178,7 @@ void for_each_neighbour(const Table& table, Neighbours neighbours, const Volume&
 double reconstruct(const Table& table, const Volume& volume, const Vec3& x, Neighbours neighbours) {
   double sum = 0.0;
   for_each_neighbour(table, neighbours, volume, x,
-                     [&](double f, const Vec3& y) { sum += f * kernel_value(table, y, neighbours); });
+                     [&](double f, const Vec3& y) { sum += f * visited_weight(table, y); });
   return sum;
 }
 
