@@ -1,8 +1,8 @@
-// The reconstruction loop of cl/common.clh with a branch per candidate: every candidate of the
-// box CANDIDATE_LO … CANDIDATE_HI tested with in_table_support, the table read for those inside.
-// The library still runs it for the BCC filters; for cc<n> it now runs a branch-free loop, and
-// the rows reconstruct-boxloop/cc… measure this one beside it. Same arguments as
-// reconstruct_values in cl/reconstruct.cl.
+// Reconstruction over the whole candidate box CANDIDATE_LO … CANDIDATE_HI of each sub-lattice,
+// a branch per candidate (in_table_support) and a scalar lookup for those inside: the plain
+// loop, kept here so that the rows reconstruct-boxloop/… can measure the library's lane loop
+// (reconstruct_at in cl/common.clh) against it. Same arguments as reconstruct_values in
+// cl/reconstruct.cl.
 
 inline float reconstruct_box_loop(__global const float* volume, int4 dims, float3 u0, __global const float* table,
                                   float inv_spacing, int half_res) {

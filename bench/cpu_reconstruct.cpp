@@ -34,8 +34,8 @@ inline float table_lookup(const float* table, float y0, float y1, float y2, floa
   return lerp(lerp(v00, v01, fy), lerp(v10, v11, fy), fx);
 }
 
-// rank_combination_outside of cl/common.clh: the candidates whose smallest possible distances
-// already leave the support.
+// The rank triples left out by ranked_candidates (lib/src/filter_program.hpp): those whose
+// smallest possible distances already leave the support.
 template <Filter::Family F, int TwoB>
 constexpr bool rank_combination_outside(int rx, int ry, int rz) {
   if constexpr (F == Filter::Family::bcc_spline)
@@ -58,7 +58,7 @@ inline bool cells_inside(int cx, int cy, int cz, int nodes) {
 template <Filter::Family F, int TwoB, int Sublattices>
 void run(const KernelTable& table, const Volume& volume, const std::vector<Point>& points, std::vector<float>& out) {
   // Candidates m with t − m in (−B, B) for t ∈ [0, 1): floor(−B) + 1 … ceil(B), taken in order
-  // of distance per axis as reconstruct_ranked does (cc<n>: all of them).
+  // of distance per axis as reconstruct_at of cl/common.clh does (cc<n>: all of them).
   constexpr int lo = TwoB % 2 == 0 ? 1 - TwoB / 2 : -(TwoB / 2), hi = (TwoB + 1) / 2;
   constexpr int C = hi - lo + 1;
   const float* tab = table.values.data();

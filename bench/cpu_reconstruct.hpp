@@ -9,11 +9,12 @@
 namespace bccspline::bench {
 
 // The hand-tuned C++ baseline of reconstruction: f̃(x) = Σ_p f(p) φ((x − p)/h) with the same
-// float table and the same algorithm as the device (reconstruct_ranked of cl/common.clh:
-// candidates ranked by distance per axis, the combinations that cannot reach the support
-// dropped, the band test on table cells, the table read for those that pass), in single
+// float table and the same candidates as the device (ranked by distance per axis, the rank
+// triples of ranked_candidates in lib/src/filter_program.hpp, the band test on table cells),
+// taken one at a time with a branch each and the table read for those that pass, in single
 // precision, on all cores with OpenMP, compiled -O3 -march=native. The filter is a template
-// parameter, so the compiler sees the candidate loops and the tests as constants.
+// parameter, so the compiler sees the candidate loops and the tests as constants. (A version
+// laid out for `omp simd` over the candidates, like the device's lanes, ran slower here.)
 // Only the filters with a table lookup (not bcc0, cc0); throws Error otherwise.
 void cpu_reconstruct(const KernelTable& table, const Volume& volume, const std::vector<Point>& points,
                      std::vector<float>& values);

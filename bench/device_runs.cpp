@@ -20,35 +20,59 @@ constexpr std::size_t group = 64;
 
 cl::NDRange padded(std::size_t n) { return cl::NDRange((n + group - 1) / group * group); }
 
-double run_seconds(Context::Impl& cl, cl::Kernel& k, cl::NDRange global, int repeats, const char* what) {
-  return median_seconds(repeats, [&] {
-    detail::check(cl.queue.enqueueNDRangeKernel(k, cl::NullRange, global), std::string("running ") + what);
-    detail::check(cl.queue.finish(), std::string("finishing ") + what);
-  });
+double run_seconds(Context::Impl& cl, cl::Kernel& k, cl::NDRange global, int repeats, const char* what,
+                   bool warm_up = true) {
+  return median_seconds(
+      repeats,
+      [&] {
+        detail::check(cl.queue.enqueueNDRangeKernel(k, cl::NullRange, global), std::string("running ") + what);
+        detail::check(cl.queue.finish(), std::string("finishing ") + what);
+      },
+      warm_up);
 }
 
 }  // namespace
 
-double raw_lookup_rate(Context& context, const KernelTable& table, const std::string& pattern, long long lookups,
-                       int repeats) {
+struct RawLookups::Impl {
+  Context::Impl* cl = nullptr;
+  cl::Kernel kernel;
+  cl::Buffer table, out;  // kept alive while the kernel may run
+  std::size_t items = 0;
+};
+
+RawLookups::RawLookups(Context& context, const KernelTable& table, const std::string& pattern, bool lanes,
+                       long long lookups)
+    : impl_(std::make_unique<Impl>()) {
   if (pattern != "coherent" && pattern != "random") throw Error("unknown lookup pattern '" + pattern + "'");
-  Context::Impl& cl = context.impl();
+  Impl& m = *impl_;
+  m.cl = &context.impl();
   // Whole layers of the 256 × 256 raster of lookup_coherent.
   const long long layers = std::max(1LL, lookups / lookups_per_item / 65536);
-  const std::size_t items = static_cast<std::size_t>(layers) * 65536;
-  cl::Kernel k = cl.kernel("lookup_raw.cl", kernels::lookup_raw_cl, "",
-                           pattern == "coherent" ? "lookup_coherent" : "lookup_random");
-  cl::Buffer t = cl.buffer(CL_MEM_READ_ONLY, table.bytes(), "the kernel table", table.values.data());
-  cl::Buffer out = cl.buffer(CL_MEM_WRITE_ONLY, items * sizeof(float), "the lookup sums");
-  k.setArg(0, t);
-  k.setArg(1, static_cast<float>(1.0 / table.layout.spacing()));
-  k.setArg(2, table.layout.resolution() / 2);
-  k.setArg(3, static_cast<float>(table.filter.half_width()));
-  k.setArg(4, static_cast<int>(layers));
-  k.setArg(5, out);
-  double s = run_seconds(cl, k, cl::NDRange(items), repeats, "the raw lookups");
-  return static_cast<double>(items) * lookups_per_item / s;
+  m.items = static_cast<std::size_t>(layers) * 65536;
+  const std::string name = "lookup_" + pattern + (lanes ? "" : "_scalar");
+  m.kernel = m.cl->kernel("lookup_raw.cl", kernels::lookup_raw_cl, "", name.c_str());
+  m.table = m.cl->buffer(CL_MEM_READ_ONLY, table.bytes(), "the kernel table", table.values.data());
+  m.out = m.cl->buffer(CL_MEM_WRITE_ONLY, m.items * sizeof(float), "the lookup sums");
+  m.kernel.setArg(0, m.table);
+  m.kernel.setArg(1, static_cast<float>(1.0 / table.layout.spacing()));
+  m.kernel.setArg(2, table.layout.resolution() / 2);
+  m.kernel.setArg(3, static_cast<float>(table.filter.half_width()));
+  m.kernel.setArg(4, static_cast<int>(layers));
+  m.kernel.setArg(5, m.out);
 }
+
+RawLookups::~RawLookups() = default;
+
+double RawLookups::seconds_once() {
+  return run_seconds(*impl_->cl, impl_->kernel, cl::NDRange(impl_->items), 1, "the raw lookups", false);
+}
+
+double RawLookups::rate(int repeats) {
+  return lookups_per_pass() /
+         run_seconds(*impl_->cl, impl_->kernel, cl::NDRange(impl_->items), repeats, "the raw lookups", true);
+}
+
+double RawLookups::lookups_per_pass() const { return static_cast<double>(impl_->items) * lookups_per_item; }
 
 struct DeviceReconstruction::Impl {
   Context::Impl* cl = nullptr;
@@ -89,6 +113,10 @@ DeviceReconstruction::~DeviceReconstruction() = default;
 
 double DeviceReconstruction::seconds(int repeats) {
   return run_seconds(*impl_->cl, impl_->kernel, padded(impl_->count), repeats, "reconstruct_values");
+}
+
+double DeviceReconstruction::seconds_once() {
+  return run_seconds(*impl_->cl, impl_->kernel, padded(impl_->count), 1, "reconstruct_values", false);
 }
 
 std::vector<float> DeviceReconstruction::values() {

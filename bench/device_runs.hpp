@@ -12,19 +12,36 @@
 // (what a ray caster, which calls reconstruct_at inside its own kernel, would see).
 namespace bccspline::bench {
 
-// Median lookups/s of raw trilinear lookups in the table (pattern "coherent" or "random").
-double raw_lookup_rate(Context& context, const KernelTable& table, const std::string& pattern, long long lookups,
-                       int repeats);
+// Raw trilinear lookups in a table (bench/lookup_raw.cl), pattern "coherent" or "random";
+// lanes: eight at a time in vector lanes, as reconstruction makes them, else one at a time.
+class RawLookups {
+ public:
+  RawLookups(Context& context, const KernelTable& table, const std::string& pattern, bool lanes,
+             long long lookups);
+  ~RawLookups();
+  // Seconds of one pass (the kernel is built on construction; the first pass is not special).
+  double seconds_once();
+  // Median lookups/s over `repeats` passes after an untimed one.
+  double rate(int repeats);
+  double lookups_per_pass() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 // The library's reconstruct_values kernel over resident points.
 class DeviceReconstruction {
  public:
-  // box_loop: run the pre-support_row loop of bench/box_loop.cl instead of the library's.
+  // box_loop: run bench/box_loop.cl's loop over the whole candidate box, a branch per
+  // candidate and scalar lookups, instead of the library's.
   DeviceReconstruction(Context& context, const KernelTable& table, const Volume& volume,
                        const std::vector<Point>& points, bool box_loop = false);
   ~DeviceReconstruction();
   // Median seconds of one pass over all points (the kernel is built and run once before).
   double seconds(int repeats);
+  // Seconds of one pass, untimed pass or not: for measurements interleaved with another.
+  double seconds_once();
   // The values of the last pass.
   std::vector<float> values();
 

@@ -18,7 +18,7 @@ namespace {
 void progress(const std::string& what) { std::fprintf(stderr, "bccspline-bench: %s\n", what.c_str()); }
 
 std::string cpu_baseline_name() {
-  return "tuned C++ float loop, same algorithm (OpenMP, " + std::to_string(cpu_threads()) +
+  return "tuned C++ float loop, same candidates one at a time (OpenMP, " + std::to_string(cpu_threads()) +
          " threads, -O3 -march=native)";
 }
 
@@ -100,14 +100,18 @@ void lookup_rows(Run& run) {
   const Options& o = run.options;
   // All wedge tables of one resolution have the same size; bcc3's box is [−2, 2]³.
   KernelTable table = tabulate(run.context, Filter::parse("bcc3"), {o.table_size, TableMethod::fft});
-  for (const char* pattern : {"coherent", "random"}) {
-    std::string row = "lookup/raw/" + std::to_string(o.table_size) + "/" + pattern;
-    if (!run.wants(row)) continue;
-    progress(row);
-    double rate = raw_lookup_rate(run.context, table, pattern, o.raw_lookups, o.repeats);
-    run.report.add({row, run.device, rate, "lookups/s", std::nullopt, std::nullopt,
-                    {{"table_bytes", static_cast<double>(table.bytes())}}, "trilinear, wedge table"});
-  }
+  for (bool lanes : {true, false})
+    for (const char* pattern : {"coherent", "random"}) {
+      std::string row = std::string(lanes ? "lookup/raw/" : "lookup/raw-scalar/") + std::to_string(o.table_size) +
+                        "/" + pattern;
+      if (!run.wants(row)) continue;
+      progress(row);
+      double rate = RawLookups(run.context, table, pattern, lanes, o.raw_lookups).rate(o.repeats);
+      run.report.add({row, run.device, rate, "lookups/s", std::nullopt, std::nullopt,
+                      {{"table_bytes", static_cast<double>(table.bytes())}},
+                      lanes ? "trilinear, wedge table, eight lookups in vector lanes (as reconstruction)"
+                            : "trilinear, wedge table, one lookup at a time"});
+    }
 }
 
 void reconstruct_rows(Run& run) {
@@ -142,12 +146,21 @@ void reconstruct_rows(Run& run) {
       progress(row);
       std::vector<Point> points = reconstruction_points(pattern, o.points, o.volume_size);
       DeviceReconstruction device(run.context, table, volume, points);
-      double s = device.seconds(o.repeats);
+      // The ceiling side by side with the row: raw lookups in this filter's table, in passes
+      // alternating with the reconstruction's, so that the load of the machine (which drifts
+      // by 10-30 % over minutes) moves both alike and the fraction stays put.
+      RawLookups ceiling(run.context, table, ceiling_pattern(pattern), true, o.raw_lookups);
+      device.seconds_once();
+      ceiling.seconds_once();
+      std::vector<double> device_t, ceiling_t;
+      for (int i = 0; i < o.repeats; ++i) {
+        device_t.push_back(device.seconds_once());
+        ceiling_t.push_back(ceiling.seconds_once());
+      }
+      const double s = median(device_t), ceiling_rate = ceiling.lookups_per_pass() / median(ceiling_t);
       std::vector<float> values = device.values();
-      // For cc<n> the library's loop is branch-free; bench/box_loop.cl keeps the branching loop
-      // it had before (and still runs for the BCC filters), to show the difference.
-      const bool has_box_loop_row = f.family() == Filter::Family::tensor_bspline;
-      double box_s = has_box_loop_row ? DeviceReconstruction(run.context, table, volume, points, true).seconds(o.repeats) : 0.0;
+      // bench/box_loop.cl: the whole candidate box, a branch and a scalar lookup per candidate.
+      double box_s = DeviceReconstruction(run.context, table, volume, points, true).seconds(o.repeats);
       std::vector<float> cpu_values;
       double cpu_s = median_seconds(o.repeats, [&] { cpu_reconstruct(table, volume, points, cpu_values); });
       double worst = 0.0;
@@ -177,10 +190,9 @@ void reconstruct_rows(Run& run) {
                                           {"lookups_per_sample", lookups},
                                           {"max_abs_difference", worst},
                                           {"points", n}};
-      if (has_box_loop_row) extra["boxloop_value"] = n / box_s;
-      std::string raw_name = "lookup/raw/" + std::to_string(o.table_size) + "/" + ceiling_pattern(pattern);
-      const Row* raw = run.report.find(run.device, raw_name);
-      if (raw) extra["ceiling_fraction"] = r * lookups / raw->value;
+      extra["boxloop_value"] = n / box_s;
+      extra["ceiling_lookups_per_second"] = ceiling_rate;
+      extra["ceiling_fraction"] = r * lookups / ceiling_rate;
       char note[160];
       std::snprintf(note, sizeof note, "ML %s, %s, %.2f lookups/sample, |device - C++| <= %.1e", lattice_text.c_str(),
                     pattern, lookups, worst);
@@ -191,13 +203,17 @@ void reconstruct_rows(Run& run) {
                       std::nullopt, std::nullopt, {}, cpu_name});
       run.report.add({"vs-tuned-cpp/" + std::string(name) + "/" + pattern, run.device, r, "samples/s", cpu_name,
                       r / cpu_r, {}, "the device against the same loop hand-tuned in C++"});
-      if (has_box_loop_row)
-        run.report.add({"reconstruct-boxloop/" + std::string(name) + "/" + pattern, run.device, n / box_s,
-                        "samples/s", std::nullopt, std::nullopt, {}, "device, the branching loop used before"});
-      if (raw)
-        run.report.add({std::string("ceiling/") + name + "/" + pattern, run.device, extra["ceiling_fraction"],
-                        "fraction", std::nullopt, std::nullopt, {{"lookups_per_second", r * lookups}},
-                        "samples/s x lookups/sample over " + raw_name});
+      run.report.add({"reconstruct-boxloop/" + std::string(name) + "/" + pattern, run.device, n / box_s,
+                      "samples/s", std::nullopt, std::nullopt, {},
+                      "device, whole candidate box, a branch and a scalar lookup per candidate"});
+      run.report.add({"vs-boxloop/" + std::string(name) + "/" + pattern, run.device, r, "samples/s",
+                      "reconstruct-boxloop/" + std::string(name) + "/" + pattern, box_s / s, {},
+                      "the library's lane loop against the candidate-box loop"});
+      run.report.add({std::string("ceiling/") + name + "/" + pattern, run.device, extra["ceiling_fraction"],
+                      "fraction", std::nullopt, std::nullopt,
+                      {{"lookups_per_second", r * lookups}, {"ceiling_lookups_per_second", ceiling_rate}},
+                      std::string("samples/s x lookups/sample over raw ") + ceiling_pattern(pattern) +
+                          " lookups in this table, measured in alternating passes"});
     }
   }
 

@@ -1,6 +1,8 @@
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 
+#include "filter_program.hpp"
 #include "support.hpp"
 
 using namespace bccspline;
@@ -108,6 +110,56 @@ TEST_CASE("reconstruction visits exactly the lattice points in the support, or w
     else
       CHECK(band_extra > 0);
   }
+}
+
+TEST_CASE("the ranked candidates hold every lattice point with a weight", "[reconstruct][candidates]") {
+  // Independently of the kernel: for random offsets t in the unit cell, every candidate m whose
+  // y = t − m lies in the support, or in a table cell (R = 256) whose node nearest the origin
+  // does, must have its per-axis distance ranks among the triples ranked_candidates keeps.
+  const long long nodes_per_unit = 128;  // 1/Δ at R = 256 for a support of half-width 1 … 3
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (const char* name : {"bcc1", "bcc2", "bcc3", "bcc5", "box-linear", "box-cubic", "cc1", "cc2", "cc3"}) {
+    INFO(name);
+    const Filter f = Filter::parse(name);
+    const auto ranks = detail::ranked_candidates(f);
+    const int n = detail::candidates_per_axis(f);
+    const int lo = static_cast<int>(std::floor(-f.half_width())) + 1;
+    // Rank r along an axis is the r-th nearest integer to t: k = 0, 1, −1, 2, … for t < ½, 1 − k for t ≥ ½.
+    auto rank_of = [&](double t, int m) {
+      for (int r = 0; r < n; ++r) {
+        const int k = (r & 1) ? (r + 1) / 2 : -(r / 2);
+        if ((t >= 0.5 ? 1 - k : k) == m) return r;
+      }
+      return -1;
+    };
+    long long checked = 0;
+    for (int trial = 0; trial < 2000; ++trial) {
+      const std::array<double, 3> t{u(rng), u(rng), u(rng)};
+      for (int mz = lo; mz < lo + n; ++mz)
+        for (int my = lo; my < lo + n; ++my)
+          for (int mx = lo; mx < lo + n; ++mx) {
+            const std::array<double, 3> y{t[0] - mx, t[1] - my, t[2] - mz};
+            std::array<long long, 3> cell;
+            for (int i = 0; i < 3; ++i) cell[i] = static_cast<long long>(std::abs(y[i]) * nodes_per_unit);
+            if (!f.in_support(y) && !f.node_in_support(cell, nodes_per_unit)) continue;
+            const std::array<int, 3> triple{rank_of(t[0], mx), rank_of(t[1], my), rank_of(t[2], mz)};
+            ++checked;
+            if (std::find(ranks.begin(), ranks.end(), triple) == ranks.end()) {
+              FAIL_CHECK("ranks " << triple[0] << "," << triple[1] << "," << triple[2] << " left out at m = " << mx
+                                  << "," << my << "," << mz);
+              return;
+            }
+          }
+    }
+    CHECK(checked > 0);
+  }
+  // The counts the kernel comments and the README quote.
+  CHECK(detail::ranked_candidates(Filter::parse("bcc1")).size() == 7);
+  CHECK(detail::ranked_candidates(Filter::parse("box-linear")).size() == 4);
+  CHECK(detail::ranked_candidates(Filter::parse("bcc3")).size() == 44);
+  CHECK(detail::ranked_candidates(Filter::parse("box-cubic")).size() == 23);
+  CHECK(detail::ranked_candidates(Filter::parse("cc3")).size() == 64);
 }
 
 TEST_CASE("interpolating filters reproduce the samples at the lattice points", "[reconstruct][interpolation]") {
