@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bccspline/error.hpp"
@@ -53,6 +54,32 @@ cl::Buffer spectrum_of(Context::Impl& cl, const Volume& cc, const std::array<int
   detail::check(cl.queue.enqueueNDRangeKernel(pack, cl::NullRange, range_of(padded)), "packing the samples");
   plan.forward(cl.queue, grid);
   return grid;
+}
+
+// The result of a resampling: a volume of `dims` on `lattice` with its samples allocated, and
+// the device buffer the last kernel writes them to (read back by read_back).
+struct DeviceVolume {
+  Volume volume;
+  cl::Buffer samples;
+};
+
+DeviceVolume output_volume(Context::Impl& cl, Lattice lattice, const std::array<int, 3>& dims, double spacing,
+                           const std::array<double, 3>& origin, const std::string& what) {
+  DeviceVolume out;
+  out.volume.lattice = lattice;
+  out.volume.dims = dims;
+  out.volume.spacing = spacing;
+  out.volume.origin = origin;
+  out.volume.samples.resize(out.volume.size());
+  out.samples = cl.buffer(CL_MEM_WRITE_ONLY, out.volume.samples.size() * sizeof(float), what);
+  return out;
+}
+
+Volume read_back(Context::Impl& cl, DeviceVolume& out, const std::string& what) {
+  detail::check(cl.queue.enqueueReadBuffer(out.samples, CL_TRUE, 0, out.volume.samples.size() * sizeof(float),
+                                           out.volume.samples.data()),
+                "reading " + what);
+  return std::move(out.volume);
 }
 
 }  // namespace
@@ -109,25 +136,17 @@ Volume downsample_to_bcc(Context& context, const Volume& cc, int factor) {
   detail::check(cl.queue.enqueueNDRangeKernel(mask, cl::NullRange, range_of(padded)), "applying the FCC pass band");
   plan.backward(cl.queue, grid);
 
-  Volume out;
-  out.lattice = Lattice::bcc;
-  out.dims = out_dims;
-  out.spacing = cc.spacing * factor;
-  out.origin = cc.origin;
-  out.samples.resize(out.size());
-  cl::Buffer result = cl.buffer(CL_MEM_WRITE_ONLY, out.samples.size() * sizeof(float),
-                                "the " + size_text(out_dims) + "×2 BCC samples");
+  const std::string what = "the " + size_text(out_dims) + "×2 BCC samples";
+  DeviceVolume out = output_volume(cl, Lattice::bcc, out_dims, cc.spacing * factor, cc.origin, what);
   const float scale = static_cast<float>(1.0 / static_cast<double>(count(padded)));
   gather.setArg(0, grid);
   gather.setArg(1, int4_of(padded));
   gather.setArg(2, factor);
   gather.setArg(3, scale);
-  gather.setArg(4, result);
+  gather.setArg(4, out.samples);
   gather.setArg(5, int4_of(out_dims));
   detail::check(cl.queue.enqueueNDRangeKernel(gather, cl::NullRange, range_of(out_dims)), "taking the BCC samples");
-  detail::check(cl.queue.enqueueReadBuffer(result, CL_TRUE, 0, out.samples.size() * sizeof(float), out.samples.data()),
-                "reading the BCC samples");
-  return out;
+  return read_back(cl, out, what);
 }
 
 Volume resample_cc(Context& context, const Volume& cc, std::array<int, 3> size) {
@@ -205,22 +224,13 @@ Volume resample_cc(Context& context, const Volume& cc, std::array<int, 3> size) 
     dims = next;
   }
 
-  Volume result;
-  result.lattice = Lattice::cc;
-  result.dims = size;
-  result.spacing = cc.spacing * ratio;
-  result.origin = cc.origin;
-  result.samples.resize(result.size());
-  cl::Buffer values = cl.buffer(CL_MEM_WRITE_ONLY, result.samples.size() * sizeof(float),
-                                "the " + size_text(size) + " resampled volume");
+  const std::string what = "the " + size_text(size) + " resampled volume";
+  DeviceVolume result = output_volume(cl, Lattice::cc, size, cc.spacing * ratio, cc.origin, what);
   real.setArg(0, current);
-  real.setArg(1, values);
-  detail::check(cl.queue.enqueueNDRangeKernel(real, cl::NullRange, cl::NDRange(result.samples.size())),
+  real.setArg(1, result.samples);
+  detail::check(cl.queue.enqueueNDRangeKernel(real, cl::NullRange, cl::NDRange(result.volume.samples.size())),
                 "taking the real part");
-  detail::check(cl.queue.enqueueReadBuffer(values, CL_TRUE, 0, result.samples.size() * sizeof(float),
-                                           result.samples.data()),
-                "reading the resampled volume");
-  return result;
+  return read_back(cl, result, what);
 }
 
 }  // namespace bccspline
