@@ -42,4 +42,17 @@ inline void check_round_trip(const bccspline::Volume& v) {
   }
 }
 
+// One fuzz input: written to `path`, read back by `read` (a reader of volume_io.hpp bound to its
+// arguments) and checked by check_round_trip. bccspline::Error is the expected outcome for bad
+// input; anything else escapes to libFuzzer as a finding.
+template <class Read>
+void read_and_check(const std::string& path, const std::uint8_t* data, std::size_t size, Read&& read) {
+  write_bytes(path, data, size);
+  try {
+    check_round_trip(read(path));
+  } catch (const bccspline::Error&) {
+  }
+  std::remove(path.c_str());
+}
+
 }  // namespace fuzz

@@ -6,11 +6,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   bool gz = size >= 2 && data[0] == 0x1f && data[1] == 0x8b;
   static const std::string plain = fuzz::scratch_path(".nii"), compressed = fuzz::scratch_path(".nii.gz");
   const std::string& path = gz ? compressed : plain;
-  fuzz::write_bytes(path, data, size);
-  try {
-    fuzz::check_round_trip(bccspline::read_volume(path));
-  } catch (const bccspline::Error&) {
-  }
-  std::remove(path.c_str());
+  fuzz::read_and_check(path, data, size, [](const std::string& p) { return bccspline::read_volume(p); });
   return 0;
 }

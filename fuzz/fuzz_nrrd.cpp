@@ -3,11 +3,6 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string path = fuzz::scratch_path(".nrrd");
-  fuzz::write_bytes(path, data, size);
-  try {
-    fuzz::check_round_trip(bccspline::read_volume(path));
-  } catch (const bccspline::Error&) {
-  }
-  std::remove(path.c_str());
+  fuzz::read_and_check(path, data, size, [](const std::string& p) { return bccspline::read_volume(p); });
   return 0;
 }

@@ -10,11 +10,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   format.big_endian = (data[3] & 4) != 0;
   format.spacing = 1.0 + (data[3] >> 3);
   static const std::string path = fuzz::scratch_path(".raw");
-  fuzz::write_bytes(path, data + 4, size - 4);
-  try {
-    fuzz::check_round_trip(bccspline::read_raw(path, format));
-  } catch (const bccspline::Error&) {
-  }
-  std::remove(path.c_str());
+  fuzz::read_and_check(path, data + 4, size - 4,
+                       [&](const std::string& p) { return bccspline::read_raw(p, format); });
   return 0;
 }
