@@ -202,7 +202,7 @@ void reconstruct_rows(Run& run) {
       run.report.add({"reconstruct-cpp/" + std::string(name) + "/" + pattern, run.device, cpu_r, "samples/s",
                       std::nullopt, std::nullopt, {}, cpu_name});
       run.report.add({"vs-tuned-cpp/" + std::string(name) + "/" + pattern, run.device, r, "samples/s", cpu_name,
-                      r / cpu_r, {}, "the device against the same loop hand-tuned in C++"});
+                      r / cpu_r, {}, "the device against the same candidates hand-tuned in C++"});
       run.report.add({"reconstruct-boxloop/" + std::string(name) + "/" + pattern, run.device, n / box_s,
                       "samples/s", std::nullopt, std::nullopt, {},
                       "device, whole candidate box, a branch and a scalar lookup per candidate"});
