@@ -23,6 +23,7 @@ endforeach()
 # is with the best plain C++ the compiler makes of the same loop; the library stays portable.
 add_library(bccspline_bench_baselines STATIC cpu_reconstruct.cpp fftw_baseline.cpp)
 target_compile_options(bccspline_bench_baselines PRIVATE -O3 -march=native -Wall -Wextra)
+target_include_directories(bccspline_bench_baselines PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)  # filter_program.hpp
 target_link_libraries(bccspline_bench_baselines PUBLIC bccspline::bccspline OpenMP::OpenMP_CXX
                       PkgConfig::FFTW3F ${FFTW3F_THREADS_LIBRARY})
 

@@ -7,6 +7,7 @@
 
 #include "bccspline/error.hpp"
 #include "bccspline/reference.hpp"
+#include "filter_program.hpp"
 
 namespace bccspline::bench {
 namespace {
@@ -32,16 +33,6 @@ inline float table_lookup(const float* table, float y0, float y1, float y2, floa
   float v10 = lerp(table[r1 + c0], table[r1 + c0 + 1], fz);
   float v11 = lerp(table[r1 + c1], table[r1 + c1 + 1], fz);
   return lerp(lerp(v00, v01, fy), lerp(v10, v11, fy), fx);
-}
-
-// The rank triples left out by ranked_candidates (lib/src/filter_program.hpp): those whose
-// smallest possible distances already leave the support.
-template <Filter::Family F, int TwoB>
-constexpr bool rank_combination_outside(int rx, int ry, int rz) {
-  if constexpr (F == Filter::Family::bcc_spline)
-    return std::max(std::max(rx, ry), rz) >= TwoB || 2 * (rx + ry + rz) >= 3 * TwoB;
-  else
-    return rx + ry + rz - std::min(std::min(rx, ry), rz) >= TwoB;
 }
 
 // The band test of cl/common.clh on the table cells c (node indices); nodes = B/Δ.
@@ -97,8 +88,7 @@ void run(const KernelTable& table, const Volume& volume, const std::vector<Point
         for (int ry = 0; ry < C; ++ry) {
           const float* row = base + (static_cast<long>(m[rz][2]) * dims[1] + m[ry][1]) * dims[0];
           for (int rx = 0; rx < C; ++rx) {
-            if constexpr (F != Filter::Family::tensor_bspline)
-              if (rank_combination_outside<F, TwoB>(rx, ry, rz)) continue;
+            if (detail::rank_triple_outside(F, TwoB, rx, ry, rz)) continue;
             if (!cells_inside<F>(c[rx][0], c[ry][1], c[rz][2], nodes)) continue;
             sum += row[m[rx][0]] * table_lookup(tab, d[rx][0], d[ry][1], d[rz][2], inv, half);
           }

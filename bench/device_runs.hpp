@@ -40,7 +40,7 @@ class DeviceReconstruction {
   ~DeviceReconstruction();
   // Median seconds of one pass over all points (the kernel is built and run once before).
   double seconds(int repeats);
-  // Seconds of one pass, untimed pass or not: for measurements interleaved with another.
+  // Seconds of one pass, with no untimed pass first: for measurements interleaved with another.
   double seconds_once();
   // The values of the last pass.
   std::vector<float> values();

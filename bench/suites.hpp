@@ -21,9 +21,10 @@ struct Run {
 
 // tabulate/<filter>/<N> (+ /compile), fft/clfft/<N>, fft/fftw/<N>, fft/fftw-even/<N>
 void tabulate_rows(Run& run);
-// lookup/raw/<N>/<coherent|random>
+// lookup/raw/<N>/<coherent|random>, lookup/raw-scalar/<N>/<coherent|random>
 void lookup_rows(Run& run);
-// reconstruct/…, reconstruct-cpp/…, ceiling/…, vs-cc1/…, sisl/…, cost-ratio/…, memory/…
+// reconstruct/…, reconstruct-ref/…, reconstruct-cpp/…, vs-tuned-cpp/…, reconstruct-boxloop/…,
+// vs-boxloop/…, ceiling/…, vs-cc1/…, sisl/…, cost-ratio/…, memory/…
 void reconstruct_rows(Run& run);
 // render/<filter>/iso (ML 64³×2) and render/<filter>/dvr (the brain): seconds per frame
 void render_rows(Run& run);

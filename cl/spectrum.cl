@@ -73,7 +73,7 @@ inline float truncated_octahedron_fourier(int3 n, float step, __global const flo
   for (int t = 0; t < TO_TILES; ++t) {
     __constant const float* tile = geometry + 18 + 13 * t;
     float re = 1.0f, im = 0.0f, amplitude = tile[12];
-    // Without branches (edge ∈ {0, 1}, σ ∈ {−1, 0, 1}), so the loop vectorises across work-items.
+    // Without branches (edge ∈ {0, 1}, σ ∈ {−1, 0, 1}): once unrolled, straight-line code.
 #pragma unroll
     for (int l = 0; l < 6; ++l) {
       float sigma = tile[l], edge = tile[6 + l];

@@ -2,8 +2,8 @@
 #include <array>
 #include <map>
 #include <memory>
-#include <utility>
 #include <string>
+#include <utility>
 
 #include "bccspline/context.hpp"
 #include "fft_plan.hpp"

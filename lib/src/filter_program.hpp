@@ -18,33 +18,36 @@ inline int candidates_per_axis(const Filter& filter) {
   return static_cast<int>(std::ceil(B)) - static_cast<int>(std::floor(-B));
 }
 
-// The rank triples (r_x, r_y, r_z) that reconstruction visits, for the continuous filters.
-// Rank r along an axis is the r-th nearest candidate, at distance at least r/2 (see
-// reconstruct_lanes in cl/common.clh); a triple is left out when even those smallest distances
+// Whether rank triple (r_x, r_y, r_z) can be left out for a filter of `family` with half-width
+// B = two_b/2. Rank r along an axis is the r-th nearest candidate, at distance at least r/2 (see
+// reconstruct_at in cl/common.clh); the triple is left out when even those smallest distances
 // leave the support, so no lattice point with a non-zero weight is lost:
-//   bcc<n>: some r_i ≥ 2B or Σ r_i ≥ 3B;  box: r_i + r_j ≥ 2B for a pair;  cc<n>: none.
-// bcc1 keeps 7 of 8, box-linear 4 of 8, bcc3 44 of 64, box-cubic 23 of 64, cc<n> all.
+//   bcc<n>: some r_i ≥ 2B or Σ r_i ≥ 3B;  box: r_i + r_j ≥ 2B for a pair;  cc<n>: never.
+constexpr bool rank_triple_outside(Filter::Family family, double two_b, int rx, int ry, int rz) {
+  const int largest = std::max({rx, ry, rz}), sum = rx + ry + rz;
+  switch (family) {
+    case Filter::Family::bcc_spline: return largest >= two_b || sum >= 1.5 * two_b;
+    case Filter::Family::box_spline: return sum - std::min({rx, ry, rz}) >= two_b;
+    case Filter::Family::tensor_bspline: return false;
+  }
+  return false;
+}
+
+// The rank triples that reconstruction visits, for the continuous filters: bcc1 keeps 7 of 8,
+// box-linear 4 of 8, bcc3 44 of 64, box-cubic 23 of 64, cc<n> all.
 inline std::vector<std::array<int, 3>> ranked_candidates(const Filter& filter) {
   const int n = candidates_per_axis(filter);
   const double two_b = 2.0 * filter.half_width();
   std::vector<std::array<int, 3>> kept;
   for (int rz = 0; rz < n; ++rz)
     for (int ry = 0; ry < n; ++ry)
-      for (int rx = 0; rx < n; ++rx) {
-        const int largest = std::max({rx, ry, rz}), sum = rx + ry + rz;
-        bool outside = false;
-        switch (filter.family()) {
-          case Filter::Family::bcc_spline: outside = largest >= two_b || sum >= 1.5 * two_b; break;
-          case Filter::Family::box_spline: outside = sum - std::min({rx, ry, rz}) >= two_b; break;
-          case Filter::Family::tensor_bspline: break;
-        }
-        if (!outside) kept.push_back({rx, ry, rz});
-      }
+      for (int rx = 0; rx < n; ++rx)
+        if (!rank_triple_outside(filter.family(), two_b, rx, ry, rz)) kept.push_back({rx, ry, rz});
   return kept;
 }
 
 // Build options that specialise the kernels of cl/common.clh for one filter. The continuous
-// filters also get their rank triples (RANKED_COUNT, RANKED_LIST) for reconstruct_lanes.
+// filters also get their rank triples (RANKED_COUNT, RANKED_LIST) for reconstruct_at.
 inline std::string filter_build_options(const Filter& filter) {
   double B = filter.half_width();
   int lo = static_cast<int>(std::floor(-B)) + 1;
