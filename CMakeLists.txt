@@ -28,7 +28,7 @@ find_package(OpenCL 3.0 REQUIRED)
 find_package(clFFT REQUIRED)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-# Debian's OpenImageIOConfig.cmake is broken (TOOLCHAIN-NOTES.md): use its pkg-config file.
+# Debian's OpenImageIOConfig.cmake is broken (docs/testing.md): use its pkg-config file.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 

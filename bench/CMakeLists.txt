@@ -5,26 +5,19 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_library(FFTW3F_THREADS_LIBRARY NAMES fftw3f_threads REQUIRED)
 
 # The bench's own kernels (raw lookups, the old reconstruction loop), embedded like the
-# library's (cmake/embed_kernel.cmake).
-set(_bench_kernels "")
-foreach(name lookup_raw box_loop)
-  set(_out "${CMAKE_CURRENT_BINARY_DIR}/${name}_cl.cpp")
-  add_custom_command(
-    OUTPUT "${_out}"
-    COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/${name}.cl -DOUT=${_out} -DNAME=${name}_cl
-            -P ${PROJECT_SOURCE_DIR}/cmake/embed_kernel.cmake
-    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cl ${PROJECT_SOURCE_DIR}/cmake/embed_kernel.cmake
-    COMMENT "Embedding OpenCL source ${name}.cl"
-    VERBATIM)
-  list(APPEND _bench_kernels "${_out}")
-endforeach()
+# library's: bccspline::bench_kernels::<name> (cmake/kernel_sources.cmake).
+include(${PROJECT_SOURCE_DIR}/cmake/kernel_sources.cmake)
+bccspline_kernel_sources(bccspline_bench_kernels
+  NAMESPACE bccspline::bench_kernels
+  HEADER bench_kernel_sources.hpp
+  FILES lookup_raw.cl box_loop.cl)
 
 # The baselines are built for this machine (-O3 -march=native, OpenMP), so that the comparison
 # is with the best plain C++ the compiler makes of the same loop; the library stays portable.
 add_library(bccspline_bench_baselines STATIC cpu_reconstruct.cpp fftw_baseline.cpp)
 target_compile_options(bccspline_bench_baselines PRIVATE -O3 -march=native -Wall -Wextra)
-target_include_directories(bccspline_bench_baselines PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)  # filter_program.hpp
-target_link_libraries(bccspline_bench_baselines PUBLIC bccspline::bccspline OpenMP::OpenMP_CXX
+# The bench reaches internals (filter_program.hpp, the OpenCL layer) through bccspline_internal.
+target_link_libraries(bccspline_bench_baselines PUBLIC bccspline_internal OpenMP::OpenMP_CXX
                       PkgConfig::FFTW3F ${FFTW3F_THREADS_LIBRARY})
 
 add_executable(bccspline_bench
@@ -35,13 +28,9 @@ add_executable(bccspline_bench
   device_runs.cpp
   suites.cpp
   render_rows.cpp
-  startup.cpp
-  ${_bench_kernels})
+  startup.cpp)
 set_target_properties(bccspline_bench PROPERTIES OUTPUT_NAME bccspline-bench)
-# The device timings reach the library's OpenCL layer (resident buffers, the clFFT plan).
-target_include_directories(bccspline_bench PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
-target_link_libraries(bccspline_bench PRIVATE bccspline_bench_baselines OpenCL::OpenCL clFFT
-                      nlohmann_json::nlohmann_json)
+target_link_libraries(bccspline_bench PRIVATE bccspline_bench_baselines bccspline_bench_kernels)
 target_compile_options(bccspline_bench PRIVATE -Wall -Wextra)
 
 if(BCCSPLINE_BUILD_TESTS)

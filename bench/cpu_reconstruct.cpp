@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "bccspline/error.hpp"
-#include "bccspline/reference.hpp"
-#include "filter_program.hpp"
+#include "bccspline/study/reference.hpp"
+#include "filter/filter_program.hpp"
 
 namespace bccspline::bench {
 namespace {

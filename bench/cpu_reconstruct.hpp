@@ -2,7 +2,7 @@
 #include <vector>
 
 #include "bccspline/reconstruct.hpp"
-#include "bccspline/reference.hpp"
+#include "bccspline/study/reference.hpp"
 #include "bccspline/table.hpp"
 #include "bccspline/volume.hpp"
 

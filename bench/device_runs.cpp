@@ -3,14 +3,11 @@
 #include <chrono>
 
 #include "bccspline/error.hpp"
-#include "context_impl.hpp"
-#include "filter_program.hpp"
+#include "device/context_impl.hpp"
+#include "filter/filter_program.hpp"
+#include "bench_kernel_sources.hpp"
 #include "timing.hpp"
 
-namespace bccspline::kernels {
-extern const char* const lookup_raw_cl;
-extern const char* const box_loop_cl;
-}
 
 namespace bccspline::bench {
 namespace {
@@ -45,12 +42,12 @@ RawLookups::RawLookups(Context& context, const KernelTable& table, const std::st
     : impl_(std::make_unique<Impl>()) {
   if (pattern != "coherent" && pattern != "random") throw Error("unknown lookup pattern '" + pattern + "'");
   Impl& m = *impl_;
-  m.cl = &context.impl();
+  m.cl = &detail::impl_of(context);
   // Whole layers of the 256 × 256 raster of lookup_coherent.
   const long long layers = std::max(1LL, lookups / lookups_per_item / 65536);
   m.items = static_cast<std::size_t>(layers) * 65536;
   const std::string name = "lookup_" + pattern + (lanes ? "" : "_scalar");
-  m.kernel = m.cl->kernel("lookup_raw.cl", kernels::lookup_raw_cl, "", name.c_str());
+  m.kernel = m.cl->kernel(bench_kernels::lookup_raw_cl, "", name.c_str());
   m.table = m.cl->buffer(CL_MEM_READ_ONLY, table.bytes(), "the kernel table", table.values.data());
   m.out = m.cl->buffer(CL_MEM_WRITE_ONLY, m.items * sizeof(float), "the lookup sums");
   m.kernel.setArg(0, m.table);
@@ -86,12 +83,12 @@ DeviceReconstruction::DeviceReconstruction(Context& context, const KernelTable& 
                                            const std::vector<Point>& points, bool box_loop)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
-  m.cl = &context.impl();
+  m.cl = &detail::impl_of(context);
   m.count = points.size();
   // The arguments of reconstruct_values in cl/reconstruct.cl, as Reconstructor sets them.
   const std::string options = detail::filter_build_options(table.filter);
-  m.kernel = box_loop ? m.cl->kernel("box_loop.cl", kernels::box_loop_cl, options, "reconstruct_values_box_loop")
-                      : m.cl->kernel("reconstruct.cl", kernels::reconstruct_cl, options, "reconstruct_values");
+  m.kernel = box_loop ? m.cl->kernel(bench_kernels::box_loop_cl, options, "reconstruct_values_box_loop")
+                      : m.cl->kernel(kernels::reconstruct_cl, options, "reconstruct_values");
   m.volume = m.cl->buffer(CL_MEM_READ_ONLY, volume.samples.size() * sizeof(float), "the volume",
                               volume.samples.data());
   m.table = m.cl->buffer(CL_MEM_READ_ONLY, table.bytes(), "the kernel table", table.values.data());
@@ -127,7 +124,7 @@ std::vector<float> DeviceReconstruction::values() {
 }
 
 double clfft_backward_seconds(Context& context, int n, int repeats) {
-  Context::Impl& cl = context.impl();
+  Context::Impl& cl = detail::impl_of(context);
   detail::FftPlan& plan = cl.fft_plan({n, n, n});
   const std::size_t bytes = static_cast<std::size_t>(n) * n * n * 2 * sizeof(float);
   std::vector<float> zeros(static_cast<std::size_t>(n) * n * n * 2, 0.0f);

@@ -12,7 +12,7 @@
 namespace bccspline::bench {
 namespace {
 
-// The brain of TOOLCHAIN-NOTES.md (Debian's mricron-data): Colin27, 181×217×181 at 1 mm.
+// The brain that Debian's mricron-data installs: Colin27, 181×217×181 at 1 mm.
 const char* const brain_path = "/usr/share/mricron/templates/ch2.nii.gz";
 
 // Device seconds of one frame. A small frame first builds the programs; the full frame is timed

@@ -8,7 +8,7 @@
 
 namespace bccspline::bench {
 
-// The Marschner–Lobb signal sampled over [−1, 1]³ (CONVENTIONS.md): BCC N³×2 with h = 2/N, or,
+// The Marschner–Lobb signal sampled over [−1, 1]³ (docs/mathematics.md): BCC N³×2 with h = 2/N, or,
 // for a CC filter, CC M³ at equal sample count, M = round(2^{1/3} N) (81 for N = 64).
 Volume marschner_lobb_volume(Lattice lattice, int bcc_resolution);
 

@@ -25,7 +25,7 @@ inline float value_at(VOLUME_PARAMS, float3 u) {
   return reconstruct_at(volume, dims, u, table, inv_spacing, half_res, &visited);
 }
 
-// ∂f̃/∂u by central differences with offset ½ in lattice units (h/2, CONVENTIONS.md); the world
+// ∂f̃/∂u by central differences with offset ½ in lattice units (h/2, docs/mathematics.md); the world
 // gradient is this divided by h (the quotient's denominator 2·(h/2)). With ANALYTIC_GRADIENT,
 // the exact ∂f̃/∂u = Σ_p f(p)∇φ(u − p) from the derivative table instead (same units).
 inline float3 gradient_at(VOLUME_PARAMS, float3 u) {

@@ -1,5 +1,5 @@
 // Reconstruction f̃(x) = Σ_p f(p) φ((x − p)/h) at a list of points (x, y, z packed), its
-// central-difference gradient (offset h/2 on each side, CONVENTIONS.md), and the number of
+// central-difference gradient (offset h/2 on each side, docs/mathematics.md), and the number of
 // lattice points visited. origin_h = (origin, h).
 
 __kernel void reconstruct_values(__global const float* volume, int4 dims, float4 origin_h,

@@ -1,4 +1,4 @@
-// The filter's Fourier transform φ̂(ω) (CONVENTIONS.md: f̂(ω) = ∫ f e^{−iω·x} dx) on the
+// The filter's Fourier transform φ̂(ω) (docs/mathematics.md: f̂(ω) = ∫ f e^{−iω·x} dx) on the
 // frequency grid of the tabulation, ω = step · (n mod± R) for grid index n, written as complex
 // numbers in clFFT's interleaved layout.
 //

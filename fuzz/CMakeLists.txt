@@ -8,13 +8,15 @@ set(_fuzz_flags -fsanitize=address,undefined -fno-sanitize-recover=undefined -fn
 
 include(${PROJECT_SOURCE_DIR}/cmake/volume_io_deps.cmake)
 add_library(bccspline_fuzz_io STATIC
-  ${PROJECT_SOURCE_DIR}/lib/src/atomic_file.cpp
-  ${PROJECT_SOURCE_DIR}/lib/src/volume.cpp
-  ${PROJECT_SOURCE_DIR}/lib/src/volume_io.cpp
-  ${PROJECT_SOURCE_DIR}/lib/src/volume_io_nifti.cpp
-  ${PROJECT_SOURCE_DIR}/lib/src/volume_io_nrrd.cpp
-  ${PROJECT_SOURCE_DIR}/lib/src/volume_io_raw.cpp)
-target_include_directories(bccspline_fuzz_io PUBLIC ${PROJECT_SOURCE_DIR}/lib/include)
+  ${PROJECT_SOURCE_DIR}/lib/src/io/atomic_file.cpp
+  ${PROJECT_SOURCE_DIR}/lib/src/core/volume.cpp
+  ${PROJECT_SOURCE_DIR}/lib/src/io/volume_io.cpp
+  ${PROJECT_SOURCE_DIR}/lib/src/io/volume_io_nifti.cpp
+  ${PROJECT_SOURCE_DIR}/lib/src/io/volume_io_nrrd.cpp
+  ${PROJECT_SOURCE_DIR}/lib/src/io/volume_io_raw.cpp)
+target_include_directories(bccspline_fuzz_io PUBLIC ${PROJECT_SOURCE_DIR}/lib/include ${BCCSPLINE_GENERATED_INCLUDE_DIR}
+                           PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
+target_compile_definitions(bccspline_fuzz_io PUBLIC BCCSPLINE_STATIC_DEFINE)
 target_include_directories(bccspline_fuzz_io SYSTEM PRIVATE ${BCCSPLINE_VOLUME_IO_INCLUDE_DIRS})
 target_compile_options(bccspline_fuzz_io PRIVATE ${_fuzz_flags} -fsanitize=fuzzer-no-link)
 target_link_libraries(bccspline_fuzz_io PUBLIC ${BCCSPLINE_VOLUME_IO_LIBRARIES} Threads::Threads)

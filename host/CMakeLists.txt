@@ -16,6 +16,6 @@ add_executable(bccspline_cli
   image_outputs.cpp
 )
 set_target_properties(bccspline_cli PROPERTIES OUTPUT_NAME bccspline)
-target_link_libraries(bccspline_cli PRIVATE bccspline::bccspline)
+target_link_libraries(bccspline_cli PRIVATE bccspline::bccspline bccspline::study)
 target_compile_options(bccspline_cli PRIVATE -Wall -Wextra -Wpedantic)
 install(TARGETS bccspline_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

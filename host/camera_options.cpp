@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "bccspline/error.hpp"
+#include "bccspline/study/figures_camera.hpp"
 
 namespace bccspline::cli {
 
@@ -45,7 +46,7 @@ Vec3 point_option(const Arguments& a, const std::string& name) {
     auto p = parse_point(a.get(name, ""));
     return {p[0], p[1], p[2]};
   } catch (const Error& e) {
-    throw Error("--" + name + ": " + e.what());
+    throw InvalidArgument("--" + name + ": " + e.what());
   }
 }
 

@@ -1,11 +1,11 @@
 #include "arguments.hpp"
-#include "bccspline/bccspline.hpp"
+#include "bccspline/study.hpp"
 #include "commands.hpp"
 #include "volume_options.hpp"
 
 namespace bccspline::cli {
 
-// bccspline convert IN -o OUT.nrrd [raw options]
+// Usage: kCommands in host/main.cpp.
 int run_convert(const std::vector<std::string>& args) {
   // Arguments knows only long options; -o is the usual spelling of --output.
   std::vector<std::string> tokens = args;

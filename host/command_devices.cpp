@@ -1,7 +1,7 @@
 #include <cstdio>
 
 #include "arguments.hpp"
-#include "bccspline/bccspline.hpp"
+#include "bccspline/study.hpp"
 #include "commands.hpp"
 
 namespace bccspline::cli {

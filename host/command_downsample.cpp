@@ -3,7 +3,7 @@
 #include <sstream>
 
 #include "arguments.hpp"
-#include "bccspline/bccspline.hpp"
+#include "bccspline/study.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
 #include "volume_options.hpp"
@@ -33,8 +33,7 @@ std::string describe(const Volume& v) {
 
 }  // namespace
 
-// bccspline downsample IN --to bcc [--factor F] -o OUT
-// bccspline downsample IN --to cc --size X,Y,Z -o OUT
+// Usage: kCommands in host/main.cpp.
 int run_downsample(const std::vector<std::string>& args) {
   // Arguments knows only long options; -o is the usual spelling of --output.
   std::vector<std::string> tokens = args;

@@ -1,7 +1,7 @@
 #include <cstdio>
 
 #include "arguments.hpp"
-#include "bccspline/bccspline.hpp"
+#include "bccspline/study.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
 
@@ -64,11 +64,7 @@ std::vector<ErrorSeries> list_series(const Arguments& a) {
 
 }  // namespace
 
-// bccspline error --signal S --filter F --resolution N [--lattice bcc|cc] [--gradient central|analytic]
-//                 [--precise] [--json] [--neighbours table|filter]
-// bccspline error --table [--signal S] [--json]
-// bccspline error --filter F1,F2,… --resolution N1,N2,… [--json]   (a convergence series)
-// all with [--prefilter none|interp|quasi]
+// Usage: kCommands in host/main.cpp.
 int run_error(const std::vector<std::string>& args) {
   Arguments a(args,
               {"signal", "filter", "resolution", "lattice", "table-size", "method", "points", "seed", "device", "gradient",
@@ -116,8 +112,7 @@ int run_error(const std::vector<std::string>& args) {
   return 0;
 }
 
-// bccspline reconstruct --signal S --resolution N --filter F [--lattice bcc|cc] [--neighbours table|filter]
-//                       x,y,z [x,y,z …]
+// Usage: kCommands in host/main.cpp.
 int run_reconstruct(const std::vector<std::string>& args) {
   Arguments a(args, {"signal", "filter", "resolution", "lattice", "table-size", "method", "device", "neighbours"},
               {"quiet", "precise"});

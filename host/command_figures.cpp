@@ -6,7 +6,7 @@
 #include <map>
 
 #include "arguments.hpp"
-#include "bccspline/bccspline.hpp"
+#include "bccspline/study.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
 
@@ -159,8 +159,7 @@ class Figures {
 
 }  // namespace
 
-// bccspline figures -o DIR [--size N] [--table-size N] [--points P] [--prefilter P] [--brain-iso V] [--no-brain]
-//   [--device SEL]
+// Usage: kCommands in host/main.cpp.
 int run_figures(const std::vector<std::string>& raw_args) {
   std::vector<std::string> args;
   for (const std::string& t : raw_args) args.push_back(t == "-o" ? "--output" : t);

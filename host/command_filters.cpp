@@ -5,7 +5,7 @@
 #include <random>
 
 #include "arguments.hpp"
-#include "bccspline/bccspline.hpp"
+#include "bccspline/study.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
 
@@ -88,7 +88,7 @@ std::string bytes_text(std::size_t b) {
 
 }  // namespace
 
-// bccspline filters [--table-size N]: every filter with its table, its cost and its accuracy.
+// Usage: kCommands in host/main.cpp.
 // (--table N is accepted as the same option.)
 int run_filters(const std::vector<std::string>& args) {
   Arguments a(args, {"table-size", "table", "device"}, {"quiet"});

@@ -2,13 +2,13 @@
 #include <cstdio>
 
 #include "arguments.hpp"
-#include "bccspline/bccspline.hpp"
+#include "bccspline/study.hpp"
 #include "commands.hpp"
 #include "volume_options.hpp"
 
 namespace bccspline::cli {
 
-// bccspline info FILE [--dims X,Y,Z --type T --endian little|big --spacing H]
+// Usage: kCommands in host/main.cpp.
 int run_info(const std::vector<std::string>& args) {
   Arguments a(args, volume_value_options(), {});
   if (a.positional().size() != 1) throw Error("info needs exactly one input file");

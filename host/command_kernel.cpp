@@ -1,12 +1,12 @@
 #include <cstdio>
 
 #include "arguments.hpp"
-#include "bccspline/bccspline.hpp"
+#include "bccspline/study.hpp"
 #include "commands.hpp"
 
 namespace bccspline::cli {
 
-// bccspline kernel --filter F [--table-size N] [--method automatic|exact|fft] x,y,z [x,y,z …]
+// Usage: kCommands in host/main.cpp.
 int run_kernel(const std::vector<std::string>& args) {
   Arguments a(args, {"filter", "table-size", "table", "method", "device"}, {"quiet"});
   if (!a.has("filter")) throw Error("kernel needs --filter F");

@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "arguments.hpp"
-#include "bccspline/bccspline.hpp"
+#include "bccspline/study.hpp"
 #include "camera_options.hpp"
 #include "commands.hpp"
 #include "image_outputs.hpp"
@@ -12,10 +12,7 @@
 
 namespace bccspline::cli {
 
-// bccspline render (--signal S --resolution N | --volume FILE) --filter F [--mode iso|dvr]
-//   [--iso V] [--size W[xH]] [--step S] [--transfer FILE] [camera options] -o IMAGE
-//   [--error-image IMAGE] [--depth-image IMAGE.exr] [--table-size N] [--no-skipping]
-//   [--prefilter none|interp|quasi] [--gradient central|analytic] [--device SEL | --devices all]
+// Usage: kCommands in host/main.cpp.
 int run_render(const std::vector<std::string>& raw_args) {
   // "-o FILE" is the short form of --output.
   std::vector<std::string> args;

@@ -1,62 +1,93 @@
 // bccspline: the command-line program of libbccspline.
+//
+// Every command's usage text lives in kCommands below, once: `bccspline --help` prints the
+// overview made from it, `bccspline <command> --help` that command's entry.
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <string>
 #include <vector>
 
-#include "bccspline/bccspline.hpp"
+#include "bccspline/study.hpp"
 #include "commands.hpp"
 
 namespace {
 
-const char* const kUsage =
-    "usage: bccspline <command> [options]\n"
-    "\n"
-    "commands:\n"
-    "  devices                         list every OpenCL platform and device\n"
-    "  filters [--table-size N]        every filter: support, neighbours, table bytes and time,\n"
-    "                                  integral, partition of unity, table accuracy\n"
-    "  kernel --filter F [--table-size N] [--method automatic|exact|fft] x,y,z [x,y,z ...]\n"
-    "                                  the filter's value at each point, from its table\n"
-    "  error --signal S --filter F --resolution N [--lattice bcc|cc] [--json]\n"
-    "                                  error figures of one reconstruction (CONVENTIONS.md)\n"
-    "  error --table [--signal S] [--json]\n"
-    "                                  the paper's comparison: bcc1, box-linear, bcc3, box-cubic\n"
-    "                                  at N = 32, 64, 96 and cc1, cc3 at equal sample count\n"
-    "      (also: --points P, --seed S; defaults 200000 and 20081;\n"
-    "       --gradient central|analytic: ∇f̃ by central differences (default) or from the\n"
-    "       derivative table; --precise: double precision on the host, kernel error < 1e-8;\n"
-    "       --prefilter none|interp|quasi: plain, interpolating or quasi-interpolating\n"
-    "       reconstruction, default none; --neighbours table|filter: visit every lattice\n"
-    "       point with a non-zero table weight (default) or only those in the support)\n"
-    "  error --filter F1,F2,... --resolution N1,N2,... [--json]\n"
-    "                                  a convergence series: every filter at every N, with orders;\n"
-    "                                  CC filters at M = round(2^(1/3) N), the equal sample count\n"
-    "  reconstruct --signal S --resolution N --filter F [--lattice bcc|cc] [--precise]\n"
-    "              [--neighbours table|filter] x,y,z [x,y,z ...]\n"
-    "                                  f̃ at each point: x y z value\n"
-    "  info FILE [raw options]         lattice, dims, spacing, origin, sample count, min, max, mean\n"
-    "  convert IN -o OUT.nrrd [raw options]\n"
-    "                                  read any supported volume, write it as NRRD\n"
-    "  downsample IN --to bcc [--factor F] -o OUT.nrrd [raw options]\n"
-    "                                  ideal FCC low-pass, then the BCC samples of spacing F·H\n"
-    "                                  (F even, default 2): X/F×Y/F×Z/F×2\n"
-    "  downsample IN --to cc --size X,Y,Z -o OUT.nrrd [raw options]\n"
-    "                                  ideal cube low-pass onto a coarser CC grid, same extent\n"
-    "      volume files: .nii, .nii.gz (NIfTI-1), .nrrd, .nhdr; raw options:\n"
-    "      --dims X,Y,Z --type uint8|uint16|int16|float32 [--endian little|big] [--spacing H]\n"
-    "  render (--signal S --resolution N | --volume FILE [raw options]) --filter F\n"
-    "         [--mode iso|dvr] [--iso V] [--size W[xH]] [--step S] [--transfer FILE]\n"
-    "         [camera options] -o IMAGE [--error-image IMAGE] [--depth-image IMAGE.exr]\n"
-    "         [--prefilter none|interp|quasi] [--gradient central|analytic] [--no-skipping]\n"
-    "         [--devices all]\n"
-    "                                  ray-cast an isosurface or a volume rendering (.png/.exr)\n"
-    "      camera: [--projection perspective|orthographic] [--fov DEG] [--view-height H]\n"
-    "      --position X,Y,Z [--look-at X,Y,Z] [--up X,Y,Z] | --azimuth A --elevation E --distance D\n"
-    "  figures -o DIR [--size N] [--points P] [--prefilter P] [--brain-iso V] [--no-brain]\n"
-    "                                  the paper's Figures 4-6, the CC sheet, table.md/json\n"
-    "  version                         print the library version\n"
-    "\n"
+struct Command {
+  const char* name;
+  int (*run)(const std::vector<std::string>& args);
+  // The forms of the command, one a line, without the leading "bccspline ".
+  const char* synopsis;
+  // What it does, one or two lines.
+  const char* summary;
+  // Further options and notes, shown by `bccspline <command> --help` only (may be empty).
+  const char* details;
+};
+
+int run_version(const std::vector<std::string>&) {
+  std::printf("bccspline %s\n", bccspline::version().c_str());
+  return 0;
+}
+
+const char* const kVolumeOptions =
+    "volume files: .nii, .nii.gz (NIfTI-1), .nrrd, .nhdr; raw options:\n"
+    "  --dims X,Y,Z --type uint8|uint16|int16|float32 [--endian little|big] [--spacing H]\n";
+
+const Command kCommands[] = {
+    {"devices", bccspline::cli::run_devices, "devices", "list every OpenCL platform and device", ""},
+    {"filters", bccspline::cli::run_filters, "filters [--table-size N]",
+     "every filter: support, neighbours, table bytes and time, integral, partition of unity,\n"
+     "table accuracy",
+     ""},
+    {"kernel", bccspline::cli::run_kernel,
+     "kernel --filter F [--table-size N] [--method automatic|exact|fft] x,y,z [x,y,z ...]",
+     "the filter's value at each point, from its table", ""},
+    {"error", bccspline::cli::run_error,
+     "error --signal S --filter F --resolution N [--lattice bcc|cc] [--json]\n"
+     "error --table [--signal S] [--json]\n"
+     "error --filter F1,F2,... --resolution N1,N2,... [--json]",
+     "error figures of one reconstruction (docs/mathematics.md); with --table the paper's\n"
+     "comparison: bcc1, box-linear, bcc3, box-cubic at N = 32, 64, 96 and cc1, cc3 at equal\n"
+     "sample count; with lists a convergence series: every filter at every N, with orders\n"
+     "(CC filters at M = round(2^(1/3) N), the equal sample count)",
+     "  --points P, --seed S        the random points (defaults 200000 and 20081)\n"
+     "  --gradient central|analytic ∇f̃ by central differences (default) or from the\n"
+     "                              derivative table\n"
+     "  --precise                   double precision on the host, kernel error < 1e-8\n"
+     "  --prefilter none|interp|quasi  plain (default), interpolating or quasi-interpolating\n"
+     "                              reconstruction\n"
+     "  --neighbours table|filter   visit every lattice point with a non-zero table weight\n"
+     "                              (default) or only those in the support\n"},
+    {"reconstruct", bccspline::cli::run_reconstruct,
+     "reconstruct --signal S --resolution N --filter F [--lattice bcc|cc] [--precise]\n"
+     "            [--neighbours table|filter] x,y,z [x,y,z ...]",
+     "f̃ at each point: x y z value", ""},
+    {"info", bccspline::cli::run_info, "info FILE [raw options]",
+     "lattice, dims, spacing, origin, sample count, min, max, mean", kVolumeOptions},
+    {"convert", bccspline::cli::run_convert, "convert IN -o OUT.nrrd [raw options]",
+     "read any supported volume, write it as NRRD", kVolumeOptions},
+    {"downsample", bccspline::cli::run_downsample,
+     "downsample IN --to bcc [--factor F] -o OUT.nrrd [raw options]\n"
+     "downsample IN --to cc --size X,Y,Z -o OUT.nrrd [raw options]",
+     "--to bcc: ideal FCC low-pass, then the BCC samples of spacing F·H (F even, default 2):\n"
+     "X/F×Y/F×Z/F×2; --to cc: ideal cube low-pass onto a coarser CC grid, same extent",
+     kVolumeOptions},
+    {"render", bccspline::cli::run_render,
+     "render (--signal S --resolution N | --volume FILE [raw options]) --filter F\n"
+     "       [--mode iso|dvr] [--iso V] [--size W[xH]] [--step S] [--transfer FILE]\n"
+     "       [camera options] -o IMAGE [--error-image IMAGE] [--depth-image IMAGE.exr]\n"
+     "       [--prefilter none|interp|quasi] [--gradient central|analytic] [--no-skipping]\n"
+     "       [--devices all]",
+     "ray-cast an isosurface or a volume rendering (.png/.exr)",
+     "camera options: [--projection perspective|orthographic] [--fov DEG] [--view-height H]\n"
+     "  --position X,Y,Z [--look-at X,Y,Z] [--up X,Y,Z] | --azimuth A --elevation E --distance D\n"},
+    {"figures", bccspline::cli::run_figures,
+     "figures -o DIR [--size N] [--points P] [--prefilter P] [--brain-iso V] [--no-brain]",
+     "the paper's Figures 4-6, the CC sheet, table.md/json", ""},
+    {"version", run_version, "version", "print the library version", ""},
+};
+
+const char* const kCommonOptions =
     "common options:\n"
     "  --device SEL   <platform substring>[:<device index or name substring>]\n"
     "                 (default: $BCCSPLINE_DEVICE, else PoCL's CPU device, else the first)\n"
@@ -67,32 +98,77 @@ const char* const kUsage =
     "filters: bcc0 ... bcc5, box-linear, box-cubic, cc0 ... cc3\n"
     "signals: ml (Marschner-Lobb), gauss, sphere, linear\n";
 
+// Prints `text` with every line indented by `indent` spaces.
+void print_indented(std::FILE* out, const char* text, int indent) {
+  std::string s(text);
+  std::size_t start = 0;
+  while (start < s.size()) {
+    std::size_t end = s.find('\n', start);
+    if (end == std::string::npos) end = s.size();
+    std::fprintf(out, "%*s%s\n", indent, "", s.substr(start, end - start).c_str());
+    start = end + 1;
+  }
+}
+
+void print_overview(std::FILE* out) {
+  std::fputs("usage: bccspline <command> [options]   (bccspline <command> --help for one command)\n\ncommands:\n", out);
+  for (const Command& c : kCommands) {
+    print_indented(out, c.synopsis, 2);
+    print_indented(out, c.summary, 6);
+  }
+  std::fputc('\n', out);
+  std::fputs(kCommonOptions, out);
+}
+
+void print_usage(std::FILE* out, const Command& c) {
+  // Each form starts with the command's name and gets the program's; continuation lines are
+  // shifted as far.
+  std::string synopsis;
+  const std::string text(c.synopsis), name(c.name);
+  for (std::size_t start = 0; start < text.size();) {
+    std::size_t end = std::min(text.find('\n', start), text.size());
+    std::string line = text.substr(start, end - start);
+    synopsis += (line.compare(0, name.size(), name) == 0 ? "bccspline " : "          ") + line + "\n";
+    start = end + 1;
+  }
+  std::fputs("usage:\n", out);
+  print_indented(out, synopsis.c_str(), 2);
+  std::fputc('\n', out);
+  print_indented(out, c.summary, 0);
+  if (*c.details) {
+    std::fputc('\n', out);
+    std::fputs(c.details, out);
+  }
+  std::fputc('\n', out);
+  std::fputs(kCommonOptions, out);
+}
+
+bool is_help(const std::string& s) { return s == "--help" || s == "-h"; }
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "help")) {
-    std::fputs(kUsage, argc < 2 ? stderr : stdout);
+  if (argc < 2 || is_help(argv[1]) || !std::strcmp(argv[1], "help")) {
+    print_overview(argc < 2 ? stderr : stdout);
     return argc < 2 ? 2 : 0;
   }
   std::string command = argv[1];
+  if (command == "--version") command = "version";
   std::vector<std::string> args(argv + 2, argv + argc);
-  try {
-    if (command == "devices") return bccspline::cli::run_devices(args);
-    if (command == "filters") return bccspline::cli::run_filters(args);
-    if (command == "kernel") return bccspline::cli::run_kernel(args);
-    if (command == "info") return bccspline::cli::run_info(args);
-    if (command == "convert") return bccspline::cli::run_convert(args);
-    if (command == "downsample") return bccspline::cli::run_downsample(args);
-    if (command == "error") return bccspline::cli::run_error(args);
-    if (command == "reconstruct") return bccspline::cli::run_reconstruct(args);
-    if (command == "render") return bccspline::cli::run_render(args);
-    if (command == "figures") return bccspline::cli::run_figures(args);
-    if (command == "version" || command == "--version") {
-      std::printf("bccspline %s\n", bccspline::version().c_str());
-      return 0;
-    }
-    std::fprintf(stderr, "bccspline: unknown command '%s'\n\n%s", command.c_str(), kUsage);
+  const Command* found = nullptr;
+  for (const Command& c : kCommands)
+    if (command == c.name) found = &c;
+  if (!found) {
+    std::fprintf(stderr, "bccspline: unknown command '%s'\n\n", command.c_str());
+    print_overview(stderr);
     return 2;
+  }
+  if (std::any_of(args.begin(), args.end(), is_help)) {
+    print_usage(stdout, *found);
+    return 0;
+  }
+  try {
+    return found->run(args);
   } catch (const bccspline::Error& e) {
     std::fprintf(stderr, "bccspline %s: error: %s\n", command.c_str(), e.what());
     return 1;

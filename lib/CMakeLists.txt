@@ -1,74 +1,136 @@
-add_library(bccspline
-  src/context.cpp
-  src/derivative_layout.cpp
-  src/error_figures.cpp
-  src/fft_plan.cpp
-  src/fft_tabulation.cpp
-  src/filter.cpp
-  src/gradient_reconstruct.cpp
-  src/reconstruct.cpp
-  src/precise.cpp
-  src/reference.cpp
-  src/reference_derivative.cpp
-  src/resample.cpp
-  src/signal.cpp
-  src/tabulate.cpp
-  src/tabulate_derivative.cpp
-  src/table_cache.cpp
-  src/table_layout.cpp
-  src/truncated_octahedron.cpp
-  src/version.cpp
-  src/volume.cpp
-  src/volume_io.cpp
-  src/volume_io_nifti.cpp
-  src/volume_io_nrrd.cpp
-  src/volume_io_raw.cpp
-  src/atomic_file.cpp
-  src/block_range.cpp
-  src/camera.cpp
-  src/contact_sheet.cpp
-  src/image_io.cpp
-  src/render.cpp
-  src/prefilter.cpp
-  src/prefilter_interpolate.cpp
-  src/prefilter_precise.cpp
-  src/prefilter_quasi.cpp
-  src/prefilter_taps.cpp
-  src/tiled_render.cpp
-  src/transfer_function.cpp
-  $<TARGET_OBJECTS:bccspline_kernels>
-)
-add_library(bccspline::bccspline ALIAS bccspline)
-target_include_directories(bccspline PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(bccspline PRIVATE OpenCL::OpenCL clFFT Threads::Threads)
-# Header-only, used inside the library only: not part of the exported link interface.
-target_link_libraries(bccspline PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
-# Volume files (volume_io.hpp): niftilib, teem, zlib; private, no public header includes them.
+# Three targets, built from the same sources:
+#   bccspline        the library (shared unless BUILD_SHARED_LIBS=OFF): core/, device/, filter/,
+#                    table/, reconstruct/, render/, io/ and the kernels of cl/. Symbols are hidden
+#                    except the public API (BCCSPLINE_EXPORT on the namespace of each public header).
+#   bccspline_study  the paper-study helpers over the public API: the plain C++ reference path,
+#                    error figures, contact sheets, the figures' camera (headers bccspline/study/).
+#   bccspline_internal  a static library of both, internals reachable, for the tests and the
+#                    bench only; never installed.
+set(BCCSPLINE_CORE_SOURCES
+  core/signal.cpp
+  core/version.cpp
+  core/volume.cpp
+  device/context.cpp
+  device/fft_plan.cpp
+  filter/filter.cpp
+  filter/truncated_octahedron.cpp
+  table/derivative_layout.cpp
+  table/exact_tabulation.cpp
+  table/fft_tabulation.cpp
+  table/table_cache.cpp
+  table/table_layout.cpp
+  table/tabulate.cpp
+  table/tabulate_derivative.cpp
+  reconstruct/gradient_reconstruct.cpp
+  reconstruct/precise.cpp
+  reconstruct/prefilter.cpp
+  reconstruct/prefilter_interpolate.cpp
+  reconstruct/prefilter_precise.cpp
+  reconstruct/prefilter_quasi.cpp
+  reconstruct/prefilter_taps.cpp
+  reconstruct/reconstruct.cpp
+  reconstruct/resample.cpp
+  render/block_range.cpp
+  render/camera.cpp
+  render/render.cpp
+  render/tiled_render.cpp
+  render/transfer_function.cpp
+  io/atomic_file.cpp
+  io/image_io.cpp
+  io/volume_io.cpp
+  io/volume_io_nifti.cpp
+  io/volume_io_nrrd.cpp
+  io/volume_io_raw.cpp)
+list(TRANSFORM BCCSPLINE_CORE_SOURCES PREPEND src/)
+set(BCCSPLINE_STUDY_SOURCES
+  study/contact_sheet.cpp
+  study/default_camera.cpp
+  study/error_figures.cpp
+  study/reference.cpp
+  study/reference_derivative.cpp)
+list(TRANSFORM BCCSPLINE_STUDY_SOURCES PREPEND src/)
+
+# The export macros (GenerateExportHeader): bccspline/export.hpp and bccspline/study/export.hpp.
+include(GenerateExportHeader)
+set(BCCSPLINE_GENERATED_INCLUDE_DIR "${CMAKE_CURRENT_BINARY_DIR}/include" CACHE INTERNAL "")
+
 include(${PROJECT_SOURCE_DIR}/cmake/volume_io_deps.cmake)
-target_include_directories(bccspline SYSTEM PRIVATE ${BCCSPLINE_VOLUME_IO_INCLUDE_DIRS})
-target_link_libraries(bccspline PRIVATE ${BCCSPLINE_VOLUME_IO_LIBRARIES})
-# Image files (image_io.hpp) through OpenImageIO; private, no public header includes it.
-target_link_libraries(bccspline PRIVATE PkgConfig::OIIO)
-target_compile_definitions(bccspline PRIVATE BCCSPLINE_VERSION="${PROJECT_VERSION}")
-target_compile_options(bccspline PRIVATE -Wall -Wextra -Wpedantic)
-set_target_properties(bccspline PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+# Compile settings shared by the objects of both libraries.
+function(bccspline_objects target)
+  add_library(${target} OBJECT ${ARGN})
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<BUILD_INTERFACE:${BCCSPLINE_GENERATED_INCLUDE_DIR}>
+    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_include_directories(${target} SYSTEM PRIVATE ${BCCSPLINE_VOLUME_IO_INCLUDE_DIRS})
+  target_link_libraries(${target} PRIVATE OpenCL::OpenCL clFFT Threads::Threads nlohmann_json::nlohmann_json
+                        PkgConfig::OIIO bccspline_kernels)
+  target_compile_definitions(${target} PRIVATE BCCSPLINE_VERSION="${PROJECT_VERSION}")
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  set_target_properties(${target} PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+                        POSITION_INDEPENDENT_CODE ON)
+endfunction()
+bccspline_objects(bccspline_core_objects ${BCCSPLINE_CORE_SOURCES})
+bccspline_objects(bccspline_study_objects ${BCCSPLINE_STUDY_SOURCES})
+
+add_library(bccspline $<TARGET_OBJECTS:bccspline_core_objects> $<TARGET_OBJECTS:bccspline_kernels>)
+add_library(bccspline::bccspline ALIAS bccspline)
+generate_export_header(bccspline BASE_NAME bccspline
+  EXPORT_FILE_NAME ${BCCSPLINE_GENERATED_INCLUDE_DIR}/bccspline/export.hpp)
+add_library(bccspline_study $<TARGET_OBJECTS:bccspline_study_objects>)
+add_library(bccspline::study ALIAS bccspline_study)
+generate_export_header(bccspline_study BASE_NAME bccspline_study
+  EXPORT_FILE_NAME ${BCCSPLINE_GENERATED_INCLUDE_DIR}/bccspline/study/export.hpp)
+# The objects are compiled for the shared libraries' export side.
+target_compile_definitions(bccspline_core_objects PRIVATE bccspline_EXPORTS)
+target_compile_definitions(bccspline_study_objects PRIVATE bccspline_study_EXPORTS)
+if(NOT BUILD_SHARED_LIBS)
+  target_compile_definitions(bccspline_core_objects PUBLIC BCCSPLINE_STATIC_DEFINE)
+  target_compile_definitions(bccspline_study_objects PUBLIC BCCSPLINE_STATIC_DEFINE BCCSPLINE_STUDY_STATIC_DEFINE)
+endif()
+
+foreach(target bccspline bccspline_study)
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<BUILD_INTERFACE:${BCCSPLINE_GENERATED_INCLUDE_DIR}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  set_target_properties(${target} PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+  if(NOT BUILD_SHARED_LIBS)
+    target_compile_definitions(${target} INTERFACE BCCSPLINE_STATIC_DEFINE BCCSPLINE_STUDY_STATIC_DEFINE)
+  endif()
+endforeach()
+set_target_properties(bccspline_study PROPERTIES EXPORT_NAME study)
+# Private: no public header includes OpenCL, clFFT, JSON, an image or a volume-file library.
+target_link_libraries(bccspline PRIVATE OpenCL::OpenCL clFFT Threads::Threads PkgConfig::OIIO
+                      ${BCCSPLINE_VOLUME_IO_LIBRARIES})
+target_link_libraries(bccspline_study PUBLIC bccspline PRIVATE Threads::Threads PkgConfig::OIIO)
+
+# For the tests and the bench: everything in one static library, lib/src on the include path.
+add_library(bccspline_internal STATIC EXCLUDE_FROM_ALL
+  $<TARGET_OBJECTS:bccspline_core_objects> $<TARGET_OBJECTS:bccspline_study_objects>
+  $<TARGET_OBJECTS:bccspline_kernels>)
+target_include_directories(bccspline_internal PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR}/include ${BCCSPLINE_GENERATED_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/src
+  $<TARGET_PROPERTY:bccspline_kernels,INTERFACE_INCLUDE_DIRECTORIES>)
+target_include_directories(bccspline_internal SYSTEM PUBLIC ${BCCSPLINE_VOLUME_IO_INCLUDE_DIRS})
+target_link_libraries(bccspline_internal PUBLIC OpenCL::OpenCL clFFT Threads::Threads PkgConfig::OIIO
+                      nlohmann_json::nlohmann_json ${BCCSPLINE_VOLUME_IO_LIBRARIES})
+target_compile_definitions(bccspline_internal PUBLIC BCCSPLINE_STATIC_DEFINE BCCSPLINE_STUDY_STATIC_DEFINE)
 
 # --- Installation -------------------------------------------------------------------------
 # The kernels' object files are part of libbccspline itself ($<TARGET_OBJECTS> above), so
-# bccspline_kernels is neither installed nor exported.
+# bccspline_kernels is neither installed nor exported; nor is bccspline_internal.
 include(CMakePackageConfigHelpers)
 set(BCCSPLINE_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/bccspline" CACHE STRING
     "Where bccsplineConfig.cmake and its companions are installed (relative to the prefix)")
 mark_as_advanced(BCCSPLINE_INSTALL_CMAKEDIR)
 
-install(TARGETS bccspline EXPORT bccsplineTargets
+install(TARGETS bccspline bccspline_study EXPORT bccsplineTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT Runtime NAMELINK_COMPONENT Development
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT Development
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT Runtime)
-install(DIRECTORY include/bccspline DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-  COMPONENT Development FILES_MATCHING PATTERN "*.hpp")
+install(DIRECTORY include/bccspline ${BCCSPLINE_GENERATED_INCLUDE_DIR}/bccspline
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT Development FILES_MATCHING PATTERN "*.hpp")
 install(EXPORT bccsplineTargets NAMESPACE bccspline:: FILE bccsplineTargets.cmake
   DESTINATION ${BCCSPLINE_INSTALL_CMAKEDIR} COMPONENT Development)
 

@@ -16,9 +16,9 @@ add_executable(bccspline_tests
   test_truncated_octahedron.cpp
   test_volume_io.cpp
 )
-target_link_libraries(bccspline_tests PRIVATE bccspline::bccspline Catch2::Catch2WithMain OpenCL::OpenCL nlohmann_json::nlohmann_json)
-# The context tests reach the internal OpenCL layer (build failures, refused allocations).
-target_include_directories(bccspline_tests PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
+# The tests reach internals (the OpenCL layer, build options, the table cache) through the static
+# bccspline_internal, not through exported symbols of the shared library.
+target_link_libraries(bccspline_tests PRIVATE bccspline_internal Catch2::Catch2WithMain)
 target_compile_options(bccspline_tests PRIVATE -Wall -Wextra)
 # Golden images and transfer functions of the render tests (tests/data/README.md).
 target_compile_definitions(bccspline_tests PRIVATE BCCSPLINE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -217,3 +217,16 @@ add_test(NAME cli.render.fails.figures_prefilter COMMAND ${fails} "unknown prefi
 get_property(_cli_tests DIRECTORY PROPERTY TESTS)
 set_property(TEST ${_cli_tests} APPEND PROPERTY ENVIRONMENT "${BCCSPLINE_TEST_ENVIRONMENT}")
 add_subdirectory(install)
+
+# `bccspline <command> --help` prints that command's usage and succeeds.
+add_test(NAME cli.help.render COMMAND ${cli} render --help)
+set_tests_properties(cli.help.render PROPERTIES PASS_REGULAR_EXPRESSION "^usage:\n  bccspline render .*--error-image")
+add_test(NAME cli.help.overview COMMAND ${cli} --help)
+set_tests_properties(cli.help.overview PROPERTIES PASS_REGULAR_EXPRESSION "bccspline <command> --help.*\n  downsample IN --to bcc")
+
+# The shared libraries export their public API only (symbols are hidden by default).
+if(BUILD_SHARED_LIBS)
+  add_test(NAME symbols.core COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.sh
+           $<TARGET_FILE:bccspline> "bccspline::reference::" "ErrorFigures|contact_sheet")
+  add_test(NAME symbols.study COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.sh $<TARGET_FILE:bccspline_study>)
+endif()

@@ -1,9 +1,13 @@
 #pragma once
+#include <catch2/catch.hpp>
+
 #include <array>
+#include <exception>
+#include <string>
 #include <random>
 #include <vector>
 
-#include "bccspline/bccspline.hpp"
+#include "bccspline/study.hpp"
 
 namespace bccspline::testing {
 
@@ -12,6 +16,20 @@ inline Context& context() {
   static Context c;
   return c;
 }
+
+// Matches an exception whose message satisfies a string matcher, for
+//   CHECK_THROWS_MATCHES(expr, bccspline::FileError, testing::Says(Catch::Contains("...")))
+// which checks the error's type and its message in one evaluation of expr.
+class MessageMatcher : public Catch::MatcherBase<std::exception> {
+ public:
+  explicit MessageMatcher(const Catch::MatcherBase<std::string>& message) : message_(message) {}
+  bool match(const std::exception& e) const override { return message_.match(e.what()); }
+  std::string describe() const override { return "has a message that " + message_.toString(); }
+
+ private:
+  const Catch::MatcherBase<std::string>& message_;
+};
+inline MessageMatcher Says(const Catch::MatcherBase<std::string>& message) { return MessageMatcher(message); }
 
 inline std::vector<Point> random_points(std::size_t n, float lo, float hi, unsigned seed) {
   std::mt19937 rng(seed);

@@ -212,14 +212,12 @@ TEST_CASE("analytic gradients improve the angular error of a smooth filter", "[d
 }
 
 TEST_CASE("derivative tables refuse what they cannot do", "[derivative][errors]") {
-  CHECK_THROWS_WITH(tabulate_derivative(context(), Filter::parse("bcc0"), {32}),
-                    Catch::Contains("piecewise constant"));
-  CHECK_THROWS_WITH(tabulate_derivative(context(), Filter::parse("cc0"), {32}), Catch::Contains("piecewise constant"));
-  CHECK_THROWS_WITH(tabulate_derivative(context(), Filter::parse("bcc3"), {32, TableMethod::exact}),
-                    Catch::Contains("no exact spatial form"));
-  CHECK_THROWS_WITH(tabulate_derivative(context(), Filter::parse("bcc3"), {7}), Catch::Contains("out of range"));
-  CHECK_THROWS_WITH(Filter::parse("bcc3").exact_gradient({0, 0, 0}), Catch::Contains("no exact derivative"));
+  CHECK_THROWS_MATCHES(tabulate_derivative(context(), Filter::parse("bcc0"), {32}), InvalidArgument, testing::Says(Catch::Contains("piecewise constant")));
+  CHECK_THROWS_MATCHES(tabulate_derivative(context(), Filter::parse("cc0"), {32}), InvalidArgument, testing::Says(Catch::Contains("piecewise constant")));
+  CHECK_THROWS_MATCHES(tabulate_derivative(context(), Filter::parse("bcc3"), {32, TableMethod::exact}), InvalidArgument, testing::Says(Catch::Contains("no exact spatial form")));
+  CHECK_THROWS_MATCHES(tabulate_derivative(context(), Filter::parse("bcc3"), {7}), InvalidArgument, testing::Says(Catch::Contains("out of range")));
+  CHECK_THROWS_MATCHES(Filter::parse("bcc3").exact_gradient({0, 0, 0}), InvalidArgument, testing::Says(Catch::Contains("no exact derivative")));
   DerivativeTable table = tabulate_derivative(context(), Filter::parse("cc1"), {32});
   Volume bcc = random_volume(Lattice::bcc, 1);
-  CHECK_THROWS_WITH(GradientReconstructor(context(), table, bcc), Catch::Contains("filter cc1 reconstructs cc data"));
+  CHECK_THROWS_MATCHES(GradientReconstructor(context(), table, bcc), InvalidArgument, testing::Says(Catch::Contains("filter cc1 reconstructs cc data")));
 }

@@ -12,8 +12,8 @@ TEST_CASE("filter names parse, round-trip, and bad ones are refused", "[filter]"
     INFO(bad);
     CHECK_THROWS_AS(Filter::parse(bad), Error);
   }
-  CHECK_THROWS_WITH(Filter::parse("bcc6"), Catch::Contains("out of range"));
-  CHECK_THROWS_WITH(Filter::parse("gauss"), Catch::Contains("unknown filter 'gauss'"));
+  CHECK_THROWS_MATCHES(Filter::parse("bcc6"), InvalidArgument, testing::Says(Catch::Contains("out of range")));
+  CHECK_THROWS_MATCHES(Filter::parse("gauss"), InvalidArgument, testing::Says(Catch::Contains("unknown filter 'gauss'")));
 }
 
 TEST_CASE("support sizes and neighbour counts follow from the support volumes", "[filter]") {

@@ -133,12 +133,12 @@ TEST_CASE("precise error figures", "[precise]") {
 }
 
 TEST_CASE("precise mode refuses what it cannot do", "[precise][errors]") {
-  CHECK_THROWS_WITH(PreciseKernel(Filter::parse("bcc3"), {7}), Catch::Contains("out of range"));
-  CHECK_THROWS_WITH(PreciseKernel(Filter::parse("bcc3"), {64, false, 0}), Catch::Contains("oversampling"));
-  CHECK_THROWS_WITH(PreciseKernel(Filter::parse("bcc0"), {64, true}), Catch::Contains("piecewise constant"));
-  CHECK_THROWS_WITH(PreciseKernel(Filter::parse("cc3")).gradient({0, 0, 0}), Catch::Contains("without derivatives"));
+  CHECK_THROWS_MATCHES(PreciseKernel(Filter::parse("bcc3"), {7}), InvalidArgument, testing::Says(Catch::Contains("out of range")));
+  CHECK_THROWS_MATCHES(PreciseKernel(Filter::parse("bcc3"), {64, false, 0}), InvalidArgument, testing::Says(Catch::Contains("oversampling")));
+  CHECK_THROWS_MATCHES(PreciseKernel(Filter::parse("bcc0"), {64, true}), InvalidArgument, testing::Says(Catch::Contains("piecewise constant")));
+  CHECK_THROWS_MATCHES(PreciseKernel(Filter::parse("cc3")).gradient({0, 0, 0}), InvalidArgument, testing::Says(Catch::Contains("without derivatives")));
   PreciseVolume v = sample_signal_precise(Signal::parse("gauss"), signal_grid(Filter::parse("cc1"), 4));
-  CHECK_THROWS_WITH(PreciseReconstructor(PreciseKernel(Filter::parse("bcc1")), v), Catch::Contains("reconstructs bcc data"));
+  CHECK_THROWS_MATCHES(PreciseReconstructor(PreciseKernel(Filter::parse("bcc1")), v), InvalidArgument, testing::Says(Catch::Contains("reconstructs bcc data")));
   v.samples.pop_back();
-  CHECK_THROWS_WITH(PreciseReconstructor(PreciseKernel(Filter::parse("cc1")), v), Catch::Contains("samples, not"));
+  CHECK_THROWS_MATCHES(PreciseReconstructor(PreciseKernel(Filter::parse("cc1")), v), InvalidArgument, testing::Says(Catch::Contains("samples, not")));
 }

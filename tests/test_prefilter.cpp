@@ -2,7 +2,7 @@
 #include <cmath>
 #include <random>
 
-#include "prefilter_detail.hpp"
+#include "reconstruct/prefilter_detail.hpp"
 #include "support.hpp"
 
 using namespace bccspline;
@@ -41,7 +41,7 @@ TEST_CASE("prefilter names parse, and unknown ones are refused", "[prefilter]") 
   CHECK(parse_prefilter("interp") == Prefilter::interpolate);
   CHECK(parse_prefilter("quasi") == Prefilter::quasi);
   for (Prefilter p : {Prefilter::none, Prefilter::interpolate, Prefilter::quasi}) CHECK(parse_prefilter(to_string(p)) == p);
-  CHECK_THROWS_WITH(parse_prefilter("cubic"), Catch::Contains("unknown prefilter 'cubic'"));
+  CHECK_THROWS_MATCHES(parse_prefilter("cubic"), InvalidArgument, testing::Says(Catch::Contains("unknown prefilter 'cubic'")));
 }
 
 TEST_CASE("quasi-interpolation taps invert the spectrum to the filter's order", "[prefilter]") {
@@ -106,9 +106,8 @@ TEST_CASE("interpolation is refused where the lattice DTFT has a zero", "[prefil
   int node = static_cast<int>(std::lround(1.0 / table.layout.spacing()));
   table.values[table.layout.symmetric_index(node, 0, 0)] = 0.5f;
   Volume v = volume_of(Lattice::cc, 0.1, [](double x, double, double) { return x; });
-  CHECK_THROWS_WITH(prefilter(context(), v, table, Prefilter::interpolate),
-                    Catch::Contains("interpolation with cc3 is refused") && Catch::Contains("zero"));
-  CHECK_THROWS_WITH(prefilter(context(), v, Filter::parse("bcc3"), Prefilter::quasi), Catch::Contains("reconstructs bcc data"));
+  CHECK_THROWS_MATCHES(prefilter(context(), v, table, Prefilter::interpolate), InvalidArgument, testing::Says(Catch::Contains("interpolation with cc3 is refused") && Catch::Contains("zero")));
+  CHECK_THROWS_MATCHES(prefilter(context(), v, Filter::parse("bcc3"), Prefilter::quasi), InvalidArgument, testing::Says(Catch::Contains("reconstructs bcc data")));
 }
 
 TEST_CASE("interpolation reproduces the samples at the lattice points", "[prefilter]") {

@@ -2,7 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "filter_program.hpp"
+#include "filter/filter_program.hpp"
 #include "support.hpp"
 
 using namespace bccspline;
@@ -154,7 +154,7 @@ TEST_CASE("the ranked candidates hold every lattice point with a weight", "[reco
     }
     CHECK(checked > 0);
   }
-  // The counts the kernel comments and the README quote.
+  // The counts the kernel comments and docs/tables.md quote.
   CHECK(detail::ranked_candidates(Filter::parse("bcc1")).size() == 7);
   CHECK(detail::ranked_candidates(Filter::parse("box-linear")).size() == 4);
   CHECK(detail::ranked_candidates(Filter::parse("bcc3")).size() == 44);
@@ -208,14 +208,13 @@ TEST_CASE("the central-difference gradient of a linear function is exact", "[rec
 TEST_CASE("reconstruction refuses mismatched or malformed input", "[reconstruct][errors]") {
   KernelTable bcc = tabulate(context(), Filter::parse("bcc1"), {32, TableMethod::automatic});
   Volume cc = random_volume(Lattice::cc, 1);
-  CHECK_THROWS_WITH(Reconstructor(context(), bcc, cc), Catch::Contains("reconstructs bcc data"));
+  CHECK_THROWS_MATCHES(Reconstructor(context(), bcc, cc), InvalidArgument, testing::Says(Catch::Contains("reconstructs bcc data")));
   Volume broken = random_volume(Lattice::bcc, 1);
   broken.samples.pop_back();
-  CHECK_THROWS_WITH(Reconstructor(context(), bcc, broken), Catch::Contains("samples but its dimensions need"));
-  CHECK_THROWS_WITH(Volume::sample(Lattice::bcc, {0, 4, 4}, 1.0, {0, 0, 0}, [](double, double, double) { return 0.0; }),
-                    Catch::Contains("dimensions must be positive"));
+  CHECK_THROWS_MATCHES(Reconstructor(context(), bcc, broken), InvalidArgument, testing::Says(Catch::Contains("samples but its dimensions need")));
+  CHECK_THROWS_MATCHES(Volume::sample(Lattice::bcc, {0, 4, 4}, 1.0, {0, 0, 0}, [](double, double, double) { return 0.0; }), InvalidArgument, testing::Says(Catch::Contains("dimensions must be positive")));
   broken = random_volume(Lattice::bcc, 1);
   broken.spacing = -1;
-  CHECK_THROWS_WITH(Reconstructor(context(), bcc, broken), Catch::Contains("spacing"));
+  CHECK_THROWS_MATCHES(Reconstructor(context(), bcc, broken), InvalidArgument, testing::Says(Catch::Contains("spacing")));
   CHECK(Reconstructor(context(), bcc, random_volume(Lattice::bcc, 1)).values({}).empty());
 }

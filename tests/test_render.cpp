@@ -154,7 +154,7 @@ TEST_CASE("the linear signal: exact plane and a black error image for every filt
   for (const char* name : {"bcc1", "bcc2", "bcc3", "box-linear", "box-cubic", "cc1", "cc2", "cc3"}) {
     INFO(name);
     Volume v = signal_volume("linear", name, 12);
-    // Tables from exact spatial forms are cheap at 256; box-linear needs it (README: its table
+    // Tables from exact spatial forms are cheap at 256; box-linear needs it (docs/known-limits.md: its table
     // errs by up to Δ/4 where trilinear cells straddle its interior kinks, Δ the table spacing).
     Filter f = Filter::parse(name);
     Renderer r(context(), table_of(name, f.has_exact_spatial_form() ? 256 : 128), v);
@@ -169,7 +169,7 @@ TEST_CASE("the linear signal: exact plane and a black error image for every filt
       }
     INFO("depth error " << worst_depth << ", angle " << worst_angle << "°");
     // box-linear's exact table still errs by about 2e-3 of the peak where trilinear cells
-    // straddle its interior kinks (README, "Known limits"); the others reproduce the plane to
+    // straddle its interior kinks (docs/known-limits.md); the others reproduce the plane to
     // single precision.
     bool kinked = f.name() == "box-linear";
     CHECK(worst_depth < (kinked ? 8e-3 : 1e-4));
@@ -311,10 +311,10 @@ TEST_CASE("images written and read back through OpenImageIO", "[render][image]")
   CHECK(frame.height == 16);
   CHECK(frame.at(0, 0, 2) == Approx(std::lround(0.42f * 255) / 255.0).margin(1e-6));  // a miss: background blue
 
-  CHECK_THROWS_WITH(write_image(temp_dir() + "/x.jpg", rgb), Catch::Contains("unknown extension '.jpg'"));
-  CHECK_THROWS_WITH(write_image(temp_dir() + "/no/such/dir/x.png", rgb), Catch::Contains("cannot write image"));
-  CHECK_THROWS_WITH(write_image(temp_dir() + "/empty.png", Image()), Catch::Contains("empty"));
-  CHECK_THROWS_WITH(read_image(temp_dir() + "/missing.png"), Catch::Contains("cannot read image"));
+  CHECK_THROWS_MATCHES(write_image(temp_dir() + "/x.jpg", rgb), InvalidArgument, testing::Says(Catch::Contains("unknown extension '.jpg'")));
+  CHECK_THROWS_MATCHES(write_image(temp_dir() + "/no/such/dir/x.png", rgb), FileError, testing::Says(Catch::Contains("cannot write image")));
+  CHECK_THROWS_MATCHES(write_image(temp_dir() + "/empty.png", Image()), InvalidArgument, testing::Says(Catch::Contains("empty")));
+  CHECK_THROWS_MATCHES(read_image(temp_dir() + "/missing.png"), FileError, testing::Says(Catch::Contains("cannot read image")));
   // Nothing but the finished files is left behind (no temporary files).
   std::string listing = temp_dir() + "/listing.txt";
   REQUIRE(std::system(("ls -A " + temp_dir() + " > " + listing).c_str()) == 0);
@@ -324,37 +324,37 @@ TEST_CASE("images written and read back through OpenImageIO", "[render][image]")
 }
 
 TEST_CASE("bad cameras, options and transfer functions fail clearly", "[render]") {
-  CHECK_THROWS_WITH(Camera::orbit(0, 95, 5), Catch::Contains("elevation"));
-  CHECK_THROWS_WITH(Camera::orbit(0, 10, -1), Catch::Contains("distance"));
+  CHECK_THROWS_MATCHES(Camera::orbit(0, 95, 5), InvalidArgument, testing::Says(Catch::Contains("elevation")));
+  CHECK_THROWS_MATCHES(Camera::orbit(0, 10, -1), InvalidArgument, testing::Says(Catch::Contains("distance")));
   Camera c;
   c.position = c.look_at;
-  CHECK_THROWS_WITH(c.validate(), Catch::Contains("coincide"));
+  CHECK_THROWS_MATCHES(c.validate(), InvalidArgument, testing::Says(Catch::Contains("coincide")));
   c = Camera();
   c.up = {0.0, 0.0, 2.0};  // parallel to the view from (0, 0, 6) to the origin
-  CHECK_THROWS_WITH(c.validate(), Catch::Contains("parallel"));
+  CHECK_THROWS_MATCHES(c.validate(), InvalidArgument, testing::Says(Catch::Contains("parallel")));
   c = Camera();
   c.fov_deg = 180;
-  CHECK_THROWS_WITH(c.validate(), Catch::Contains("field of view"));
+  CHECK_THROWS_MATCHES(c.validate(), InvalidArgument, testing::Says(Catch::Contains("field of view")));
 
   RenderOptions o;
   o.width = 0;
-  CHECK_THROWS_WITH(o.validate(), Catch::Contains("image size 0x512"));
+  CHECK_THROWS_MATCHES(o.validate(), InvalidArgument, testing::Says(Catch::Contains("image size 0x512")));
   o = RenderOptions();
   o.step = 0;
-  CHECK_THROWS_WITH(o.validate(), Catch::Contains("ray step"));
+  CHECK_THROWS_MATCHES(o.validate(), InvalidArgument, testing::Says(Catch::Contains("ray step")));
   o = RenderOptions();
   o.mode = RenderMode::dvr;
-  CHECK_THROWS_WITH(o.validate(), Catch::Contains("no control points"));
-  CHECK_THROWS_WITH(parse_render_mode("mip"), Catch::Contains("unknown render mode 'mip'"));
+  CHECK_THROWS_MATCHES(o.validate(), InvalidArgument, testing::Says(Catch::Contains("no control points")));
+  CHECK_THROWS_MATCHES(parse_render_mode("mip"), InvalidArgument, testing::Says(Catch::Contains("unknown render mode 'mip'")));
 
-  CHECK_THROWS_WITH(TransferFunction::parse("0 1 1 1\n", "tf"), Catch::Contains("line 1: expected 5 numbers"));
-  CHECK_THROWS_WITH(TransferFunction::parse("0 1 1 1 0\n1 1 x 1 0\n", "tf"), Catch::Contains("line 2: 'x' is not a number"));
-  CHECK_THROWS_WITH(TransferFunction::parse("1 1 1 1 0\n0 1 1 1 0\n", "tf"), Catch::Contains("does not increase"));
-  CHECK_THROWS_WITH(TransferFunction::parse("0 1 1 1 1.5\n", "tf"), Catch::Contains("opacity 1.5"));
-  CHECK_THROWS_WITH(TransferFunction::parse("{\"points\": [[0, 1, 1]]}", "tf"), Catch::Contains("point 1"));
-  CHECK_THROWS_WITH(TransferFunction::parse("[{\"value\": 0}]", "tf"), Catch::Contains("point 1"));
-  CHECK_THROWS_WITH(TransferFunction::parse("{\"points\": [", "tf"), Catch::Contains("not valid JSON"));
-  CHECK_THROWS_WITH(TransferFunction::read("/nonexistent/tf.txt"), Catch::Contains("cannot open"));
+  CHECK_THROWS_MATCHES(TransferFunction::parse("0 1 1 1\n", "tf"), InvalidArgument, testing::Says(Catch::Contains("line 1: expected 5 numbers")));
+  CHECK_THROWS_MATCHES(TransferFunction::parse("0 1 1 1 0\n1 1 x 1 0\n", "tf"), InvalidArgument, testing::Says(Catch::Contains("line 2: 'x' is not a number")));
+  CHECK_THROWS_MATCHES(TransferFunction::parse("1 1 1 1 0\n0 1 1 1 0\n", "tf"), InvalidArgument, testing::Says(Catch::Contains("does not increase")));
+  CHECK_THROWS_MATCHES(TransferFunction::parse("0 1 1 1 1.5\n", "tf"), InvalidArgument, testing::Says(Catch::Contains("opacity 1.5")));
+  CHECK_THROWS_MATCHES(TransferFunction::parse("{\"points\": [[0, 1, 1]]}", "tf"), InvalidArgument, testing::Says(Catch::Contains("point 1")));
+  CHECK_THROWS_MATCHES(TransferFunction::parse("[{\"value\": 0}]", "tf"), InvalidArgument, testing::Says(Catch::Contains("point 1")));
+  CHECK_THROWS_MATCHES(TransferFunction::parse("{\"points\": [", "tf"), InvalidArgument, testing::Says(Catch::Contains("not valid JSON")));
+  CHECK_THROWS_MATCHES(TransferFunction::read("/nonexistent/tf.txt"), FileError, testing::Says(Catch::Contains("cannot open")));
 
   TransferFunction j = TransferFunction::parse(
       "{\"points\": [{\"value\": 0, \"color\": [1, 0, 0], \"opacity\": 0}, {\"value\": 2, \"color\": [0, 0, 1], "
@@ -368,7 +368,7 @@ TEST_CASE("bad cameras, options and transfer functions fail clearly", "[render]"
   CHECK(j.at(5)[3] == 0.5);
 
   Volume cc = signal_volume("ml", "cc1", 8);
-  CHECK_THROWS_WITH(Renderer(context(), table_of("bcc1"), cc), Catch::Contains("but the volume is cc"));
+  CHECK_THROWS_MATCHES(Renderer(context(), table_of("bcc1"), cc), InvalidArgument, testing::Says(Catch::Contains("but the volume is cc")));
 }
 
 TEST_CASE("error statistics over the hit pixels", "[render]") {
@@ -404,8 +404,8 @@ TEST_CASE("contact sheets: panels in rows, a label under each", "[render][image]
   for (int y = 4 + 30; y < 4 + 30 + 20; ++y)
     for (int x = 4; x < 4 + 40; ++x) darkest = std::min(darkest, sheet.at(x, y, 1));
   CHECK(darkest < 0.5f);
-  CHECK_THROWS_WITH(contact_sheet({}), Catch::Contains("at least one panel"));
+  CHECK_THROWS_MATCHES(contact_sheet({}), InvalidArgument, testing::Says(Catch::Contains("at least one panel")));
   SheetOptions bad = o;
   bad.font = "/nonexistent/font.ttf";
-  CHECK_THROWS_WITH(contact_sheet({{red, "x"}}, bad), Catch::Contains("/nonexistent/font.ttf"));
+  CHECK_THROWS_MATCHES(contact_sheet({{red, "x"}}, bad), FileError, testing::Says(Catch::Contains("/nonexistent/font.ttf")));
 }

@@ -6,8 +6,8 @@
 #include <complex>
 #include <random>
 
-#include "context_impl.hpp"
-#include "resample_detail.hpp"
+#include "device/context_impl.hpp"
+#include "reconstruct/resample_detail.hpp"
 #include "support.hpp"
 
 using namespace bccspline;
@@ -129,7 +129,7 @@ bool in_fcc_cell(const std::array<int, 3>& m, const std::array<int, 3>& P, int f
 }  // namespace
 
 TEST_CASE("3D FFT plans of non-power-of-two sizes agree with a direct DFT, both ways, unscaled", "[resample][fft]") {
-  Context::Impl& cl = testing::context().impl();
+  Context::Impl& cl = detail::impl_of(testing::context());
   const std::array<int, 3> dims{12, 10, 14};
   Grid g{dims, std::vector<cd>(12 * 10 * 14)};
   std::mt19937 rng(7);
@@ -171,11 +171,11 @@ TEST_CASE("3D FFT plans of non-power-of-two sizes agree with a direct DFT, both 
   CHECK(detail::fft_length_at_least(217) == 220);
   CHECK(detail::fft_length_at_least(19) == 20);
   CHECK(detail::padded_dims({181, 217, 181}) == std::array<int, 3>{182, 220, 182});
-  CHECK_THROWS_WITH(cl.fft_plan({17, 8, 8}), Catch::Contains("cannot transform length 17"));
+  CHECK_THROWS_MATCHES(cl.fft_plan({17, 8, 8}), InvalidArgument, testing::Says(Catch::Contains("cannot transform length 17")));
 }
 
 TEST_CASE("batches of Hermitian-to-real line transforms agree with a direct sum, unscaled", "[fft]") {
-  Context::Impl& cl = testing::context().impl();
+  Context::Impl& cl = detail::impl_of(testing::context());
   for (int length : {12, 16}) {
     INFO(length);
     const int lines = 7, half = length / 2;
@@ -211,7 +211,7 @@ TEST_CASE("batches of Hermitian-to-real line transforms agree with a direct sum,
       }
     CHECK(worst < 1e-5 * length);
   }
-  CHECK_THROWS_WITH(cl.fft_line_plan(17, 3), Catch::Contains("of even length"));
+  CHECK_THROWS_MATCHES(cl.fft_line_plan(17, 3), InvalidArgument, testing::Says(Catch::Contains("of even length")));
 }
 
 TEST_CASE("the FCC pass-band kernel matches a plain evaluation of the rhombic dodecahedron", "[resample]") {
@@ -400,17 +400,17 @@ TEST_CASE("resampling refuses bad input with a message naming the problem", "[re
   Context& c = testing::context();
   Volume cc = random_cc({12, 10, 8}, 1);
   Volume bcc = Volume::sample(Lattice::bcc, {6, 6, 6}, 1.0, {0, 0, 0}, [](double, double, double) { return 1.0; });
-  CHECK_THROWS_WITH(downsample_to_bcc(c, bcc), Catch::Contains("needs a CC volume") && Catch::Contains("BCC"));
-  CHECK_THROWS_WITH(resample_cc(c, bcc, {3, 3, 3}), Catch::Contains("needs a CC volume"));
-  CHECK_THROWS_WITH(downsample_to_bcc(c, cc, 3), Catch::Contains("must be even") && Catch::Contains("got 3"));
-  CHECK_THROWS_WITH(downsample_to_bcc(c, cc, 0), Catch::Contains("must be even"));
-  CHECK_THROWS_WITH(downsample_to_bcc(c, cc, -2), Catch::Contains("must be even"));
-  CHECK_THROWS_WITH(downsample_to_bcc(c, cc, 6), Catch::Contains("factor 6 leaves 1 sample(s) along y"));
-  CHECK_THROWS_WITH(resample_cc(c, cc, {6, 5, 3}), Catch::Contains("does not share one spacing"));
-  CHECK_THROWS_WITH(resample_cc(c, cc, {6, 0, 4}), Catch::Contains("must be positive"));
+  CHECK_THROWS_MATCHES(downsample_to_bcc(c, bcc), InvalidArgument, testing::Says(Catch::Contains("needs a CC volume") && Catch::Contains("BCC")));
+  CHECK_THROWS_MATCHES(resample_cc(c, bcc, {3, 3, 3}), InvalidArgument, testing::Says(Catch::Contains("needs a CC volume")));
+  CHECK_THROWS_MATCHES(downsample_to_bcc(c, cc, 3), InvalidArgument, testing::Says(Catch::Contains("must be even") && Catch::Contains("got 3")));
+  CHECK_THROWS_MATCHES(downsample_to_bcc(c, cc, 0), InvalidArgument, testing::Says(Catch::Contains("must be even")));
+  CHECK_THROWS_MATCHES(downsample_to_bcc(c, cc, -2), InvalidArgument, testing::Says(Catch::Contains("must be even")));
+  CHECK_THROWS_MATCHES(downsample_to_bcc(c, cc, 6), InvalidArgument, testing::Says(Catch::Contains("factor 6 leaves 1 sample(s) along y")));
+  CHECK_THROWS_MATCHES(resample_cc(c, cc, {6, 5, 3}), InvalidArgument, testing::Says(Catch::Contains("does not share one spacing")));
+  CHECK_THROWS_MATCHES(resample_cc(c, cc, {6, 0, 4}), InvalidArgument, testing::Says(Catch::Contains("must be positive")));
   Volume flat = random_cc({12, 1, 8}, 2);
-  CHECK_THROWS_WITH(resample_cc(c, flat, {6, 1, 4}), Catch::Contains("at least 2 samples along each axis"));
+  CHECK_THROWS_MATCHES(resample_cc(c, flat, {6, 1, 4}), InvalidArgument, testing::Says(Catch::Contains("at least 2 samples along each axis")));
   Volume broken = cc;
   broken.samples.pop_back();
-  CHECK_THROWS_WITH(downsample_to_bcc(c, broken), Catch::Contains("samples but its dimensions need"));
+  CHECK_THROWS_MATCHES(downsample_to_bcc(c, broken), InvalidArgument, testing::Says(Catch::Contains("samples but its dimensions need")));
 }

@@ -11,7 +11,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// The Marschner–Lobb formula of CONVENTIONS.md written out again, independently of Signal.
+// The Marschner–Lobb formula of docs/mathematics.md written out again, independently of Signal.
 double marschner_lobb(double x, double y, double z) {
   double rho = std::cos(2 * kPi * 6 * std::cos(kPi * std::hypot(x, y) / 2));
   return (1 - std::sin(kPi * z / 2) + 0.25 * (1 + rho)) / (2 * 1.25);
@@ -19,7 +19,7 @@ double marschner_lobb(double x, double y, double z) {
 
 }  // namespace
 
-TEST_CASE("Signals have the values of CONVENTIONS.md", "[signals]") {
+TEST_CASE("Signals have the values of docs/mathematics.md", "[signals]") {
   Signal ml = Signal::parse("ml");
   CHECK(ml.value({0, 0, 0}) == Approx(0.6).margin(1e-15));  // (1 + 0.25·2)/2.5
   for (auto p : std::vector<std::array<double, 3>>{{0.3, -0.2, 0.7}, {-0.9, 0.1, -0.4}, {1, 1, 1}})
@@ -27,7 +27,7 @@ TEST_CASE("Signals have the values of CONVENTIONS.md", "[signals]") {
   CHECK(Signal::parse("gauss").value({0.5, 0, 0}) == Approx(std::exp(-1.0)).epsilon(1e-15));
   CHECK(Signal::parse("sphere").value({0.3, 0.4, 0}) == Approx(0.5).epsilon(1e-15));
   CHECK(Signal::parse("linear").value({1, 1, 1}) == Approx(0.8).epsilon(1e-15));
-  CHECK_THROWS_WITH(Signal::parse("ml2"), Catch::Contains("unknown signal 'ml2'"));
+  CHECK_THROWS_MATCHES(Signal::parse("ml2"), InvalidArgument, testing::Says(Catch::Contains("unknown signal 'ml2'")));
 }
 
 TEST_CASE("Analytic gradients agree with finite differences of the values", "[signals]") {
@@ -84,8 +84,7 @@ TEST_CASE("Signal grids cover [-1, 1]^3 with the filter's margin", "[signals]") 
   CHECK(equal_sample_count_resolution(32) == 40);
   CHECK(equal_sample_count_resolution(64) == 81);
   CHECK(equal_sample_count_resolution(96) == 121);
-  CHECK_THROWS_WITH(sample_signal(context(), Signal::parse("ml"), signal_grid(Filter::parse("bcc1"), 1)),
-                    Catch::Contains("resolution 1 is out of range"));
+  CHECK_THROWS_MATCHES(sample_signal(context(), Signal::parse("ml"), signal_grid(Filter::parse("bcc1"), 1)), InvalidArgument, testing::Says(Catch::Contains("resolution 1 is out of range")));
 }
 
 TEST_CASE("Error points are reproducible and uniform in the cube", "[error]") {
@@ -145,7 +144,7 @@ TEST_CASE("A linear signal is reconstructed exactly, gradients included", "[erro
     KernelTable table = tabulate(context(), Filter::parse(name), {128, TableMethod::automatic});
     ErrorFigures e = measure_error(context(), linear, table, 8, {5000, 3});
     CHECK(e.gradient_points == 5000);
-    // Within the partition-of-unity accuracy of the table (README, "Known limits").
+    // Within the partition-of-unity accuracy of the table (docs/known-limits.md).
     CHECK(e.max < 5e-3);
     CHECK(e.grad_mean_deg < 0.5);
   }

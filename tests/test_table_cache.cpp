@@ -6,7 +6,7 @@
 #include <random>
 
 #include "support.hpp"
-#include "table_cache.hpp"
+#include "table/table_cache.hpp"
 
 using namespace bccspline;
 using bccspline::testing::context;

@@ -202,11 +202,11 @@ TEST_CASE("bad table options are refused with a message", "[table][errors]") {
   Filter bcc3 = Filter::parse("bcc3");
   for (int R : {0, 8, 15, 17, 514, 1024, -256}) {
     INFO(R);
-    CHECK_THROWS_WITH(tabulate(context(), bcc3, {R, TableMethod::fft}), Catch::Contains("resolution"));
+    CHECK_THROWS_MATCHES(tabulate(context(), bcc3, {R, TableMethod::fft}), InvalidArgument, testing::Says(Catch::Contains("resolution")));
   }
-  CHECK_THROWS_WITH(tabulate(context(), bcc3, {64, TableMethod::exact}), Catch::Contains("no exact spatial form"));
+  CHECK_THROWS_MATCHES(tabulate(context(), bcc3, {64, TableMethod::exact}), InvalidArgument, testing::Says(Catch::Contains("no exact spatial form")));
   CHECK_THROWS_AS(reference::tabulate(bcc3, {48, TableMethod::fft}), Error);  // not a power of two
-  CHECK_THROWS_WITH(parse_table_method("spline"), Catch::Contains("unknown table method"));
+  CHECK_THROWS_MATCHES(parse_table_method("spline"), InvalidArgument, testing::Says(Catch::Contains("unknown table method")));
 }
 
 TEST_CASE("table bytes: the fundamental wedge", "[table]") {

@@ -21,7 +21,8 @@ extern "C" {
 #include <nifti1_io.h>
 }
 
-#include "bccspline/bccspline.hpp"
+#include "bccspline/study.hpp"
+#include "support.hpp"
 
 using namespace bccspline;
 
@@ -166,7 +167,7 @@ TEST_CASE("voxel type names", "[volume_io]") {
   CHECK(parse_voxel_type("uint16") == VoxelType::uint16);
   CHECK(parse_voxel_type("int16") == VoxelType::int16);
   CHECK(parse_voxel_type("float32") == VoxelType::float32);
-  CHECK_THROWS_WITH(parse_voxel_type("float64"), Catch::Contains("unknown voxel type 'float64'"));
+  CHECK_THROWS_MATCHES(parse_voxel_type("float64"), InvalidArgument, testing::Says(Catch::Contains("unknown voxel type 'float64'")));
 }
 
 TEST_CASE("raw files: every type and byte order, exact values", "[volume_io]") {
@@ -214,24 +215,22 @@ TEST_CASE("raw files: bad input", "[volume_io]") {
   f.dims = {4, 4, 4};
   f.type = VoxelType::uint16;
   write_file(dir / "a.raw", Bytes(127, 0));
-  CHECK_THROWS_WITH(read_raw(dir / "a.raw", f),
-                    Catch::Contains(dir / "a.raw") && Catch::Contains("file size 127 bytes") &&
-                        Catch::Contains("4×4×4 voxels of 2 bytes = 128 bytes"));
+  CHECK_THROWS_MATCHES(read_raw(dir / "a.raw", f), FileError, testing::Says(Catch::Contains(dir / "a.raw") && Catch::Contains("file size 127 bytes") &&
+                        Catch::Contains("4×4×4 voxels of 2 bytes = 128 bytes")));
   write_file(dir / "a.raw", Bytes(129, 0));
-  CHECK_THROWS_WITH(read_raw(dir / "a.raw", f), Catch::Contains("file size 129 bytes"));
-  CHECK_THROWS_WITH(read_raw(dir / "missing.raw", f),
-                    Catch::Contains(dir / "missing.raw") && Catch::Contains("No such file"));
-  CHECK_THROWS_WITH(read_raw(dir.path(), f), Catch::Contains("it is a directory"));
+  CHECK_THROWS_MATCHES(read_raw(dir / "a.raw", f), FileError, testing::Says(Catch::Contains("file size 129 bytes")));
+  CHECK_THROWS_MATCHES(read_raw(dir / "missing.raw", f), FileError, testing::Says(Catch::Contains(dir / "missing.raw") && Catch::Contains("No such file")));
+  CHECK_THROWS_MATCHES(read_raw(dir.path(), f), FileError, testing::Says(Catch::Contains("it is a directory")));
   f.dims = {0, 4, 4};
-  CHECK_THROWS_WITH(read_raw(dir / "a.raw", f), Catch::Contains("0×4×4 are not all positive"));
+  CHECK_THROWS_MATCHES(read_raw(dir / "a.raw", f), FileError, testing::Says(Catch::Contains("0×4×4 are not all positive")));
   f.dims = {5000, 1, 1};
-  CHECK_THROWS_WITH(read_raw(dir / "a.raw", f), Catch::Contains("exceed the limit of 4096 per axis"));
+  CHECK_THROWS_MATCHES(read_raw(dir / "a.raw", f), FileError, testing::Says(Catch::Contains("exceed the limit of 4096 per axis")));
   f.dims = {4096, 4096, 200};
-  CHECK_THROWS_WITH(read_raw(dir / "a.raw", f), Catch::Contains("more than the limit of 2^31"));
+  CHECK_THROWS_MATCHES(read_raw(dir / "a.raw", f), FileError, testing::Says(Catch::Contains("more than the limit of 2^31")));
   f.dims = {2, 2, 1};
   f.spacing = -1;
   write_file(dir / "b.raw", Bytes(8, 0));
-  CHECK_THROWS_WITH(read_raw(dir / "b.raw", f), Catch::Contains("spacing must be a positive"));
+  CHECK_THROWS_MATCHES(read_raw(dir / "b.raw", f), FileError, testing::Says(Catch::Contains("spacing must be a positive")));
 
   // NaN policy: refused, naming the first bad sample.
   f.spacing = 1;
@@ -241,11 +240,10 @@ TEST_CASE("raw files: bad input", "[volume_io]") {
   values[5] = std::numeric_limits<float>::quiet_NaN();
   values[7] = std::numeric_limits<float>::infinity();
   write_file(dir / "nan.raw", as_bytes(values));
-  CHECK_THROWS_WITH(read_raw(dir / "nan.raw", f),
-                    Catch::Contains("sample 5 (x 1, y 0, z 1) is NaN") && Catch::Contains("not accepted"));
+  CHECK_THROWS_MATCHES(read_raw(dir / "nan.raw", f), FileError, testing::Says(Catch::Contains("sample 5 (x 1, y 0, z 1) is NaN") && Catch::Contains("not accepted")));
   values[5] = 0;
   write_file(dir / "inf.raw", as_bytes(values));
-  CHECK_THROWS_WITH(read_raw(dir / "inf.raw", f), Catch::Contains("sample 7 (x 1, y 1, z 1) is infinite"));
+  CHECK_THROWS_MATCHES(read_raw(dir / "inf.raw", f), FileError, testing::Says(Catch::Contains("sample 7 (x 1, y 1, z 1) is infinite")));
 }
 
 TEST_CASE("NIfTI-1: voxel types, scaling, byte order, gzip", "[volume_io]") {
@@ -517,23 +515,21 @@ TEST_CASE("write_volume: atomic, nothing left behind on failure", "[volume_io]")
 
   // Target is a folder: the rename fails, the temporary file is removed.
   REQUIRE(::mkdir((dir / "sub.nrrd").c_str(), 0755) == 0);
-  CHECK_THROWS_WITH(write_volume(v, dir / "sub.nrrd"),
-                    Catch::Contains(dir / "sub.nrrd") && Catch::Contains("renaming the temporary file"));
+  CHECK_THROWS_MATCHES(write_volume(v, dir / "sub.nrrd"), FileError, testing::Says(Catch::Contains(dir / "sub.nrrd") && Catch::Contains("renaming the temporary file")));
   std::vector<std::string> names = dir.entries();
   std::sort(names.begin(), names.end());
   CHECK(names == std::vector<std::string>{"out.nrrd", "sub.nrrd"});
   ::rmdir((dir / "sub.nrrd").c_str());
 
   // Missing folder.
-  CHECK_THROWS_WITH(write_volume(v, dir / "no/such/folder.nrrd"),
-                    Catch::Contains("cannot create a temporary file in") && Catch::Contains("No such file"));
+  CHECK_THROWS_MATCHES(write_volume(v, dir / "no/such/folder.nrrd"), FileError, testing::Says(Catch::Contains("cannot create a temporary file in") && Catch::Contains("No such file")));
 
   // Volumes that would not read back are refused before any file is created.
   Volume nan = v;
   nan.samples[70] = std::numeric_limits<float>::quiet_NaN();
-  CHECK_THROWS_WITH(write_volume(nan, dir / "nan.nrrd"), Catch::Contains("sample 70 (x 2, y 1, z 0, sub-lattice 1) is NaN"));
+  CHECK_THROWS_MATCHES(write_volume(nan, dir / "nan.nrrd"), FileError, testing::Says(Catch::Contains("sample 70 (x 2, y 1, z 0, sub-lattice 1) is NaN")));
   Volume broken = v;
   broken.samples.pop_back();
-  CHECK_THROWS_WITH(write_volume(broken, dir / "broken.nrrd"), Catch::Contains("cannot write: volume holds 127 samples"));
+  CHECK_THROWS_MATCHES(write_volume(broken, dir / "broken.nrrd"), FileError, testing::Says(Catch::Contains("cannot write: volume holds 127 samples")));
   CHECK(dir.entries() == std::vector<std::string>{"out.nrrd"});
 }

@@ -1,12 +1,12 @@
 #pragma once
-// Umbrella header of libbccspline.
+// Umbrella header of libbccspline (target bccspline::bccspline). The paper-study helpers
+// (reference path, error figures, contact sheets, the figures' camera) are a library of their
+// own: <bccspline/study.hpp>, target bccspline::study.
 #include "bccspline/camera.hpp"
-#include "bccspline/contact_sheet.hpp"
 #include "bccspline/context.hpp"
 #include "bccspline/derivative_layout.hpp"
 #include "bccspline/derivative_table.hpp"
 #include "bccspline/error.hpp"
-#include "bccspline/error_figures.hpp"
 #include "bccspline/filter.hpp"
 #include "bccspline/gradient_reconstruct.hpp"
 #include "bccspline/image.hpp"
@@ -15,7 +15,6 @@
 #include "bccspline/precise.hpp"
 #include "bccspline/prefilter.hpp"
 #include "bccspline/reconstruct.hpp"
-#include "bccspline/reference.hpp"
 #include "bccspline/render.hpp"
 #include "bccspline/resample.hpp"
 #include "bccspline/signal.hpp"

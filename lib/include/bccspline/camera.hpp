@@ -1,7 +1,8 @@
 #pragma once
+#include "bccspline/export.hpp"
 #include <array>
 
-namespace bccspline {
+namespace bccspline BCCSPLINE_EXPORT {
 
 using Vec3 = std::array<double, 3>;
 
@@ -36,9 +37,5 @@ struct Camera {
   };
   Frame frame() const;
 };
-
-// The view the figures use: perspective from azimuth 30°, elevation 35°, distance 5, field of
-// view 35°.
-Camera default_camera();
 
 }  // namespace bccspline

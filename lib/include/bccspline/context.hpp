@@ -1,10 +1,14 @@
 #pragma once
+#include "bccspline/export.hpp"
 #include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
 
-namespace bccspline {
+namespace bccspline BCCSPLINE_EXPORT {
+namespace detail {
+struct BCCSPLINE_NO_EXPORT ContextAccess;
+}
 
 struct DeviceInfo {
   std::size_t platform_index = 0;
@@ -41,10 +45,10 @@ class Context {
   // timings of tabulation and reconstruction leave out).
   double build_seconds() const;
 
-  struct Impl;
-  Impl& impl() const { return *impl_; }
+  struct BCCSPLINE_NO_EXPORT Impl;
 
  private:
+  friend struct detail::ContextAccess;  // the library's routines reach Impl through it
   std::unique_ptr<Impl> impl_;
 };
 

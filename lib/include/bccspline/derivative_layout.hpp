@@ -1,8 +1,9 @@
 #pragma once
+#include "bccspline/export.hpp"
 #include <cstddef>
 #include <cstdint>
 
-namespace bccspline {
+namespace bccspline BCCSPLINE_EXPORT {
 
 // Where each sample of a derivative table lives.
 //

@@ -1,4 +1,5 @@
 #pragma once
+#include "bccspline/export.hpp"
 #include <array>
 #include <vector>
 
@@ -6,7 +7,7 @@
 #include "bccspline/filter.hpp"
 #include "bccspline/table.hpp"
 
-namespace bccspline {
+namespace bccspline BCCSPLINE_EXPORT {
 
 class Context;
 
@@ -40,19 +41,4 @@ TableMethod resolve_derivative_method(const Filter& filter, const TableOptions& 
 // for the FFT path and on the host (all cores) for the exact one. Not cached on disk.
 DerivativeTable tabulate_derivative(Context& context, const Filter& filter, const TableOptions& options = {});
 
-namespace reference {
-
-// The same table in double precision, computed on the host: the spectrum in double and the
-// radix-2 FFT of reference.hpp (power-of-two resolutions), or the exact derivative.
-struct DerivativeTable {
-  Filter filter;
-  TableMethod method;
-  DerivativeLayout layout;
-  std::vector<double> values;
-  double lookup(const std::array<double, 3>& y) const;  // trilinear, zero outside the box
-};
-
-DerivativeTable tabulate_derivative(const Filter& filter, const TableOptions& options = {});
-
-}  // namespace reference
 }  // namespace bccspline

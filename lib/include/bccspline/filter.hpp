@@ -1,11 +1,12 @@
 #pragma once
+#include "bccspline/export.hpp"
 #include <array>
 #include <string>
 #include <vector>
 
-namespace bccspline {
+namespace bccspline BCCSPLINE_EXPORT {
 
-// The two lattices of CONVENTIONS.md. BCC with spacing h: h(i,j,k) and h(i+½,j+½,k+½);
+// The two lattices of docs/mathematics.md. BCC with spacing h: h(i,j,k) and h(i+½,j+½,k+½);
 // CC with spacing h: h(i,j,k).
 enum class Lattice { bcc, cc };
 
@@ -55,7 +56,7 @@ class Filter {
   // The same test for the grid point n / nodes_per_unit (a table node, nodes_per_unit = 1/Δ),
   // in exact integer arithmetic: nodes on a face of the support are outside.
   bool node_in_support(const std::array<long long, 3>& n, long long nodes_per_unit) const;
-  // The Fourier transform φ̂(ω) of CONVENTIONS.md, exact, in double precision.
+  // The Fourier transform φ̂(ω) of docs/mathematics.md, exact, in double precision.
   double spectrum(const std::array<double, 3>& omega) const;
   // The exact spatial value φ(y); only for has_exact_spatial_form() filters (Error otherwise).
   double exact_value(const std::array<double, 3>& y) const;

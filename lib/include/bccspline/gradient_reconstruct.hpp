@@ -1,4 +1,5 @@
 #pragma once
+#include "bccspline/export.hpp"
 #include <memory>
 #include <vector>
 
@@ -6,7 +7,7 @@
 #include "bccspline/reconstruct.hpp"
 #include "bccspline/volume.hpp"
 
-namespace bccspline {
+namespace bccspline BCCSPLINE_EXPORT {
 
 class Context;
 
@@ -24,7 +25,7 @@ class GradientReconstructor {
   std::vector<Point> gradients(const std::vector<Point>& points);
 
  private:
-  struct Impl;
+  struct BCCSPLINE_NO_EXPORT Impl;
   std::unique_ptr<Impl> impl_;
 };
 

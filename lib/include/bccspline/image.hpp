@@ -1,8 +1,9 @@
 #pragma once
+#include "bccspline/export.hpp"
 #include <cstddef>
 #include <vector>
 
-namespace bccspline {
+namespace bccspline BCCSPLINE_EXPORT {
 
 // A float image: `channels` interleaved values per pixel, rows top to bottom, x fastest.
 // Colour images hold display values in [0, 1]; data images (depth, angles) hold raw numbers,

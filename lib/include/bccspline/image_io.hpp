@@ -1,9 +1,10 @@
 #pragma once
+#include "bccspline/export.hpp"
 #include <string>
 
 #include "bccspline/image.hpp"
 
-namespace bccspline {
+namespace bccspline BCCSPLINE_EXPORT {
 
 // Image files through OpenImageIO, the format chosen by the extension (case-insensitive):
 //   .png  8 bits per channel, for views: values clamped to [0, 1] and rounded (NaN → 0)

@@ -1,7 +1,8 @@
 #pragma once
+#include "bccspline/export.hpp"
 #include <string>
 
-namespace bccspline {
+namespace bccspline BCCSPLINE_EXPORT {
 
 // Which lattice points a reconstruction visits (cl/common.clh, in_table_support).
 //   table   every point whose weight, the trilinear interpolant of the kernel table, is

@@ -1,4 +1,5 @@
 #pragma once
+#include "bccspline/export.hpp"
 #include <array>
 #include <memory>
 #include <vector>
@@ -9,15 +10,15 @@
 #include "bccspline/volume.hpp"
 
 // Precise reconstruction: f̃ and ∇f̃ in double precision on the host, with kernel evaluation
-// that contributes less than 1e-8 to f̃ (see README, "Precise mode"). It runs on all cores
+// that contributes less than 1e-8 to f̃ (docs/prefilters.md, "Precise mode"). It runs on all cores
 // with std::thread, not on the OpenCL device.
-namespace bccspline {
+namespace bccspline BCCSPLINE_EXPORT {
 
 struct PreciseOptions {
   // Resolution R of the double-precision tables of the filters without an exact spatial form
   // (bcc2…bcc5, box-cubic): the grid of TableLayout (even, 16 … 512). The others are
   // evaluated exactly. At 128, bcc3 on gauss at N = 16 differs from R = 256 by at most 3.4e-9
-  // (RMS 1.9e-10); the tables take about 6 s (R = 256: 1.7e-10, but about 45 s).
+  // (RMS 1.9e-10); the table's cost grows as R³ (docs/prefilters.md has measured times).
   int table_resolution = 128;
   // Also tabulate ∂φ/∂y₀ (needed for PreciseKernel::gradient and analytic gradients).
   bool derivatives = false;
@@ -83,7 +84,7 @@ class PreciseReconstructor {
   PreciseReconstructor(PreciseKernel kernel, PreciseVolume volume);
 
   std::vector<double> values(const std::vector<Point>& points) const;
-  // Central differences with offset h/2 (CONVENTIONS.md), as Reconstructor::gradients.
+  // Central differences with offset h/2 (docs/mathematics.md), as Reconstructor::gradients.
   std::vector<std::array<double, 3>> gradients(const std::vector<Point>& points) const;
   // Σ_p f(p) ∇φ((x − p)/h)/h; the kernel needs options.derivatives.
   std::vector<std::array<double, 3>> analytic_gradients(const std::vector<Point>& points) const;

@@ -1,4 +1,5 @@
 #pragma once
+#include "bccspline/export.hpp"
 #include <array>
 #include <string>
 #include <vector>
@@ -9,12 +10,12 @@
 #include "bccspline/table.hpp"
 #include "bccspline/volume.hpp"
 
-namespace bccspline {
+namespace bccspline BCCSPLINE_EXPORT {
 
 class Context;
 
 // Discrete prefilters that turn samples f(p) into the coefficients c(p) of a prefiltered
-// reconstruction f̃(x) = Σ_p c(p) φ((x − p)/h) (CONVENTIONS.md, "Reconstruction").
+// reconstruction f̃(x) = Σ_p c(p) φ((x − p)/h) (docs/mathematics.md, "Reconstruction").
 //   none         c = f: plain reconstruction (the paper's), error O(h²) for every filter
 //   interpolate  generalized interpolation: Σ_p c(p) φ(q − p) = f(q) at every lattice point q,
 //                solved in the frequency domain on the device

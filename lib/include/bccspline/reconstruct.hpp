@@ -1,4 +1,5 @@
 #pragma once
+#include "bccspline/export.hpp"
 #include <array>
 #include <memory>
 #include <vector>
@@ -7,7 +8,7 @@
 #include "bccspline/table.hpp"
 #include "bccspline/volume.hpp"
 
-namespace bccspline {
+namespace bccspline BCCSPLINE_EXPORT {
 
 class Context;
 
@@ -17,7 +18,7 @@ using Point = std::array<float, 3>;
 // lattice points with a non-zero weight (see Neighbours): inside the support 8 for bcc1, 64 for
 // bcc3, 4 for box-linear, 32 for box-cubic, plus by default the few in the table's band.
 // Samples outside the volume are clamped to the edge.
-// The gradient is taken by central differences on f̃ with offset h/2 (CONVENTIONS.md).
+// The gradient is taken by central differences on f̃ with offset h/2 (docs/mathematics.md).
 class Reconstructor {
  public:
   Reconstructor(Context& context, const KernelTable& table, const Volume& volume,
@@ -33,7 +34,7 @@ class Reconstructor {
   std::vector<int> neighbour_counts(const std::vector<Point>& points);
 
  private:
-  struct Impl;
+  struct BCCSPLINE_NO_EXPORT Impl;
   std::unique_ptr<Impl> impl_;
 };
 

@@ -1,4 +1,5 @@
 #pragma once
+#include "bccspline/export.hpp"
 #include <array>
 #include <cstddef>
 #include <memory>
@@ -11,7 +12,7 @@
 #include "bccspline/transfer_function.hpp"
 #include "bccspline/volume.hpp"
 
-namespace bccspline {
+namespace bccspline BCCSPLINE_EXPORT {
 
 class Context;
 
@@ -113,7 +114,7 @@ class Renderer {
   double spacing() const;
 
  private:
-  struct Impl;
+  struct BCCSPLINE_NO_EXPORT Impl;
   std::unique_ptr<Impl> impl_;
 };
 

@@ -1,10 +1,11 @@
 #pragma once
+#include "bccspline/export.hpp"
 #include <array>
 
 #include "bccspline/context.hpp"
 #include "bccspline/volume.hpp"
 
-namespace bccspline {
+namespace bccspline BCCSPLINE_EXPORT {
 
 // Resampling of CC volumes by ideal low-pass filters applied in the frequency domain, on the
 // device. The input is treated as one period of a periodic signal (the discrete Fourier

@@ -1,4 +1,5 @@
 #pragma once
+#include "bccspline/export.hpp"
 #include <array>
 #include <string>
 #include <vector>
@@ -6,11 +7,11 @@
 #include "bccspline/filter.hpp"
 #include "bccspline/volume.hpp"
 
-namespace bccspline {
+namespace bccspline BCCSPLINE_EXPORT {
 
 class Context;
 
-// Analytic test signals on [−1, 1]³ with their exact gradients (CONVENTIONS.md).
+// Analytic test signals on [−1, 1]³ with their exact gradients (docs/mathematics.md).
 //   ml      Marschner–Lobb, f_M = 6, α = 0.25; isosurface f = 0.5
 //   gauss   exp(−4|x|²); isosurface f = 0.5
 //   sphere  |x| (the distance to the origin); isosurface f = 0.5, a sphere of radius ½
@@ -37,7 +38,7 @@ class Signal {
 };
 
 // Where an analytic signal is sampled for a measurement at resolution N (BCC N³×2 or CC M³ over
-// [−1, 1]³, h = 2/N). The lattice is treated as infinite (CONVENTIONS.md): the volume extends
+// [−1, 1]³, h = 2/N). The lattice is treated as infinite (docs/mathematics.md): the volume extends
 // `margin` spacings beyond the cube on every side, so that reconstruction anywhere in the cube,
 // and at the h/2 offsets of its central-difference gradient, never reaches the clamped edge.
 struct SignalGrid {

@@ -1,4 +1,5 @@
 #pragma once
+#include "bccspline/export.hpp"
 #include <array>
 #include <string>
 #include <vector>
@@ -6,7 +7,7 @@
 #include "bccspline/filter.hpp"
 #include "bccspline/table_layout.hpp"
 
-namespace bccspline {
+namespace bccspline BCCSPLINE_EXPORT {
 
 class Context;
 

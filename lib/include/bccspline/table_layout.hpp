@@ -1,9 +1,10 @@
 #pragma once
+#include "bccspline/export.hpp"
 #include <array>
 #include <cstddef>
 #include <cstdint>
 
-namespace bccspline {
+namespace bccspline BCCSPLINE_EXPORT {
 
 // Where each sample of a kernel table lives.
 //

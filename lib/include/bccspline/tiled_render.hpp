@@ -1,4 +1,5 @@
 #pragma once
+#include "bccspline/export.hpp"
 #include <memory>
 #include <string>
 #include <vector>
@@ -6,7 +7,7 @@
 #include "bccspline/prefilter.hpp"
 #include "bccspline/render.hpp"
 
-namespace bccspline {
+namespace bccspline BCCSPLINE_EXPORT {
 
 // A frame split over several OpenCL devices. Each device has its own Context (context, queue,
 // programs), its own kernel table and its own copy of the volume; the frame is cut into bands of
@@ -38,7 +39,7 @@ class TiledRenderer {
   const std::vector<int>& rows_rendered() const;
 
  private:
-  struct Impl;
+  struct BCCSPLINE_NO_EXPORT Impl;
   std::unique_ptr<Impl> impl_;
 };
 

@@ -1,9 +1,10 @@
 #pragma once
+#include "bccspline/export.hpp"
 #include <array>
 #include <string>
 #include <vector>
 
-namespace bccspline {
+namespace bccspline BCCSPLINE_EXPORT {
 
 // A 1D transfer function for direct volume rendering: control points (value, r, g, b, α) sorted
 // by value, linearly interpolated between them and held constant beyond the first and the last.

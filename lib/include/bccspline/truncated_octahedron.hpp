@@ -1,8 +1,9 @@
 #pragma once
+#include "bccspline/export.hpp"
 #include <array>
 #include <vector>
 
-namespace bccspline {
+namespace bccspline BCCSPLINE_EXPORT {
 
 // The Voronoi cell of the origin in the BCC lattice with h = 1:
 //   TO = {|x|, |y|, |z| ≤ ½ and |x| + |y| + |z| ≤ ¾},  volume Ω = ½.
@@ -29,7 +30,7 @@ const std::vector<Tile>& tiling();
 
 // χ(x): 1 inside, 1/m on the boundary where m cells meet (m = 1 + active constraints), 0 outside.
 double indicator(const Vec3& x);
-// χ̂(ω), the exact Fourier transform (CONVENTIONS.md sign convention), χ̂(0) = ½.
+// χ̂(ω), the exact Fourier transform (docs/mathematics.md sign convention), χ̂(0) = ½.
 double fourier(const Vec3& omega);
 // vol(TO ∩ (TO + x)), exactly (convex clipping in double precision).
 double overlap_volume(const Vec3& x);

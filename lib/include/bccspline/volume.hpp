@@ -1,4 +1,5 @@
 #pragma once
+#include "bccspline/export.hpp"
 #include <array>
 #include <cstddef>
 #include <functional>
@@ -6,7 +7,7 @@
 
 #include "bccspline/filter.hpp"
 
-namespace bccspline {
+namespace bccspline BCCSPLINE_EXPORT {
 
 // Samples on a BCC (dims × 2) or CC (dims) lattice with spacing h and origin o.
 // CC sample (i,j,k) sits at o + h(i,j,k); BCC sub-lattice s ∈ {0,1} sample (i,j,k) at

@@ -1,10 +1,11 @@
 #pragma once
+#include "bccspline/export.hpp"
 #include <array>
 #include <string>
 
 #include "bccspline/volume.hpp"
 
-namespace bccspline {
+namespace bccspline BCCSPLINE_EXPORT {
 
 // Voxel types of headerless raw files.
 enum class VoxelType { uint8, uint16, int16, float32 };

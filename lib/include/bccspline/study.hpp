@@ -1,0 +1,9 @@
+#pragma once
+// Umbrella header of the study library (target bccspline::study): what the paper's comparison
+// needs beyond the library itself. The plain C++ reference path the tests compare the device
+// with, the error figures, contact sheets and the camera of the figures.
+#include "bccspline/bccspline.hpp"
+#include "bccspline/study/contact_sheet.hpp"
+#include "bccspline/study/error_figures.hpp"
+#include "bccspline/study/figures_camera.hpp"
+#include "bccspline/study/reference.hpp"

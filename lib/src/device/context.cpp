@@ -1,0 +1,257 @@
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cstdlib>
+#include <sstream>
+
+#include "bccspline/error.hpp"
+#include "device/context_impl.hpp"
+
+namespace bccspline {
+namespace detail {
+
+const char* status_name(cl_int status) {
+  switch (status) {
+#define BCCSPLINE_STATUS(name) \
+  case name:                   \
+    return #name;
+    BCCSPLINE_STATUS(CL_SUCCESS)
+    BCCSPLINE_STATUS(CL_DEVICE_NOT_FOUND)
+    BCCSPLINE_STATUS(CL_DEVICE_NOT_AVAILABLE)
+    BCCSPLINE_STATUS(CL_COMPILER_NOT_AVAILABLE)
+    BCCSPLINE_STATUS(CL_MEM_OBJECT_ALLOCATION_FAILURE)
+    BCCSPLINE_STATUS(CL_OUT_OF_RESOURCES)
+    BCCSPLINE_STATUS(CL_OUT_OF_HOST_MEMORY)
+    BCCSPLINE_STATUS(CL_BUILD_PROGRAM_FAILURE)
+    BCCSPLINE_STATUS(CL_INVALID_VALUE)
+    BCCSPLINE_STATUS(CL_INVALID_PLATFORM)
+    BCCSPLINE_STATUS(CL_INVALID_DEVICE)
+    BCCSPLINE_STATUS(CL_INVALID_CONTEXT)
+    BCCSPLINE_STATUS(CL_INVALID_COMMAND_QUEUE)
+    BCCSPLINE_STATUS(CL_INVALID_MEM_OBJECT)
+    BCCSPLINE_STATUS(CL_INVALID_BUILD_OPTIONS)
+    BCCSPLINE_STATUS(CL_INVALID_PROGRAM)
+    BCCSPLINE_STATUS(CL_INVALID_PROGRAM_EXECUTABLE)
+    BCCSPLINE_STATUS(CL_INVALID_KERNEL_NAME)
+    BCCSPLINE_STATUS(CL_INVALID_KERNEL)
+    BCCSPLINE_STATUS(CL_INVALID_ARG_INDEX)
+    BCCSPLINE_STATUS(CL_INVALID_ARG_VALUE)
+    BCCSPLINE_STATUS(CL_INVALID_ARG_SIZE)
+    BCCSPLINE_STATUS(CL_INVALID_KERNEL_ARGS)
+    BCCSPLINE_STATUS(CL_INVALID_WORK_DIMENSION)
+    BCCSPLINE_STATUS(CL_INVALID_WORK_GROUP_SIZE)
+    BCCSPLINE_STATUS(CL_INVALID_WORK_ITEM_SIZE)
+    BCCSPLINE_STATUS(CL_INVALID_GLOBAL_OFFSET)
+    BCCSPLINE_STATUS(CL_INVALID_BUFFER_SIZE)
+    BCCSPLINE_STATUS(CL_INVALID_GLOBAL_WORK_SIZE)
+#undef BCCSPLINE_STATUS
+    default:
+      return "unknown OpenCL status";
+  }
+}
+
+void check(cl_int status, const std::string& what) {
+  if (status == CL_SUCCESS) return;
+  std::ostringstream message;
+  message << what << ": " << status_name(status) << " (" << status << ")";
+  throw DeviceError(message.str(), status);
+}
+
+}  // namespace detail
+
+namespace {
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+bool contains(const std::string& haystack, const std::string& needle) {
+  return lower(haystack).find(lower(needle)) != std::string::npos;
+}
+
+std::vector<cl::Platform> platforms() {
+  std::vector<cl::Platform> found;
+  cl_int status = cl::Platform::get(&found);
+  if (status == CL_PLATFORM_NOT_FOUND_KHR || (status == CL_SUCCESS && found.empty()))
+    throw DeviceError("no OpenCL platform found (is an ICD such as pocl-opencl-icd installed?)", CL_PLATFORM_NOT_FOUND_KHR);
+  detail::check(status, "listing OpenCL platforms");
+  return found;
+}
+
+std::vector<cl::Device> devices_of(const cl::Platform& platform) {
+  std::vector<cl::Device> found;
+  cl_int status = platform.getDevices(CL_DEVICE_TYPE_ALL, &found);
+  if (status == CL_DEVICE_NOT_FOUND) return {};
+  detail::check(status, "listing the devices of an OpenCL platform");
+  return found;
+}
+
+DeviceInfo describe(const cl::Platform& platform, const cl::Device& device, std::size_t p,
+                    std::size_t d) {
+  DeviceInfo info;
+  info.platform_index = p;
+  info.device_index = d;
+  info.platform = platform.getInfo<CL_PLATFORM_NAME>();
+  info.device = device.getInfo<CL_DEVICE_NAME>();
+  info.opencl_version = device.getInfo<CL_DEVICE_VERSION>();
+  info.compute_units = device.getInfo<CL_DEVICE_MAX_COMPUTE_UNITS>();
+  info.global_memory = device.getInfo<CL_DEVICE_GLOBAL_MEM_SIZE>();
+  info.max_allocation = device.getInfo<CL_DEVICE_MAX_MEM_ALLOC_SIZE>();
+  info.double_precision = device.getInfo<CL_DEVICE_DOUBLE_FP_CONFIG>() != 0;
+  // OpenCL strings may carry a trailing NUL.
+  for (std::string* s : {&info.platform, &info.device, &info.opencl_version})
+    while (!s->empty() && (s->back() == '\0' || s->back() == ' ')) s->pop_back();
+  return info;
+}
+
+bool all_digits(const std::string& s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); });
+}
+
+std::string device_list() {
+  std::ostringstream out;
+  for (const DeviceInfo& d : list_devices())
+    out << "\n  " << d.platform << " : " << d.device_index << " " << d.device;
+  return out.str();
+}
+
+}  // namespace
+
+std::vector<DeviceInfo> list_devices() {
+  std::vector<DeviceInfo> all;
+  std::vector<cl::Platform> ps = platforms();
+  for (std::size_t p = 0; p < ps.size(); ++p) {
+    std::vector<cl::Device> ds = devices_of(ps[p]);
+    for (std::size_t d = 0; d < ds.size(); ++d) all.push_back(describe(ps[p], ds[d], p, d));
+  }
+  if (all.empty()) throw DeviceError("OpenCL platforms found, but none has a device", CL_DEVICE_NOT_FOUND);
+  return all;
+}
+
+Context::Context(const std::string& selector_in) : impl_(std::make_unique<Impl>()) {
+  std::string selector = selector_in;
+  if (selector.empty()) {
+    if (const char* env = std::getenv("BCCSPLINE_DEVICE")) selector = env;
+  }
+  std::vector<cl::Platform> ps = platforms();
+  bool found = false;
+  if (selector.empty()) {
+    // PoCL's CPU device first: the portable default this library is validated on.
+    for (std::size_t p = 0; p < ps.size() && !found; ++p) {
+      if (!contains(ps[p].getInfo<CL_PLATFORM_NAME>(), "portable computing language")) continue;
+      std::vector<cl::Device> ds = devices_of(ps[p]);
+      for (std::size_t d = 0; d < ds.size() && !found; ++d) {
+        if (ds[d].getInfo<CL_DEVICE_TYPE>() & CL_DEVICE_TYPE_CPU) {
+          impl_->platform = ps[p];
+          impl_->device = ds[d];
+          impl_->info = describe(ps[p], ds[d], p, d);
+          found = true;
+        }
+      }
+    }
+    for (std::size_t p = 0; p < ps.size() && !found; ++p) {
+      std::vector<cl::Device> ds = devices_of(ps[p]);
+      if (ds.empty()) continue;
+      impl_->platform = ps[p];
+      impl_->device = ds[0];
+      impl_->info = describe(ps[p], ds[0], p, 0);
+      found = true;
+    }
+    if (!found) throw DeviceError("OpenCL platforms found, but none has a device", CL_DEVICE_NOT_FOUND);
+  } else {
+    std::string platform_part = selector, device_part;
+    std::size_t colon = selector.find(':');
+    if (colon != std::string::npos) {
+      platform_part = selector.substr(0, colon);
+      device_part = selector.substr(colon + 1);
+    }
+    for (std::size_t p = 0; p < ps.size() && !found; ++p) {
+      if (!contains(ps[p].getInfo<CL_PLATFORM_NAME>(), platform_part)) continue;
+      std::vector<cl::Device> ds = devices_of(ps[p]);
+      for (std::size_t d = 0; d < ds.size() && !found; ++d) {
+        bool match = device_part.empty() ||
+                     (all_digits(device_part) ? std::stoul(device_part) == d
+                                              : contains(ds[d].getInfo<CL_DEVICE_NAME>(), device_part));
+        if (!match) continue;
+        impl_->platform = ps[p];
+        impl_->device = ds[d];
+        impl_->info = describe(ps[p], ds[d], p, d);
+        found = true;
+      }
+    }
+    if (!found)
+      throw DeviceError("no OpenCL device matches '" + selector +
+                            "' (expected <platform substring>[:<device index or name substring>]); devices present:" +
+                            device_list(),
+                        CL_DEVICE_NOT_FOUND);
+  }
+
+  cl_int status = CL_SUCCESS;
+  impl_->context = cl::Context(impl_->device, nullptr, nullptr, nullptr, &status);
+  detail::check(status, "creating an OpenCL context on " + impl_->info.device);
+  impl_->queue = cl::CommandQueue(impl_->context, impl_->device, 0, &status);
+  detail::check(status, "creating a command queue on " + impl_->info.device);
+}
+
+Context::~Context() = default;
+Context::Context(Context&&) noexcept = default;
+Context& Context::operator=(Context&&) noexcept = default;
+
+const DeviceInfo& Context::device() const { return impl_->info; }
+double Context::build_seconds() const { return impl_->build_seconds; }
+
+Context::Impl::~Impl() = default;
+
+const cl::Program& Context::Impl::program(const KernelSource& source, const std::string& options) {
+  const char* source_name = source.name;
+  std::string key = std::string(source_name) + "|" + options;
+  auto it = programs_.find(key);
+  if (it != programs_.end()) return it->second;
+
+  auto start = std::chrono::steady_clock::now();
+  cl::Program::Sources sources{std::string(kernels::common_clh.text), std::string(source.text)};
+  cl_int status = CL_SUCCESS;
+  cl::Program program(context, sources, &status);
+  detail::check(status, std::string("creating the OpenCL program ") + source_name);
+  std::string all_options = "-cl-std=CL1.2 " + options;
+  status = program.build(std::vector<cl::Device>{device}, all_options.c_str());
+  if (status != CL_SUCCESS) {
+    std::string log = program.getBuildInfo<CL_PROGRAM_BUILD_LOG>(device);
+    throw DeviceError(std::string("building OpenCL program ") + source_name + " (" + options + ") for " +
+                          info.device + " failed: " + detail::status_name(status) + "\nbuild log:\n" + log,
+                      status, log);
+  }
+  build_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return programs_.emplace(key, std::move(program)).first->second;
+}
+
+cl::Kernel Context::Impl::kernel(const KernelSource& source, const std::string& options,
+                                 const char* kernel_name) {
+  cl_int status = CL_SUCCESS;
+  cl::Kernel k(program(source, options), kernel_name, &status);
+  detail::check(status, std::string("creating kernel ") + kernel_name);
+  return k;
+}
+
+cl::Buffer Context::Impl::buffer(cl_mem_flags flags, std::size_t bytes, const std::string& what,
+                                 const void* host) {
+  auto mib = [](unsigned long long b) { return std::to_string((b + (1 << 20) - 1) >> 20) + " MiB"; };
+  if (bytes == 0) bytes = 4;  // OpenCL forbids empty buffers; a tiny one keeps callers uniform.
+  if (bytes > info.max_allocation)
+    throw DeviceError("the device " + info.device + " refuses to allocate " + mib(bytes) + " for " + what +
+                          " (its largest single allocation is " + mib(info.max_allocation) + ")",
+                      CL_INVALID_BUFFER_SIZE);
+  if (host) flags |= CL_MEM_COPY_HOST_PTR;
+  cl_int status = CL_SUCCESS;
+  cl::Buffer b(context, flags, bytes, const_cast<void*>(host), &status);
+  if (status == CL_MEM_OBJECT_ALLOCATION_FAILURE || status == CL_OUT_OF_RESOURCES ||
+      status == CL_OUT_OF_HOST_MEMORY || status == CL_INVALID_BUFFER_SIZE)
+    throw DeviceError("the device " + info.device + " refused to allocate " + mib(bytes) + " for " + what +
+                          ": " + detail::status_name(status),
+                      status);
+  detail::check(status, "allocating " + what);
+  return b;
+}
+
+}  // namespace bccspline

@@ -1,0 +1,302 @@
+#include "bccspline/render.hpp"
+
+#include "bccspline/derivative_table.hpp"
+#include "filter/gradient_program.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <optional>
+
+#include "bccspline/context.hpp"
+#include "bccspline/error.hpp"
+#include "render/block_range.hpp"
+#include "device/context_impl.hpp"
+#include "device/device_volume.hpp"
+#include "filter/filter_program.hpp"
+
+namespace bccspline {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kMaxImageSide = 16384;
+constexpr int kTransferEntries = 1024;  // the transfer function's resolution on the device
+
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+cl_float4 f4(const Vec3& v, double w = 0.0) {
+  return {{static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]), static_cast<float>(w)}};
+}
+cl_float4 f4(const std::array<float, 3>& v, float w = 0.0f) { return {{v[0], v[1], v[2], w}}; }
+
+// The largest opacity of a piecewise-linear transfer function over [lo, hi]: at the ends or at
+// a control point in between.
+double max_opacity(const TransferFunction& tf, double lo, double hi) {
+  double m = std::max(tf.at(lo)[3], tf.at(hi)[3]);
+  for (const auto& p : tf.points)
+    if (p.value > lo && p.value < hi) m = std::max(m, p.opacity);
+  return m;
+}
+
+}  // namespace
+
+RenderMode parse_render_mode(const std::string& name) {
+  if (name == "iso" || name == "isosurface") return RenderMode::isosurface;
+  if (name == "dvr") return RenderMode::dvr;
+  throw InvalidArgument("unknown render mode '" + name + "' (expected iso or dvr)");
+}
+
+void RenderOptions::validate() const {
+  if (width < 1 || height < 1 || width > kMaxImageSide || height > kMaxImageSide)
+    throw InvalidArgument("image size " + std::to_string(width) + "x" + std::to_string(height) + " is out of range (1 … " +
+                std::to_string(kMaxImageSide) + " pixels per side)");
+  if (!(step > 0.0 && step <= 4.0))
+    throw InvalidArgument("ray step " + number(step) + " is out of range: it must lie in (0, 4] (units of h)");
+  if (!(refine_tolerance > 0.0 && refine_tolerance < 1.0))
+    throw InvalidArgument("refinement tolerance " + number(refine_tolerance) + " must lie in (0, 1) (units of h)");
+  if (!std::isfinite(iso_value)) throw InvalidArgument("iso value must be a finite number");
+  if (bounds) {
+    for (int a = 0; a < 3; ++a)
+      if (!(bounds->lo[a] < bounds->hi[a]) || !std::isfinite(bounds->lo[a]) || !std::isfinite(bounds->hi[a]))
+        throw InvalidArgument("render bounds are empty or not finite on axis " + std::string(1, "xyz"[a]));
+  }
+  if (!(termination_opacity > 0.0 && termination_opacity <= 1.0))
+    throw InvalidArgument("termination opacity " + number(termination_opacity) + " must lie in (0, 1]");
+  if (mode == RenderMode::dvr) transfer.validate();
+}
+
+ErrorStatistics error_statistics(const Image& angles) {
+  std::vector<double> v;
+  v.reserve(angles.pixels.size());
+  for (float a : angles.pixels)
+    if (std::isfinite(a)) v.push_back(a);
+  ErrorStatistics s;
+  s.hits = v.size();
+  if (v.empty()) return s;
+  double total = 0.0;
+  for (double a : v) total += a;
+  s.mean_deg = total / static_cast<double>(v.size());
+  std::size_t rank = static_cast<std::size_t>(std::ceil(0.95 * static_cast<double>(v.size())));
+  std::size_t k = std::min(v.size() - 1, rank == 0 ? 0 : rank - 1);
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  s.p95_deg = v[k];
+  return s;
+}
+
+Image angular_error_view(const Image& angles, double white_deg, const std::array<float, 3>& background) {
+  if (angles.channels != 1) throw InvalidArgument("an angular-error image has one channel");
+  if (!(white_deg > 0.0)) throw InvalidArgument("the angle mapped to white must be positive");
+  Image view(angles.width, angles.height, 3);
+  for (int y = 0; y < angles.height; ++y)
+    for (int x = 0; x < angles.width; ++x) {
+      float a = angles.at(x, y, 0);
+      for (int c = 0; c < 3; ++c)
+        view.at(x, y, c) = std::isfinite(a) ? static_cast<float>(std::min(1.0, std::max(0.0, a / white_deg)))
+                                            : background[c];
+    }
+  return view;
+}
+
+struct Renderer::Impl {
+  explicit Impl(const Filter& f) : filter(f) {}
+  Context* context = nullptr;
+  Context::Impl* cl = nullptr;
+  Filter filter;
+  int table_resolution = 0;
+  // The derivative table, tabulated on the first frame that asks for analytic gradients.
+  std::optional<cl::Buffer> derivative;
+  float d_inv_spacing = 0.0f;
+  int d_half_res = 0, d_plane_size = 0;
+
+  void ensure_derivative() {
+    if (derivative) return;
+    DerivativeTable d = tabulate_derivative(*context, filter, {table_resolution, TableMethod::automatic});
+    derivative = cl->buffer(CL_MEM_READ_ONLY, d.values.size() * sizeof(float),
+                            "the derivative table of " + filter.name(), d.values.data());
+    d_inv_spacing = static_cast<float>(1.0 / d.layout.spacing());
+    d_half_res = d.layout.resolution() / 2;
+    d_plane_size = static_cast<int>(d.layout.plane_size());
+  }
+  Volume volume;  // the samples are kept for the block ranges; the device holds its own copy
+  std::string options;
+  detail::DeviceVolume samples;
+  cl::Buffer table;
+  float inv_spacing = 0.0f;
+  int half_res = 0;
+  detail::BlockRanges ranges;
+
+  Box extent() const {
+    Box b;
+    for (int a = 0; a < 3; ++a) {
+      b.lo[a] = volume.origin[a];
+      b.hi[a] = volume.origin[a] + volume.spacing * (volume.dims[a] - 1);
+    }
+    return b;
+  }
+
+  // The per-block states of raycast.cl for this frame.
+  std::vector<cl_char> block_states(const RenderOptions& o) const {
+    std::vector<cl_char> s(ranges.count(), 0);
+    for (std::size_t b = 0; b < s.size(); ++b) {
+      double lo = ranges.min[b] - ranges.margin, hi = ranges.max[b] + ranges.margin;
+      if (o.mode == RenderMode::isosurface) {
+        if (lo > o.iso_value) s[b] = 1;
+        else if (hi < o.iso_value) s[b] = -1;
+      } else if (max_opacity(o.transfer, lo, hi) <= 0.0) {
+        s[b] = 1;
+      }
+    }
+    return s;
+  }
+};
+
+Renderer::Renderer(Context& context, const KernelTable& table, const Volume& volume)
+    : impl_(std::make_unique<Impl>(table.filter)) {
+  Impl& m = *impl_;
+  m.context = &context;
+  m.cl = &detail::impl_of(context);
+  m.samples = detail::DeviceVolume(*m.cl, volume, table.filter);
+  m.table_resolution = table.layout.resolution();
+  m.volume = volume;
+  m.options = detail::filter_build_options(table.filter);
+  m.table = m.cl->buffer(CL_MEM_READ_ONLY, table.values.size() * sizeof(float),
+                         "the kernel table of " + table.filter.name(), table.values.data());
+  m.inv_spacing = static_cast<float>(1.0 / table.layout.spacing());
+  m.half_res = table.layout.resolution() / 2;
+  m.ranges = detail::block_ranges(volume, table.filter, 2);
+}
+
+Renderer::~Renderer() = default;
+Renderer::Renderer(Renderer&&) noexcept = default;
+Renderer& Renderer::operator=(Renderer&&) noexcept = default;
+
+const Volume& Renderer::volume() const { return impl_->volume; }
+double Renderer::spacing() const { return impl_->volume.spacing; }
+
+RenderResult Renderer::render(const Camera& camera, const RenderOptions& options) {
+  return render_rows(camera, options, 0, options.height);
+}
+
+RenderResult Renderer::render_rows(const Camera& camera, const RenderOptions& o, int row_begin, int row_end) {
+  o.validate();
+  Camera::Frame frame = camera.frame();  // validates the camera
+  if (row_begin < 0 || row_end > o.height || row_begin >= row_end)
+    throw InvalidArgument("row range [" + std::to_string(row_begin) + ", " + std::to_string(row_end) +
+                ") is empty or outside the image's " + std::to_string(o.height) + " rows");
+  Impl& m = *impl_;
+  const int rows = row_end - row_begin;
+  const std::size_t pixels = static_cast<std::size_t>(o.width) * rows;
+
+  // right and up at half the image's extent (unit distance for perspective views).
+  double half_h = camera.projection == Projection::perspective ? std::tan(camera.fov_deg * kPi / 360.0)
+                                                               : camera.view_height / 2.0;
+  double half_w = half_h * o.width / o.height;
+  Vec3 right, up;
+  for (int a = 0; a < 3; ++a) {
+    right[a] = frame.right[a] * half_w;
+    up[a] = frame.up[a] * half_h;
+  }
+  Box box = o.bounds ? *o.bounds : m.extent();
+
+  std::vector<cl_char> states = m.block_states(o);
+  cl::Buffer blocks = m.cl->buffer(CL_MEM_READ_ONLY, states.size(), "the empty-space blocks", states.data());
+  cl::Buffer color = m.cl->buffer(CL_MEM_WRITE_ONLY, pixels * sizeof(cl_float4), "the rendered colours");
+  cl::Buffer depth = m.cl->buffer(CL_MEM_WRITE_ONLY, pixels * sizeof(float), "the rendered depths");
+  cl::Buffer angle = m.cl->buffer(CL_MEM_WRITE_ONLY, pixels * sizeof(float), "the angular errors");
+  cl::Buffer transfer;
+
+  bool iso = o.mode == RenderMode::isosurface;
+  if (o.analytic_gradient) m.ensure_derivative();
+  const std::string options = o.analytic_gradient
+                                  ? detail::gradient_build_options(m.filter) + " -DANALYTIC_GRADIENT=1"
+                                  : m.options + " -DANALYTIC_GRADIENT=0";
+  cl::Kernel k = m.cl->kernel(kernels::raycast_cl, options, iso ? "raycast_iso" : "raycast_dvr");
+  int a = 0;
+  k.setArg(a++, m.samples.samples);
+  k.setArg(a++, m.samples.dims);
+  k.setArg(a++, m.table);
+  k.setArg(a++, m.inv_spacing);
+  k.setArg(a++, m.half_res);
+  k.setArg(a++, o.analytic_gradient ? *m.derivative : m.table);
+  k.setArg(a++, m.d_inv_spacing);
+  k.setArg(a++, m.d_half_res);
+  k.setArg(a++, m.d_plane_size);
+  k.setArg(a++, m.samples.origin_h);
+  k.setArg(a++, blocks);
+  k.setArg(a++, cl_int4{{m.ranges.blocks[0], m.ranges.blocks[1], m.ranges.blocks[2], m.ranges.size}});
+  k.setArg(a++, static_cast<cl_int>(o.empty_space_skipping ? 1 : 0));
+  k.setArg(a++, f4(box.lo));
+  k.setArg(a++, f4(box.hi));
+  k.setArg(a++, f4(camera.position));
+  k.setArg(a++, f4(frame.forward));
+  k.setArg(a++, f4(right));
+  k.setArg(a++, f4(up));
+  k.setArg(a++, static_cast<cl_int>(camera.projection == Projection::perspective ? 1 : 0));
+  k.setArg(a++, static_cast<cl_int>(o.width));
+  k.setArg(a++, static_cast<cl_int>(o.height));
+  k.setArg(a++, static_cast<cl_int>(row_begin));
+  k.setArg(a++, static_cast<cl_int>(rows));
+  cl_float4 shading{{o.shading.ambient, o.shading.diffuse, o.shading.specular, o.shading.shininess}};
+  if (iso) {
+    k.setArg(a++, static_cast<float>(o.iso_value));
+    k.setArg(a++, static_cast<float>(o.step));
+    k.setArg(a++, static_cast<float>(o.refine_tolerance));
+    k.setArg(a++, static_cast<cl_int>(o.reference ? static_cast<int>(o.reference->kind()) : -1));
+    k.setArg(a++, f4(o.shading.color));
+  } else {
+    // The transfer function sampled over its control points' range (constant beyond it).
+    double lo = o.transfer.points.front().value, hi = o.transfer.points.back().value;
+    if (!(hi > lo)) {
+      lo -= 1.0;
+      hi += 1.0;
+    }
+    std::vector<cl_float4> entries(kTransferEntries);
+    for (int i = 0; i < kTransferEntries; ++i) {
+      auto c = o.transfer.at(lo + (hi - lo) * i / (kTransferEntries - 1));
+      entries[i] = {{static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]),
+                     static_cast<float>(c[3])}};
+    }
+    transfer = m.cl->buffer(CL_MEM_READ_ONLY, entries.size() * sizeof(cl_float4), "the transfer function",
+                            entries.data());
+    k.setArg(a++, static_cast<float>(o.step));
+    k.setArg(a++, transfer);
+    k.setArg(a++, static_cast<cl_int>(kTransferEntries));
+    k.setArg(a++, cl_float2{{static_cast<float>(lo), static_cast<float>(hi)}});
+    k.setArg(a++, static_cast<float>(o.termination_opacity));
+  }
+  k.setArg(a++, shading);
+  k.setArg(a++, f4(o.background));
+  k.setArg(a++, color);
+  k.setArg(a++, depth);
+  k.setArg(a++, angle);
+
+  auto start = std::chrono::steady_clock::now();
+  // One work-item per pixel of whole 8×8 tiles (raycast.cl's tile_pixel), in groups of one tile.
+  std::size_t tiles = static_cast<std::size_t>((o.width + 7) / 8) * ((rows + 7) / 8);
+  detail::check(m.cl->queue.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(tiles * 64), cl::NDRange(64)),
+                iso ? "running raycast_iso" : "running raycast_dvr");
+  RenderResult r;
+  std::vector<cl_float4> rgba(pixels);
+  r.depth = Image(o.width, rows, 1);
+  r.error = Image(o.width, rows, 1);
+  detail::check(m.cl->queue.enqueueReadBuffer(color, CL_TRUE, 0, pixels * sizeof(cl_float4), rgba.data()),
+                "reading the rendered colours");
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  detail::check(m.cl->queue.enqueueReadBuffer(depth, CL_TRUE, 0, pixels * sizeof(float), r.depth.pixels.data()),
+                "reading the rendered depths");
+  detail::check(m.cl->queue.enqueueReadBuffer(angle, CL_TRUE, 0, pixels * sizeof(float), r.error.pixels.data()),
+                "reading the angular errors");
+  r.color = Image(o.width, rows, 4);
+  for (std::size_t i = 0; i < pixels; ++i)
+    for (int c = 0; c < 4; ++c) r.color.pixels[4 * i + c] = rgba[i].s[c];
+  r.error_stats = error_statistics(r.error);
+  return r;
+}
+
+}  // namespace bccspline

@@ -1,0 +1,123 @@
+#include "bccspline/tiled_render.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "bccspline/context.hpp"
+#include "bccspline/error.hpp"
+
+namespace bccspline {
+
+struct TiledRenderer::Impl {
+  struct Device {
+    std::unique_ptr<Context> context;  // heap-held: Renderer keeps a pointer into it
+    std::optional<KernelTable> table;  // optional: a KernelTable has no empty state
+    std::optional<Renderer> renderer;
+  };
+  std::vector<Device> devices;
+  std::vector<int> rows;
+};
+
+TiledRenderer::TiledRenderer(const std::vector<std::string>& selectors, const Filter& filter,
+                             const TableOptions& table_options)
+    : impl_(std::make_unique<Impl>()) {
+  if (selectors.empty()) throw InvalidArgument("a tiled render needs at least one device");
+  validate(table_options);
+  resolve_table_method(filter, table_options);
+  for (const std::string& s : selectors) {
+    Impl::Device d;
+    d.context = std::make_unique<Context>(s);
+    d.table.emplace(tabulate(*d.context, filter, table_options));
+    impl_->devices.push_back(std::move(d));
+  }
+}
+
+TiledRenderer TiledRenderer::all_devices(const Filter& filter, const TableOptions& table) {
+  std::vector<std::string> selectors;
+  for (const DeviceInfo& d : list_devices())
+    selectors.push_back(d.platform + ":" + std::to_string(d.device_index));
+  if (selectors.empty()) throw InvalidArgument("no OpenCL device found");
+  return TiledRenderer(selectors, filter, table);
+}
+
+TiledRenderer::~TiledRenderer() = default;
+TiledRenderer::TiledRenderer(TiledRenderer&&) noexcept = default;
+TiledRenderer& TiledRenderer::operator=(TiledRenderer&&) noexcept = default;
+
+int TiledRenderer::devices() const { return static_cast<int>(impl_->devices.size()); }
+const std::vector<int>& TiledRenderer::rows_rendered() const { return impl_->rows; }
+
+void TiledRenderer::load_signal(const Signal& signal, int resolution, Prefilter prefilter_kind) {
+  for (auto& d : impl_->devices) {
+    Volume v = sample_coefficients(*d.context, signal, *d.table, resolution, prefilter_kind);
+    d.renderer.emplace(*d.context, *d.table, v);
+  }
+}
+
+void TiledRenderer::load_volume(const Volume& volume, Prefilter prefilter_kind) {
+  for (auto& d : impl_->devices) {
+    if (prefilter_kind == Prefilter::none) {
+      d.renderer.emplace(*d.context, *d.table, volume);
+    } else {
+      d.renderer.emplace(*d.context, *d.table, prefilter(*d.context, volume, *d.table, prefilter_kind));
+    }
+  }
+}
+
+RenderResult TiledRenderer::render(const Camera& camera, const RenderOptions& options) {
+  options.validate();
+  camera.validate();
+  Impl& m = *impl_;
+  for (auto& d : m.devices)
+    if (!d.renderer) throw InvalidArgument("a tiled render needs load_signal() or load_volume() first");
+  auto start = std::chrono::steady_clock::now();
+  const int n = static_cast<int>(m.devices.size());
+  // Bands small enough that the last ones even out the devices' finishing times, large enough
+  // that a launch's overhead stays small.
+  const int band = std::max(4, options.height / (8 * n));
+  RenderResult r;
+  r.color = Image(options.width, options.height, 4);
+  r.depth = Image(options.width, options.height, 1);
+  r.error = Image(options.width, options.height, 1);
+  m.rows.assign(n, 0);
+  std::atomic<int> next{0};
+  std::mutex failure_lock;
+  std::exception_ptr failure;
+
+  auto copy_rows = [](Image& into, const Image& band_image, int row0) {
+    std::copy(band_image.pixels.begin(), band_image.pixels.end(), into.pixels.begin() + into.offset(0, row0));
+  };
+  auto work = [&](int device) {
+    try {
+      for (;;) {
+        int row0 = next.fetch_add(band);
+        if (row0 >= options.height) return;
+        int row1 = std::min(options.height, row0 + band);
+        RenderResult part = m.devices[device].renderer->render_rows(camera, options, row0, row1);
+        copy_rows(r.color, part.color, row0);  // disjoint rows: no lock needed
+        copy_rows(r.depth, part.depth, row0);
+        copy_rows(r.error, part.error, row0);
+        m.rows[device] += row1 - row0;
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(failure_lock);
+      if (!failure) failure = std::current_exception();
+      next = options.height;  // stop the others early
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int i = 1; i < n; ++i) threads.emplace_back(work, i);
+  work(0);
+  for (auto& t : threads) t.join();
+  if (failure) std::rethrow_exception(failure);
+  r.error_stats = error_statistics(r.error);
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+}  // namespace bccspline
