@@ -4,6 +4,7 @@
 
 #include "bccspline/error.hpp"
 #include "device/context_impl.hpp"
+#include "device/launch.hpp"
 #include "filter/filter_program.hpp"
 #include "bench_kernel_sources.hpp"
 #include "timing.hpp"
@@ -22,7 +23,7 @@ double run_seconds(Context::Impl& cl, cl::Kernel& k, cl::NDRange global, int rep
   return median_seconds(
       repeats,
       [&] {
-        detail::check(cl.queue.enqueueNDRangeKernel(k, cl::NullRange, global), std::string("running ") + what);
+        detail::run(cl, k, global);  // names the kernel if it fails
         detail::check(cl.queue.finish(), std::string("finishing ") + what);
       },
       warm_up);
@@ -50,12 +51,8 @@ RawLookups::RawLookups(Context& context, const KernelTable& table, const std::st
   m.kernel = m.cl->kernel(bench_kernels::lookup_raw_cl, "", name.c_str());
   m.table = m.cl->buffer(CL_MEM_READ_ONLY, table.bytes(), "the kernel table", table.values.data());
   m.out = m.cl->buffer(CL_MEM_WRITE_ONLY, m.items * sizeof(float), "the lookup sums");
-  m.kernel.setArg(0, m.table);
-  m.kernel.setArg(1, static_cast<float>(1.0 / table.layout.spacing()));
-  m.kernel.setArg(2, table.layout.resolution() / 2);
-  m.kernel.setArg(3, static_cast<float>(table.filter.half_width()));
-  m.kernel.setArg(4, static_cast<int>(layers));
-  m.kernel.setArg(5, m.out);
+  detail::set_args(m.kernel, m.table, static_cast<float>(1.0 / table.layout.spacing()), table.layout.resolution() / 2,
+                   static_cast<float>(table.filter.half_width()), static_cast<int>(layers), m.out);
 }
 
 RawLookups::~RawLookups() = default;
@@ -94,16 +91,11 @@ DeviceReconstruction::DeviceReconstruction(Context& context, const KernelTable& 
   m.table = m.cl->buffer(CL_MEM_READ_ONLY, table.bytes(), "the kernel table", table.values.data());
   m.points = m.cl->buffer(CL_MEM_READ_ONLY, points.size() * sizeof(Point), "the points", points.data());
   m.result = m.cl->buffer(CL_MEM_WRITE_ONLY, points.size() * sizeof(float), "the values");
-  m.kernel.setArg(0, m.volume);
-  m.kernel.setArg(1, cl_int4{{volume.dims[0], volume.dims[1], volume.dims[2], 0}});
-  m.kernel.setArg(2, cl_float4{{static_cast<float>(volume.origin[0]), static_cast<float>(volume.origin[1]),
-                                static_cast<float>(volume.origin[2]), static_cast<float>(volume.spacing)}});
-  m.kernel.setArg(3, m.table);
-  m.kernel.setArg(4, static_cast<float>(1.0 / table.layout.spacing()));
-  m.kernel.setArg(5, table.layout.resolution() / 2);
-  m.kernel.setArg(6, m.points);
-  m.kernel.setArg(7, m.result);
-  m.kernel.setArg(8, static_cast<cl_uint>(points.size()));
+  detail::set_args(m.kernel, m.volume, cl_int4{{volume.dims[0], volume.dims[1], volume.dims[2], 0}},
+                   cl_float4{{static_cast<float>(volume.origin[0]), static_cast<float>(volume.origin[1]),
+                              static_cast<float>(volume.origin[2]), static_cast<float>(volume.spacing)}},
+                   m.table, static_cast<float>(1.0 / table.layout.spacing()), table.layout.resolution() / 2, m.points,
+                   m.result, static_cast<cl_uint>(points.size()));
 }
 
 DeviceReconstruction::~DeviceReconstruction() = default;
@@ -118,8 +110,7 @@ double DeviceReconstruction::seconds_once() {
 
 std::vector<float> DeviceReconstruction::values() {
   std::vector<float> v(impl_->count);
-  detail::check(impl_->cl->queue.enqueueReadBuffer(impl_->result, CL_TRUE, 0, v.size() * sizeof(float), v.data()),
-                "reading the values");
+  detail::read(*impl_->cl, impl_->result, v, "the values");
   return v;
 }
 

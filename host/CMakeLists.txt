@@ -10,6 +10,7 @@ add_executable(bccspline_cli
   command_downsample.cpp
   volume_options.cpp
   command_error.cpp
+  command_spectrum.cpp
   command_render.cpp
   command_figures.cpp
   camera_options.cpp

@@ -15,5 +15,6 @@ int run_error(const std::vector<std::string>& args);
 int run_reconstruct(const std::vector<std::string>& args);
 int run_render(const std::vector<std::string>& args);
 int run_figures(const std::vector<std::string>& args);
+int run_spectrum(const std::vector<std::string>& args);
 
 }  // namespace bccspline::cli

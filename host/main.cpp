@@ -58,6 +58,15 @@ const Command kCommands[] = {
      "                              reconstruction\n"
      "  --neighbours table|filter   visit every lattice point with a non-zero table weight\n"
      "                              (default) or only those in the support\n"},
+    {"spectrum", bccspline::cli::run_spectrum,
+     "spectrum --filter F [--json]\n"
+     "spectrum --table [--json] [--no-error]\n"
+     "spectrum --filter F --profile 100|110|111 | --plane [--extent X] [--samples N]",
+     "smoothing S and postaliasing P of the filter's frequency response H = d·φ̂\n"
+     "(docs/frequency-response.md); with --table every filter, with the ML rms error of the\n"
+     "error table's filters at its middle resolution; --profile and --plane print H along a\n"
+     "direction to X (default 3) times the pass band's edge, or on ω_z = 0, as columns for plotting",
+     ""},
     {"reconstruct", bccspline::cli::run_reconstruct,
      "reconstruct --signal S --resolution N --filter F [--lattice bcc|cc] [--precise]\n"
      "            [--neighbours table|filter] x,y,z [x,y,z ...]",

@@ -13,6 +13,7 @@ set(BCCSPLINE_CORE_SOURCES
   device/context.cpp
   device/fft_plan.cpp
   filter/filter.cpp
+  filter/frequency_response.cpp
   filter/truncated_octahedron.cpp
   table/derivative_layout.cpp
   table/exact_tabulation.cpp
@@ -47,7 +48,8 @@ set(BCCSPLINE_STUDY_SOURCES
   study/default_camera.cpp
   study/error_figures.cpp
   study/reference.cpp
-  study/reference_derivative.cpp)
+  study/reference_derivative.cpp
+  study/spectrum_table.cpp)
 list(TRANSFORM BCCSPLINE_STUDY_SOURCES PREPEND src/)
 
 # The export macros (GenerateExportHeader): bccspline/export.hpp and bccspline/study/export.hpp.

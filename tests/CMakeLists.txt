@@ -5,6 +5,7 @@ add_executable(bccspline_tests
   test_context.cpp
   test_derivatives.cpp
   test_filters.cpp
+  test_frequency_response.cpp
   test_precise.cpp
   test_prefilter.cpp
   test_reconstruct.cpp
@@ -100,6 +101,11 @@ foreach(case
     "info_no_file|info needs exactly one input file|info"
     "convert_no_output|convert needs -o OUT.nrrd|convert /usr/share/mricron/templates/ch2.nii.gz"
     "convert_missing_folder|cannot create a temporary file in '/nonexistent'|convert /usr/share/mricron/templates/ch2.nii.gz -o /nonexistent/out.nrrd"
+    "spectrum_unknown_filter|unknown filter 'bcc-x'|spectrum --filter bcc-x"
+    "spectrum_no_filter|spectrum needs --filter F \\(or --table\\)|spectrum"
+    "spectrum_table_with_filter|--table covers every filter|spectrum --table --filter bcc1"
+    "spectrum_direction|unknown direction '101' for --profile|spectrum --filter bcc1 --profile 101"
+    "spectrum_extent|--extent expects a number greater than 0|spectrum --filter bcc1 --plane --extent -1"
     "unknown_command|unknown command 'render-all'|render-all")
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)
@@ -108,6 +114,21 @@ foreach(case
   separate_arguments(arguments UNIX_COMMAND "${arguments}")
   add_test(NAME cli.fails.${name} COMMAND ${fails} "${pattern}" ${cli} ${arguments})
 endforeach()
+
+# bccspline spectrum (docs/frequency-response.md): the JSON keys, the host-only table, and the
+# table with the error table's ML rms at its middle resolution (the README's 64³×2 row).
+add_test(NAME cli.spectrum.json COMMAND ${cli} spectrum --filter bcc1 --json)
+set_tests_properties(cli.spectrum.json PROPERTIES PASS_REGULAR_EXPRESSION
+  "^{\"filter\":\"bcc1\",\"lattice\":\"bcc\",\"smoothing\":0\\.2937[0-9]+,\"postaliasing\":0\\.04166[0-9]+,\"energy\":[0-9.]+,\"total\":0\\.3160174[0-9]+,\"error\":[0-9.e-]+}\n$")
+add_test(NAME cli.spectrum.table COMMAND ${cli} spectrum --table --no-error)
+set_tests_properties(cli.spectrum.table PROPERTIES PASS_REGULAR_EXPRESSION
+  "\\| cc3 \\| cc \\| 6\\.0037e-01 \\| 1\\.9906e-03 \\| 6\\.0236e-01 \\| 0\\.110154 \\|\n$")
+add_test(NAME cli.spectrum.table_errors COMMAND ${cli} spectrum --table --quiet)
+set_tests_properties(cli.spectrum.table_errors PROPERTIES PASS_REGULAR_EXPRESSION
+  "\\| bcc1 \\| bcc \\| 2\\.9373e-01 \\| 4\\.1661e-02 \\| [0-9.e+-]+ \\| 0\\.316017 \\| 9\\.[0-9]+e-03 \\| 64³×2 \\|\n")
+add_test(NAME cli.spectrum.profile COMMAND ${cli} spectrum --filter bcc1 --profile 111 --samples 3)
+set_tests_properties(cli.spectrum.profile PROPERTIES PASS_REGULAR_EXPRESSION
+  "^# bcc1 along \\[111\\]: pass band edge at \\|omega\\| = 5\\.44139[0-9]+\n# r/edge \\|omega\\| H\n0 0 1\n1\\.5 8\\.16[0-9]+ [0-9.e-]+\n3 16\\.3[0-9]+ [0-9.e-]+\n$")
 
 # Volume files: exact info output, NRRD round trip, and no partial output after a failed convert.
 add_test(NAME cli.info.colin27 COMMAND ${cli} info /usr/share/mricron/templates/ch2.nii.gz)
@@ -122,8 +143,10 @@ endforeach()
 set(colin /usr/share/mricron/templates/ch2.nii.gz)
 set(colin_bcc ${CMAKE_CURRENT_BINARY_DIR}/colin27_bcc.nrrd)
 add_test(NAME cli.downsample.colin27 COMMAND ${cli} downsample ${colin} --to bcc -o ${colin_bcc} --quiet)
+# The summary line starts a line of stdout; ctest matches stdout and stderr together, and on a
+# cold PoCL kernel cache the clFFT kernels' compiler prints "N warnings generated." to stderr.
 set_tests_properties(cli.downsample.colin27 PROPERTIES FIXTURES_SETUP colin_bcc
-  PASS_REGULAR_EXPRESSION "^cc 181×217×181 → bcc 90×108×90×2, spacing 1 → 2, ")
+  PASS_REGULAR_EXPRESSION "(^|\n)cc 181×217×181 → bcc 90×108×90×2, spacing 1 → 2, ")
 foreach(case
     "bad_to|unknown target lattice --to 'fcc'|downsample ${colin} --to fcc -o out.nrrd"
     "no_to|downsample needs --to bcc or --to cc|downsample ${colin} -o out.nrrd"

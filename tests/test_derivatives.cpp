@@ -10,7 +10,6 @@ using bccspline::testing::to_double;
 
 namespace {
 
-using Vec3 = std::array<double, 3>;
 
 // The largest |∂φ/∂y₀| over the stored nodes: the scale the tolerances are relative to.
 double peak(const DerivativeTable& t) {

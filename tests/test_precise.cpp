@@ -11,7 +11,6 @@ using bccspline::testing::to_double;
 
 namespace {
 
-using Vec3 = std::array<double, 3>;
 
 // f̃(x) by brute force from the exact spatial form: every lattice point of the volume whose
 // kernel is non-zero at x, no candidate logic (the points stay inside the volume).

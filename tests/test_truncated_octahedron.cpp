@@ -9,7 +9,7 @@
 #include "bccspline/truncated_octahedron.hpp"
 
 namespace to = bccspline::truncated_octahedron;
-using to::Vec3;
+using bccspline::Vec3;
 
 namespace {
 

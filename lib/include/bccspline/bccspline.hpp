@@ -4,10 +4,12 @@
 // own: <bccspline/study.hpp>, target bccspline::study.
 #include "bccspline/camera.hpp"
 #include "bccspline/context.hpp"
+#include "bccspline/lattice.hpp"
 #include "bccspline/derivative_layout.hpp"
 #include "bccspline/derivative_table.hpp"
 #include "bccspline/error.hpp"
 #include "bccspline/filter.hpp"
+#include "bccspline/frequency_response.hpp"
 #include "bccspline/gradient_reconstruct.hpp"
 #include "bccspline/image.hpp"
 #include "bccspline/image_io.hpp"

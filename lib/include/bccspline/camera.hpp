@@ -1,10 +1,10 @@
 #pragma once
 #include "bccspline/export.hpp"
+#include "bccspline/lattice.hpp"
 #include <array>
 
 namespace bccspline BCCSPLINE_EXPORT {
 
-using Vec3 = std::array<double, 3>;
 
 enum class Projection { orthographic, perspective };
 

@@ -4,14 +4,9 @@
 #include <string>
 #include <vector>
 
+#include "bccspline/lattice.hpp"
+
 namespace bccspline BCCSPLINE_EXPORT {
-
-// The two lattices of docs/mathematics.md. BCC with spacing h: h(i,j,k) and h(i+½,j+½,k+½);
-// CC with spacing h: h(i,j,k).
-enum class Lattice { bcc, cc };
-
-std::string to_string(Lattice lattice);
-Lattice parse_lattice(const std::string& name);  // "bcc" or "cc"; throws Error otherwise
 
 // A reconstruction filter, defined for h = 1 (applied as φ((x − p)/h)).
 //   bcc<n>      BCC-spline of order n (0…5): χ convolved with itself n times, normalised by Ω = ½

@@ -7,3 +7,4 @@
 #include "bccspline/study/error_figures.hpp"
 #include "bccspline/study/figures_camera.hpp"
 #include "bccspline/study/reference.hpp"
+#include "bccspline/study/spectrum_table.hpp"

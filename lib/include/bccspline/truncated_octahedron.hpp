@@ -1,5 +1,6 @@
 #pragma once
 #include "bccspline/export.hpp"
+#include "bccspline/lattice.hpp"
 #include <array>
 #include <vector>
 
@@ -15,7 +16,6 @@ namespace bccspline BCCSPLINE_EXPORT {
 // exactly, with no singular planes. (TO is centrally symmetric, so χ̂ is real.)
 namespace truncated_octahedron {
 
-using Vec3 = std::array<double, 3>;
 
 struct Tile {
   Vec3 centre;

@@ -5,11 +5,13 @@
 #include "bccspline/context.hpp"
 #include "bccspline/error.hpp"
 #include "device/context_impl.hpp"
+#include "device/launch.hpp"
+#include "core/constants.hpp"
 
 namespace bccspline {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using detail::kPi;
 constexpr double kMlFrequency = 6.0;  // f_M
 constexpr double kMlAlpha = 0.25;     // α
 
@@ -114,15 +116,12 @@ Volume sample_signal(Context& context, const Signal& signal, const SignalGrid& g
   Context::Impl& cl = detail::impl_of(context);
   cl::Kernel k = cl.kernel(kernels::signals_cl, "", "sample_signal");
   cl::Buffer out = cl.buffer(CL_MEM_WRITE_ONLY, v.samples.size() * sizeof(float), "the sampled signal");
-  k.setArg(0, static_cast<int>(signal.kind()));
-  k.setArg(1, cl_int4{{n, n, n, v.sublattices()}});
-  k.setArg(2, cl_float4{{static_cast<float>(v.origin[0]), static_cast<float>(v.origin[1]),
-                         static_cast<float>(v.origin[2]), static_cast<float>(v.spacing)}});
-  k.setArg(3, out);
-  detail::check(cl.queue.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(n, n, n * v.sublattices())),
-                "running sample_signal");
-  detail::check(cl.queue.enqueueReadBuffer(out, CL_TRUE, 0, v.samples.size() * sizeof(float), v.samples.data()),
-                "reading the sampled signal");
+  detail::set_args(k, static_cast<int>(signal.kind()), cl_int4{{n, n, n, v.sublattices()}},
+                   cl_float4{{static_cast<float>(v.origin[0]), static_cast<float>(v.origin[1]),
+                              static_cast<float>(v.origin[2]), static_cast<float>(v.spacing)}},
+                   out);
+  detail::run(cl, k, cl::NDRange(n, n, n * v.sublattices()));
+  detail::read(cl, out, v.samples, "the sampled signal");
   return v;
 }
 

@@ -4,6 +4,7 @@
 #include "bccspline/error.hpp"
 #include "device/context_impl.hpp"
 #include "device/device_volume.hpp"
+#include "device/launch.hpp"
 #include "filter/gradient_program.hpp"
 
 namespace bccspline {
@@ -41,28 +42,10 @@ GradientReconstructor::GradientReconstructor(GradientReconstructor&&) noexcept =
 GradientReconstructor& GradientReconstructor::operator=(GradientReconstructor&&) noexcept = default;
 
 std::vector<Point> GradientReconstructor::gradients(const std::vector<Point>& points) {
-  const cl::NDRange range = detail::point_range(points.size());
-  std::vector<Point> out(points.size());
-  if (points.empty()) return out;
   Impl& m = *impl_;
-  cl::Kernel k = m.cl->kernel(kernels::gradient_cl, m.options, "reconstruct_analytic_gradients");
-  cl::Buffer in = m.cl->buffer(CL_MEM_READ_ONLY, points.size() * sizeof(Point), "the query points", points.data());
-  cl::Buffer result = m.cl->buffer(CL_MEM_WRITE_ONLY, out.size() * sizeof(Point), "the analytic gradients");
-  k.setArg(0, m.volume.samples);
-  k.setArg(1, m.volume.dims);
-  k.setArg(2, m.volume.origin_h);
-  k.setArg(3, m.derivative);
-  k.setArg(4, m.inv_spacing);
-  k.setArg(5, m.half_res);
-  k.setArg(6, m.plane_size);
-  k.setArg(7, in);
-  k.setArg(8, result);
-  k.setArg(9, static_cast<cl_uint>(points.size()));
-  detail::check(m.cl->queue.enqueueNDRangeKernel(k, cl::NullRange, range),
-                "running reconstruct_analytic_gradients");
-  detail::check(m.cl->queue.enqueueReadBuffer(result, CL_TRUE, 0, out.size() * sizeof(Point), out.data()),
-                "reading the analytic gradients");
-  return out;
+  return detail::run_over_points<Point>(*m.cl, {kernels::gradient_cl, m.options, "reconstruct_analytic_gradients"},
+                                        points, 1, "the analytic gradients", m.volume.samples, m.volume.dims,
+                                        m.volume.origin_h, m.derivative, m.inv_spacing, m.half_res, m.plane_size);
 }
 
 }  // namespace bccspline

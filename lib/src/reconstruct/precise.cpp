@@ -10,7 +10,6 @@
 
 namespace bccspline {
 
-using Vec3 = std::array<double, 3>;
 
 // The double tables unfolded onto the node cube [−1, R/2 + 3]³, so that the 4-node stencil of
 // any point needs no symmetry logic: by evenness for the value table and for the last two axes

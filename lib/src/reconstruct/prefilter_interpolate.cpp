@@ -19,6 +19,7 @@
 #include "bccspline/context.hpp"
 #include "bccspline/error.hpp"
 #include "device/context_impl.hpp"
+#include "device/launch.hpp"
 #include "reconstruct/prefilter_detail.hpp"
 
 namespace bccspline::detail {
@@ -88,47 +89,32 @@ Volume interpolate(Context& context, const Volume& samples, const Filter& filter
   cl::Buffer weight_buffer = cl.buffer(CL_MEM_READ_ONLY, tap_weight.size() * sizeof(float), "the lattice sample weights",
                                        tap_weight.data());
 
-  pack.setArg(0, in);
-  pack.setArg(1, dims4);
-  pack.setArg(2, period4);
-  pack.setArg(3, cl_int4{{tops[0], tops[1], tops[2], 0}});
-  pack.setArg(4, grid);
-  check(cl.queue.enqueueNDRangeKernel(pack, cl::NullRange, grid_range), "packing the mirror-extended samples");
+  set_args(pack, in, dims4, period4, cl_int4{{tops[0], tops[1], tops[2], 0}}, grid);
+  run(cl, pack, grid_range, "packing the mirror-extended samples");
   plan.forward(cl.queue, grid);
 
   // The raw inverse sum needs 1/(P_x P_y P_z); it is folded into the division.
   const float scale = static_cast<float>(1.0 / static_cast<double>(bins));
   cl::Buffer coefficients = grid;
-  int arg = 0;
+  cl_uint arg = 0;
   if (bcc) {
-    // Bin m reads bins m and −m, so the result goes to a second grid.
+    // Bin m reads bins m and −m, so the result goes to a second grid (divide_bcc's extra argument).
     coefficients = cl.buffer(CL_MEM_READ_WRITE, bins * 2 * sizeof(float), "the " + size_text(period) + " coefficient grid");
-    divide.setArg(arg++, grid);
-    divide.setArg(arg++, coefficients);
+    arg = set_args(divide, grid, coefficients);
   } else {
-    divide.setArg(arg++, grid);
+    arg = set_args(divide, grid);
   }
-  divide.setArg(arg++, period4);
-  divide.setArg(arg++, cos_buffer);
-  divide.setArg(arg++, cos_offset);
-  divide.setArg(arg++, stride);
-  divide.setArg(arg++, index_buffer);
-  divide.setArg(arg++, weight_buffer);
-  divide.setArg(arg++, static_cast<int>(tap_index.size()));
-  divide.setArg(arg++, scale);
-  check(cl.queue.enqueueNDRangeKernel(divide, cl::NullRange, grid_range), "dividing by the lattice DTFT");
+  set_args_from(divide, arg, period4, cos_buffer, cos_offset, stride, index_buffer, weight_buffer,
+                static_cast<int>(tap_index.size()), scale);
+  run(cl, divide, grid_range, "dividing by the lattice DTFT");
   if (bcc) grid = cl::Buffer();  // released once the division is done with it
   plan.backward(cl.queue, coefficients);
 
   Volume out = samples;
   cl::Buffer result = cl.buffer(CL_MEM_WRITE_ONLY, out.samples.size() * sizeof(float), "the interpolation coefficients");
-  unpack.setArg(0, coefficients);
-  unpack.setArg(1, period4);
-  unpack.setArg(2, dims4);
-  unpack.setArg(3, result);
-  check(cl.queue.enqueueNDRangeKernel(unpack, cl::NullRange, cl::NDRange(d[0], d[1], d[2])), "taking the coefficients");
-  check(cl.queue.enqueueReadBuffer(result, CL_TRUE, 0, out.samples.size() * sizeof(float), out.samples.data()),
-        "reading the interpolation coefficients");
+  set_args(unpack, coefficients, period4, dims4, result);
+  run(cl, unpack, cl::NDRange(d[0], d[1], d[2]), "taking the coefficients");
+  read(cl, result, out.samples, "the interpolation coefficients");
   return out;
 }
 

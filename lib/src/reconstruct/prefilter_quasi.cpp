@@ -4,6 +4,7 @@
 #include "bccspline/context.hpp"
 #include "bccspline/error.hpp"
 #include "device/context_impl.hpp"
+#include "device/launch.hpp"
 #include "reconstruct/prefilter_detail.hpp"
 
 namespace bccspline::detail {
@@ -29,17 +30,12 @@ Volume quasi_interpolate(Context& context, const Volume& samples, const Filter& 
   cl::Buffer offset_buffer = cl.buffer(CL_MEM_READ_ONLY, offsets.size() * sizeof(cl_int4), "the prefilter taps", offsets.data());
   cl::Buffer weight_buffer = cl.buffer(CL_MEM_READ_ONLY, weights.size() * sizeof(float), "the prefilter weights", weights.data());
   const auto& d = samples.dims;
-  k.setArg(0, in);
-  k.setArg(1, cl_int4{{d[0], d[1], d[2], samples.sublattices()}});
-  k.setArg(2, cl_int4{{mirror_top(samples.lattice, d[0]), mirror_top(samples.lattice, d[1]),
-                       mirror_top(samples.lattice, d[2]), 0}});
-  k.setArg(3, offset_buffer);
-  k.setArg(4, weight_buffer);
-  k.setArg(5, static_cast<int>(taps.size()));
-  k.setArg(6, result);
-  check(cl.queue.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(d[0], d[1], static_cast<std::size_t>(d[2]) * samples.sublattices())),
-        "running quasi_fir");
-  check(cl.queue.enqueueReadBuffer(result, CL_TRUE, 0, bytes, out.samples.data()), "reading the quasi-interpolation coefficients");
+  set_args(k, in, cl_int4{{d[0], d[1], d[2], samples.sublattices()}},
+           cl_int4{{mirror_top(samples.lattice, d[0]), mirror_top(samples.lattice, d[1]),
+                    mirror_top(samples.lattice, d[2]), 0}},
+           offset_buffer, weight_buffer, static_cast<int>(taps.size()), result);
+  run(cl, k, cl::NDRange(d[0], d[1], static_cast<std::size_t>(d[2]) * samples.sublattices()));
+  read(cl, result, out.samples, "the quasi-interpolation coefficients");
   return out;
 }
 

@@ -4,6 +4,7 @@
 #include "bccspline/error.hpp"
 #include "device/context_impl.hpp"
 #include "device/device_volume.hpp"
+#include "device/launch.hpp"
 #include "filter/filter_program.hpp"
 
 namespace bccspline {
@@ -21,26 +22,9 @@ struct Reconstructor::Impl {
   // Runs `kernel_name` over the points, writing `components` values of type T per point.
   template <class T>
   std::vector<T> run(const char* kernel_name, const std::vector<Point>& points, int components) {
-    const cl::NDRange range = detail::point_range(points.size());
-    std::vector<T> out(points.size() * components);
-    if (points.empty()) return out;
-    cl::Kernel k = cl->kernel(kernels::reconstruct_cl, options, kernel_name);
-    cl::Buffer in = cl->buffer(CL_MEM_READ_ONLY, points.size() * sizeof(Point), "the query points", points.data());
-    cl::Buffer result = cl->buffer(CL_MEM_WRITE_ONLY, out.size() * sizeof(T), "the reconstruction results");
-    k.setArg(0, volume.samples);
-    k.setArg(1, volume.dims);
-    k.setArg(2, volume.origin_h);
-    k.setArg(3, table);
-    k.setArg(4, inv_spacing);
-    k.setArg(5, half_res);
-    k.setArg(6, in);
-    k.setArg(7, result);
-    k.setArg(8, static_cast<cl_uint>(points.size()));
-    detail::check(cl->queue.enqueueNDRangeKernel(k, cl::NullRange, range),
-                  std::string("running ") + kernel_name);
-    detail::check(cl->queue.enqueueReadBuffer(result, CL_TRUE, 0, out.size() * sizeof(T), out.data()),
-                  "reading the reconstruction results");
-    return out;
+    return detail::run_over_points<T>(*cl, {kernels::reconstruct_cl, options, kernel_name}, points,
+                                      static_cast<std::size_t>(components), "the reconstruction results",
+                                      volume.samples, volume.dims, volume.origin_h, table, inv_spacing, half_res);
   }
 };
 
@@ -85,26 +69,15 @@ std::vector<int> Reconstructor::neighbour_counts(const std::vector<Point>& point
 }
 
 std::vector<float> lookup_table(Context& context, const KernelTable& table, const std::vector<Point>& points) {
-  const cl::NDRange range = detail::point_range(points.size());
-  std::vector<float> out(points.size());
-  if (points.empty()) return out;
+  if (points.empty()) return {};  // no table upload for no points
   Context::Impl& cl = detail::impl_of(context);
-  cl::Kernel k = cl.kernel(kernels::table_lookup_cl,
-                           detail::filter_build_options(table.filter), "lookup_table");
   cl::Buffer t = cl.buffer(CL_MEM_READ_ONLY, table.values.size() * sizeof(float),
                            "the kernel table of " + table.filter.name(), table.values.data());
-  cl::Buffer in = cl.buffer(CL_MEM_READ_ONLY, points.size() * sizeof(Point), "the query points", points.data());
-  cl::Buffer result = cl.buffer(CL_MEM_WRITE_ONLY, out.size() * sizeof(float), "the lookup results");
-  k.setArg(0, t);
-  k.setArg(1, static_cast<float>(1.0 / table.layout.spacing()));
-  k.setArg(2, table.layout.resolution() / 2);
-  k.setArg(3, in);
-  k.setArg(4, result);
-  k.setArg(5, static_cast<cl_uint>(points.size()));
-  detail::check(cl.queue.enqueueNDRangeKernel(k, cl::NullRange, range), "running lookup_table");
-  detail::check(cl.queue.enqueueReadBuffer(result, CL_TRUE, 0, out.size() * sizeof(float), out.data()),
-                "reading the lookup results");
-  return out;
+  return detail::run_over_points<float>(cl, {kernels::table_lookup_cl, detail::filter_build_options(table.filter),
+                                             "lookup_table"},
+                                        points, 1, "the lookup results", t,
+                                        static_cast<float>(1.0 / table.layout.spacing()),
+                                        table.layout.resolution() / 2);
 }
 
 }  // namespace bccspline

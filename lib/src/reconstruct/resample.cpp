@@ -9,6 +9,7 @@
 
 #include "bccspline/error.hpp"
 #include "device/context_impl.hpp"
+#include "device/launch.hpp"
 #include "reconstruct/resample_detail.hpp"
 
 namespace bccspline {
@@ -47,11 +48,8 @@ cl::Buffer spectrum_of(Context::Impl& cl, const Volume& cc, const std::array<int
                                  "the " + size_text(cc.dims) + " input samples", cc.samples.data());
   cl::Buffer grid = cl.buffer(CL_MEM_READ_WRITE, count(padded) * 2 * sizeof(float),
                               "the " + size_text(padded) + " complex spectrum grid");
-  pack.setArg(0, samples);
-  pack.setArg(1, int4_of(cc.dims));
-  pack.setArg(2, grid);
-  pack.setArg(3, int4_of(padded));
-  detail::check(cl.queue.enqueueNDRangeKernel(pack, cl::NullRange, range_of(padded)), "packing the samples");
+  detail::set_args(pack, samples, int4_of(cc.dims), grid, int4_of(padded));
+  detail::run(cl, pack, range_of(padded), "packing the samples");
   plan.forward(cl.queue, grid);
   return grid;
 }
@@ -76,9 +74,7 @@ DeviceVolume output_volume(Context::Impl& cl, Lattice lattice, const std::array<
 }
 
 Volume read_back(Context::Impl& cl, DeviceVolume& out, const std::string& what) {
-  detail::check(cl.queue.enqueueReadBuffer(out.samples, CL_TRUE, 0, out.volume.samples.size() * sizeof(float),
-                                           out.volume.samples.data()),
-                "reading " + what);
+  detail::read(cl, out.samples, out.volume.samples, what);
   return std::move(out.volume);
 }
 
@@ -96,11 +92,9 @@ std::vector<float> fcc_passband(Context& context, std::array<int, 3> padded, int
   std::vector<float> ones(count(padded) * 2);
   for (std::size_t n = 0; n < ones.size(); n += 2) ones[n] = 1.0f;
   cl::Buffer grid = cl.buffer(CL_MEM_READ_WRITE, ones.size() * sizeof(float), "the pass-band grid", ones.data());
-  mask.setArg(0, grid);
-  mask.setArg(1, int4_of(padded));
-  mask.setArg(2, factor);
-  check(cl.queue.enqueueNDRangeKernel(mask, cl::NullRange, range_of(padded)), "masking the pass band");
-  check(cl.queue.enqueueReadBuffer(grid, CL_TRUE, 0, ones.size() * sizeof(float), ones.data()), "reading the pass band");
+  set_args(mask, grid, int4_of(padded), factor);
+  run(cl, mask, range_of(padded), "masking the pass band");
+  read(cl, grid, ones, "the pass band");
   std::vector<float> weights(count(padded));
   for (std::size_t n = 0; n < weights.size(); ++n) weights[n] = ones[2 * n];
   return weights;
@@ -130,22 +124,15 @@ Volume downsample_to_bcc(Context& context, const Volume& cc, int factor) {
   detail::FftPlan& plan = cl.fft_plan(padded);
 
   cl::Buffer grid = spectrum_of(cl, cc, padded, plan, pack);
-  mask.setArg(0, grid);
-  mask.setArg(1, int4_of(padded));
-  mask.setArg(2, factor);
-  detail::check(cl.queue.enqueueNDRangeKernel(mask, cl::NullRange, range_of(padded)), "applying the FCC pass band");
+  detail::set_args(mask, grid, int4_of(padded), factor);
+  detail::run(cl, mask, range_of(padded), "applying the FCC pass band");
   plan.backward(cl.queue, grid);
 
   const std::string what = "the " + size_text(out_dims) + "×2 BCC samples";
   DeviceVolume out = output_volume(cl, Lattice::bcc, out_dims, cc.spacing * factor, cc.origin, what);
   const float scale = static_cast<float>(1.0 / static_cast<double>(count(padded)));
-  gather.setArg(0, grid);
-  gather.setArg(1, int4_of(padded));
-  gather.setArg(2, factor);
-  gather.setArg(3, scale);
-  gather.setArg(4, out.samples);
-  gather.setArg(5, int4_of(out_dims));
-  detail::check(cl.queue.enqueueNDRangeKernel(gather, cl::NullRange, range_of(out_dims)), "taking the BCC samples");
+  detail::set_args(gather, grid, int4_of(padded), factor, scale, out.samples, int4_of(out_dims));
+  detail::run(cl, gather, range_of(out_dims), "taking the BCC samples");
   return read_back(cl, out, what);
 }
 
@@ -185,11 +172,8 @@ Volume resample_cc(Context& context, const Volume& cc, std::array<int, 3> size) 
   cl::Buffer grid = spectrum_of(cl, cc, padded, plan, pack);
   cl::Buffer current = cl.buffer(CL_MEM_READ_WRITE, count(compact) * 2 * sizeof(float),
                                  "the " + size_text(compact) + " cropped spectrum");
-  crop.setArg(0, grid);
-  crop.setArg(1, int4_of(padded));
-  crop.setArg(2, int4_of(half_band));
-  crop.setArg(3, current);
-  detail::check(cl.queue.enqueueNDRangeKernel(crop, cl::NullRange, range_of(compact)), "cropping the spectrum");
+  detail::set_args(crop, grid, int4_of(padded), int4_of(half_band), current);
+  detail::run(cl, crop, range_of(compact), "cropping the spectrum");
   // The full grid and each pass's inputs are released as soon as the queue is done with them
   // (OpenCL keeps a released buffer alive until the commands using it have finished).
   grid = cl::Buffer();
@@ -212,24 +196,16 @@ Volume resample_cc(Context& context, const Volume& cc, std::array<int, 3> size) 
     next[a] = size[a];
     cl::Buffer out = cl.buffer(CL_MEM_READ_WRITE, count(next) * 2 * sizeof(float),
                                "a " + size_text(next) + " partial evaluation");
-    evaluate.setArg(0, current);
-    evaluate.setArg(1, int4_of(dims));
-    evaluate.setArg(2, out);
-    evaluate.setArg(3, int4_of(next));
-    evaluate.setArg(4, twiddle_buffer);
-    evaluate.setArg(5, a);
-    detail::check(cl.queue.enqueueNDRangeKernel(evaluate, cl::NullRange, range_of(next)),
-                  "evaluating the cropped spectrum along one axis");
+    detail::set_args(evaluate, current, int4_of(dims), out, int4_of(next), twiddle_buffer, a);
+    detail::run(cl, evaluate, range_of(next), "evaluating the cropped spectrum along one axis");
     current = out;
     dims = next;
   }
 
   const std::string what = "the " + size_text(size) + " resampled volume";
   DeviceVolume result = output_volume(cl, Lattice::cc, size, cc.spacing * ratio, cc.origin, what);
-  real.setArg(0, current);
-  real.setArg(1, result.samples);
-  detail::check(cl.queue.enqueueNDRangeKernel(real, cl::NullRange, cl::NDRange(result.volume.samples.size())),
-                "taking the real part");
+  detail::set_args(real, current, result.samples);
+  detail::run(cl, real, cl::NDRange(result.volume.samples.size()), "taking the real part");
   return read_back(cl, result, what);
 }
 

@@ -4,11 +4,12 @@
 #include <string>
 
 #include "bccspline/error.hpp"
+#include "core/constants.hpp"
 
 namespace bccspline {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using detail::kPi;
 
 Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
 Vec3 cross(const Vec3& a, const Vec3& b) {

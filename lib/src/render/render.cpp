@@ -15,12 +15,14 @@
 #include "render/block_range.hpp"
 #include "device/context_impl.hpp"
 #include "device/device_volume.hpp"
+#include "device/launch.hpp"
 #include "filter/filter_program.hpp"
+#include "core/constants.hpp"
 
 namespace bccspline {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using detail::kPi;
 constexpr int kMaxImageSide = 16384;
 constexpr int kTransferEntries = 1024;  // the transfer function's resolution on the device
 
@@ -217,38 +219,22 @@ RenderResult Renderer::render_rows(const Camera& camera, const RenderOptions& o,
                                   ? detail::gradient_build_options(m.filter) + " -DANALYTIC_GRADIENT=1"
                                   : m.options + " -DANALYTIC_GRADIENT=0";
   cl::Kernel k = m.cl->kernel(kernels::raycast_cl, options, iso ? "raycast_iso" : "raycast_dvr");
-  int a = 0;
-  k.setArg(a++, m.samples.samples);
-  k.setArg(a++, m.samples.dims);
-  k.setArg(a++, m.table);
-  k.setArg(a++, m.inv_spacing);
-  k.setArg(a++, m.half_res);
-  k.setArg(a++, o.analytic_gradient ? *m.derivative : m.table);
-  k.setArg(a++, m.d_inv_spacing);
-  k.setArg(a++, m.d_half_res);
-  k.setArg(a++, m.d_plane_size);
-  k.setArg(a++, m.samples.origin_h);
-  k.setArg(a++, blocks);
-  k.setArg(a++, cl_int4{{m.ranges.blocks[0], m.ranges.blocks[1], m.ranges.blocks[2], m.ranges.size}});
-  k.setArg(a++, static_cast<cl_int>(o.empty_space_skipping ? 1 : 0));
-  k.setArg(a++, f4(box.lo));
-  k.setArg(a++, f4(box.hi));
-  k.setArg(a++, f4(camera.position));
-  k.setArg(a++, f4(frame.forward));
-  k.setArg(a++, f4(right));
-  k.setArg(a++, f4(up));
-  k.setArg(a++, static_cast<cl_int>(camera.projection == Projection::perspective ? 1 : 0));
-  k.setArg(a++, static_cast<cl_int>(o.width));
-  k.setArg(a++, static_cast<cl_int>(o.height));
-  k.setArg(a++, static_cast<cl_int>(row_begin));
-  k.setArg(a++, static_cast<cl_int>(rows));
+  // The arguments of raycast_iso and raycast_dvr (cl/raycast.cl): a shared head, the mode's own
+  // block, a shared tail.
+  cl_uint a = detail::set_args(
+      k, m.samples.samples, m.samples.dims, m.table, m.inv_spacing, m.half_res,
+      o.analytic_gradient ? *m.derivative : m.table, m.d_inv_spacing, m.d_half_res, m.d_plane_size,
+      m.samples.origin_h, blocks, cl_int4{{m.ranges.blocks[0], m.ranges.blocks[1], m.ranges.blocks[2], m.ranges.size}},
+      static_cast<cl_int>(o.empty_space_skipping ? 1 : 0), f4(box.lo), f4(box.hi), f4(camera.position),
+      f4(frame.forward), f4(right), f4(up), static_cast<cl_int>(camera.projection == Projection::perspective ? 1 : 0),
+      static_cast<cl_int>(o.width), static_cast<cl_int>(o.height), static_cast<cl_int>(row_begin),
+      static_cast<cl_int>(rows));
   cl_float4 shading{{o.shading.ambient, o.shading.diffuse, o.shading.specular, o.shading.shininess}};
   if (iso) {
-    k.setArg(a++, static_cast<float>(o.iso_value));
-    k.setArg(a++, static_cast<float>(o.step));
-    k.setArg(a++, static_cast<float>(o.refine_tolerance));
-    k.setArg(a++, static_cast<cl_int>(o.reference ? static_cast<int>(o.reference->kind()) : -1));
-    k.setArg(a++, f4(o.shading.color));
+    a = detail::set_args_from(k, a, static_cast<float>(o.iso_value), static_cast<float>(o.step),
+                              static_cast<float>(o.refine_tolerance),
+                              static_cast<cl_int>(o.reference ? static_cast<int>(o.reference->kind()) : -1),
+                              f4(o.shading.color));
   } else {
     // The transfer function sampled over its control points' range (constant beyond it).
     double lo = o.transfer.points.front().value, hi = o.transfer.points.back().value;
@@ -264,34 +250,24 @@ RenderResult Renderer::render_rows(const Camera& camera, const RenderOptions& o,
     }
     transfer = m.cl->buffer(CL_MEM_READ_ONLY, entries.size() * sizeof(cl_float4), "the transfer function",
                             entries.data());
-    k.setArg(a++, static_cast<float>(o.step));
-    k.setArg(a++, transfer);
-    k.setArg(a++, static_cast<cl_int>(kTransferEntries));
-    k.setArg(a++, cl_float2{{static_cast<float>(lo), static_cast<float>(hi)}});
-    k.setArg(a++, static_cast<float>(o.termination_opacity));
+    a = detail::set_args_from(k, a, static_cast<float>(o.step), transfer, static_cast<cl_int>(kTransferEntries),
+                              cl_float2{{static_cast<float>(lo), static_cast<float>(hi)}},
+                              static_cast<float>(o.termination_opacity));
   }
-  k.setArg(a++, shading);
-  k.setArg(a++, f4(o.background));
-  k.setArg(a++, color);
-  k.setArg(a++, depth);
-  k.setArg(a++, angle);
+  detail::set_args_from(k, a, shading, f4(o.background), color, depth, angle);
 
   auto start = std::chrono::steady_clock::now();
   // One work-item per pixel of whole 8×8 tiles (raycast.cl's tile_pixel), in groups of one tile.
   std::size_t tiles = static_cast<std::size_t>((o.width + 7) / 8) * ((rows + 7) / 8);
-  detail::check(m.cl->queue.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(tiles * 64), cl::NDRange(64)),
-                iso ? "running raycast_iso" : "running raycast_dvr");
+  detail::run(*m.cl, k, cl::NDRange(tiles * 64), cl::NDRange(64));
   RenderResult r;
   std::vector<cl_float4> rgba(pixels);
   r.depth = Image(o.width, rows, 1);
   r.error = Image(o.width, rows, 1);
-  detail::check(m.cl->queue.enqueueReadBuffer(color, CL_TRUE, 0, pixels * sizeof(cl_float4), rgba.data()),
-                "reading the rendered colours");
+  detail::read(*m.cl, color, rgba, "the rendered colours");
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  detail::check(m.cl->queue.enqueueReadBuffer(depth, CL_TRUE, 0, pixels * sizeof(float), r.depth.pixels.data()),
-                "reading the rendered depths");
-  detail::check(m.cl->queue.enqueueReadBuffer(angle, CL_TRUE, 0, pixels * sizeof(float), r.error.pixels.data()),
-                "reading the angular errors");
+  detail::read(*m.cl, depth, r.depth.pixels, "the rendered depths");
+  detail::read(*m.cl, angle, r.error.pixels, "the angular errors");
   r.color = Image(o.width, rows, 4);
   for (std::size_t i = 0; i < pixels; ++i)
     for (int c = 0; c < 4; ++c) r.color.pixels[4 * i + c] = rgba[i].s[c];

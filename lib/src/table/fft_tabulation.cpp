@@ -7,6 +7,7 @@
 
 #include "bccspline/error.hpp"
 #include "bccspline/truncated_octahedron.hpp"
+#include "device/launch.hpp"
 #include "filter/filter_program.hpp"
 
 namespace bccspline::detail {
@@ -22,7 +23,7 @@ std::vector<float> packed_tiles() {
       if (c != 0.0 && std::abs(c) != 0.25) throw InvalidArgument("internal: a generator component is not 0 or ±¼");
       packed.push_back(static_cast<float>(c));
     }
-  auto same = [](const truncated_octahedron::Vec3& a, const truncated_octahedron::Vec3& b) {
+  auto same = [](const Vec3& a, const Vec3& b) {
     return std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]) < 1e-12;
   };
   for (const auto& tile : truncated_octahedron::tiling()) {
@@ -37,7 +38,7 @@ std::vector<float> packed_tiles() {
     std::array<float, 6> sigma{};
     bool found = false;
     for (int signs = 0; signs < 8 && !found; ++signs) {
-      truncated_octahedron::Vec3 c{0, 0, 0};
+      Vec3 c{0, 0, 0};
       for (int o = 0; o < 3; ++o)
         for (int d = 0; d < 3; ++d) c[d] += ((signs >> o) & 1 ? 0.5 : -0.5) * g[others[o]][d];
       if (same(c, tile.centre)) {
@@ -99,43 +100,29 @@ std::vector<float> run_fft_tabulation(Context::Impl& cl, const Filter& filter, c
   cl::Buffer table = cl.buffer(CL_MEM_WRITE_ONLY, job.table_size * sizeof(float), "the " + what);
 
   // Frequency spacing: the grid's spatial period is the bounding box width 2B′.
-  spectrum.setArg(0, spectra);
-  spectrum.setArg(1, R);
-  spectrum.setArg(2, static_cast<float>(step));
-  spectrum.setArg(3, trig_buffer);
+  set_args(spectrum, spectra, R, static_cast<float>(step), trig_buffer);
   // R/2 + 1 is odd: round the ranges up (PoCL would otherwise pick tiny work-groups).
   const int octant_x = (H + 1 + 15) / 16 * 16;
-  check(cl.queue.enqueueNDRangeKernel(spectrum, cl::NullRange, cl::NDRange(octant_x, H + 1, H + 1)),
-        "evaluating the spectrum for the " + what);
+  run(cl, spectrum, cl::NDRange(octant_x, H + 1, H + 1), "evaluating the spectrum for the " + what);
   plan.backward(cl.queue, spectra, real);  // along x: line (ky, kz), output m_x
 
   // Along y: line (m_x, kz) from (kz, ky, m_x); then along z: line (m_x, m_y) from (kz, m_x, m_y).
   const int line_stride = R, plane_stride = (H + 1) * R;
   auto next_axis = [&](int stride_a, int stride_b, int stride_k, const char* axis) {
-    gather.setArg(0, real);
-    gather.setArg(1, spectra);
-    gather.setArg(2, R);
-    gather.setArg(3, stride_a);
-    gather.setArg(4, stride_b);
-    gather.setArg(5, stride_k);
-    check(cl.queue.enqueueNDRangeKernel(gather, cl::NullRange, cl::NDRange(octant_x, H + 1, H + 1)),
-          std::string("gathering the ") + axis + " lines of the " + what);
+    set_args(gather, real, spectra, R, stride_a, stride_b, stride_k);  // all of them: a pass is cheap
+    run(cl, gather, cl::NDRange(octant_x, H + 1, H + 1), std::string("gathering the ") + axis + " lines of the " + what);
     plan.backward(cl.queue, spectra, real);
   };
   next_axis(1, plane_stride, line_stride, "y");
   next_axis(line_stride, 1, plane_stride, "z");
 
-  cl_uint a = 0;
-  tabulate.setArg(a++, real);
-  tabulate.setArg(a++, R);
-  tabulate.setArg(a++, static_cast<float>(1.0 / std::pow(2.0 * B, 3)));
-  for (int v : job.layout_arguments) tabulate.setArg(a++, v);
-  tabulate.setArg(a++, table);
-  check(cl.queue.enqueueNDRangeKernel(tabulate, cl::NullRange, job.tabulate_range), "tabulating the " + what);
+  cl_uint a = set_args(tabulate, real, R, static_cast<float>(1.0 / std::pow(2.0 * B, 3)));
+  for (int v : job.layout_arguments) set_arg(tabulate, a++, v);
+  set_arg(tabulate, a, table);
+  run(cl, tabulate, job.tabulate_range, "tabulating the " + what);
 
   std::vector<float> values(job.table_size);
-  check(cl.queue.enqueueReadBuffer(table, CL_TRUE, 0, values.size() * sizeof(float), values.data()),
-        "reading the " + what);
+  read(cl, table, values, "the " + what);
   seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return values;
 }

@@ -15,7 +15,6 @@
 namespace bccspline BCCSPLINE_STUDY_EXPORT {
 namespace reference {
 
-using Vec3 = std::array<double, 3>;
 
 // A table in double precision with the same layout as KernelTable.
 struct Table {
