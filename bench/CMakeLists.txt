@@ -14,7 +14,7 @@ bccspline_kernel_sources(bccspline_bench_kernels
 
 # The baselines are built for this machine (-O3 -march=native, OpenMP), so that the comparison
 # is with the best plain C++ the compiler makes of the same loop; the library stays portable.
-add_library(bccspline_bench_baselines STATIC cpu_reconstruct.cpp fftw_baseline.cpp)
+add_library(bccspline_bench_baselines STATIC cpu_reconstruct.cpp closed_form.cpp fftw_baseline.cpp)
 target_compile_options(bccspline_bench_baselines PRIVATE -O3 -march=native -Wall -Wextra)
 # The bench reaches internals (filter_program.hpp, the OpenCL layer) through bccspline_internal.
 target_link_libraries(bccspline_bench_baselines PUBLIC bccspline_internal OpenMP::OpenMP_CXX

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "bccspline/table.hpp"
+#include "closed_form.hpp"
 #include "cpu_reconstruct.hpp"
 #include "device_runs.hpp"
 #include "fftw_baseline.hpp"
@@ -114,8 +115,58 @@ void lookup_rows(Run& run) {
     }
 }
 
+namespace {
+
+// The closed-form CC loop of the same order as `filter`: trilinear for the order-1 filters
+// (cc1, bcc1, box-linear), tricubic for the others.
+const char* closed_form_order(const std::string& filter) {
+  return filter == "cc1" || filter == "bcc1" || filter == "box-linear" ? "trilinear" : "tricubic";
+}
+
+}  // namespace
+
+std::map<std::string, double> closed_form_rows(Run& run) {
+  const Options& o = run.options;
+  std::map<std::string, double> rate;  // "<trilinear|tricubic>/<pattern>" → samples/s
+  if (!run.wants("closed-cpp/") && !run.wants("vs-closed-cpp/")) return rate;
+  const Volume volume = marschner_lobb_volume(Lattice::cc, o.volume_size);
+  const std::string lattice_text = std::to_string(volume.dims[0]) + "^3";
+  for (const char* pattern : {"random", "ray"}) {
+    const std::vector<Point> points = reconstruction_points(pattern, o.points, o.volume_size);
+    for (const char* order : {"trilinear", "tricubic"}) {
+      const std::string row = std::string("closed-cpp/") + order + "/" + pattern;
+      progress(row);
+      // The same f̃ as the library's cc1 / cc3: the largest difference says the loop is right.
+      const Filter filter = Filter::parse(std::string(order) == "trilinear" ? "cc1" : "cc3");
+      KernelTable table = tabulate(run.context, filter, {o.table_size, TableMethod::automatic});
+      const std::vector<float> library = Reconstructor(run.context, table, volume).values(points);
+      std::vector<float> values;
+      auto loop = [&] {
+        if (std::string(order) == "trilinear") closed_trilinear(volume, points, values);
+        else closed_tricubic(volume, points, values);
+      };
+      loop();
+      const double s = median_seconds(o.repeats, loop);
+      double worst = 0.0;
+      for (std::size_t i = 0; i < values.size(); ++i)
+        worst = std::max(worst, static_cast<double>(std::abs(values[i] - library[i])));
+      const double r = static_cast<double>(points.size()) / s;
+      rate[std::string(order) + "/" + pattern] = r;
+      char note[200];
+      std::snprintf(note, sizeof note,
+                    "plain C++ closed-form %s B-spline over CC ML %s, OpenMP %d threads, -O3 -march=native, %s; "
+                    "|loop - library %s| <= %.1e",
+                    order, lattice_text.c_str(), cpu_threads(), pattern, filter.name().c_str(), worst);
+      run.report.add({row, run.device, r, "samples/s", std::nullopt, std::nullopt,
+                      {{"max_abs_difference", worst}, {"points", static_cast<double>(points.size())}}, note});
+    }
+  }
+  return rate;
+}
+
 void reconstruct_rows(Run& run) {
   const Options& o = run.options;
+  const std::map<std::string, double> closed = closed_form_rows(run);
   const char* filters[] = {"bcc1", "bcc3", "box-linear", "box-cubic", "cc1", "cc3"};
   const char* patterns[] = {"random", "ray"};
   std::map<std::string, double> rate;  // "<filter>/<pattern>" → samples/s
@@ -221,6 +272,15 @@ void reconstruct_rows(Run& run) {
   const double cores = std::max(1u, run.context.device().compute_units);
   for (const char* pattern : patterns) {
     auto has = [&](const std::string& k) { return rate.count(k + "/" + pattern) > 0; };
+    // Every filter's table path against the closed-form CC loop of its order, what a CC user pays.
+    for (const char* name : filters) {
+      const std::string order = closed_form_order(name);
+      if (has(name) && closed.count(order + "/" + pattern))
+        run.report.add({std::string("vs-closed-cpp/") + name + "/" + pattern, run.device, rate.at(std::string(name) + "/" + pattern),
+                        "samples/s", "closed-cpp/" + order + "/" + pattern,
+                        rate.at(std::string(name) + "/" + pattern) / closed.at(order + "/" + pattern), {},
+                        "the table path against the closed-form CC loop of the same order"});
+    }
     auto get = [&](const std::string& k) { return rate.at(k + "/" + pattern); };
     if (has("cc1"))
       for (const char* name : filters)

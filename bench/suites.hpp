@@ -1,4 +1,5 @@
 #pragma once
+#include <map>
 #include <string>
 
 #include "bccspline/context.hpp"
@@ -23,8 +24,11 @@ struct Run {
 void tabulate_rows(Run& run);
 // lookup/raw/<N>/<coherent|random>, lookup/raw-scalar/<N>/<coherent|random>
 void lookup_rows(Run& run);
+// closed-cpp/<trilinear|tricubic>/<random|ray>: the closed-form CC loops a cubic-grid user runs
+// (bench/closed_form.hpp); returns their rates ("<order>/<pattern>"). Called by reconstruct_rows.
+std::map<std::string, double> closed_form_rows(Run& run);
 // reconstruct/…, reconstruct-ref/…, reconstruct-cpp/…, vs-tuned-cpp/…, reconstruct-boxloop/…,
-// vs-boxloop/…, ceiling/…, vs-cc1/…, sisl/…, cost-ratio/…, memory/…
+// vs-boxloop/…, ceiling/…, vs-cc1/…, vs-closed-cpp/…, sisl/…, cost-ratio/…, memory/…
 void reconstruct_rows(Run& run);
 // render/<filter>/iso (ML 64³×2) and render/<filter>/dvr (the brain): seconds per frame
 void render_rows(Run& run);
