@@ -1,0 +1,524 @@
+#!/usr/bin/env python3
+"""Checks the exact piecewise forms and the generated code.
+
+usage: python3 scripts/exact/check.py [--quick] [--no-c] [--opencl] [--fft BCCSPLINE] [--full] [filter ...]
+
+(default filters: box-linear bcc1 box-cubic, and bcc2 when pieces_bcc2.json is there)
+
+ 1. regenerates everything into a temporary folder and compares it byte for byte with the
+    committed pieces_<filter>.json and generated/exact_<ident>.clh (bcc2, whose derivation takes
+    ~40 min, is loaded from its committed JSON and only written out again, unless --full);
+ 2. the known exact values (and bcc3's two, as 2·(bcc1 * bcc1) from bcc1's pieces); the pieces against the independent exact evaluators (the overlap
+    volume for bcc1, also the zonotope-tile sum of box splines; the box-spline recurrence, and
+    the library's closed form for box-linear) at random rational points of all of space;
+ 3. the 48 symmetries of the independent evaluators;
+ 4. the partition of unity Σ_p φ(x − p) = 1 and Σ_p ∇φ(x − p) = 0 over the BCC lattice, exactly;
+ 5. ∫ φ = ½ exactly (cell by cell);
+ 6. smoothness across every face of every cell (interior faces, the wedge's mirror planes and the
+    support's boundary): the largest k with the two sides' difference divisible by ℓ^(k+1);
+ 7. the gradient's unfolding against exact central differences of the values;
+ 8. the generated header compiled as C (gcc) and run at a few thousand random points, float and
+    double, against the exact pieces and the independent evaluators; the header also compiled
+    as OpenCL C by clang (syntax) when clang is there;
+ 9. optional (--opencl): the headers built and run by the OpenCL implementation (PoCL), float;
+10. optional (--fft): the library's FFT table lookups (bccspline kernel --method fft).
+Exits non-zero on any failure.
+"""
+import sys
+
+sys.dont_write_bytecode = True
+import argparse
+import filecmp
+import os
+import random
+import shutil
+import subprocess
+import tempfile
+import time
+from fractions import Fraction as F
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+
+import emit  # noqa: E402
+import generate  # noqa: E402
+import kernels as K  # noqa: E402
+import pieces as Q  # noqa: E402
+import poly as P  # noqa: E402
+from polytope import dot  # noqa: E402
+
+FAILURES = []
+
+
+def check(cond, what):
+    if not cond:
+        FAILURES.append(what)
+        print("  FAIL: " + what)
+    return cond
+
+
+KNOWN = {
+    "bcc1": [((F(3, 10), F(2, 10), F(1, 10)), F(23, 50)), ((F(1, 4),) * 3, F(49, 128)), ((0, 0, 0), F(1))],
+    "box-cubic": [((0, 0, 0), F(2, 5)), ((F(3, 10), F(2, 10), F(1, 10)), F(415951, 1500000))],
+    "box-linear": [((0, 0, 0), F(1)), ((F(3, 10), F(2, 10), F(1, 10)), F(1, 2))],
+}
+
+# bcc3 = χ^{*4}/Ω³ = (bcc1 * bcc1)/Ω, so bcc1's pieces give bcc3's known values exactly.
+KNOWN_BCC3 = [((F(0), F(0), F(0)), F(34949, 110592)), ((F(1, 2), F(0), F(0)), F(815287, 4423680))]
+
+BOUND = {"bcc1": F(1), "box-linear": F(1), "box-cubic": F(2), "bcc2": F(3, 2)}  # max |x_i| on the support
+
+# Random points per check; bcc2's independent evaluator (610 box splines of 9 directions) takes
+# about 5 s a point, so it gets few, and its 48 symmetries only as the group's 3 generators.
+BUDGET = {
+    None: dict(indep=60, sym_points=3, pou=6, diff=150, c_points=3000, c_indep=None),
+    "box-cubic": dict(indep=60, sym_points=1, pou=6, diff=150, c_points=3000, c_indep=150),
+    "bcc2": dict(indep=2, sym_points=1, pou=4, diff=60, c_points=1500, c_indep=2, generators_only=True),
+}
+SLOW = {"bcc2"}  # checked from the committed pieces unless --full (its derivation takes ~40 min)
+
+
+def indep(spec, x):
+    """The independent evaluator, or None on a knot of a box spline it sums (see box_value)."""
+    try:
+        return spec.value(x)
+    except K.NonGeneric:
+        return None
+
+
+def rand_point(rng, r, den=997):
+    m = int(r * den)
+    return tuple(F(rng.randint(-m, m), den) for _ in range(3))
+
+
+def poly_at(pc, y):
+    """The polynomial (in the original coordinates) of the piece at a generic point y."""
+    a = [abs(v) for v in y]
+    order = sorted(range(3), key=lambda i: (-a[i], i))
+    i = pc.locate(tuple(a[j] for j in order))
+    if i is None:
+        return {}
+    s = [1 if v > 0 else -1 for v in y]
+    return P.signed_permute(pc.polys[pc.labels[i]], order, [s[order[r]] for r in range(3)])
+
+
+def quarter_cube_tetrahedra(n):
+    """The alternating 5-tetrahedra mesh of the ¼-cubes of [−n/4, n/4]³ (bcc1's cells)."""
+    q = F(1, 4)
+    for i in range(-n, n):
+        for j in range(-n, n):
+            for k in range(-n, n):
+                corners = [(i + a, j + b, k + c) for a in (0, 1) for b in (0, 1) for c in (0, 1)]
+                even = [v for v in corners if sum(v) % 2 == 0]
+                tets = [even]
+                for o in (v for v in corners if sum(v) % 2):
+                    tets.append([o] + [v for v in even if sum(abs(v[t] - o[t]) for t in range(3)) == 1])
+                for t in tets:
+                    yield [tuple(q * c for c in v) for v in t]
+
+
+def bcc3_from_bcc1(pc, x):
+    """bcc3(x) = 2 ∫ bcc1(y) bcc1(x − y) dy, exactly, for x = (a, 0, 0) a translation of the
+    5-tetrahedra mesh onto itself (4a an even integer): then y ↦ x − y maps tetrahedra onto
+    tetrahedra and the integral is one product of two cubics per tetrahedron. The mesh and the
+    integrand are symmetric under y ↔ z and the signs of y and z, so one eighth is enough."""
+    assert x[1] == x[2] == 0 and (4 * x[0]).denominator == 1 and int(4 * x[0]) % 2 == 0
+    total = F(0)
+    for tet in quarter_cube_tetrahedra(4):
+        c = tuple(sum(v[i] for v in tet) / 4 for i in range(3))
+        if c[1] < 0 or c[2] < 0 or c[1] < c[2]:
+            continue
+        pa = poly_at(pc, c)
+        pb = poly_at(pc, tuple(x[i] - c[i] for i in range(3))) if pa else {}
+        if pb:
+            pbx = P.compose(pb, [P.linear([-1 if j == i else 0 for j in range(3)], x[i]) for i in range(3)])
+            total += (4 if c[1] == c[2] else 8) * P.integrate_simplex(P.mul(pa, pbx), tet)
+    return 2 * total
+
+
+def lattice_points_near(x, r):
+    lo = [int((x[i] - r).__floor__()) - 1 for i in range(3)]
+    hi = [int((x[i] + r).__ceil__()) + 1 for i in range(3)]
+    for off in (F(0), F(1, 2)):
+        for i in range(lo[0], hi[0] + 1):
+            for j in range(lo[1], hi[1] + 1):
+                for k in range(lo[2], hi[2] + 1):
+                    p = (i + off, j + off, k + off)
+                    if all(abs(x[t] - p[t]) < r for t in range(3)):
+                        yield p
+
+
+def exact_gradient_by_differences(pc, p, h):
+    """Central differences of the exact values, exact for the cubic term of a cubic piece up to
+    h²; valid when p ± h e_i all fold into the same cell with the same sort and signs."""
+    def fold_id(y):
+        a = [abs(v) for v in y]
+        order = tuple(sorted(range(3), key=lambda i: (-a[i], i)))
+        x = tuple(a[i] for i in order)
+        return pc.locate(x), order, tuple((v > 0) - (v < 0) for v in y)
+    base = fold_id(p)
+    g = []
+    for i in range(3):
+        e = [F(0)] * 3
+        e[i] = h
+        pp = tuple(p[t] + e[t] for t in range(3))
+        pm = tuple(p[t] - e[t] for t in range(3))
+        if fold_id(pp) != base or fold_id(pm) != base:
+            return None
+        g.append((pc.value(pp) - pc.value(pm)) / (2 * h))
+    return g
+
+
+# --------------------------------------------------------------------------------------------
+# The generated header as C.
+
+SHIM = r"""
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+typedef struct { float x, y, z; } float3;
+typedef struct { double x, y, z; } double3;
+#define EXACT_MAKE_FLOAT3(a, b, c) ((float3){(a), (b), (c)})
+#define EXACT_MAKE_DOUBLE3(a, b, c) ((double3){(a), (b), (c)})
+#define EXACT_WITH_DOUBLE 1
+#define inline static inline
+#define sign(v) ((v) > 0 ? 1 : ((v) < 0 ? -1 : 0))
+#include "HEADER"
+int main(void) {
+  double a, b, c;
+  while (scanf("%lf %lf %lf", &a, &b, &c) == 3) {
+    float3 pf = {(float)a, (float)b, (float)c};
+    double3 pd = {a, b, c};
+    float3 gf = exact_IDENT_gradient(pf);
+    double3 gd = exact_IDENT_gradient_double(pd);
+    printf("%.9g %.9g %.9g %.9g %.17g %.17g %.17g %.17g\n", exact_IDENT(pf), gf.x, gf.y, gf.z,
+           exact_IDENT_double(pd), gd.x, gd.y, gd.z);
+  }
+  return 0;
+}
+"""
+
+
+def run_c(header, ident, points, tmp):
+    src = os.path.join(tmp, "harness_%s.c" % ident)
+    exe = os.path.join(tmp, "harness_%s" % ident)
+    with open(src, "w") as f:
+        f.write(SHIM.replace("HEADER", header).replace("IDENT", ident))
+    r = subprocess.run(["gcc", "-std=c99", "-O2", "-ffp-contract=off", "-Wall", "-Wextra", "-Werror",
+                        "-Wno-unused-function", "-Wno-unused-parameter", "-o", exe, src, "-lm"], capture_output=True, text=True)
+    if not check(r.returncode == 0, "gcc failed on %s:\n%s" % (header, r.stderr[:3000])):
+        return None
+    inp = "".join("%r %r %r\n" % tuple(float(v) for v in p) for p in points)
+    r = subprocess.run([exe], input=inp, capture_output=True, text=True, check=True)
+    return [[F(float(t)) for t in line.split()] for line in r.stdout.splitlines()]
+
+
+OPENCL_HOST = r"""
+#define CL_TARGET_OPENCL_VERSION 120
+#include <CL/cl.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#define CHECK(e) do { cl_int err_ = (e); if (err_ != CL_SUCCESS) { fprintf(stderr, "%s: %d\n", #e, err_); return 2; } } while (0)
+static const char* source =
+    "#include \"HEADER\"\n"
+    "__kernel void run(__global const float* p, __global float* out) {\n"
+    "  int i = get_global_id(0);\n"
+    "  float3 q = (float3)(p[3 * i], p[3 * i + 1], p[3 * i + 2]);\n"
+    "  float3 g = exact_IDENT_gradient(q);\n"
+    "  out[4 * i] = exact_IDENT(q); out[4 * i + 1] = g.x; out[4 * i + 2] = g.y; out[4 * i + 3] = g.z;\n"
+    "}\n";
+int main(void) {
+  int n = 0, cap = 1024;
+  float* p = malloc(sizeof(float) * 3 * cap);
+  double a, b, c;
+  while (scanf("%lf %lf %lf", &a, &b, &c) == 3) {
+    if (n == cap) { cap *= 2; p = realloc(p, sizeof(float) * 3 * cap); }
+    p[3 * n] = (float)a; p[3 * n + 1] = (float)b; p[3 * n + 2] = (float)c; ++n;
+  }
+  cl_platform_id platform; cl_device_id device; cl_int err;
+  CHECK(clGetPlatformIDs(1, &platform, NULL));
+  CHECK(clGetDeviceIDs(platform, CL_DEVICE_TYPE_ALL, 1, &device, NULL));
+  cl_context ctx = clCreateContext(NULL, 1, &device, NULL, NULL, &err); CHECK(err);
+  cl_command_queue queue = clCreateCommandQueue(ctx, device, 0, &err); CHECK(err);
+  cl_program prog = clCreateProgramWithSource(ctx, 1, &source, NULL, &err); CHECK(err);
+  if (clBuildProgram(prog, 1, &device, "-cl-std=CL1.2", NULL, NULL) != CL_SUCCESS) {
+    char log[20000]; clGetProgramBuildInfo(prog, device, CL_PROGRAM_BUILD_LOG, sizeof log, log, NULL);
+    fprintf(stderr, "build failed:\n%s\n", log); return 3;
+  }
+  cl_kernel k = clCreateKernel(prog, "run", &err); CHECK(err);
+  cl_mem in = clCreateBuffer(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, sizeof(float) * 3 * n, p, &err); CHECK(err);
+  cl_mem out = clCreateBuffer(ctx, CL_MEM_WRITE_ONLY, sizeof(float) * 4 * n, NULL, &err); CHECK(err);
+  CHECK(clSetKernelArg(k, 0, sizeof in, &in)); CHECK(clSetKernelArg(k, 1, sizeof out, &out));
+  size_t global = (size_t)n;
+  CHECK(clEnqueueNDRangeKernel(queue, k, 1, NULL, &global, NULL, 0, NULL, NULL));
+  float* r = malloc(sizeof(float) * 4 * n);
+  CHECK(clEnqueueReadBuffer(queue, out, CL_TRUE, 0, sizeof(float) * 4 * n, r, 0, NULL, NULL));
+  for (int i = 0; i < n; ++i) printf("%.9g %.9g %.9g %.9g\n", r[4 * i], r[4 * i + 1], r[4 * i + 2], r[4 * i + 3]);
+  return 0;
+}
+"""
+
+
+def run_opencl(header, ident, points, tmp):
+    """The header built by the OpenCL implementation (PoCL here) and run on its first device;
+    None when no OpenCL C toolchain is there."""
+    src = os.path.join(tmp, "opencl_%s.c" % ident)
+    exe = os.path.join(tmp, "opencl_%s" % ident)
+    with open(src, "w") as f:
+        f.write(OPENCL_HOST.replace("HEADER", header).replace("IDENT", ident))
+    r = subprocess.run(["gcc", "-std=c99", "-O1", "-o", exe, src, "-lOpenCL"], capture_output=True, text=True)
+    if r.returncode != 0:
+        return None, "no OpenCL toolchain (%s)" % r.stderr.strip().splitlines()[-1:]
+    inp = "".join("%r %r %r\n" % tuple(float(v) for v in p) for p in points)
+    try:
+        r = subprocess.run([exe], input=inp, capture_output=True, text=True, timeout=300)
+    except subprocess.TimeoutExpired:
+        return None, "the OpenCL run timed out"
+    if r.returncode != 0:
+        return None, "the OpenCL run failed (%d): %s" % (r.returncode, r.stderr[-2000:])
+    return [[F(float(t)) for t in line.split()] for line in r.stdout.splitlines()], None
+
+
+def clang_syntax(header, tmp):
+    cl = os.path.join(tmp, "syntax.cl")
+    with open(cl, "w") as f:
+        f.write('#include "%s"\n' % header)
+    r = subprocess.run(["clang", "-x", "cl", "-cl-std=CL1.2", "-Xclang", "-finclude-default-header",
+                        "-fsyntax-only", "-Wall", "-Werror", cl], capture_output=True, text=True)
+    return r.returncode == 0, r.stderr
+
+
+def float_point(rng, r):
+    """A random point with float-representable coordinates (multiples of 2^-20) in [−r, r]³."""
+    m = int(r * 2 ** 20)
+    return tuple(F(rng.randint(-m, m), 2 ** 20) for _ in range(3))
+
+
+# --------------------------------------------------------------------------------------------
+
+def check_filter(pc, args, tmp):
+    spec = pc.spec
+    name = spec.name
+    rng = random.Random(sum(map(ord, name)))
+    budget = BUDGET.get(name, BUDGET[None])
+    B = BOUND[name]
+    quick = args.quick
+    t0 = time.time()
+    print("%s: %d wedge cells, %d pieces, degree %d" % (name, len(pc.cells), len(pc.polys), spec.degree))
+
+    # known values
+    for x, v in KNOWN.get(name, []):
+        check(pc.value(x) == v, "%s(%s) = %s, expected %s" % (name, x, pc.value(x), v))
+    print("  known values: %d ok" % len(KNOWN.get(name, [])))
+    if name == "bcc1":
+        t1 = time.time()
+        for x, v in KNOWN_BCC3:
+            got = bcc3_from_bcc1(pc, x)
+            check(got == v, "bcc3(%s) = 2 (bcc1 * bcc1) = %s from the bcc1 pieces, expected %s" % (x, got, v))
+        print("  bcc3(0) = 34949/110592 and bcc3(1/2,0,0) = 815287/4423680 as 2 (bcc1 * bcc1), "
+              "exactly (%.1f s)" % (time.time() - t1))
+
+    # pieces against the independent evaluators, in all of space
+    n = min(20, budget["indep"]) if quick else budget["indep"]
+    skipped = 0
+    for _ in range(n):
+        x = rand_point(rng, B * F(11, 10))
+        v = indep(spec, x)
+        if v is None:
+            skipped += 1
+            continue
+        check(pc.value(x) == v, "%s: pieces != evaluator at %s" % (name, x))
+    if name == "box-linear":
+        for _ in range(200):
+            x = rand_point(rng, F(6, 5))
+            check(pc.value(x) == K.box_linear_library(x), "box-linear: != the library's closed form at %s" % (x,))
+    if name == "bcc1":
+        terms = K.bcc_spline_terms(1)
+        for _ in range(2 if quick else 4):
+            x = rand_point(rng, F(1))
+            try:
+                check(K.bcc_spline_via_tiles(1, x, terms) == pc.value(x), "bcc1: != the tile sum at %s" % (x,))
+            except K.NonGeneric:
+                skipped += 1
+    print("  pieces = exact evaluator at %d random rational points (%d on knots, skipped)" % (n, skipped))
+
+    # symmetries of the independent evaluator
+    m = 1 if quick else budget["sym_points"]
+    group = Q.symmetries()
+    if budget.get("generators_only"):
+        group = [((1, 0, 2), (1, 1, 1)), ((0, 2, 1), (1, 1, 1)), ((0, 1, 2), (-1, 1, 1))]
+    for _ in range(m):
+        x = rand_point(rng, B)
+        v = indep(spec, x)
+        for g in group:
+            w = indep(spec, Q.apply(g, x))
+            if v is not None and w is not None:
+                check(w == v, "%s: not symmetric under %s at %s" % (name, g, x))
+    print("  %s at %d points" % ("the 3 generators of the 48 symmetries" if len(group) == 3 else
+                                  "48 symmetries", m))
+
+    # partition of unity
+    m = 3 if quick else budget["pou"]
+    for _ in range(m):
+        x = tuple(F(rng.randint(0, 996), 997) for _ in range(3))
+        pts = list(lattice_points_near(x, B + 1))
+        s = sum(pc.value(tuple(x[i] - p[i] for i in range(3))) for p in pts)
+        check(s == 1, "%s: partition of unity gives %s at %s" % (name, s, x))
+        gs = [sum(pc.gradient(tuple(x[i] - p[i] for i in range(3)))[t] for p in pts) for t in range(3)]
+        check(gs == [0, 0, 0], "%s: gradients sum to %s at %s" % (name, gs, x))
+    print("  partition of unity (values and gradients) at %d points" % m)
+
+    # integral
+    total = sum(P.integrate_simplex(pc.polys[lab], t) for cell, lab in zip(pc.cells, pc.labels)
+                for t in cell.tetrahedra())
+    check(48 * total == F(1, 2), "%s: integral %s" % (name, 48 * total))
+    vol = sum(cell.volume() for cell in pc.cells) * 48
+    print("  integral = %s (support volume %s)" % (48 * total, vol))
+
+    # smoothness
+    hist, low, planes = Q.smoothness_summary(pc)
+    check(low >= 0, "%s: discontinuous across some face" % name)
+    print("  smoothness across the wedge cells' faces: " + "; ".join(
+        "%s: %s" % (kind, ", ".join("%d× %s" % (c, s) for s, c in sorted(h.items()))) for kind, h in hist.items()))
+    print("  => C%d; the C%d faces lie on %s" % (low, low, ", ".join(emit.plane_text(a, b) for a, b in planes)))
+
+    # gradient unfolding vs exact central differences
+    h = F(1, 2 ** 30)
+    tried = ok = 0
+    for _ in range(40 if quick else budget["diff"]):
+        p = rand_point(rng, B, den=10007)
+        d = exact_gradient_by_differences(pc, p, h)
+        if d is None:
+            continue
+        tried += 1
+        g = pc.gradient(p)
+        ok += check(all(abs(d[i] - g[i]) < F(1, 10 ** 12) for i in range(3)),
+                    "%s: gradient %s vs differences %s at %s" % (name, g, d, p))
+    print("  gradient = exact central differences at %d points" % tried)
+
+    # the generated header as C
+    header = os.path.join(HERE, "generated", "exact_%s.clh" % spec.ident)
+    if not args.no_c and shutil.which("gcc"):
+        npts = 600 if quick else budget["c_points"]
+        pts = [float_point(rng, B * F(21, 20)) for _ in range(npts)]
+        # half of them in the wedge near the support, where the pieces are
+        pts += [tuple(sorted((abs(v) for v in float_point(rng, B)), reverse=True)) for _ in range(npts // 2)]
+        out = run_c(header, spec.ident, pts, tmp)
+        if out is not None:
+            err = {"vf": 0, "gf": 0, "vd": 0, "gd": 0}
+            for p, r in zip(pts, out):
+                v = pc.value(p)
+                g = pc.gradient(p)
+                err["vf"] = max(err["vf"], abs(r[0] - v))
+                err["vd"] = max(err["vd"], abs(r[4] - v))
+                err["gf"] = max(err["gf"], max(abs(r[1 + i] - g[i]) for i in range(3)))
+                err["gd"] = max(err["gd"], max(abs(r[5 + i] - g[i]) for i in range(3)))
+            tol = {"vf": 1e-6, "gf": 1e-5, "vd": 1e-14, "gd": 1e-13}
+            for k in err:
+                check(err[k] < tol[k], "%s: generated C error %s = %g" % (name, k, float(err[k])))
+            print("  generated C at %d points, max abs error vs the exact pieces: value float %.2g, double %.2g; "
+                  "gradient float %.2g, double %.2g" % (len(pts), err["vf"], err["vd"], err["gf"], err["gd"]))
+            nind = budget["c_indep"] or len(pts)
+            nind = min(nind, 40) if quick else nind
+            worst = 0
+            for p, r in list(zip(pts, out))[:nind]:
+                v = indep(spec, p)
+                if v is not None:
+                    worst = max(worst, abs(r[4] - v))
+            check(worst < 1e-14, "%s: generated C (double) vs the independent evaluator: %g" % (name, worst))
+            print("  generated C (double) vs the independent exact evaluator at %d points: max %.2g" % (nind, worst))
+        if args.opencl:
+            t1 = time.time()
+            got, why = run_opencl(header, spec.ident, pts, tmp)
+            if got is None:
+                check(False, "%s: %s" % (name, why))
+            else:
+                ev = eg = 0
+                for p, r in zip(pts, got):
+                    ev = max(ev, abs(r[0] - pc.value(p)))
+                    g = pc.gradient(p)
+                    eg = max(eg, max(abs(r[1 + i] - g[i]) for i in range(3)))
+                check(ev < 1e-6 and eg < 1e-5, "%s: OpenCL errors %g, %g" % (name, ev, eg))
+                print("  OpenCL (first device) at %d points, max abs error: value %.2g, gradient %.2g (%.1f s)"
+                      % (len(pts), ev, eg, time.time() - t1))
+        if shutil.which("clang"):
+            good, msg = clang_syntax(header, tmp)
+            check(good, "%s: clang -x cl rejects the header:\n%s" % (name, msg[:3000]))
+            print("  clang -x cl -cl-std=CL1.2 -fsyntax-only: %s" % ("ok" if good else "FAILED"))
+
+    if args.fft:
+        fft_compare(pc, args.fft, rng)
+    print("  (%.1f s)" % (time.time() - t0))
+
+
+def fft_compare(pc, binary, rng):
+    name = pc.spec.name
+    pts = [tuple(F(rng.randint(0, 2 ** 10), 2 ** 10) * BOUND[name] for _ in range(3)) for _ in range(200)]
+    r = subprocess.run([binary, "kernel", "--filter", name, "--method", "fft"] +
+                       ["%r,%r,%r" % tuple(float(v) for v in p) for p in pts], capture_output=True, text=True)
+    if not check(r.returncode == 0, "%s: %s failed: %s" % (name, binary, r.stderr[-2000:])):
+        return
+    worst = 0.0
+    for p, line in zip(pts, r.stdout.splitlines()):
+        worst = max(worst, abs(float(line.split()[3]) - float(pc.value(p))))
+    check(worst < 5e-3, "%s: the library's FFT table is %g away from the exact kernel" % (name, worst))
+    print("  library FFT table (default size) vs exact at %d points: max abs difference %.3g" % (len(pts), worst))
+
+
+def main():
+    ap = argparse.ArgumentParser(description="checks of scripts/exact")
+    ap.add_argument("--quick", action="store_true", help="fewer random points")
+    ap.add_argument("--no-c", action="store_true", help="skip compiling the generated headers")
+    ap.add_argument("--opencl", action="store_true",
+                    help="also build and run the headers with the OpenCL implementation (float)")
+    ap.add_argument("--fft", metavar="BCCSPLINE", help="also compare with `BCCSPLINE kernel --method fft`")
+    ap.add_argument("--full", action="store_true", help="re-derive the slow filters too (bcc2: ~40 min)")
+    ap.add_argument("filters", nargs="*")
+    args = ap.parse_args()
+    if not args.filters:
+        args.filters = list(generate.DEFAULT) + [n for n in sorted(SLOW)
+                                                 if os.path.exists(os.path.join(HERE, "pieces_%s.json" % n))]
+    t_all = time.time()
+    tmp = tempfile.mkdtemp(prefix="exact_check_")
+    try:
+        t0 = time.time()
+        fresh = [n for n in args.filters if args.full or n not in SLOW]
+        built = generate.generate(tmp, fresh, log=lambda s: print("  generated " + s)) if fresh else {}
+        for name in args.filters:
+            if name in built:
+                continue
+            path = os.path.join(HERE, "pieces_%s.json" % name)
+            if not check(os.path.exists(path), "%s is missing" % path):
+                continue
+            # Not re-derived: the committed pieces, written out again (tree, counts, smoothness and
+            # header recomputed from them), must give the same files.
+            pc = Q.load(name, path)
+            os.makedirs(os.path.join(tmp, "generated"), exist_ok=True)
+            for rel, text in (("pieces_%s.json" % name, emit.pieces_json(pc)),
+                              (os.path.join("generated", "exact_%s.clh" % pc.spec.ident), emit.opencl_header(pc))):
+                with open(os.path.join(tmp, rel), "w", encoding="utf-8", newline="\n") as f:
+                    f.write(text)
+            built[name] = pc
+            print("  loaded %s from the committed pieces (not re-derived; --full re-derives it)" % name)
+        same = True
+        for name in args.filters:
+            if name not in built:
+                continue
+            ident = Q.SPECS[name].ident
+            for rel in ("pieces_%s.json" % name, os.path.join("generated", "exact_%s.clh" % ident)):
+                a, b = os.path.join(tmp, rel), os.path.join(HERE, rel)
+                eq = os.path.exists(b) and filecmp.cmp(a, b, shallow=False)
+                same &= check(eq, "%s differs from a fresh generation (run generate.py)" % rel)
+        print("regenerated into %s: %s (%.1f s)" % (tmp, "identical" if same else "DIFFERENT", time.time() - t0))
+        for name in args.filters:
+            if name in built:
+                check_filter(built[name], args, tmp)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    print("%s (%.1f s)" % ("FAILED: %d" % len(FAILURES) if FAILURES else "all checks passed", time.time() - t_all))
+    sys.exit(1 if FAILURES else 0)
+
+
+if __name__ == "__main__":
+    main()
