@@ -16,6 +16,8 @@ int run_convert(const std::vector<std::string>& args) {
   Arguments a(tokens, options, {});
   if (a.positional().size() != 1) throw Error("convert needs exactly one input file");
   if (!a.has("output") || a.get("output", "").empty()) throw Error("convert needs -o OUT.nrrd");
+  refuse_output_onto_input(a.positional()[0], a.get("output", ""));
+  check_volume_output_name(a.get("output", ""));
   Volume v = load_volume(a.positional()[0], a);
   write_volume(v, a.get("output", ""));
   return 0;

@@ -47,6 +47,8 @@ int run_downsample(const std::vector<std::string>& args) {
   if (!a.has("to")) throw Error("downsample needs --to bcc or --to cc");
   const std::string to = a.get("to", "");
   if (to != "bcc" && to != "cc") throw Error("unknown target lattice --to '" + to + "' (expected bcc or cc)");
+  refuse_output_onto_input(a.positional()[0], a.get("output", ""));
+  check_volume_output_name(a.get("output", ""));
   // Check the options before reading anything.
   int factor = 2;
   std::array<int, 3> size{};

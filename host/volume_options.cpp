@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <sstream>
 #include <vector>
 
@@ -54,6 +55,15 @@ Volume load_volume(const std::string& path, const Arguments& args) {
   format.big_endian = endian == "big";
   format.spacing = args.has("spacing") ? parse_spacing(args.get("spacing", "")) : 1.0;
   return read_raw(path, format);
+}
+
+void refuse_output_onto_input(const std::string& input, const std::string& output) {
+  std::error_code error;
+  // equivalent() compares device and inode, so links and other spellings of the path count;
+  // an output that does not exist yet cannot be the input.
+  if (std::filesystem::exists(output, error) && std::filesystem::equivalent(input, output, error))
+    throw Error("the output '" + output + "' is the input file '" + input +
+                "': choose another output name (the input is never overwritten)");
 }
 
 }  // namespace bccspline::cli

@@ -17,4 +17,8 @@ std::set<std::string> volume_value_options();
 // Reads the volume at `path` as the options in `args` say; throws Error naming the problem.
 bccspline::Volume load_volume(const std::string& path, const Arguments& args);
 
+// Throws Error when `output` names the same file as `input` (also through a link, a hard link or
+// another spelling of the path): a command never overwrites the user's input.
+void refuse_output_onto_input(const std::string& input, const std::string& output);
+
 }  // namespace bccspline::cli

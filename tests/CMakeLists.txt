@@ -134,7 +134,7 @@ set_tests_properties(cli.spectrum.profile PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME cli.info.colin27 COMMAND ${cli} info /usr/share/mricron/templates/ch2.nii.gz)
 set_tests_properties(cli.info.colin27 PROPERTIES PASS_REGULAR_EXPRESSION
   "lattice: cc\ndims: 181 217 181\nspacing: 1\norigin: 0 0 0\nsamples: 7109137\nmin: 0\nmax: 254\nmean: 44.61177[0-9]*\n$")
-foreach(case info_raw convert_roundtrip no_partial_input no_partial_rename no_partial_write)
+foreach(case info_raw convert_roundtrip no_partial_input no_partial_rename no_partial_write onto_input output_name)
   add_test(NAME cli.volume.${case} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/volume_files.sh ${case} ${cli})
 endforeach()
 

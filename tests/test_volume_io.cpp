@@ -416,7 +416,7 @@ TEST_CASE("NRRD: BCC and CC round trips, bit for bit", "[volume_io]") {
   ScratchDir dir;
   for (Lattice lattice : {Lattice::bcc, Lattice::cc}) {
     Volume v = random_volume(lattice, {5, 3, 4}, lattice == Lattice::bcc ? 1u : 2u);
-    std::string path = dir / (lattice == Lattice::bcc ? "bcc.nrrd" : "cc.nhdr");
+    std::string path = dir / (lattice == Lattice::bcc ? "bcc.nrrd" : "cc.NRRD");
     write_volume(v, path);
     require_identical(read_volume(path), v);
   }
@@ -527,6 +527,13 @@ TEST_CASE("write_volume: atomic, nothing left behind on failure", "[volume_io]")
   // Volumes that would not read back are refused before any file is created.
   Volume nan = v;
   nan.samples[70] = std::numeric_limits<float>::quiet_NaN();
+  // Only NRRD is written: any other name is refused before anything is written.
+  for (const char* name : {"x.nii.gz", "x.nii", "x.png", "x", "x.nhdr", "nrrd"}) {
+    INFO(name);
+    CHECK_THROWS_MATCHES(write_volume(v, dir / name), InvalidArgument,
+                         testing::Says(Catch::Contains("must end in .nrrd")));
+    CHECK_FALSE(std::ifstream(dir / name).good());
+  }
   CHECK_THROWS_MATCHES(write_volume(nan, dir / "nan.nrrd"), FileError, testing::Says(Catch::Contains("sample 70 (x 2, y 1, z 0, sub-lattice 1) is NaN")));
   Volume broken = v;
   broken.samples.pop_back();

@@ -7,6 +7,9 @@
 #   no_partial_rename a convert onto a folder fails and leaves no temporary file
 #   no_partial_write  a convert that runs out of file size (ulimit -f) mid-write leaves the old
 #                     target untouched and no temporary file
+#   onto_input        convert and downsample refuse an output that is their input (the same
+#                     path, another spelling of it, a symbolic or a hard link), leaving it intact
+#   output_name       an output not named .nrrd is refused before anything is read or written
 set -u
 case_name=$1
 cli=$2
@@ -84,6 +87,37 @@ $b"
     rm "$dir/err"
     [ "$(cat "$dir/out.nrrd")" = "old content" ] || fail "the old target was changed"
     [ "$(entries)" = "$(printf 'big.raw\nout.nrrd')" ] || fail "files left: $(entries)"
+    ;;
+  onto_input)
+    write_raw "$dir/v.raw"
+    "$cli" convert "$dir/v.raw" --dims 2,2,2 --type uint16 --endian big -o "$dir/v.nrrd" || fail "convert failed"
+    ln -s v.nrrd "$dir/link.nrrd"
+    ln "$dir/v.nrrd" "$dir/hard.nrrd"
+    before=$(cksum <"$dir/v.nrrd")
+    for out in "$dir/v.nrrd" "$dir/./v.nrrd" "$dir/link.nrrd" "$dir/hard.nrrd"; do
+      if "$cli" convert "$dir/v.nrrd" -o "$out" 2>"$dir/err"; then fail "convert onto its input ($out) succeeded"; fi
+      grep -q "is the input file" "$dir/err" || fail "stderr: $(cat "$dir/err")"
+      if "$cli" downsample "$dir/v.nrrd" --to cc --size 1,1,1 -o "$out" --quiet 2>"$dir/err"; then
+        fail "downsample onto its input ($out) succeeded"
+      fi
+      grep -q "is the input file" "$dir/err" || fail "stderr: $(cat "$dir/err")"
+    done
+    rm "$dir/err"
+    [ "$(cksum <"$dir/v.nrrd")" = "$before" ] || fail "the input was changed"
+    [ "$(entries)" = "$(printf 'hard.nrrd\nlink.nrrd\nv.nrrd\nv.raw')" ] || fail "files left: $(entries)"
+    ;;
+  output_name)
+    write_raw "$dir/v.raw"
+    for out in x.nii.gz x.png x; do
+      if "$cli" convert "$dir/v.raw" --dims 2,2,2 --type uint16 -o "$dir/$out" 2>"$dir/err"; then fail "convert -o $out succeeded"; fi
+      grep -q "must end in .nrrd" "$dir/err" || fail "stderr: $(cat "$dir/err")"
+      if "$cli" downsample "$dir/v.raw" --dims 2,2,2 --type uint16 --to cc --size 1,1,1 -o "$dir/$out" --quiet 2>"$dir/err"; then
+        fail "downsample -o $out succeeded"
+      fi
+      grep -q "must end in .nrrd" "$dir/err" || fail "stderr: $(cat "$dir/err")"
+    done
+    rm "$dir/err"
+    [ "$(entries)" = "v.raw" ] || fail "files left: $(entries)"
     ;;
   *)
     echo "unknown case $case_name"; exit 2 ;;

@@ -41,4 +41,9 @@ Volume read_raw(const std::string& path, const RawFormat& format);
 // and the temporary file is removed on failure.
 void write_volume(const Volume& volume, const std::string& path);
 
+// Throws InvalidArgument unless `path` ends in .nrrd (any case), the one format write_volume
+// writes; write_volume checks it first, and a caller with long work before the write can check
+// it before the work.
+void check_volume_output_name(const std::string& path);
+
 }  // namespace bccspline

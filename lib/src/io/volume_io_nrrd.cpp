@@ -10,6 +10,7 @@
 //     bccspline_origin:=ox oy oz      (%.17g each)
 // Sub-lattice s sample (i,j,k) sits at origin + h·(i + s/2, j + s/2, k + s/2); a comment line in
 // the header says so for readers of other tools.
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -178,7 +179,15 @@ Volume read_nrrd(const std::string& path) {
 
 }  // namespace io
 
+void check_volume_output_name(const std::string& path) {
+  std::string ext = path.size() >= 5 ? path.substr(path.size() - 5) : "";
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext != ".nrrd")
+    throw InvalidArgument("cannot write '" + path + "': volumes are written as NRRD, so the name must end in .nrrd");
+}
+
 void write_volume(const Volume& volume, const std::string& path) {
+  check_volume_output_name(path);
   try {
     volume.validate();
   } catch (const Error& e) {
