@@ -7,6 +7,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -363,6 +364,37 @@ TEST_CASE("NIfTI-1: bad input", "[volume_io]") {
   spec.bitpix = 24;
   write_file(dir / "rgb.nii", nifti_bytes(spec, Bytes(24 * 3)));
   CHECK_THAT(err("rgb.nii"), Catch::Contains("unsupported voxel type RGB24"));
+
+  // An unknown datatype: our one line, nothing from niftilib on stderr (checked by the CLI test).
+  spec.datatype = 12345;
+  spec.bitpix = 8;
+  write_file(dir / "unknown.nii", nifti_bytes(spec, u8));
+  CHECK_THAT(err("unknown.nii"), Catch::Contains("unsupported voxel type unknown (code 12345)"));
+  // bitpix that does not match the datatype.
+  spec = NiftiSpec{};
+  spec.bitpix = 16;
+  write_file(dir / "bitpix.nii", nifti_bytes(spec, u8));
+  CHECK_THAT(err("bitpix.nii"), Catch::Contains("bitpix 16 does not match the voxel type UINT8 (8 bits)"));
+  // Non-finite scaling, whatever niftilib would make of it.
+  spec = NiftiSpec{};
+  spec.slope = std::numeric_limits<float>::quiet_NaN();
+  write_file(dir / "nanslope.nii", nifti_bytes(spec, u8));
+  CHECK_THAT(err("nanslope.nii"), Catch::Contains("scl_slope/scl_inter are not finite"));
+  spec.slope = std::numeric_limits<float>::infinity();
+  write_file(dir / "infslope.nii", nifti_bytes(spec, u8));
+  CHECK_THAT(err("infslope.nii"), Catch::Contains("scl_slope/scl_inter are not finite"));
+  // vox_offset beyond any file, before the header's end, or between bytes.
+  spec = NiftiSpec{};
+  for (auto [offset, message] : {std::pair{1e12f, "is not a whole number of bytes below 2^31"},
+                                 std::pair{1e30f, "is not a whole number of bytes below 2^31"},
+                                 std::pair{-1000.0f, "lies inside the 348-byte header"},
+                                 std::pair{352.5f, "is not a whole number of bytes below 2^31"}}) {
+    Bytes bytes = nifti_bytes(spec, u8);
+    std::memcpy(bytes.data() + offsetof(nifti_1_header, vox_offset), &offset, sizeof offset);
+    write_file(dir / "offset.nii", bytes);
+    INFO(offset);
+    CHECK_THAT(err("offset.nii"), Catch::Contains(message));
+  }
 
   // Anisotropic voxels.
   spec = NiftiSpec{};

@@ -150,6 +150,36 @@ NiftiHeader read_header(const std::string& path, const unsigned char (&bytes)[34
       throw file_error(path, std::string("anisotropic voxels (pixdim ") + pixdims +
                                  "); only isotropic voxels fit a lattice with one spacing");
 
+  // The voxel type, its size, the scaling and the data offset are checked here too: niftilib
+  // prints its own "** ERROR" line for an unknown datatype, replaces a non-finite scl_slope by 0
+  // and converts vox_offset to int without a range check.
+  if (!supported(native.datatype)) {
+    const char* name = nifti_datatype_string(native.datatype);
+    throw file_error(path, std::string("unsupported voxel type ") + (std::strcmp(name, "**ILLEGAL**") ? name : "unknown") +
+                               " (code " + std::to_string(native.datatype) +
+                               "); supported: integers of 8 to 64 bits, float32, float64");
+  }
+  {
+    int bytes = 0, swap_size = 0;
+    nifti_datatype_sizes(native.datatype, &bytes, &swap_size);
+    if (native.bitpix != 8 * bytes)
+      throw file_error(path, "bitpix " + std::to_string(native.bitpix) + " does not match the voxel type " +
+                                 nifti_datatype_string(native.datatype) + " (" + std::to_string(8 * bytes) + " bits)");
+  }
+  if (!std::isfinite(native.scl_slope) || (native.scl_slope != 0.0f && !std::isfinite(native.scl_inter)))
+    throw file_error(path, "scl_slope/scl_inter are not finite");
+  {
+    const double offset = native.vox_offset;
+    // niftilib keeps the offset in an int; no real file's extensions come near 2^31 bytes.
+    if (!(std::isfinite(offset) && offset >= 348.0 && offset < 2147483648.0 && offset == std::floor(offset))) {
+      char text[64];
+      std::snprintf(text, sizeof text, "%.6g", offset);
+      throw file_error(path, std::string("vox_offset ") + text +
+                                 (offset < 348.0 ? " lies inside the 348-byte header"
+                                                 : " is not a whole number of bytes below 2^31"));
+    }
+  }
+
   std::lock_guard<std::mutex> lock(nifti_mutex);
   nifti_set_debug_level(0);
   // nifti_convert_nhdr2nim works on the header alone (no extensions, no data), detects the
