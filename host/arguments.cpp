@@ -14,6 +14,11 @@ Arguments::Arguments(const std::vector<std::string>& tokens, const std::set<std:
                      const std::set<std::string>& flag_options) {
   for (std::size_t i = 0; i < tokens.size(); ++i) {
     const std::string& t = tokens[i];
+    // "--" ends the options: what follows is positional even if it starts with "--".
+    if (t == "--") {
+      positional_.insert(positional_.end(), tokens.begin() + static_cast<std::ptrdiff_t>(i) + 1, tokens.end());
+      break;
+    }
     // A leading '-' followed by a digit or '.' is a number (a negative coordinate), not an option.
     bool looks_numeric = t.size() > 1 && t[0] == '-' && (std::isdigit(static_cast<unsigned char>(t[1])) || t[1] == '.');
     if (t.rfind("--", 0) != 0 || looks_numeric) {
@@ -27,6 +32,9 @@ Arguments::Arguments(const std::vector<std::string>& tokens, const std::set<std:
       name = name.substr(0, eq);
       inline_value = true;
     }
+    // A second value would silently replace the first: the user meant one of them.
+    if ((flag_options.count(name) || value_options.count(name)) && values_.count(name))
+      throw Error("option --" + name + " is given more than once");
     if (flag_options.count(name)) {
       if (inline_value) throw Error("option --" + name + " takes no value");
       values_[name] = "1";

@@ -172,7 +172,8 @@ int main(int argc, char** argv) {
     print_overview(stderr);
     return 2;
   }
-  if (std::any_of(args.begin(), args.end(), is_help)) {
+  // --help before any "--" (after it, everything is an operand).
+  if (std::any_of(args.begin(), std::find(args.begin(), args.end(), "--"), is_help)) {
     print_usage(stdout, *found);
     return 0;
   }

@@ -106,6 +106,9 @@ foreach(case
     "spectrum_table_with_filter|--table covers every filter|spectrum --table --filter bcc1"
     "spectrum_direction|unknown direction '101' for --profile|spectrum --filter bcc1 --profile 101"
     "spectrum_extent|--extent expects a number greater than 0|spectrum --filter bcc1 --plane --extent -1"
+    "repeated_option|option --filter is given more than once|kernel --filter bcc1 --filter bcc3 0,0,0"
+    "repeated_flag|option --quiet is given more than once|filters --quiet --quiet"
+    "after_double_dash|bad point '--filter'|kernel --filter bcc1 -- --filter"
     "unknown_command|unknown command 'render-all'|render-all")
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)
@@ -240,6 +243,10 @@ add_test(NAME cli.render.fails.figures_prefilter COMMAND ${fails} "unknown prefi
 get_property(_cli_tests DIRECTORY PROPERTY TESTS)
 set_property(TEST ${_cli_tests} APPEND PROPERTY ENVIRONMENT "${BCCSPLINE_TEST_ENVIRONMENT}")
 add_subdirectory(install)
+
+# "--" ends the options; what follows are operands.
+add_test(NAME cli.kernel.double_dash COMMAND ${cli} kernel --filter bcc1 -- 0,0,0 -0.5,0.5,0.5)
+set_tests_properties(cli.kernel.double_dash PROPERTIES PASS_REGULAR_EXPRESSION "^0 0 0 1\n-0.5 0.5 0.5 0\n$")
 
 # `bccspline <command> --help` prints that command's usage and succeeds.
 add_test(NAME cli.help.render COMMAND ${cli} render --help)
