@@ -409,3 +409,26 @@ TEST_CASE("contact sheets: panels in rows, a label under each", "[render][image]
   bad.font = "/nonexistent/font.ttf";
   CHECK_THROWS_MATCHES(contact_sheet({{red, "x"}}, bad), FileError, testing::Says(Catch::Contains("/nonexistent/font.ttf")));
 }
+
+TEST_CASE("messages about transfer functions and cameras say what is wrong", "[render][errors]") {
+  // A folder or a binary file given as a transfer function.
+  CHECK_THROWS_MATCHES(TransferFunction::read(temp_dir()), FileError, testing::Says(Catch::Contains("it is a directory")));
+  const std::string binary = temp_dir() + "/binary.tf";
+  {
+    std::ofstream out(binary, std::ios::binary);
+    out << "0 0 0 0 0\n" << '\0' << "\x01\x02 junk";
+  }
+  CHECK_THROWS_MATCHES(TransferFunction::read(binary), FileError, testing::Says(Catch::Contains("is binary, not text or JSON")));
+  std::remove(binary.c_str());
+  // The default ramp of a constant volume blames the volume, not a transfer function.
+  CHECK_THROWS_MATCHES(TransferFunction::ramp(7.0, 7.0), InvalidArgument,
+                       testing::Says(Catch::Contains("the volume is constant (every sample is 7)")));
+  // Huge numbers are printed compactly.
+  try {
+    Camera::orbit(0.0, 1e308, 5.0);
+    FAIL("an elevation of 1e308 degrees was accepted");
+  } catch (const InvalidArgument& e) {
+    CHECK_THAT(std::string(e.what()), Catch::Contains("1e+308"));
+    CHECK(std::string(e.what()).size() < 120);
+  }
+}

@@ -5,6 +5,7 @@
 
 #include "bccspline/error.hpp"
 #include "core/constants.hpp"
+#include "core/format_number.hpp"
 
 namespace bccspline {
 namespace {
@@ -21,7 +22,7 @@ Vec3 scaled(const Vec3& a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
 bool finite(const Vec3& a) { return std::isfinite(a[0]) && std::isfinite(a[1]) && std::isfinite(a[2]); }
 
 std::string text(const Vec3& a) {
-  return std::to_string(a[0]) + "," + std::to_string(a[1]) + "," + std::to_string(a[2]);
+  return detail::format_number(a[0]) + "," + detail::format_number(a[1]) + "," + detail::format_number(a[2]);
 }
 
 }  // namespace
@@ -29,10 +30,10 @@ std::string text(const Vec3& a) {
 Camera Camera::orbit(double azimuth_deg, double elevation_deg, double distance, const Vec3& target) {
   if (!std::isfinite(azimuth_deg)) throw InvalidArgument("camera azimuth must be a finite number of degrees");
   if (!(std::fabs(elevation_deg) < 90.0))
-    throw InvalidArgument("camera elevation " + std::to_string(elevation_deg) +
+    throw InvalidArgument("camera elevation " + detail::format_number(elevation_deg) +
                 "° is out of range: it must lie strictly between −90° and 90°");
   if (!(distance > 0.0) || !std::isfinite(distance))
-    throw InvalidArgument("camera distance " + std::to_string(distance) + " must be positive");
+    throw InvalidArgument("camera distance " + detail::format_number(distance) + " must be positive");
   double az = azimuth_deg * kPi / 180.0, el = elevation_deg * kPi / 180.0;
   Camera c;
   c.look_at = target;
@@ -54,9 +55,9 @@ void Camera::validate() const {
   if (norm(cross(view, up)) / (d * norm(up)) < 1e-3)
     throw InvalidArgument("camera up vector " + text(up) + " is parallel to the view direction");
   if (projection == Projection::perspective && !(fov_deg > 0.0 && fov_deg < 180.0))
-    throw InvalidArgument("camera field of view " + std::to_string(fov_deg) + "° must lie strictly between 0° and 180°");
+    throw InvalidArgument("camera field of view " + detail::format_number(fov_deg) + "° must lie strictly between 0° and 180°");
   if (projection == Projection::orthographic && !(view_height > 0.0 && std::isfinite(view_height)))
-    throw InvalidArgument("orthographic view height " + std::to_string(view_height) + " must be positive");
+    throw InvalidArgument("orthographic view height " + detail::format_number(view_height) + " must be positive");
 }
 
 Camera::Frame Camera::frame() const {

@@ -5,19 +5,17 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "bccspline/error.hpp"
+#include "core/format_number.hpp"
 
 namespace bccspline {
 namespace {
 
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
+std::string number(double v) { return detail::format_number(v); }
 
 TransferFunction parse_json(const std::string& text, const std::string& source) {
   nlohmann::json j;
@@ -140,14 +138,26 @@ TransferFunction TransferFunction::parse(const std::string& text, const std::str
 }
 
 TransferFunction TransferFunction::read(const std::string& path) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error))
+    throw FileError("cannot read transfer function file '" + path + "': it is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw FileError("cannot open transfer function file '" + path + "'");
   std::ostringstream text;
   text << in.rdbuf();
-  return parse(text.str(), "'" + path + "'");
+  const std::string content = text.str();
+  // A text or JSON file holds no NUL and no control characters other than white space; a
+  // message quoting a binary file's bytes would help nobody.
+  for (unsigned char c : content)
+    if (c == 0 || (c < 32 && c != '\n' && c != '\r' && c != '\t'))
+      throw FileError("transfer function file '" + path + "' is binary, not text or JSON");
+  return parse(content, "'" + path + "'");
 }
 
 TransferFunction TransferFunction::ramp(double lo, double hi) {
+  if (!(lo < hi))
+    throw InvalidArgument("a default transfer function needs a range of values, but the volume is constant "
+                          "(every sample is " + number(hi) + "); give a transfer function");
   TransferFunction tf;
   tf.points.push_back({lo, {1.0, 1.0, 1.0}, 0.0});
   tf.points.push_back({hi, {1.0, 1.0, 1.0}, 0.2});
