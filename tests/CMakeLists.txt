@@ -244,6 +244,13 @@ get_property(_cli_tests DIRECTORY PROPERTY TESTS)
 set_property(TEST ${_cli_tests} APPEND PROPERTY ENVIRONMENT "${BCCSPLINE_TEST_ENVIRONMENT}")
 add_subdirectory(install)
 
+# Tiling over two unequal devices (PoCL's pthread and basic drivers side by side).
+foreach(mode iso dvr)
+  add_test(NAME cli.render.two_devices_${mode} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/two_devices.sh ${cli} ${mode})
+  set_tests_properties(cli.render.two_devices_${mode} PROPERTIES
+    ENVIRONMENT "TRANSFER_FUNCTION=${CMAKE_CURRENT_SOURCE_DIR}/data/golden_dvr.tf;BCCSPLINE_CACHE_DIR=off")
+endforeach()
+
 # "--" ends the options; what follows are operands.
 add_test(NAME cli.kernel.double_dash COMMAND ${cli} kernel --filter bcc1 -- 0,0,0 -0.5,0.5,0.5)
 set_tests_properties(cli.kernel.double_dash PROPERTIES PASS_REGULAR_EXPRESSION "^0 0 0 1\n-0.5 0.5 0.5 0\n$")
