@@ -251,6 +251,12 @@ foreach(mode iso dvr)
     ENVIRONMENT "TRANSFER_FUNCTION=${CMAKE_CURRENT_SOURCE_DIR}/data/golden_dvr.tf;BCCSPLINE_CACHE_DIR=off")
 endforeach()
 
+# Successful commands leave stderr empty, cold kernel cache included.
+add_test(NAME cli.quiet.reconstruct_bcc4 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/quiet_stderr.sh ${cli}
+         reconstruct --signal gauss --resolution 8 --filter bcc4 --table-size 32 0,0,0)
+add_test(NAME cli.quiet.downsample COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/quiet_stderr.sh ${cli}
+         downsample ${colin} --to bcc --factor 4 -o out.nrrd --quiet)
+
 # "--" ends the options; what follows are operands.
 add_test(NAME cli.kernel.double_dash COMMAND ${cli} kernel --filter bcc1 -- 0,0,0 -0.5,0.5,0.5)
 set_tests_properties(cli.kernel.double_dash PROPERTIES PASS_REGULAR_EXPRESSION "^0 0 0 1\n-0.5 0.5 0.5 0\n$")

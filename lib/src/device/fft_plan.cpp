@@ -8,6 +8,7 @@
 
 #include "bccspline/error.hpp"
 #include "device/context_impl.hpp"
+#include "device/quiet_stderr.hpp"
 
 namespace bccspline::detail {
 namespace {
@@ -123,7 +124,14 @@ FftPlan::FftPlan(cl::Context& context, cl::CommandQueue& queue, std::array<int, 
   check_fft(clfftSetPlanScale(plan_, CLFFT_FORWARD, 1.0f), "setting the forward scale");
   check_fft(clfftSetPlanScale(plan_, CLFFT_BACKWARD, 1.0f), "setting the backward scale");
   cl_command_queue q = queue();
-  check_fft(clfftBakePlan(plan_, 1, &q, nullptr, nullptr), "baking the " + size + " plan");
+  {
+    // clFFT builds its generated kernels here; their compiler notes reach the user only if
+    // the bake fails.
+    QuietStderr quiet;
+    const clfftStatus baked = clfftBakePlan(plan_, 1, &q, nullptr, nullptr);
+    if (baked != CLFFT_SUCCESS) quiet.release();
+    check_fft(baked, "baking the " + size + " plan");
+  }
   std::size_t scratch_bytes = 0;
   check_fft(clfftGetTmpBufSize(plan_, &scratch_bytes), "querying the scratch size");
   if (scratch_bytes > 0) {
