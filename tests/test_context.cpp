@@ -49,6 +49,57 @@ TEST_CASE("kernel build failures carry the build log; programs are built once", 
   CHECK(c.build_seconds() == built);
 }
 
+TEST_CASE("native handles: a kernel of one's own on the context's queue", "[context]") {
+  Context& c = testing::context();
+  auto context = static_cast<cl_context>(c.native_context());
+  auto device = static_cast<cl_device_id>(c.native_device());
+  auto queue = static_cast<cl_command_queue>(c.native_queue());
+  REQUIRE(context != nullptr);
+  cl_device_id queue_device = nullptr;
+  cl_context queue_context = nullptr;
+  REQUIRE(clGetCommandQueueInfo(queue, CL_QUEUE_DEVICE, sizeof queue_device, &queue_device, nullptr) == CL_SUCCESS);
+  REQUIRE(clGetCommandQueueInfo(queue, CL_QUEUE_CONTEXT, sizeof queue_context, &queue_context, nullptr) == CL_SUCCESS);
+  CHECK(queue_device == device);
+  CHECK(queue_context == context);
+
+  // Built once per name and options; the build time counts in build_seconds().
+  const std::vector<std::string> sources{"#define SCALE 3.0f\n",
+                                         "__kernel void affine(__global float* x) { size_t i = get_global_id(0); "
+                                         "x[i] = SCALE * x[i] + OFFSET; }"};
+  double before = c.build_seconds();
+  auto program = static_cast<cl_program>(c.native_program("affine", sources, "-DOFFSET=1.0f"));
+  double built = c.build_seconds();
+  CHECK(built > before);
+  CHECK(c.native_program("affine", sources, "-DOFFSET=1.0f") == program);
+  CHECK(c.build_seconds() == built);
+  CHECK(c.native_program("affine", sources, "-DOFFSET=2.0f") != program);
+
+  cl_int status = CL_SUCCESS;
+  cl_kernel k = clCreateKernel(program, "affine", &status);
+  REQUIRE(status == CL_SUCCESS);
+  std::vector<float> x{1.0f, 2.0f, 3.0f, 4.0f};
+  cl_mem b = clCreateBuffer(context, CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR, x.size() * sizeof(float), x.data(), &status);
+  REQUIRE(status == CL_SUCCESS);
+  REQUIRE(clSetKernelArg(k, 0, sizeof b, &b) == CL_SUCCESS);
+  std::size_t global = x.size();
+  REQUIRE(clEnqueueNDRangeKernel(queue, k, 1, nullptr, &global, nullptr, 0, nullptr, nullptr) == CL_SUCCESS);
+  REQUIRE(clEnqueueReadBuffer(queue, b, CL_TRUE, 0, x.size() * sizeof(float), x.data(), 0, nullptr, nullptr) == CL_SUCCESS);
+  CHECK(x == std::vector<float>{4.0f, 7.0f, 10.0f, 13.0f});
+  clReleaseMemObject(b);
+  clReleaseKernel(k);
+
+  try {
+    c.native_program("broken-native", {"__kernel void k(__global float* x) { x[0] = not_declared; }"});
+    FAIL("a kernel that does not compile was built");
+  } catch (const DeviceError& e) {
+    CHECK(e.status() == CL_BUILD_PROGRAM_FAILURE);
+    CHECK_THAT(e.what(), Catch::Contains("building OpenCL program broken-native"));
+    CHECK_THAT(e.build_log(), Catch::Contains("not_declared"));
+  }
+  CHECK_THROWS_MATCHES(c.native_program("", sources), InvalidArgument, testing::Says(Catch::Contains("needs a name")));
+  CHECK_THROWS_MATCHES(c.native_program("empty", {}), InvalidArgument, testing::Says(Catch::Contains("has no sources")));
+}
+
 TEST_CASE("allocations the device cannot hold are refused with a message", "[context][errors]") {
   Context& c = testing::context();
   std::size_t too_big = static_cast<std::size_t>(c.device().max_allocation) + (1u << 20);

@@ -45,6 +45,24 @@ class Context {
   // timings of tabulation and reconstruction leave out).
   double build_seconds() const;
 
+  // Interop, for OpenCL code of your own on this context's device (docs/api.md). The OpenCL
+  // objects themselves, as opaque pointers so that this header includes no OpenCL: cast them to
+  // cl_context, cl_device_id and cl_command_queue. They belong to the Context and live as long
+  // as it does (clRetain… them to keep them longer). The queue is in order, and the library
+  // enqueues all its work for this context on it, so commands enqueued after a call of the
+  // library run after that call's work.
+  void* native_context() const;
+  void* native_device() const;
+  void* native_queue() const;
+  // A program of your own, built for this device from `sources` (concatenated in order) with
+  // "-cl-std=CL1.2 " + `options`, and kept by the context under `name` and the options: a
+  // later call with both the same returns the same program without building it again, so
+  // `name` must identify the sources. Returns the cl_program, which belongs to the Context
+  // (retain it to keep it longer). Throws DeviceError with the compiler's log (build_log()) when
+  // the build fails. The build time counts in build_seconds().
+  void* native_program(const std::string& name, const std::vector<std::string>& sources,
+                       const std::string& options = "");
+
   struct BCCSPLINE_NO_EXPORT Impl;
 
  private:

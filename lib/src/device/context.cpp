@@ -5,59 +5,10 @@
 #include <sstream>
 
 #include "bccspline/error.hpp"
+#include "device/buffer.hpp"
 #include "device/context_impl.hpp"
 
 namespace bccspline {
-namespace detail {
-
-const char* status_name(cl_int status) {
-  switch (status) {
-#define BCCSPLINE_STATUS(name) \
-  case name:                   \
-    return #name;
-    BCCSPLINE_STATUS(CL_SUCCESS)
-    BCCSPLINE_STATUS(CL_DEVICE_NOT_FOUND)
-    BCCSPLINE_STATUS(CL_DEVICE_NOT_AVAILABLE)
-    BCCSPLINE_STATUS(CL_COMPILER_NOT_AVAILABLE)
-    BCCSPLINE_STATUS(CL_MEM_OBJECT_ALLOCATION_FAILURE)
-    BCCSPLINE_STATUS(CL_OUT_OF_RESOURCES)
-    BCCSPLINE_STATUS(CL_OUT_OF_HOST_MEMORY)
-    BCCSPLINE_STATUS(CL_BUILD_PROGRAM_FAILURE)
-    BCCSPLINE_STATUS(CL_INVALID_VALUE)
-    BCCSPLINE_STATUS(CL_INVALID_PLATFORM)
-    BCCSPLINE_STATUS(CL_INVALID_DEVICE)
-    BCCSPLINE_STATUS(CL_INVALID_CONTEXT)
-    BCCSPLINE_STATUS(CL_INVALID_COMMAND_QUEUE)
-    BCCSPLINE_STATUS(CL_INVALID_MEM_OBJECT)
-    BCCSPLINE_STATUS(CL_INVALID_BUILD_OPTIONS)
-    BCCSPLINE_STATUS(CL_INVALID_PROGRAM)
-    BCCSPLINE_STATUS(CL_INVALID_PROGRAM_EXECUTABLE)
-    BCCSPLINE_STATUS(CL_INVALID_KERNEL_NAME)
-    BCCSPLINE_STATUS(CL_INVALID_KERNEL)
-    BCCSPLINE_STATUS(CL_INVALID_ARG_INDEX)
-    BCCSPLINE_STATUS(CL_INVALID_ARG_VALUE)
-    BCCSPLINE_STATUS(CL_INVALID_ARG_SIZE)
-    BCCSPLINE_STATUS(CL_INVALID_KERNEL_ARGS)
-    BCCSPLINE_STATUS(CL_INVALID_WORK_DIMENSION)
-    BCCSPLINE_STATUS(CL_INVALID_WORK_GROUP_SIZE)
-    BCCSPLINE_STATUS(CL_INVALID_WORK_ITEM_SIZE)
-    BCCSPLINE_STATUS(CL_INVALID_GLOBAL_OFFSET)
-    BCCSPLINE_STATUS(CL_INVALID_BUFFER_SIZE)
-    BCCSPLINE_STATUS(CL_INVALID_GLOBAL_WORK_SIZE)
-#undef BCCSPLINE_STATUS
-    default:
-      return "unknown OpenCL status";
-  }
-}
-
-void check(cl_int status, const std::string& what) {
-  if (status == CL_SUCCESS) return;
-  std::ostringstream message;
-  message << what << ": " << status_name(status) << " (" << status << ")";
-  throw DeviceError(message.str(), status);
-}
-
-}  // namespace detail
 
 namespace {
 
@@ -201,29 +152,45 @@ Context& Context::operator=(Context&&) noexcept = default;
 const DeviceInfo& Context::device() const { return impl_->info; }
 double Context::build_seconds() const { return impl_->build_seconds; }
 
+void* Context::native_context() const { return impl_->context(); }
+void* Context::native_device() const { return impl_->device(); }
+void* Context::native_queue() const { return impl_->queue(); }
+
+void* Context::native_program(const std::string& name, const std::vector<std::string>& sources,
+                              const std::string& options) {
+  if (name.empty()) throw InvalidArgument("a program of your own needs a name (the key it is kept under)");
+  if (sources.empty()) throw InvalidArgument("the program " + name + " has no sources");
+  // Kept apart from the library's own programs, which are keyed by their file names.
+  return impl_->build("native:" + name, name, sources, options)();
+}
+
 Context::Impl::~Impl() = default;
 
 const cl::Program& Context::Impl::program(const KernelSource& source, const std::string& options) {
-  const char* source_name = source.name;
-  std::string key = std::string(source_name) + "|" + options;
-  auto it = programs_.find(key);
+  return build(source.name, source.name, {kernels::common_clh.text, source.text}, options);
+}
+
+const cl::Program& Context::Impl::build(const std::string& key, const std::string& name,
+                                        const std::vector<std::string>& sources, const std::string& options) {
+  std::string cache_key = key + "|" + options;
+  auto it = programs_.find(cache_key);
   if (it != programs_.end()) return it->second;
 
   auto start = std::chrono::steady_clock::now();
-  cl::Program::Sources sources{std::string(kernels::common_clh.text), std::string(source.text)};
+  cl::Program::Sources texts(sources.begin(), sources.end());
   cl_int status = CL_SUCCESS;
-  cl::Program program(context, sources, &status);
-  detail::check(status, std::string("creating the OpenCL program ") + source_name);
+  cl::Program program(context, texts, &status);
+  detail::check(status, "creating the OpenCL program " + name);
   std::string all_options = "-cl-std=CL1.2 " + options;
   status = program.build(std::vector<cl::Device>{device}, all_options.c_str());
   if (status != CL_SUCCESS) {
     std::string log = program.getBuildInfo<CL_PROGRAM_BUILD_LOG>(device);
-    throw DeviceError(std::string("building OpenCL program ") + source_name + " (" + options + ") for " +
-                          info.device + " failed: " + detail::status_name(status) + "\nbuild log:\n" + log,
+    throw DeviceError("building OpenCL program " + name + " (" + options + ") for " + info.device +
+                          " failed: " + detail::status_name(status) + "\nbuild log:\n" + log,
                       status, log);
   }
   build_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return programs_.emplace(key, std::move(program)).first->second;
+  return programs_.emplace(cache_key, std::move(program)).first->second;
 }
 
 cl::Kernel Context::Impl::kernel(const KernelSource& source, const std::string& options,
@@ -236,22 +203,7 @@ cl::Kernel Context::Impl::kernel(const KernelSource& source, const std::string& 
 
 cl::Buffer Context::Impl::buffer(cl_mem_flags flags, std::size_t bytes, const std::string& what,
                                  const void* host) {
-  auto mib = [](unsigned long long b) { return std::to_string((b + (1 << 20) - 1) >> 20) + " MiB"; };
-  if (bytes == 0) bytes = 4;  // OpenCL forbids empty buffers; a tiny one keeps callers uniform.
-  if (bytes > info.max_allocation)
-    throw DeviceError("the device " + info.device + " refuses to allocate " + mib(bytes) + " for " + what +
-                          " (its largest single allocation is " + mib(info.max_allocation) + ")",
-                      CL_INVALID_BUFFER_SIZE);
-  if (host) flags |= CL_MEM_COPY_HOST_PTR;
-  cl_int status = CL_SUCCESS;
-  cl::Buffer b(context, flags, bytes, const_cast<void*>(host), &status);
-  if (status == CL_MEM_OBJECT_ALLOCATION_FAILURE || status == CL_OUT_OF_RESOURCES ||
-      status == CL_OUT_OF_HOST_MEMORY || status == CL_INVALID_BUFFER_SIZE)
-    throw DeviceError("the device " + info.device + " refused to allocate " + mib(bytes) + " for " + what +
-                          ": " + detail::status_name(status),
-                      status);
-  detail::check(status, "allocating " + what);
-  return b;
+  return detail::device_buffer(context, info, flags, bytes, what, host);
 }
 
 }  // namespace bccspline

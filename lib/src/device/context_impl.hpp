@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "bccspline/context.hpp"
 #include "device/fft_plan.hpp"
@@ -22,6 +23,10 @@ struct Context::Impl {
   // A program built from the shared header plus one kernel source, with these build
   // options; built on first use and kept for the life of the context.
   const cl::Program& program(const KernelSource& source, const std::string& options);
+  // A program built from `sources` (concatenated in order) with `options`, cached under `key`
+  // and the options; `name` names it in messages. Context::native_program and program() share it.
+  const cl::Program& build(const std::string& key, const std::string& name, const std::vector<std::string>& sources,
+                           const std::string& options);
   // A kernel from such a program (a fresh cl::Kernel, so callers may set arguments freely).
   cl::Kernel kernel(const KernelSource& source, const std::string& options, const char* kernel_name);
 

@@ -51,22 +51,31 @@ cl_uint set_args(cl::Kernel& k, const Args&... args) {
 // `what` says what the launch does ("packing the samples") and, with the kernel's name, makes
 // the error message; without it the message is "running <kernel>". A string_view, so a launch
 // in a timed loop builds no message unless it fails.
-inline void run(Context::Impl& cl, const cl::Kernel& k, const cl::NDRange& global, const cl::NDRange& local,
-                std::string_view what = {}) {
-  const cl_int status = cl.queue.enqueueNDRangeKernel(k, cl::NullRange, global, local);
+// On a queue of its own: the study library's launches, on a Context's native queue.
+inline void run(const cl::CommandQueue& queue, const cl::Kernel& k, const cl::NDRange& global,
+                const cl::NDRange& local, std::string_view what = {}) {
+  const cl_int status = queue.enqueueNDRangeKernel(k, cl::NullRange, global, local);
   if (status == CL_SUCCESS) return;
   check(status, what.empty() ? "running " + kernel_name(k) : std::string(what) + " (kernel " + kernel_name(k) + ")");
 }
+inline void run(Context::Impl& cl, const cl::Kernel& k, const cl::NDRange& global, const cl::NDRange& local,
+                std::string_view what = {}) {
+  run(cl.queue, k, global, local, what);
+}
 inline void run(Context::Impl& cl, const cl::Kernel& k, const cl::NDRange& global, std::string_view what = {}) {
-  run(cl, k, global, cl::NullRange, what);
+  run(cl.queue, k, global, cl::NullRange, what);
 }
 
 // Reads out.size() elements of T from the start of b into out, blocking (so the queue's work
-// before it is done); `what` names the contents ("the sampled signal").
+// before it is done); `what` names the contents ("the rendered depths").
+template <class T>
+void read(const cl::CommandQueue& queue, const cl::Buffer& b, std::vector<T>& out, std::string_view what) {
+  const cl_int status = queue.enqueueReadBuffer(b, CL_TRUE, 0, out.size() * sizeof(T), out.data());
+  if (status != CL_SUCCESS) check(status, "reading " + std::string(what));
+}
 template <class T>
 void read(Context::Impl& cl, const cl::Buffer& b, std::vector<T>& out, std::string_view what) {
-  const cl_int status = cl.queue.enqueueReadBuffer(b, CL_TRUE, 0, out.size() * sizeof(T), out.data());
-  if (status != CL_SUCCESS) check(status, "reading " + std::string(what));
+  read(cl.queue, b, out, what);
 }
 
 // What Context::Impl::kernel needs to make a kernel, for run_over_points, which makes it only
