@@ -94,12 +94,13 @@ typedef struct {
 
 // The set-up both ray casters share: the pixel of work-item `id`, written as a miss (background,
 // NaN depth and angle) until the caster finds better, and its ray. False when the work-item has
-// no pixel or the ray misses the box.
+// no pixel (r->g is then −1) or the ray misses the box.
 inline bool begin_ray(size_t id, int width, int height, int row0, int rows, float4 cam_position,
                       float4 cam_forward, float4 cam_right, float4 cam_up, int perspective, float4 box_lo,
                       float4 box_hi, float4 origin_h, float step, float4 background, __global float4 *color,
                       __global float *depth, __global float *angle, Ray *r) {
   int px, py;
+  r->g = -1;
   if (!tile_pixel(id, width, rows, row0, &px, &py, &r->g)) return false;
   float3 o;
   camera_ray(px, py, width, height, cam_position, cam_forward, cam_right, cam_up, perspective, &o, &r->d);
@@ -146,13 +147,19 @@ inline float3 shade(float3 base, float3 normal, float3 d, float4 shading) {
 __kernel void raycast_iso(VOLUME_PARAMS, float4 origin_h, __global const char *blocks, int4 block_dims,
                           int skipping, float4 box_lo, float4 box_hi, float4 cam_position, float4 cam_forward,
                           float4 cam_right, float4 cam_up, int perspective, int width, int height, int row0,
-                          int rows, float iso, float step, float tolerance, int signal_kind, float4 surface,
-                          float4 shading, float4 background, __global float4 *color, __global float *depth,
-                          __global float *angle) {
+                          int rows, float iso, float step, float tolerance, int signal_kind, int surface_outputs,
+                          float4 surface, float4 shading, float4 background, __global float4 *color,
+                          __global float *depth, __global float *angle, __global float *hits,
+                          __global float *gradients) {
   Ray r;
-  if (!begin_ray(get_global_id(0), width, height, row0, rows, cam_position, cam_forward, cam_right, cam_up,
-                 perspective, box_lo, box_hi, origin_h, step, background, color, depth, angle, &r))
-    return;
+  bool traced = begin_ray(get_global_id(0), width, height, row0, rows, cam_position, cam_forward, cam_right, cam_up,
+                          perspective, box_lo, box_hi, origin_h, step, background, color, depth, angle, &r);
+  // The surface outputs (render.hpp): three floats a pixel, NaN for a miss.
+  if (surface_outputs && r.g >= 0) {
+    vstore3((float3)(NAN), r.g, hits);
+    vstore3((float3)(NAN), r.g, gradients);
+  }
+  if (!traced) return;
   int g = r.g, n = r.n;
   float h = origin_h.w, t0 = r.t0, dt = r.dt;
   float3 d = r.d, uo = r.uo, ud = r.ud;
@@ -235,6 +242,11 @@ __kernel void raycast_iso(VOLUME_PARAMS, float4 origin_h, __global const char *b
   float3 normal = length(grad) > 0.0f ? normalize(grad) : -d;
   color[g] = (float4)(shade(surface.xyz, normal, d, shading), 1.0f);
   depth[g] = ta + offset;
+  if (surface_outputs) {
+    // The world position of the hit and ∇f̃ there, the values an angular error is computed from.
+    vstore3(origin_h.xyz + h * uh, g, hits);
+    vstore3(grad, g, gradients);
+  }
   if (signal_kind >= 0) {
     float3 exact = signal_gradient(signal_kind, origin_h.xyz + h * uh);
     // atan2(|a×b|, a·b) keeps its accuracy at small angles, where acos of the cosine does not.

@@ -117,6 +117,67 @@ TEST_CASE("orthographic rays hit the sphere |x| = 0.5 at its exact depth", "[ren
   CHECK(worst2 < worst / 3.0);
 }
 
+TEST_CASE("surface outputs: the hit positions and the gradients there", "[render]") {
+  // Orthographic along −z: the hit of pixel (px, py) is its plane position at the ray distance
+  // depth below z = 3, on the sphere |x| = ½, and ∇f̃ of |x| points along the position.
+  const int size = 32;
+  const double view = 1.6;
+  Volume v = signal_volume("sphere", "bcc1", 32);
+  Renderer r(context(), table_of("bcc1", 256), v);
+  RenderOptions o = analytic_options("sphere", size);
+  o.surface_outputs = true;
+  RenderResult res = r.render(top_view(Projection::orthographic, view), o);
+  REQUIRE(res.hits.width == size);
+  REQUIRE(res.hits.height == size);
+  REQUIRE(res.hits.channels == 3);
+  REQUIRE(res.gradients.channels == 3);
+  int hit = 0;
+  double worst_position = 0.0, worst_radius = 0.0, worst_direction = 0.0;
+  for (int py = 0; py < size; ++py)
+    for (int px = 0; px < size; ++px) {
+      float depth = res.depth.at(px, py, 0);
+      if (std::isnan(depth)) {
+        for (int c = 0; c < 3; ++c) {
+          CHECK(std::isnan(res.hits.at(px, py, c)));
+          CHECK(std::isnan(res.gradients.at(px, py, c)));
+        }
+        continue;
+      }
+      ++hit;
+      auto [x, y] = plane_position(px, py, size, view);
+      std::array<double, 3> p{res.hits.at(px, py, 0), res.hits.at(px, py, 1), res.hits.at(px, py, 2)};
+      std::array<double, 3> g{res.gradients.at(px, py, 0), res.gradients.at(px, py, 1), res.gradients.at(px, py, 2)};
+      worst_position = std::max({worst_position, std::fabs(p[0] - x), std::fabs(p[1] - y), std::fabs(p[2] - (3.0 - depth))});
+      double radius = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+      worst_radius = std::max(worst_radius, std::fabs(radius - 0.5));
+      if (x * x + y * y < 0.45 * 0.45) {
+        double gn = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+        double cosine = (g[0] * p[0] + g[1] * p[1] + g[2] * p[2]) / (gn * radius);
+        worst_direction = std::max(worst_direction, 1.0 - cosine);
+        CHECK(gn == Approx(1.0).margin(0.05));  // |∇|x|| = 1, in world units
+      }
+    }
+  CHECK(hit > 280);  // π·0.25 of the 1.6² view: 314 of the 1024 pixels
+  INFO("position " << worst_position << ", radius " << worst_radius << ", 1 − cos " << worst_direction);
+  CHECK(worst_position < 1e-5);
+  CHECK(worst_radius < 0.01);
+  CHECK(worst_direction < 1e-3);
+
+  // Off by default; NaN everywhere in DVR mode.
+  RenderResult plain = r.render(top_view(Projection::orthographic, view), analytic_options("sphere", size));
+  CHECK(plain.hits.pixels.empty());
+  CHECK(plain.gradients.pixels.empty());
+  CHECK(same_bits(plain.color, res.color));
+  CHECK(same_bits(plain.depth, res.depth));
+  RenderOptions dvr = o;
+  dvr.mode = RenderMode::dvr;
+  dvr.reference.reset();
+  dvr.transfer = TransferFunction::ramp(0.3, 0.6);
+  RenderResult volume = r.render(top_view(Projection::orthographic, view), dvr);
+  REQUIRE(volume.hits.pixels.size() == static_cast<std::size_t>(3 * size * size));
+  for (float h : volume.hits.pixels) CHECK(std::isnan(h));
+}
+
 TEST_CASE("perspective rays hit the sphere at the ray-sphere intersection", "[render]") {
   const int size = 40;
   Camera cam = top_view(Projection::perspective);
@@ -186,12 +247,15 @@ TEST_CASE("the same frame twice, with and without empty-space skipping, and spli
   Volume v = signal_volume("ml", "bcc1", 16);
   Renderer r(context(), table_of("bcc1"), v);
   RenderOptions o = analytic_options("ml", size);
+  o.surface_outputs = true;
   Camera cam = default_camera();
   RenderResult a = r.render(cam, o), b = r.render(cam, o);
   REQUIRE(a.error_stats.hits > 200);
   CHECK(same_bits(a.color, b.color));
   CHECK(same_bits(a.depth, b.depth));
   CHECK(same_bits(a.error, b.error));
+  CHECK(same_bits(a.hits, b.hits));
+  CHECK(same_bits(a.gradients, b.gradients));
 
   RenderOptions no_skip = o;
   no_skip.empty_space_skipping = false;
@@ -199,6 +263,8 @@ TEST_CASE("the same frame twice, with and without empty-space skipping, and spli
   CHECK(same_bits(a.color, c.color));
   CHECK(same_bits(a.depth, c.depth));
   CHECK(same_bits(a.error, c.error));
+  CHECK(same_bits(a.hits, c.hits));
+  CHECK(same_bits(a.gradients, c.gradients));
 
   // The device opened twice: each context has its own queue, table and volume.
   TiledRenderer tiled({"", ""}, Filter::parse("bcc1"), {128, TableMethod::automatic});
@@ -208,12 +274,22 @@ TEST_CASE("the same frame twice, with and without empty-space skipping, and spli
   CHECK(same_bits(a.color, t.color));
   CHECK(same_bits(a.depth, t.depth));
   CHECK(same_bits(a.error, t.error));
+  CHECK(same_bits(a.hits, t.hits));
+  CHECK(same_bits(a.gradients, t.gradients));
   CHECK(t.error_stats.hits == a.error_stats.hits);
   CHECK(tiled.rows_rendered()[0] + tiled.rows_rendered()[1] == size);
 
   RenderResult band = r.render_rows(cam, o, 10, 17);
   REQUIRE(band.color.height == 7);
-  for (int x = 0; x < size; ++x) CHECK(band.color.at(x, 3, 0) == a.color.at(x, 13, 0));
+  REQUIRE(band.hits.height == 7);
+  for (int x = 0; x < size; ++x) {
+    CHECK(band.color.at(x, 3, 0) == a.color.at(x, 13, 0));
+    for (int ch = 0; ch < 3; ++ch) {
+      float h = band.hits.at(x, 3, ch), g = band.gradients.at(x, 3, ch);
+      CHECK((h == a.hits.at(x, 13, ch) || (std::isnan(h) && std::isnan(a.hits.at(x, 13, ch)))));
+      CHECK((g == a.gradients.at(x, 13, ch) || (std::isnan(g) && std::isnan(a.gradients.at(x, 13, ch)))));
+    }
+  }
 }
 
 TEST_CASE("direct volume rendering: opacity, early termination and skipping", "[render]") {

@@ -54,6 +54,8 @@ struct RenderOptions {
   // An analytic signal: the angle between ∇f̃ and its exact gradient at every hit goes into the
   // error image (isosurface mode only).
   std::optional<Signal> reference;
+  // The surface outputs of RenderResult (isosurface mode): where each ray hit and ∇f̃ there.
+  bool surface_outputs = false;
   // Skips blocks of 2³ lattice cells in which f̃ cannot reach the isovalue (or, in DVR mode,
   // where the transfer function is transparent), judged from the samples under the filter's
   // support. The image is the same with and without it.
@@ -85,6 +87,11 @@ struct RenderResult {
                 //   orthographic views); NaN where the ray missed
   Image error;  // 1 channel: angular error in degrees at hits; NaN elsewhere or without reference
   ErrorStatistics error_stats;
+  // With RenderOptions::surface_outputs (empty images otherwise), 3 channels each, NaN where the
+  // ray missed (everywhere in DVR mode):
+  Image hits;       // the world position of the hit: the refined crossing of the isovalue
+  Image gradients;  // ∇f̃ there in world units, as the shading has it (not normalised): central
+                    //   differences, or the derivative table with analytic_gradient
   double seconds = 0.0;  // device time of the frame (programs already built)
 };
 

@@ -211,6 +211,11 @@ RenderResult Renderer::render_rows(const Camera& camera, const RenderOptions& o,
   cl::Buffer color = m.cl->buffer(CL_MEM_WRITE_ONLY, pixels * sizeof(cl_float4), "the rendered colours");
   cl::Buffer depth = m.cl->buffer(CL_MEM_WRITE_ONLY, pixels * sizeof(float), "the rendered depths");
   cl::Buffer angle = m.cl->buffer(CL_MEM_WRITE_ONLY, pixels * sizeof(float), "the angular errors");
+  // The surface outputs, three floats a pixel; without them the kernel writes nothing there.
+  const bool surface = o.surface_outputs && o.mode == RenderMode::isosurface;
+  const std::size_t surface_floats = surface ? 3 * pixels : 0;
+  cl::Buffer hits = m.cl->buffer(CL_MEM_WRITE_ONLY, surface_floats * sizeof(float), "the hit positions");
+  cl::Buffer gradients = m.cl->buffer(CL_MEM_WRITE_ONLY, surface_floats * sizeof(float), "the gradients at the hits");
   cl::Buffer transfer;
 
   bool iso = o.mode == RenderMode::isosurface;
@@ -234,7 +239,7 @@ RenderResult Renderer::render_rows(const Camera& camera, const RenderOptions& o,
     a = detail::set_args_from(k, a, static_cast<float>(o.iso_value), static_cast<float>(o.step),
                               static_cast<float>(o.refine_tolerance),
                               static_cast<cl_int>(o.reference ? static_cast<int>(o.reference->kind()) : -1),
-                              f4(o.shading.color));
+                              static_cast<cl_int>(surface ? 1 : 0), f4(o.shading.color));
   } else {
     // The transfer function sampled over its control points' range (constant beyond it).
     double lo = o.transfer.points.front().value, hi = o.transfer.points.back().value;
@@ -254,7 +259,8 @@ RenderResult Renderer::render_rows(const Camera& camera, const RenderOptions& o,
                               cl_float2{{static_cast<float>(lo), static_cast<float>(hi)}},
                               static_cast<float>(o.termination_opacity));
   }
-  detail::set_args_from(k, a, shading, f4(o.background), color, depth, angle);
+  a = detail::set_args_from(k, a, shading, f4(o.background), color, depth, angle);
+  if (iso) detail::set_args_from(k, a, hits, gradients);
 
   auto start = std::chrono::steady_clock::now();
   // One work-item per pixel of whole 8×8 tiles (raycast.cl's tile_pixel), in groups of one tile.
@@ -271,6 +277,16 @@ RenderResult Renderer::render_rows(const Camera& camera, const RenderOptions& o,
   r.color = Image(o.width, rows, 4);
   for (std::size_t i = 0; i < pixels; ++i)
     for (int c = 0; c < 4; ++c) r.color.pixels[4 * i + c] = rgba[i].s[c];
+  if (surface) {
+    r.hits = Image(o.width, rows, 3);
+    r.gradients = Image(o.width, rows, 3);
+    detail::read(*m.cl, hits, r.hits.pixels, "the hit positions");
+    detail::read(*m.cl, gradients, r.gradients.pixels, "the gradients at the hits");
+  } else if (o.surface_outputs) {
+    // Volume rendering finds no surface.
+    r.hits = Image(o.width, rows, 3, std::numeric_limits<float>::quiet_NaN());
+    r.gradients = Image(o.width, rows, 3, std::numeric_limits<float>::quiet_NaN());
+  }
   r.error_stats = error_statistics(r.error);
   return r;
 }

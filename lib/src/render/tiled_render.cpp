@@ -84,6 +84,10 @@ RenderResult TiledRenderer::render(const Camera& camera, const RenderOptions& op
   r.color = Image(options.width, options.height, 4);
   r.depth = Image(options.width, options.height, 1);
   r.error = Image(options.width, options.height, 1);
+  if (options.surface_outputs) {
+    r.hits = Image(options.width, options.height, 3);
+    r.gradients = Image(options.width, options.height, 3);
+  }
   m.rows.assign(n, 0);
   std::atomic<int> next{0};
   std::mutex failure_lock;
@@ -102,6 +106,10 @@ RenderResult TiledRenderer::render(const Camera& camera, const RenderOptions& op
         copy_rows(r.color, part.color, row0);  // disjoint rows: no lock needed
         copy_rows(r.depth, part.depth, row0);
         copy_rows(r.error, part.error, row0);
+        if (options.surface_outputs) {
+          copy_rows(r.hits, part.hits, row0);
+          copy_rows(r.gradients, part.gradients, row0);
+        }
         m.rows[device] += row1 - row0;
       }
     } catch (...) {
