@@ -269,6 +269,9 @@ TEST_CASE("the same frame twice, with and without empty-space skipping, and spli
   // The device opened twice: each context has its own queue, table and volume.
   TiledRenderer tiled({"", ""}, Filter::parse("bcc1"), {128, TableMethod::automatic});
   REQUIRE(tiled.devices() == 2);
+  CHECK(&tiled.context(0) != &tiled.context(1));
+  CHECK(tiled.table(1).filter.name() == "bcc1");
+  CHECK_THROWS_MATCHES(tiled.context(2), InvalidArgument, testing::Says(Catch::Contains("device 2 of a tiled render over 2")));
   tiled.load_signal(Signal::parse("ml"), 16);
   RenderResult t = tiled.render(cam, o);
   CHECK(same_bits(a.color, t.color));

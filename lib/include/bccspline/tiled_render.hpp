@@ -35,6 +35,10 @@ class TiledRenderer {
   RenderResult render(const Camera& camera, const RenderOptions& options);
 
   int devices() const;
+  // Device i's context and kernel table (0 ≤ i < devices()), for work of one's own on the same
+  // devices. Throws InvalidArgument for another i.
+  Context& context(int device);
+  const KernelTable& table(int device) const;
   // Rows each device rendered in the last frame, in device order.
   const std::vector<int>& rows_rendered() const;
 

@@ -52,6 +52,24 @@ TiledRenderer& TiledRenderer::operator=(TiledRenderer&&) noexcept = default;
 int TiledRenderer::devices() const { return static_cast<int>(impl_->devices.size()); }
 const std::vector<int>& TiledRenderer::rows_rendered() const { return impl_->rows; }
 
+namespace {
+void check_device(int device, int devices) {
+  if (device < 0 || device >= devices)
+    throw InvalidArgument("device " + std::to_string(device) + " of a tiled render over " + std::to_string(devices) +
+                          " devices");
+}
+}  // namespace
+
+Context& TiledRenderer::context(int device) {
+  check_device(device, devices());
+  return *impl_->devices[device].context;
+}
+
+const KernelTable& TiledRenderer::table(int device) const {
+  check_device(device, devices());
+  return *impl_->devices[device].table;
+}
+
 void TiledRenderer::load_signal(const Signal& signal, int resolution, Prefilter prefilter_kind) {
   for (auto& d : impl_->devices) {
     Volume v = sample_coefficients(*d.context, signal, *d.table, resolution, prefilter_kind);
