@@ -4,7 +4,7 @@
 #include <random>
 
 #include "bccspline/error.hpp"
-#include "bccspline/signal.hpp"
+#include "bccspline/study/signal.hpp"
 
 namespace bccspline::bench {
 

@@ -93,12 +93,12 @@ typedef struct {
 } Ray;
 
 // The set-up both ray casters share: the pixel of work-item `id`, written as a miss (background,
-// NaN depth and angle) until the caster finds better, and its ray. False when the work-item has
+// NaN depth) until the caster finds better, and its ray. False when the work-item has
 // no pixel (r->g is then −1) or the ray misses the box.
 inline bool begin_ray(size_t id, int width, int height, int row0, int rows, float4 cam_position,
                       float4 cam_forward, float4 cam_right, float4 cam_up, int perspective, float4 box_lo,
                       float4 box_hi, float4 origin_h, float step, float4 background, __global float4 *color,
-                      __global float *depth, __global float *angle, Ray *r) {
+                      __global float *depth, Ray *r) {
   int px, py;
   r->g = -1;
   if (!tile_pixel(id, width, rows, row0, &px, &py, &r->g)) return false;
@@ -106,7 +106,6 @@ inline bool begin_ray(size_t id, int width, int height, int row0, int rows, floa
   camera_ray(px, py, width, height, cam_position, cam_forward, cam_right, cam_up, perspective, &o, &r->d);
   color[r->g] = (float4)(background.xyz, 0.0f);
   depth[r->g] = NAN;
-  angle[r->g] = NAN;
   float t1;
   if (!clip_ray(o, r->d, box_lo.xyz, box_hi.xyz, &r->t0, &t1)) return false;
   float h = origin_h.w;
@@ -147,13 +146,12 @@ inline float3 shade(float3 base, float3 normal, float3 d, float4 shading) {
 __kernel void raycast_iso(VOLUME_PARAMS, float4 origin_h, __global const char *blocks, int4 block_dims,
                           int skipping, float4 box_lo, float4 box_hi, float4 cam_position, float4 cam_forward,
                           float4 cam_right, float4 cam_up, int perspective, int width, int height, int row0,
-                          int rows, float iso, float step, float tolerance, int signal_kind, int surface_outputs,
-                          float4 surface, float4 shading, float4 background, __global float4 *color,
-                          __global float *depth, __global float *angle, __global float *hits,
-                          __global float *gradients) {
+                          int rows, float iso, float step, float tolerance, int surface_outputs, float4 surface,
+                          float4 shading, float4 background, __global float4 *color, __global float *depth,
+                          __global float *hits, __global float *gradients) {
   Ray r;
   bool traced = begin_ray(get_global_id(0), width, height, row0, rows, cam_position, cam_forward, cam_right, cam_up,
-                          perspective, box_lo, box_hi, origin_h, step, background, color, depth, angle, &r);
+                          perspective, box_lo, box_hi, origin_h, step, background, color, depth, &r);
   // The surface outputs (render.hpp): three floats a pixel, NaN for a miss.
   if (surface_outputs && r.g >= 0) {
     vstore3((float3)(NAN), r.g, hits);
@@ -243,14 +241,10 @@ __kernel void raycast_iso(VOLUME_PARAMS, float4 origin_h, __global const char *b
   color[g] = (float4)(shade(surface.xyz, normal, d, shading), 1.0f);
   depth[g] = ta + offset;
   if (surface_outputs) {
-    // The world position of the hit and ∇f̃ there, the values an angular error is computed from.
+    // The world position of the hit and ∇f̃ there, for measurements on the surface (the study
+    // library's angular error is computed from them, cl/study/angular_error.cl).
     vstore3(origin_h.xyz + h * uh, g, hits);
     vstore3(grad, g, gradients);
-  }
-  if (signal_kind >= 0) {
-    float3 exact = signal_gradient(signal_kind, origin_h.xyz + h * uh);
-    // atan2(|a×b|, a·b) keeps its accuracy at small angles, where acos of the cosine does not.
-    angle[g] = degrees(atan2(length(cross(grad, exact)), dot(grad, exact)));
   }
 }
 
@@ -262,10 +256,10 @@ __kernel void raycast_dvr(VOLUME_PARAMS, float4 origin_h, __global const char *b
                           float4 cam_right, float4 cam_up, int perspective, int width, int height, int row0,
                           int rows, float step, __global const float4 *tf, int tf_size, float2 tf_range,
                           float termination, float4 shading, float4 background, __global float4 *color,
-                          __global float *depth, __global float *angle) {
+                          __global float *depth) {
   Ray r;
   if (!begin_ray(get_global_id(0), width, height, row0, rows, cam_position, cam_forward, cam_right, cam_up,
-                 perspective, box_lo, box_hi, origin_h, step, background, color, depth, angle, &r))
+                 perspective, box_lo, box_hi, origin_h, step, background, color, depth, &r))
     return;
   int g = r.g, n = r.n;
   float h = origin_h.w, t0 = r.t0, dt = r.dt;

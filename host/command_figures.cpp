@@ -57,19 +57,21 @@ class Figures {
         Filter filter = Filter::parse(f);
         std::string res = std::to_string(n) + (filter.lattice() == Lattice::bcc ? "^3x2" : "^3");
         progress_.step(name + ": " + f + " at " + res);
-        Volume v = sample_coefficients(context_, Signal::parse("ml"), table(f), n, error_options_.prefilter);
+        const Signal ml = Signal::parse("ml");
+        Volume v = sample_coefficients(context_, ml, table(f), n, error_options_.prefilter);
         Renderer renderer(context_, table(f), v);
         RenderOptions o;
         o.width = o.height = size_;
         o.bounds = Box{};
-        o.reference = Signal::parse("ml");
+        o.surface_outputs = true;
         RenderResult r = renderer.render(default_camera(), o);
-        std::string label = f + "  " + res + "  mean " + format("%.2f", r.error_stats.mean_deg) + " deg";
+        Image angles = angular_error_image(context_, r, ml);
+        std::string label = f + "  " + res + "  mean " + format("%.2f", error_statistics(angles).mean_deg) + " deg";
         std::string stem = f + "_" + std::to_string(n);
-        Image colour = rgb_of(r.color), error = angular_error_view(r.error);
+        Image colour = rgb_of(r.color), error = angular_error_view(angles);
         write_image((dir_ / name / (stem + "_iso.png")).string(), colour);
         write_image((dir_ / name / (stem + "_error.png")).string(), error);
-        write_image((dir_ / name / (stem + "_error.exr")).string(), r.error);
+        write_image((dir_ / name / (stem + "_error.exr")).string(), angles);
         shaded.push_back({colour, label});
         errors.push_back({error, label});
       }

@@ -77,8 +77,10 @@ int run_render(const std::vector<std::string>& raw_args) {
       throw Error("--resolution " + std::to_string(resolution) + " is out of range (2 … 1024)");
     if (!a.has("iso")) options.iso_value = signal->iso_value();
     options.bounds = Box{};  // analytic signals are rendered on [−1, 1]³ only
-    options.reference = signal;
   }
+  // The angular error against the signal's exact gradient, from the hits and the gradients there.
+  const bool measured = analytic && options.mode == RenderMode::isosurface;
+  options.surface_outputs = measured;
   Volume volume;
   if (scanned) {
     volume = load_volume(a.get("volume", ""), a);
@@ -98,17 +100,19 @@ int run_render(const std::vector<std::string>& raw_args) {
   bool quiet = a.has("quiet");
   Progress progress(a.has("devices") ? 4 : 3, quiet);
   RenderResult result;
+  Image angles;
   double frame_seconds = 0.0;
   std::string devices_used;
   if (a.has("devices")) {
     progress.step("opening every OpenCL device");
     TiledRenderer tiled = TiledRenderer::all_devices(filter, table_options);
     progress.step("sampling and uploading the volume");
-    if (analytic) tiled.load_signal(*signal, resolution, prefilter_kind);
+    if (analytic) load_signal(tiled, *signal, resolution, prefilter_kind);
     else tiled.load_volume(volume, prefilter_kind);
     progress.step("rendering on " + std::to_string(tiled.devices()) + " devices");
     result = tiled.render(camera, options);
     frame_seconds = result.seconds;
+    if (measured) angles = angular_error_image(tiled.context(0), result, *signal);
     devices_used = std::to_string(tiled.devices()) + " devices";
   } else {
     Context context(a.get("device", ""));
@@ -124,10 +128,11 @@ int run_render(const std::vector<std::string>& raw_args) {
     progress.step("rendering");
     result = renderer.render(camera, options);
     frame_seconds = result.seconds;
+    if (measured) angles = angular_error_image(context, result, *signal);
     devices_used = context.device().device;
   }
   write_color(a.get("output", ""), result.color);
-  if (a.has("error-image")) write_error(a.get("error-image", ""), result.error);
+  if (a.has("error-image")) write_error(a.get("error-image", ""), angles);
   if (a.has("depth-image")) write_depth(a.get("depth-image", ""), result.depth);
 
   std::string what = analytic ? signal->name() + " " + std::to_string(resolution) +
@@ -136,9 +141,10 @@ int run_render(const std::vector<std::string>& raw_args) {
   std::printf("%s: %dx%d %s %s, %s, %.3f s", a.get("output", "").c_str(), options.width, options.height,
               options.mode == RenderMode::isosurface ? "isosurface" : "dvr", filter.name().c_str(), what.c_str(),
               frame_seconds);
-  if (options.reference && options.mode == RenderMode::isosurface)
-    std::printf(", %zu hits, angular error mean %.3f deg, p95 %.3f deg", result.error_stats.hits,
-                result.error_stats.mean_deg, result.error_stats.p95_deg);
+  if (measured) {
+    ErrorStatistics stats = error_statistics(angles);
+    std::printf(", %zu hits, angular error mean %.3f deg, p95 %.3f deg", stats.hits, stats.mean_deg, stats.p95_deg);
+  }
   std::printf(" (%s)\n", devices_used.c_str());
   return 0;
 }

@@ -4,6 +4,7 @@
 
 #include "bccspline/error.hpp"
 #include "bccspline/image_io.hpp"
+#include "bccspline/study/angular_error.hpp"
 
 namespace bccspline::cli {
 namespace {

@@ -1,7 +1,7 @@
 #pragma once
 #include <string>
 
-#include "bccspline/render.hpp"
+#include "bccspline/image.hpp"
 
 namespace bccspline::cli {
 

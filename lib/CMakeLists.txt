@@ -2,12 +2,13 @@
 #   bccspline        the library (shared unless BUILD_SHARED_LIBS=OFF): core/, device/, filter/,
 #                    table/, reconstruct/, render/, io/ and the kernels of cl/. Symbols are hidden
 #                    except the public API (BCCSPLINE_EXPORT on the namespace of each public header).
-#   bccspline_study  the paper-study helpers over the public API: the plain C++ reference path,
-#                    error figures, contact sheets, the figures' camera (headers bccspline/study/).
+#   bccspline_study  the paper-study helpers over the public API: the analytic test signals and
+#                    the kernels of cl/study/, the angular error of a rendered surface, the plain
+#                    C++ reference path, error figures, contact sheets, the figures' camera
+#                    (headers bccspline/study/).
 #   bccspline_internal  a static library of both, internals reachable, for the tests and the
 #                    bench only; never installed.
 set(BCCSPLINE_CORE_SOURCES
-  core/signal.cpp
   core/version.cpp
   core/volume.cpp
   device/context.cpp
@@ -44,11 +45,13 @@ set(BCCSPLINE_CORE_SOURCES
   io/volume_io_raw.cpp)
 list(TRANSFORM BCCSPLINE_CORE_SOURCES PREPEND src/)
 set(BCCSPLINE_STUDY_SOURCES
+  study/angular_error.cpp
   study/contact_sheet.cpp
   study/default_camera.cpp
   study/error_figures.cpp
   study/reference.cpp
   study/reference_derivative.cpp
+  study/signal.cpp
   study/spectrum_table.cpp)
 list(TRANSFORM BCCSPLINE_STUDY_SOURCES PREPEND src/)
 
@@ -74,12 +77,13 @@ function(bccspline_objects target)
 endfunction()
 bccspline_objects(bccspline_core_objects ${BCCSPLINE_CORE_SOURCES})
 bccspline_objects(bccspline_study_objects ${BCCSPLINE_STUDY_SOURCES})
+target_link_libraries(bccspline_study_objects PRIVATE bccspline_study_kernels)
 
 add_library(bccspline $<TARGET_OBJECTS:bccspline_core_objects> $<TARGET_OBJECTS:bccspline_kernels>)
 add_library(bccspline::bccspline ALIAS bccspline)
 generate_export_header(bccspline BASE_NAME bccspline
   EXPORT_FILE_NAME ${BCCSPLINE_GENERATED_INCLUDE_DIR}/bccspline/export.hpp)
-add_library(bccspline_study $<TARGET_OBJECTS:bccspline_study_objects>)
+add_library(bccspline_study $<TARGET_OBJECTS:bccspline_study_objects> $<TARGET_OBJECTS:bccspline_study_kernels>)
 add_library(bccspline::study ALIAS bccspline_study)
 generate_export_header(bccspline_study BASE_NAME bccspline_study
   EXPORT_FILE_NAME ${BCCSPLINE_GENERATED_INCLUDE_DIR}/bccspline/study/export.hpp)
@@ -105,23 +109,26 @@ set_target_properties(bccspline_study PROPERTIES EXPORT_NAME study)
 # Private: no public header includes OpenCL, clFFT, JSON, an image or a volume-file library.
 target_link_libraries(bccspline PRIVATE OpenCL::OpenCL clFFT Threads::Threads PkgConfig::OIIO
                       ${BCCSPLINE_VOLUME_IO_LIBRARIES})
-target_link_libraries(bccspline_study PUBLIC bccspline PRIVATE Threads::Threads PkgConfig::OIIO)
+# The study library runs its own kernels on a Context's native handles: OpenCL privately too.
+target_link_libraries(bccspline_study PUBLIC bccspline PRIVATE OpenCL::OpenCL Threads::Threads PkgConfig::OIIO)
 
 # For the tests and the bench: everything in one static library, lib/src on the include path.
 add_library(bccspline_internal STATIC EXCLUDE_FROM_ALL
   $<TARGET_OBJECTS:bccspline_core_objects> $<TARGET_OBJECTS:bccspline_study_objects>
-  $<TARGET_OBJECTS:bccspline_kernels>)
+  $<TARGET_OBJECTS:bccspline_kernels> $<TARGET_OBJECTS:bccspline_study_kernels>)
 target_include_directories(bccspline_internal PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${BCCSPLINE_GENERATED_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/src
-  $<TARGET_PROPERTY:bccspline_kernels,INTERFACE_INCLUDE_DIRECTORIES>)
+  $<TARGET_PROPERTY:bccspline_kernels,INTERFACE_INCLUDE_DIRECTORIES>
+  $<TARGET_PROPERTY:bccspline_study_kernels,INTERFACE_INCLUDE_DIRECTORIES>)
 target_include_directories(bccspline_internal SYSTEM PUBLIC ${BCCSPLINE_VOLUME_IO_INCLUDE_DIRS})
 target_link_libraries(bccspline_internal PUBLIC OpenCL::OpenCL clFFT Threads::Threads PkgConfig::OIIO
                       nlohmann_json::nlohmann_json ${BCCSPLINE_VOLUME_IO_LIBRARIES})
 target_compile_definitions(bccspline_internal PUBLIC BCCSPLINE_STATIC_DEFINE BCCSPLINE_STUDY_STATIC_DEFINE)
 
 # --- Installation -------------------------------------------------------------------------
-# The kernels' object files are part of libbccspline itself ($<TARGET_OBJECTS> above), so
-# bccspline_kernels is neither installed nor exported; nor is bccspline_internal.
+# The kernels' object files are part of libbccspline and libbccspline_study themselves
+# ($<TARGET_OBJECTS> above), so bccspline_kernels and bccspline_study_kernels are neither
+# installed nor exported; nor is bccspline_internal.
 include(CMakePackageConfigHelpers)
 set(BCCSPLINE_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/bccspline" CACHE STRING
     "Where bccsplineConfig.cmake and its companions are installed (relative to the prefix)")

@@ -250,6 +250,6 @@ set_tests_properties(cli.help.overview PROPERTIES PASS_REGULAR_EXPRESSION "bccsp
 # The shared libraries export their public API only (symbols are hidden by default).
 if(BUILD_SHARED_LIBS)
   add_test(NAME symbols.core COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.sh
-           $<TARGET_FILE:bccspline> "bccspline::reference::" "ErrorFigures|contact_sheet")
+           $<TARGET_FILE:bccspline> "bccspline::reference::" "ErrorFigures|contact_sheet" "[Ss]ignal" "angular_error|ErrorStatistics")
   add_test(NAME symbols.study COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.sh $<TARGET_FILE:bccspline_study>)
 endif()

@@ -42,9 +42,13 @@ RenderOptions analytic_options(const std::string& signal, int size) {
   RenderOptions o;
   o.width = o.height = size;
   o.bounds = Box{};
-  o.reference = Signal::parse(signal);
-  o.iso_value = 0.5;
+  o.iso_value = Signal::parse(signal).iso_value();
   return o;
+}
+
+// The angular error of a frame rendered with surface outputs against the signal's gradient.
+Image angles_of(const RenderResult& frame, const std::string& signal) {
+  return angular_error_image(context(), frame, Signal::parse(signal));
 }
 
 // The world position of pixel (px, py) on the image plane of top_view(orthographic).
@@ -171,11 +175,48 @@ TEST_CASE("surface outputs: the hit positions and the gradients there", "[render
   CHECK(same_bits(plain.depth, res.depth));
   RenderOptions dvr = o;
   dvr.mode = RenderMode::dvr;
-  dvr.reference.reset();
   dvr.transfer = TransferFunction::ramp(0.3, 0.6);
   RenderResult volume = r.render(top_view(Projection::orthographic, view), dvr);
   REQUIRE(volume.hits.pixels.size() == static_cast<std::size_t>(3 * size * size));
   for (float h : volume.hits.pixels) CHECK(std::isnan(h));
+  // So is every angle of such a frame; a frame without surface outputs has none.
+  for (float angle : angles_of(volume, "sphere").pixels) CHECK(std::isnan(angle));
+  CHECK_THROWS_MATCHES(angles_of(plain, "sphere"), InvalidArgument, testing::Says(Catch::Contains("surface_outputs")));
+}
+
+TEST_CASE("the angular error image: the angle between the gradients at the hits", "[render]") {
+  // The exact gradient of |x| is x/|x|: the angle between the hit's position and ∇f̃ there,
+  // computed here in double from the surface outputs.
+  const int size = 32;
+  Volume v = signal_volume("sphere", "bcc3", 16);
+  Renderer r(context(), table_of("bcc3"), v);
+  RenderOptions o = analytic_options("sphere", size);
+  o.surface_outputs = true;
+  RenderResult res = r.render(default_camera(), o);
+  Image angles = angles_of(res, "sphere");
+  REQUIRE(angles.width == size);
+  REQUIRE(angles.height == size);
+  REQUIRE(angles.channels == 1);
+  double worst = 0.0, largest = 0.0;
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) {
+      float angle = angles.at(x, y, 0);
+      REQUIRE(std::isnan(angle) == std::isnan(res.depth.at(x, y, 0)));
+      if (std::isnan(angle)) continue;
+      double p[3], g[3];
+      for (int c = 0; c < 3; ++c) {
+        p[c] = res.hits.at(x, y, c);
+        g[c] = res.gradients.at(x, y, c);
+      }
+      double cross = std::sqrt(std::pow(p[1] * g[2] - p[2] * g[1], 2) + std::pow(p[2] * g[0] - p[0] * g[2], 2) +
+                               std::pow(p[0] * g[1] - p[1] * g[0], 2));
+      double expected = std::atan2(cross, p[0] * g[0] + p[1] * g[1] + p[2] * g[2]) * 180.0 / 3.14159265358979323846;
+      worst = std::max(worst, std::fabs(angle - expected));
+      largest = std::max(largest, expected);
+    }
+  INFO("largest angle " << largest << "°, largest deviation " << worst << "°");
+  CHECK(largest > 0.1);  // a measurable error at 16³×2
+  CHECK(worst < 1e-3);
 }
 
 TEST_CASE("perspective rays hit the sphere at the ray-sphere intersection", "[render]") {
@@ -219,14 +260,17 @@ TEST_CASE("the linear signal: exact plane and a black error image for every filt
     // errs by up to Δ/4 where trilinear cells straddle its interior kinks, Δ the table spacing).
     Filter f = Filter::parse(name);
     Renderer r(context(), table_of(name, f.has_exact_spatial_form() ? 256 : 128), v);
-    RenderResult res = r.render(top_view(Projection::orthographic, view), analytic_options("linear", size));
-    REQUIRE(res.error_stats.hits == static_cast<std::size_t>(size * size));
+    RenderOptions o = analytic_options("linear", size);
+    o.surface_outputs = true;
+    RenderResult res = r.render(top_view(Projection::orthographic, view), o);
+    Image angles = angles_of(res, "linear");
+    REQUIRE(error_statistics(angles).hits == static_cast<std::size_t>(size * size));
     double worst_depth = 0.0, worst_angle = 0.0;
     for (int py = 0; py < size; ++py)
       for (int px = 0; px < size; ++px) {
         auto [x, y] = plane_position(px, py, size, view);
         worst_depth = std::max(worst_depth, std::fabs(res.depth.at(px, py, 0) - (3.0 - (0.3 * y - 0.2 * x) / 0.4)));
-        worst_angle = std::max(worst_angle, static_cast<double>(res.error.at(px, py, 0)));
+        worst_angle = std::max(worst_angle, static_cast<double>(angles.at(px, py, 0)));
       }
     INFO("depth error " << worst_depth << ", angle " << worst_angle << "°");
     // box-linear's exact table still errs by about 2e-3 of the peak where trilinear cells
@@ -236,7 +280,7 @@ TEST_CASE("the linear signal: exact plane and a black error image for every filt
     CHECK(worst_depth < (kinked ? 8e-3 : 1e-4));
     CHECK(worst_angle < (kinked ? 0.11 : 0.005));
     // In the 8-bit view (30° = white) that is below one step of 255: black.
-    Image view_image = angular_error_view(res.error);
+    Image view_image = angular_error_view(angles);
     float brightest = *std::max_element(view_image.pixels.begin(), view_image.pixels.end());
     CHECK(brightest < 1.0f / 255.0f);
   }
@@ -250,10 +294,11 @@ TEST_CASE("the same frame twice, with and without empty-space skipping, and spli
   o.surface_outputs = true;
   Camera cam = default_camera();
   RenderResult a = r.render(cam, o), b = r.render(cam, o);
-  REQUIRE(a.error_stats.hits > 200);
+  Image error_a = angles_of(a, "ml");
+  REQUIRE(error_statistics(error_a).hits > 200);
   CHECK(same_bits(a.color, b.color));
   CHECK(same_bits(a.depth, b.depth));
-  CHECK(same_bits(a.error, b.error));
+  CHECK(same_bits(error_a, angles_of(b, "ml")));
   CHECK(same_bits(a.hits, b.hits));
   CHECK(same_bits(a.gradients, b.gradients));
 
@@ -262,7 +307,7 @@ TEST_CASE("the same frame twice, with and without empty-space skipping, and spli
   RenderResult c = r.render(cam, no_skip);
   CHECK(same_bits(a.color, c.color));
   CHECK(same_bits(a.depth, c.depth));
-  CHECK(same_bits(a.error, c.error));
+  CHECK(same_bits(error_a, angles_of(c, "ml")));
   CHECK(same_bits(a.hits, c.hits));
   CHECK(same_bits(a.gradients, c.gradients));
 
@@ -272,14 +317,15 @@ TEST_CASE("the same frame twice, with and without empty-space skipping, and spli
   CHECK(&tiled.context(0) != &tiled.context(1));
   CHECK(tiled.table(1).filter.name() == "bcc1");
   CHECK_THROWS_MATCHES(tiled.context(2), InvalidArgument, testing::Says(Catch::Contains("device 2 of a tiled render over 2")));
-  tiled.load_signal(Signal::parse("ml"), 16);
+  load_signal(tiled, Signal::parse("ml"), 16);
   RenderResult t = tiled.render(cam, o);
   CHECK(same_bits(a.color, t.color));
   CHECK(same_bits(a.depth, t.depth));
-  CHECK(same_bits(a.error, t.error));
+  // The angles of the merged frame, on either of its contexts.
+  CHECK(same_bits(error_a, angles_of(t, "ml")));
+  CHECK(same_bits(error_a, angular_error_image(tiled.context(1), t, Signal::parse("ml"))));
   CHECK(same_bits(a.hits, t.hits));
   CHECK(same_bits(a.gradients, t.gradients));
-  CHECK(t.error_stats.hits == a.error_stats.hits);
   CHECK(tiled.rows_rendered()[0] + tiled.rows_rendered()[1] == size);
 
   RenderResult band = r.render_rows(cam, o, 10, 17);
@@ -301,7 +347,6 @@ TEST_CASE("direct volume rendering: opacity, early termination and skipping", "[
   Renderer r(context(), table_of("bcc1"), v);
   RenderOptions o = analytic_options("gauss", size);
   o.mode = RenderMode::dvr;
-  o.reference.reset();
   o.transfer = TransferFunction::parse("0.2 1 0.5 0 0\n0.9 1 1 1 0.3\n", "test");
   Camera cam = default_camera();
   RenderResult a = r.render(cam, o);
@@ -383,8 +428,9 @@ TEST_CASE("images written and read back through OpenImageIO", "[render][image]")
   Renderer r(context(), table_of("bcc1"), v);
   RenderOptions o = analytic_options("ml", 24);
   o.height = 16;
+  o.surface_outputs = true;
   RenderResult res = r.render(default_camera(), o);
-  write_image(temp_dir() + "/frame.png", angular_error_view(res.error));
+  write_image(temp_dir() + "/frame.png", angular_error_view(angles_of(res, "ml")));
   Image frame = read_image(temp_dir() + "/frame.png");
   CHECK(frame.width == 24);
   CHECK(frame.height == 16);

@@ -1,7 +1,7 @@
 #pragma once
 // Umbrella header of libbccspline (target bccspline::bccspline). The paper-study helpers
-// (reference path, error figures, contact sheets, the figures' camera) are a library of their
-// own: <bccspline/study.hpp>, target bccspline::study.
+// (analytic test signals, angular errors, reference path, error figures, contact sheets, the
+// figures' camera) are a library of their own: <bccspline/study.hpp>, target bccspline::study.
 #include "bccspline/camera.hpp"
 #include "bccspline/context.hpp"
 #include "bccspline/lattice.hpp"
@@ -19,7 +19,6 @@
 #include "bccspline/reconstruct.hpp"
 #include "bccspline/render.hpp"
 #include "bccspline/resample.hpp"
-#include "bccspline/signal.hpp"
 #include "bccspline/table.hpp"
 #include "bccspline/table_layout.hpp"
 #include "bccspline/tiled_render.hpp"

@@ -6,7 +6,6 @@
 
 #include "bccspline/filter.hpp"
 #include "bccspline/reconstruct.hpp"
-#include "bccspline/signal.hpp"
 #include "bccspline/volume.hpp"
 
 // Precise reconstruction: f̃ and ∇f̃ in double precision on the host, with kernel evaluation
@@ -72,10 +71,6 @@ struct PreciseVolume {
   // The volume's samples, widened to double.
   static PreciseVolume from(const Volume& volume);
 };
-
-// The signal sampled on the grid in double precision on the host (the same points as
-// sample_signal, without its float rounding).
-PreciseVolume sample_signal_precise(const Signal& signal, const SignalGrid& grid);
 
 // f̃(x) = Σ_p f(p) φ((x − p)/h) and its gradients, over the lattice points in the support
 // (clamped to the edge as Reconstructor), in double precision on the host.

@@ -6,7 +6,6 @@
 
 #include "bccspline/filter.hpp"
 #include "bccspline/precise.hpp"
-#include "bccspline/signal.hpp"
 #include "bccspline/table.hpp"
 #include "bccspline/volume.hpp"
 
@@ -88,11 +87,6 @@ int prefilter_margin(const Filter& filter, Prefilter prefilter);
 // Throws Error for a filter/volume lattice mismatch, fewer than 2 samples along an axis, or an
 // interpolation whose DTFT has a zero (|A| ≤ kMinimumLatticeDtft).
 Volume prefilter(Context& context, const Volume& samples, const KernelTable& table, Prefilter prefilter);
-// An analytic signal sampled for reconstruction with `table` at resolution N and prefiltered:
-// signal_grid(filter, N) widened by prefilter_margin, so that neither the support nor the mirror
-// extension's effect reaches [−1, 1]³. With Prefilter::none, just the sampled signal.
-Volume sample_coefficients(Context& context, const Signal& signal, const KernelTable& table, int resolution,
-                           Prefilter prefilter);
 // The same for a filter: its table is tabulated (default TableOptions, on-disk cache) when
 // interpolation needs the lattice values.
 Volume prefilter(Context& context, const Volume& samples, const Filter& filter, Prefilter prefilter);

@@ -1,13 +1,11 @@
 #pragma once
 #include "bccspline/export.hpp"
 #include <array>
-#include <cstddef>
 #include <memory>
 #include <optional>
 
 #include "bccspline/camera.hpp"
 #include "bccspline/image.hpp"
-#include "bccspline/signal.hpp"
 #include "bccspline/table.hpp"
 #include "bccspline/transfer_function.hpp"
 #include "bccspline/volume.hpp"
@@ -51,16 +49,14 @@ struct RenderOptions {
   double refine_tolerance = 1e-4;
   // Where rays are cast (world coordinates): by default the box of the volume's samples.
   std::optional<Box> bounds;
-  // An analytic signal: the angle between ∇f̃ and its exact gradient at every hit goes into the
-  // error image (isosurface mode only).
-  std::optional<Signal> reference;
-  // The surface outputs of RenderResult (isosurface mode): where each ray hit and ∇f̃ there.
+  // The surface outputs of RenderResult (isosurface mode): where each ray hit and ∇f̃ there, for
+  // measurements of one's own on the surface (the study library's angular error, for one).
   bool surface_outputs = false;
   // Skips blocks of 2³ lattice cells in which f̃ cannot reach the isovalue (or, in DVR mode,
   // where the transfer function is transparent), judged from the samples under the filter's
   // support. The image is the same with and without it.
   bool empty_space_skipping = true;
-  // The normal (and the error image's ∇f̃) from the filter's derivative table (the exact
+  // The normal (and RenderResult::gradients) from the filter's derivative table (the exact
   // gradient of f̃, derivative_table.hpp) instead of central differences with offset h/2.
   // Not for the piecewise-constant filters.
   bool analytic_gradient = false;
@@ -74,19 +70,10 @@ struct RenderOptions {
   void validate() const;
 };
 
-// Statistics of the angular error over the pixels whose ray hit the surface.
-struct ErrorStatistics {
-  std::size_t hits = 0;
-  double mean_deg = 0.0;
-  double p95_deg = 0.0;  // the value at rank ⌈0.95·n⌉ of the sorted angles
-};
-
 struct RenderResult {
   Image color;  // RGBA; alpha is 1 where a ray hit (isosurface) or its accumulated opacity (DVR)
   Image depth;  // 1 channel: ray distance to the hit (from the eye, or from the image plane for
                 //   orthographic views); NaN where the ray missed
-  Image error;  // 1 channel: angular error in degrees at hits; NaN elsewhere or without reference
-  ErrorStatistics error_stats;
   // With RenderOptions::surface_outputs (empty images otherwise), 3 channels each, NaN where the
   // ray missed (everywhere in DVR mode):
   Image hits;       // the world position of the hit: the refined crossing of the isovalue
@@ -94,13 +81,6 @@ struct RenderResult {
                     //   differences, or the derivative table with analytic_gradient
   double seconds = 0.0;  // device time of the frame (programs already built)
 };
-
-// The view of an angular-error image: 0° black, `white_deg` and above white, pixels without a
-// value in `background` (a blue, distinct from every grey).
-Image angular_error_view(const Image& angles, double white_deg = 30.0,
-                         const std::array<float, 3>& background = {0.12f, 0.2f, 0.42f});
-// Statistics of the finite pixels of an angle image.
-ErrorStatistics error_statistics(const Image& angles);
 
 // Ray casting of a volume on one device, reconstructing with a kernel table by the same
 // table-lookup code as Reconstructor (reconstruct_at in cl/common.clh). The volume and the
@@ -113,8 +93,8 @@ class Renderer {
   Renderer& operator=(Renderer&&) noexcept;
 
   RenderResult render(const Camera& camera, const RenderOptions& options);
-  // Rows [row_begin, row_end) of the frame only, as images of that many rows (error_stats
-  // over those rows); a frame is split this way over several devices.
+  // Rows [row_begin, row_end) of the frame only, as images of that many rows; a frame is split
+  // this way over several devices.
   RenderResult render_rows(const Camera& camera, const RenderOptions& options, int row_begin, int row_end);
 
   const Volume& volume() const;

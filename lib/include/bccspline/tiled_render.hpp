@@ -25,10 +25,8 @@ class TiledRenderer {
   TiledRenderer(TiledRenderer&&) noexcept;
   TiledRenderer& operator=(TiledRenderer&&) noexcept;
 
-  // The data to render: an analytic signal sampled on every device (sample_coefficients of the
-  // filter at `resolution`), or a volume uploaded to every device, either prefiltered on each
-  // device (prefilter.hpp) unless `prefilter` is none.
-  void load_signal(const Signal& signal, int resolution, Prefilter prefilter = Prefilter::none);
+  // The data to render: a volume uploaded to every device, prefiltered on each device
+  // (prefilter.hpp) unless `prefilter` is none.
   void load_volume(const Volume& volume, Prefilter prefilter = Prefilter::none);
 
   // Renders the whole frame; `seconds` is the wall time of the frame.

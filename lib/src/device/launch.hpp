@@ -58,6 +58,10 @@ inline void run(const cl::CommandQueue& queue, const cl::Kernel& k, const cl::ND
   if (status == CL_SUCCESS) return;
   check(status, what.empty() ? "running " + kernel_name(k) : std::string(what) + " (kernel " + kernel_name(k) + ")");
 }
+inline void run(const cl::CommandQueue& queue, const cl::Kernel& k, const cl::NDRange& global,
+                std::string_view what = {}) {
+  run(queue, k, global, cl::NullRange, what);
+}
 inline void run(Context::Impl& cl, const cl::Kernel& k, const cl::NDRange& global, const cl::NDRange& local,
                 std::string_view what = {}) {
   run(cl.queue, k, global, local, what);

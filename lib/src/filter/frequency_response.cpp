@@ -8,7 +8,6 @@
 #include <nlohmann/json.hpp>
 
 #include "bccspline/error.hpp"
-#include "bccspline/signal.hpp"
 #include "bccspline/table.hpp"
 #include "core/parallel_for.hpp"
 

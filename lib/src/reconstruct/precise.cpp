@@ -208,29 +208,6 @@ PreciseVolume PreciseVolume::from(const Volume& volume) {
           std::vector<double>(volume.samples.begin(), volume.samples.end())};
 }
 
-PreciseVolume sample_signal_precise(const Signal& signal, const SignalGrid& grid) {
-  if (grid.resolution < 2 || grid.resolution > 1024)
-    throw InvalidArgument("resolution " + std::to_string(grid.resolution) + " is out of range (2 … 1024)");
-  if (grid.margin < 0) throw InvalidArgument("the sampling margin must not be negative");
-  PreciseVolume v;
-  v.lattice = grid.lattice;
-  const int n = grid.points_per_axis();
-  v.dims = {n, n, n};
-  v.spacing = grid.spacing();
-  v.origin = {grid.origin(), grid.origin(), grid.origin()};
-  v.samples.resize(static_cast<std::size_t>(n) * n * n * v.sublattices());
-  detail::parallel_for(n * v.sublattices(), [&](int slab) {
-    const int s = slab / n, k = slab % n;
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) {
-        Vec3 x{v.origin[0] + v.spacing * (i + 0.5 * s), v.origin[1] + v.spacing * (j + 0.5 * s),
-               v.origin[2] + v.spacing * (k + 0.5 * s)};
-        v.samples[((static_cast<std::size_t>(s) * n + k) * n + j) * n + i] = signal.value(x);
-      }
-  });
-  return v;
-}
-
 namespace {
 
 // True where a tabulated kernel's interpolant can be non-zero: within w = 2Δ (per coordinate)

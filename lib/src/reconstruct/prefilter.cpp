@@ -49,15 +49,6 @@ Volume run(Context& context, const Volume& samples, const Filter& filter, Prefil
 
 }  // namespace
 
-Volume sample_coefficients(Context& context, const Signal& signal, const KernelTable& table, int resolution,
-                           Prefilter prefilter_kind) {
-  SignalGrid grid = signal_grid(table.filter, resolution);
-  grid.margin += prefilter_margin(table.filter, prefilter_kind);
-  Volume samples = sample_signal(context, signal, grid);
-  if (prefilter_kind == Prefilter::none) return samples;
-  return prefilter(context, samples, table, prefilter_kind);
-}
-
 Volume prefilter(Context& context, const Volume& samples, const KernelTable& table, Prefilter prefilter) {
   std::vector<LatticeTap> values;
   if (prefilter == Prefilter::interpolate) values = lattice_samples(table);

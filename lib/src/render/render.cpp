@@ -73,38 +73,6 @@ void RenderOptions::validate() const {
   if (mode == RenderMode::dvr) transfer.validate();
 }
 
-ErrorStatistics error_statistics(const Image& angles) {
-  std::vector<double> v;
-  v.reserve(angles.pixels.size());
-  for (float a : angles.pixels)
-    if (std::isfinite(a)) v.push_back(a);
-  ErrorStatistics s;
-  s.hits = v.size();
-  if (v.empty()) return s;
-  double total = 0.0;
-  for (double a : v) total += a;
-  s.mean_deg = total / static_cast<double>(v.size());
-  std::size_t rank = static_cast<std::size_t>(std::ceil(0.95 * static_cast<double>(v.size())));
-  std::size_t k = std::min(v.size() - 1, rank == 0 ? 0 : rank - 1);
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-  s.p95_deg = v[k];
-  return s;
-}
-
-Image angular_error_view(const Image& angles, double white_deg, const std::array<float, 3>& background) {
-  if (angles.channels != 1) throw InvalidArgument("an angular-error image has one channel");
-  if (!(white_deg > 0.0)) throw InvalidArgument("the angle mapped to white must be positive");
-  Image view(angles.width, angles.height, 3);
-  for (int y = 0; y < angles.height; ++y)
-    for (int x = 0; x < angles.width; ++x) {
-      float a = angles.at(x, y, 0);
-      for (int c = 0; c < 3; ++c)
-        view.at(x, y, c) = std::isfinite(a) ? static_cast<float>(std::min(1.0, std::max(0.0, a / white_deg)))
-                                            : background[c];
-    }
-  return view;
-}
-
 struct Renderer::Impl {
   explicit Impl(const Filter& f) : filter(f) {}
   Context* context = nullptr;
@@ -210,7 +178,6 @@ RenderResult Renderer::render_rows(const Camera& camera, const RenderOptions& o,
   cl::Buffer blocks = m.cl->buffer(CL_MEM_READ_ONLY, states.size(), "the empty-space blocks", states.data());
   cl::Buffer color = m.cl->buffer(CL_MEM_WRITE_ONLY, pixels * sizeof(cl_float4), "the rendered colours");
   cl::Buffer depth = m.cl->buffer(CL_MEM_WRITE_ONLY, pixels * sizeof(float), "the rendered depths");
-  cl::Buffer angle = m.cl->buffer(CL_MEM_WRITE_ONLY, pixels * sizeof(float), "the angular errors");
   // The surface outputs, three floats a pixel; without them the kernel writes nothing there.
   const bool surface = o.surface_outputs && o.mode == RenderMode::isosurface;
   const std::size_t surface_floats = surface ? 3 * pixels : 0;
@@ -238,7 +205,6 @@ RenderResult Renderer::render_rows(const Camera& camera, const RenderOptions& o,
   if (iso) {
     a = detail::set_args_from(k, a, static_cast<float>(o.iso_value), static_cast<float>(o.step),
                               static_cast<float>(o.refine_tolerance),
-                              static_cast<cl_int>(o.reference ? static_cast<int>(o.reference->kind()) : -1),
                               static_cast<cl_int>(surface ? 1 : 0), f4(o.shading.color));
   } else {
     // The transfer function sampled over its control points' range (constant beyond it).
@@ -259,7 +225,7 @@ RenderResult Renderer::render_rows(const Camera& camera, const RenderOptions& o,
                               cl_float2{{static_cast<float>(lo), static_cast<float>(hi)}},
                               static_cast<float>(o.termination_opacity));
   }
-  a = detail::set_args_from(k, a, shading, f4(o.background), color, depth, angle);
+  a = detail::set_args_from(k, a, shading, f4(o.background), color, depth);
   if (iso) detail::set_args_from(k, a, hits, gradients);
 
   auto start = std::chrono::steady_clock::now();
@@ -269,11 +235,9 @@ RenderResult Renderer::render_rows(const Camera& camera, const RenderOptions& o,
   RenderResult r;
   std::vector<cl_float4> rgba(pixels);
   r.depth = Image(o.width, rows, 1);
-  r.error = Image(o.width, rows, 1);
   detail::read(*m.cl, color, rgba, "the rendered colours");
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   detail::read(*m.cl, depth, r.depth.pixels, "the rendered depths");
-  detail::read(*m.cl, angle, r.error.pixels, "the angular errors");
   r.color = Image(o.width, rows, 4);
   for (std::size_t i = 0; i < pixels; ++i)
     for (int c = 0; c < 4; ++c) r.color.pixels[4 * i + c] = rgba[i].s[c];
@@ -287,7 +251,6 @@ RenderResult Renderer::render_rows(const Camera& camera, const RenderOptions& o,
     r.hits = Image(o.width, rows, 3, std::numeric_limits<float>::quiet_NaN());
     r.gradients = Image(o.width, rows, 3, std::numeric_limits<float>::quiet_NaN());
   }
-  r.error_stats = error_statistics(r.error);
   return r;
 }
 

@@ -70,13 +70,6 @@ const KernelTable& TiledRenderer::table(int device) const {
   return *impl_->devices[device].table;
 }
 
-void TiledRenderer::load_signal(const Signal& signal, int resolution, Prefilter prefilter_kind) {
-  for (auto& d : impl_->devices) {
-    Volume v = sample_coefficients(*d.context, signal, *d.table, resolution, prefilter_kind);
-    d.renderer.emplace(*d.context, *d.table, v);
-  }
-}
-
 void TiledRenderer::load_volume(const Volume& volume, Prefilter prefilter_kind) {
   for (auto& d : impl_->devices) {
     if (prefilter_kind == Prefilter::none) {
@@ -92,7 +85,7 @@ RenderResult TiledRenderer::render(const Camera& camera, const RenderOptions& op
   camera.validate();
   Impl& m = *impl_;
   for (auto& d : m.devices)
-    if (!d.renderer) throw InvalidArgument("a tiled render needs load_signal() or load_volume() first");
+    if (!d.renderer) throw InvalidArgument("a tiled render needs load_volume() first");
   auto start = std::chrono::steady_clock::now();
   const int n = static_cast<int>(m.devices.size());
   // Bands small enough that the last ones even out the devices' finishing times, large enough
@@ -101,7 +94,6 @@ RenderResult TiledRenderer::render(const Camera& camera, const RenderOptions& op
   RenderResult r;
   r.color = Image(options.width, options.height, 4);
   r.depth = Image(options.width, options.height, 1);
-  r.error = Image(options.width, options.height, 1);
   if (options.surface_outputs) {
     r.hits = Image(options.width, options.height, 3);
     r.gradients = Image(options.width, options.height, 3);
@@ -123,7 +115,6 @@ RenderResult TiledRenderer::render(const Camera& camera, const RenderOptions& op
         RenderResult part = m.devices[device].renderer->render_rows(camera, options, row0, row1);
         copy_rows(r.color, part.color, row0);  // disjoint rows: no lock needed
         copy_rows(r.depth, part.depth, row0);
-        copy_rows(r.error, part.error, row0);
         if (options.surface_outputs) {
           copy_rows(r.hits, part.hits, row0);
           copy_rows(r.gradients, part.gradients, row0);
@@ -141,7 +132,6 @@ RenderResult TiledRenderer::render(const Camera& camera, const RenderOptions& op
   work(0);
   for (auto& t : threads) t.join();
   if (failure) std::rethrow_exception(failure);
-  r.error_stats = error_statistics(r.error);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }

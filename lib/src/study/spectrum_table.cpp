@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bccspline/signal.hpp"
+#include "bccspline/study/signal.hpp"
 #include "bccspline/study/error_figures.hpp"
 #include "bccspline/table.hpp"
 

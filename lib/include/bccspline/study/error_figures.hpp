@@ -8,7 +8,7 @@
 
 #include "bccspline/prefilter.hpp"
 #include "bccspline/reconstruct.hpp"
-#include "bccspline/signal.hpp"
+#include "bccspline/study/signal.hpp"
 #include "bccspline/table.hpp"
 
 namespace bccspline BCCSPLINE_STUDY_EXPORT {

@@ -1,12 +1,13 @@
-#include "bccspline/signal.hpp"
+#include "bccspline/study/signal.hpp"
 
 #include <cmath>
 
 #include "bccspline/context.hpp"
 #include "bccspline/error.hpp"
-#include "device/context_impl.hpp"
-#include "device/launch.hpp"
+#include "bccspline/tiled_render.hpp"
 #include "core/constants.hpp"
+#include "core/parallel_for.hpp"
+#include "study/native_device.hpp"
 
 namespace bccspline {
 namespace {
@@ -101,10 +102,25 @@ int equal_sample_count_resolution(int bcc_resolution) {
   return static_cast<int>(std::lround(std::cbrt(2.0) * bcc_resolution));
 }
 
-Volume sample_signal(Context& context, const Signal& signal, const SignalGrid& grid) {
+namespace {
+
+void check_grid(const SignalGrid& grid) {
   if (grid.resolution < 2 || grid.resolution > 1024)
     throw InvalidArgument("resolution " + std::to_string(grid.resolution) + " is out of range (2 … 1024)");
   if (grid.margin < 0) throw InvalidArgument("the sampling margin must not be negative");
+}
+
+// The grid of sample_coefficients: signal_grid widened by the prefilter's margin.
+SignalGrid coefficient_grid(const Filter& filter, int resolution, Prefilter prefilter_kind) {
+  SignalGrid grid = signal_grid(filter, resolution);
+  grid.margin += prefilter_margin(filter, prefilter_kind);
+  return grid;
+}
+
+}  // namespace
+
+Volume sample_signal(Context& context, const Signal& signal, const SignalGrid& grid) {
+  check_grid(grid);
   Volume v;
   v.lattice = grid.lattice;
   int n = grid.points_per_axis();
@@ -113,16 +129,50 @@ Volume sample_signal(Context& context, const Signal& signal, const SignalGrid& g
   v.origin = {grid.origin(), grid.origin(), grid.origin()};
   v.samples.resize(v.size());
 
-  Context::Impl& cl = detail::impl_of(context);
-  cl::Kernel k = cl.kernel(kernels::signals_cl, "", "sample_signal");
-  cl::Buffer out = cl.buffer(CL_MEM_WRITE_ONLY, v.samples.size() * sizeof(float), "the sampled signal");
+  detail::NativeDevice device(context);
+  cl::Kernel k = device.kernel(study_kernels::signals_cl, "sample_signal");
+  cl::Buffer out = device.buffer(CL_MEM_WRITE_ONLY, v.samples.size() * sizeof(float), "the sampled signal");
   detail::set_args(k, static_cast<int>(signal.kind()), cl_int4{{n, n, n, v.sublattices()}},
                    cl_float4{{static_cast<float>(v.origin[0]), static_cast<float>(v.origin[1]),
                               static_cast<float>(v.origin[2]), static_cast<float>(v.spacing)}},
                    out);
-  detail::run(cl, k, cl::NDRange(n, n, n * v.sublattices()));
-  detail::read(cl, out, v.samples, "the sampled signal");
+  detail::run(device.queue, k, cl::NDRange(n, n, n * v.sublattices()));
+  detail::read(device.queue, out, v.samples, "the sampled signal");
   return v;
+}
+
+PreciseVolume sample_signal_precise(const Signal& signal, const SignalGrid& grid) {
+  check_grid(grid);
+  PreciseVolume v;
+  v.lattice = grid.lattice;
+  const int n = grid.points_per_axis();
+  v.dims = {n, n, n};
+  v.spacing = grid.spacing();
+  v.origin = {grid.origin(), grid.origin(), grid.origin()};
+  v.samples.resize(static_cast<std::size_t>(n) * n * n * v.sublattices());
+  detail::parallel_for(n * v.sublattices(), [&](int slab) {
+    const int s = slab / n, k = slab % n;
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        Vec3 x{v.origin[0] + v.spacing * (i + 0.5 * s), v.origin[1] + v.spacing * (j + 0.5 * s),
+               v.origin[2] + v.spacing * (k + 0.5 * s)};
+        v.samples[((static_cast<std::size_t>(s) * n + k) * n + j) * n + i] = signal.value(x);
+      }
+  });
+  return v;
+}
+
+Volume sample_coefficients(Context& context, const Signal& signal, const KernelTable& table, int resolution,
+                           Prefilter prefilter_kind) {
+  Volume samples = sample_signal(context, signal, coefficient_grid(table.filter, resolution, prefilter_kind));
+  if (prefilter_kind == Prefilter::none) return samples;
+  return prefilter(context, samples, table, prefilter_kind);
+}
+
+void load_signal(TiledRenderer& renderer, const Signal& signal, int resolution, Prefilter prefilter_kind) {
+  Volume samples =
+      sample_signal(renderer.context(0), signal, coefficient_grid(renderer.table(0).filter, resolution, prefilter_kind));
+  renderer.load_volume(samples, prefilter_kind);
 }
 
 }  // namespace bccspline

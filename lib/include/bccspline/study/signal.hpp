@@ -1,15 +1,19 @@
 #pragma once
-#include "bccspline/export.hpp"
+#include "bccspline/study/export.hpp"
 #include <array>
 #include <string>
 #include <vector>
 
 #include "bccspline/filter.hpp"
+#include "bccspline/precise.hpp"
+#include "bccspline/prefilter.hpp"
+#include "bccspline/table.hpp"
 #include "bccspline/volume.hpp"
 
-namespace bccspline BCCSPLINE_EXPORT {
+namespace bccspline BCCSPLINE_STUDY_EXPORT {
 
 class Context;
+class TiledRenderer;
 
 // Analytic test signals on [−1, 1]³ with their exact gradients (docs/mathematics.md).
 //   ml      Marschner–Lobb, f_M = 6, α = 0.25; isosurface f = 0.5
@@ -59,9 +63,22 @@ int sampling_margin(const Filter& filter);
 // The grid for sampling `signal` for reconstruction with `filter` at resolution N.
 SignalGrid signal_grid(const Filter& filter, int resolution);
 
-// Samples the signal on the grid on the device (single precision). Throws Error for a
-// resolution below 2 or above 1024.
+// Samples the signal on the grid on the device (single precision; cl/study/signals.cl). Throws
+// Error for a resolution below 2 or above 1024.
 Volume sample_signal(Context& context, const Signal& signal, const SignalGrid& grid);
+// The signal sampled on the grid in double precision on the host (the same points as
+// sample_signal, without its float rounding), for the precise path (precise.hpp).
+PreciseVolume sample_signal_precise(const Signal& signal, const SignalGrid& grid);
+
+// The signal sampled for reconstruction with `table` at resolution N and prefiltered:
+// signal_grid(filter, N) widened by prefilter_margin, so that neither the support nor the mirror
+// extension's effect reaches [−1, 1]³ (prefilter.hpp). With Prefilter::none, just the sampled
+// signal.
+Volume sample_coefficients(Context& context, const Signal& signal, const KernelTable& table, int resolution,
+                           Prefilter prefilter);
+// The same as the data of a tiled render: sampled on its first device and loaded on every one
+// (TiledRenderer::load_volume, which prefilters on each device).
+void load_signal(TiledRenderer& renderer, const Signal& signal, int resolution, Prefilter prefilter = Prefilter::none);
 
 // M = round(2^{1/3} N): the CC resolution with as many samples as BCC N³×2.
 int equal_sample_count_resolution(int bcc_resolution);

@@ -1,4 +1,5 @@
-// Samples an analytic signal (cl/common.clh, signal_value) on a lattice volume.
+// Samples an analytic signal (signals.clh, signal_value) on a lattice volume (sample_signal of
+// lib/include/bccspline/study/signal.hpp).
 // dims = (X, Y, Z, sub-lattices); origin_h = (origin, h). One work-item per sample; the third
 // global dimension runs over z within each sub-lattice, matching the storage [s][z][y][x].
 
