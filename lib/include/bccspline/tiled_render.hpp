@@ -25,16 +25,18 @@ class TiledRenderer {
   TiledRenderer(TiledRenderer&&) noexcept;
   TiledRenderer& operator=(TiledRenderer&&) noexcept;
 
-  // The data to render: an analytic signal sampled on every device (sample_coefficients of the
-  // filter at `resolution`), or a volume uploaded to every device, either prefiltered on each
-  // device (prefilter.hpp) unless `prefilter` is none.
-  void load_signal(const Signal& signal, int resolution, Prefilter prefilter = Prefilter::none);
+  // The data to render: a volume uploaded to every device, prefiltered on each device
+  // (prefilter.hpp) unless `prefilter` is none.
   void load_volume(const Volume& volume, Prefilter prefilter = Prefilter::none);
 
   // Renders the whole frame; `seconds` is the wall time of the frame.
   RenderResult render(const Camera& camera, const RenderOptions& options);
 
   int devices() const;
+  // Device i's context and kernel table (0 ≤ i < devices()), for work of one's own on the same
+  // devices. Throws InvalidArgument for another i.
+  Context& context(int device);
+  const KernelTable& table(int device) const;
   // Rows each device rendered in the last frame, in device order.
   const std::vector<int>& rows_rendered() const;
 
