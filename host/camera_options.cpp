@@ -52,7 +52,7 @@ Vec3 point_option(const Arguments& a, const std::string& name) {
 
 }  // namespace
 
-Camera camera_from(const Arguments& a) {
+Camera camera_from(const Arguments& a, const std::optional<Box>& frame) {
   bool explicit_camera = a.has("position");
   bool orbit = a.has("azimuth") || a.has("elevation") || a.has("distance");
   if (explicit_camera && orbit)
@@ -60,7 +60,26 @@ Camera camera_from(const Arguments& a) {
   if (a.has("up") && !explicit_camera) throw Error("--up needs --position (orbit cameras keep z up)");
   Camera c = default_camera();
   Vec3 target = a.has("look-at") ? point_option(a, "look-at") : Vec3{0.0, 0.0, 0.0};
-  if (explicit_camera) {
+  if (frame && !explicit_camera && !a.has("distance")) {
+    // A volume of any extent and origin: look at its centre from the distance that fits it.
+    const double fov = a.has("fov") ? parse_number(a.get("fov", ""), "--fov") : c.fov_deg;
+    Camera framed = framing_camera(*frame, a.has("azimuth") ? parse_number(a.get("azimuth", ""), "--azimuth") : 30.0,
+                                   a.has("elevation") ? parse_number(a.get("elevation", ""), "--elevation") : 35.0,
+                                   fov > 0.0 && fov < 180.0 ? fov : c.fov_deg);
+    if (a.has("look-at")) {
+      // Keep the framing distance and direction, centred on the point asked for.
+      for (int i = 0; i < 3; ++i) framed.position[i] += target[i] - framed.look_at[i];
+      framed.look_at = target;
+    }
+    c.position = framed.position;
+    c.look_at = framed.look_at;
+    c.up = framed.up;
+    // An orthographic view shows the box's bounding sphere whole.
+    const Vec3& lo = frame->lo;
+    const Vec3& hi = frame->hi;
+    c.view_height = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                              (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  } else if (explicit_camera) {
     c.position = point_option(a, "position");
     c.look_at = target;
     c.up = a.has("up") ? point_option(a, "up") : Vec3{0.0, 0.0, 1.0};

@@ -1,9 +1,11 @@
 #pragma once
+#include <optional>
 #include <set>
 #include <string>
 
 #include "arguments.hpp"
 #include "bccspline/camera.hpp"
+#include "bccspline/render.hpp"
 
 namespace bccspline::cli {
 
@@ -13,10 +15,13 @@ namespace bccspline::cli {
 //   --azimuth DEG --elevation DEG --distance D        an orbit around --look-at (default origin)
 //   --fov DEG            perspective: vertical field of view (default 35)
 //   --view-height H      orthographic: image height in world units (default 3.2)
-// Without any placement the default view (azimuth 30°, elevation 35°, distance 5) is used.
+// Without any placement the default view (azimuth 30°, elevation 35°, distance 5) is used; with
+// `frame` (a volume's box) and neither --position nor --distance, the camera frames the box
+// instead: it looks at the box's centre (or --look-at) from --azimuth/--elevation (default 30°,
+// 35°) at the distance where the box fills the view.
 std::set<std::string> camera_value_options();
 // Builds and validates the camera; throws Error naming the option and its value.
-bccspline::Camera camera_from(const Arguments& args);
+bccspline::Camera camera_from(const Arguments& args, const std::optional<bccspline::Box>& frame = std::nullopt);
 
 // "W" or "WxH" (a square image for "W"); throws Error naming --size and the text.
 std::array<int, 2> parse_size(const std::string& text);

@@ -65,6 +65,7 @@ int run_render(const std::vector<std::string>& raw_args) {
   if (a.has("devices") && a.get("devices", "") != "all")
     throw Error("--devices expects 'all', got '" + a.get("devices", "") + "'");
   if (a.has("devices") && a.has("device")) throw Error("--device and --devices all exclude each other");
+  // A scanned volume is framed once it is read (its box); an analytic signal lies in [−1, 1]³.
   Camera camera = camera_from(a);
   Prefilter prefilter_kind = parse_prefilter(a.get("prefilter", "none"));
 
@@ -90,6 +91,7 @@ int run_render(const std::vector<std::string>& raw_args) {
                   (volume.lattice == Lattice::cc ? " (bccspline downsample puts CC data on a BCC lattice)" : ""));
     if (options.mode == RenderMode::isosurface && !a.has("iso"))
       throw Error("--volume in --mode iso needs --iso V (the isovalue)");
+    camera = camera_from(a, options.bounds ? *options.bounds : volume_box(volume));
     if (options.mode == RenderMode::dvr && !a.has("transfer")) {
       auto [lo, hi] = std::minmax_element(volume.samples.begin(), volume.samples.end());
       options.transfer = TransferFunction::ramp(*lo + 0.3 * (*hi - *lo), *hi);
@@ -146,6 +148,15 @@ int run_render(const std::vector<std::string>& raw_args) {
     std::printf(", %zu hits, angular error mean %.3f deg, p95 %.3f deg", stats.hits, stats.mean_deg, stats.p95_deg);
   }
   std::printf(" (%s)\n", devices_used.c_str());
+  // An image of background only is almost always a camera or an isovalue that misses: say so.
+  bool anything = false;
+  for (int y = 0; y < result.color.height && !anything; ++y)
+    for (int x = 0; x < result.color.width && !anything; ++x) anything = result.color.at(x, y, 3) > 0.0f;
+  if (!anything)
+    std::fprintf(stderr, "bccspline render: warning: no ray met %s; the image holds the background only "
+                         "(check the camera and %s)\n",
+                 options.mode == RenderMode::isosurface ? "the isosurface" : "a visible part of the volume",
+                 options.mode == RenderMode::isosurface ? "--iso" : "--transfer");
   return 0;
 }
 

@@ -251,6 +251,17 @@ foreach(mode iso dvr)
     ENVIRONMENT "TRANSFER_FUNCTION=${CMAKE_CURRENT_SOURCE_DIR}/data/golden_dvr.tf;BCCSPLINE_CACHE_DIR=off")
 endforeach()
 
+# A real volume renders with the defaults: the camera frames it (no warning that nothing was
+# hit); a camera that misses it is told so on stderr.
+add_test(NAME cli.render.brain_framed COMMAND ${cli} render --volume ${colin_bcc} --filter box-linear --iso 70
+         --size 64 --quiet -o ${CMAKE_CURRENT_BINARY_DIR}/brain_framed.png)
+set_tests_properties(cli.render.brain_framed PROPERTIES FIXTURES_REQUIRED colin_bcc
+  PASS_REGULAR_EXPRESSION "64x64 isosurface box-linear" FAIL_REGULAR_EXPRESSION "warning")
+add_test(NAME cli.render.brain_missed COMMAND ${cli} render --volume ${colin_bcc} --filter box-linear --iso 70
+         --size 32 --distance 5 --quiet -o ${CMAKE_CURRENT_BINARY_DIR}/brain_missed.png)
+set_tests_properties(cli.render.brain_missed PROPERTIES FIXTURES_REQUIRED colin_bcc
+  PASS_REGULAR_EXPRESSION "warning: no ray met the isosurface")
+
 # Successful commands leave stderr empty, cold kernel cache included.
 add_test(NAME cli.quiet.reconstruct_bcc4 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/quiet_stderr.sh ${cli}
          reconstruct --signal gauss --resolution 8 --filter bcc4 --table-size 32 0,0,0)

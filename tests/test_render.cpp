@@ -557,3 +557,26 @@ TEST_CASE("messages about transfer functions and cameras say what is wrong", "[r
     CHECK(std::string(e.what()).size() < 120);
   }
 }
+
+TEST_CASE("framing_camera: any box fills the view", "[render][camera]") {
+  // A box far from the origin with the extent of a head in millimetres.
+  Box box{{0.0, 0.0, 0.0}, {180.0, 216.0, 180.0}};
+  Camera c = framing_camera(box);
+  CHECK(c.look_at[0] == Approx(90.0));
+  CHECK(c.look_at[1] == Approx(108.0));
+  CHECK(c.look_at[2] == Approx(90.0));
+  double r = std::sqrt(90.0 * 90.0 + 108.0 * 108.0 + 90.0 * 90.0);
+  double d = std::sqrt(std::pow(c.position[0] - 90.0, 2) + std::pow(c.position[1] - 108.0, 2) + std::pow(c.position[2] - 90.0, 2));
+  // The bounding sphere touches the cone of the field of view: sin(fov / 2) = r / d.
+  CHECK(std::sin(c.fov_deg * M_PI / 360.0) == Approx(r / d));
+  CHECK_THROWS_AS(framing_camera(Box{{1, 1, 1}, {1, 1, 1}}), InvalidArgument);
+  // volume_box is the box of the samples.
+  Volume v;
+  v.lattice = Lattice::cc;
+  v.dims = {3, 4, 5};
+  v.spacing = 2.0;
+  v.origin = {1.0, -1.0, 0.5};
+  Box b = volume_box(v);
+  CHECK(b.lo == Vec3{1.0, -1.0, 0.5});
+  CHECK(b.hi == Vec3{5.0, 5.0, 8.5});
+}

@@ -26,6 +26,15 @@ struct Box {
   Vec3 hi{1.0, 1.0, 1.0};
 };
 
+// The box of a volume's samples (world coordinates): where rays are cast by default.
+Box volume_box(const Volume& volume);
+
+// A perspective camera that looks at the centre of `box` from azimuth and elevation (as
+// Camera::orbit), at the distance where the box's bounding sphere fills the vertical field of
+// view: a default view that frames any volume, whatever its extent and origin.
+Camera framing_camera(const Box& box, double azimuth_deg = 30.0, double elevation_deg = 35.0,
+                      double fov_deg = 35.0);
+
 // Blinn–Phong with a headlight (the light sits at the eye, so the half vector is the view
 // direction). Two-sided: the normal is turned towards the viewer.
 struct Shading {

@@ -48,6 +48,31 @@ double max_opacity(const TransferFunction& tf, double lo, double hi) {
 
 }  // namespace
 
+Box volume_box(const Volume& volume) {
+  Box b;
+  for (int a = 0; a < 3; ++a) {
+    b.lo[a] = volume.origin[a];
+    b.hi[a] = volume.origin[a] + volume.spacing * (volume.dims[a] - 1);
+  }
+  return b;
+}
+
+Camera framing_camera(const Box& box, double azimuth_deg, double elevation_deg, double fov_deg) {
+  Vec3 centre, half;
+  for (int a = 0; a < 3; ++a) {
+    centre[a] = 0.5 * (box.lo[a] + box.hi[a]);
+    half[a] = 0.5 * (box.hi[a] - box.lo[a]);
+  }
+  const double radius = std::sqrt(half[0] * half[0] + half[1] * half[1] + half[2] * half[2]);
+  if (!(radius > 0.0) || !std::isfinite(radius)) throw InvalidArgument("framing_camera: the box is empty or not finite");
+  if (!(fov_deg > 0.0 && fov_deg < 180.0))
+    throw InvalidArgument("framing_camera: the field of view must lie strictly between 0° and 180°");
+  // The sphere touches the cone of the view at distance r / sin(fov/2) from the eye.
+  Camera c = Camera::orbit(azimuth_deg, elevation_deg, radius / std::sin(0.5 * fov_deg * detail::kPi / 180.0), centre);
+  c.fov_deg = fov_deg;
+  return c;
+}
+
 RenderMode parse_render_mode(const std::string& name) {
   if (name == "iso" || name == "isosurface") return RenderMode::isosurface;
   if (name == "dvr") return RenderMode::dvr;
@@ -101,14 +126,7 @@ struct Renderer::Impl {
   int half_res = 0;
   detail::BlockRanges ranges;
 
-  Box extent() const {
-    Box b;
-    for (int a = 0; a < 3; ++a) {
-      b.lo[a] = volume.origin[a];
-      b.hi[a] = volume.origin[a] + volume.spacing * (volume.dims[a] - 1);
-    }
-    return b;
-  }
+  Box extent() const { return volume_box(volume); }
 
   // The per-block states of raycast.cl for this frame.
   std::vector<cl_char> block_states(const RenderOptions& o) const {
