@@ -208,6 +208,7 @@ foreach(case
     "position_look_at|camera position and look-at point coincide|--signal ml --resolution 16 --filter bcc1 --position 1,1,1 --look-at 1,1,1 -o x.png"
     "position_and_orbit|give one or the other|--signal ml --resolution 16 --filter bcc1 --position 3,0,0 --azimuth 10 -o x.png"
     "bad_position|--position: bad point '3,0'|--signal ml --resolution 16 --filter bcc1 --position 3,0 -o x.png"
+    "tiny_step|samples per ray through this volume, more than the 65536 allowed|--signal ml --resolution 16 --filter bcc1 --step 1e-6 -o x.png"
     "projection|--projection expects perspective or orthographic, got 'fisheye'|--signal ml --resolution 16 --filter bcc1 --projection fisheye -o x.png"
     "fov|field of view 0.* must lie strictly between|--signal ml --resolution 16 --filter bcc1 --fov 0 -o x.png"
     "mode|unknown render mode 'mip'|--signal ml --resolution 16 --filter bcc1 --mode mip -o x.png"

@@ -23,6 +23,9 @@ namespace bccspline {
 namespace {
 
 using detail::kPi;
+
+// The most samples one ray may take (RenderOptions::step over the diagonal of the box).
+constexpr double kMaxSamplesPerRay = 65536.0;
 constexpr int kMaxImageSide = 16384;
 constexpr int kTransferEntries = 1024;  // the transfer function's resolution on the device
 
@@ -191,6 +194,19 @@ RenderResult Renderer::render_rows(const Camera& camera, const RenderOptions& o,
     up[a] = frame.up[a] * half_h;
   }
   Box box = o.bounds ? *o.bounds : m.extent();
+  {
+    // A ray crosses the box in at most its diagonal; a step so small that one ray takes more
+    // than kMaxSamplesPerRay samples would run for hours without changing the image.
+    double diagonal = 0.0;
+    for (int a = 0; a < 3; ++a) diagonal += (box.hi[a] - box.lo[a]) * (box.hi[a] - box.lo[a]);
+    diagonal = std::sqrt(diagonal);
+    const double samples = diagonal / (o.step * m.volume.spacing);
+    if (samples > kMaxSamplesPerRay)
+      throw InvalidArgument("ray step " + number(o.step) + " h takes up to " + number(std::ceil(samples)) +
+                            " samples per ray through this volume, more than the " + number(kMaxSamplesPerRay) +
+                            " allowed: use a step of at least " +
+                            number(diagonal / (kMaxSamplesPerRay * m.volume.spacing)) + " h");
+  }
 
   std::vector<cl_char> states = m.block_states(o);
   cl::Buffer blocks = m.cl->buffer(CL_MEM_READ_ONLY, states.size(), "the empty-space blocks", states.data());
