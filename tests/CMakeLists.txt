@@ -247,6 +247,15 @@ set_tests_properties(cli.help.render PROPERTIES PASS_REGULAR_EXPRESSION "^usage:
 add_test(NAME cli.help.overview COMMAND ${cli} --help)
 set_tests_properties(cli.help.overview PROPERTIES PASS_REGULAR_EXPRESSION "bccspline <command> --help.*\n  downsample IN --to bcc")
 
+# scripts/exact: the exact piecewise forms regenerated and compared byte for byte with the
+# committed pieces and cl/exact/ (bcc2 written again from its pieces), then checked exactly
+# (known values, symmetries, partition of unity, integral, continuity, the headers compiled).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME exact.generator COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/exact/check.py --quick)
+  set_tests_properties(exact.generator PROPERTIES TIMEOUT 900 PASS_REGULAR_EXPRESSION "all checks passed")
+endif()
+
 # The shared libraries export their public API only (symbols are hidden by default).
 if(BUILD_SHARED_LIBS)
   add_test(NAME symbols.core COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.sh

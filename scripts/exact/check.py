@@ -6,7 +6,7 @@ usage: python3 scripts/exact/check.py [--quick] [--no-c] [--opencl] [--fft BCCSP
 (default filters: box-linear bcc1 box-cubic, and bcc2 when pieces_bcc2.json is there)
 
  1. regenerates everything into a temporary folder and compares it byte for byte with the
-    committed pieces_<filter>.json and generated/exact_<ident>.clh (bcc2, whose derivation takes
+    committed pieces_<filter>.json and cl/exact/exact_<ident>.clh (bcc2, whose derivation takes
     ~40 min, is loaded from its committed JSON and only written out again, unless --full);
  2. the known exact values (and bcc3's two, as 2·(bcc1 * bcc1) from bcc1's pieces); the pieces against the independent exact evaluators (the overlap
     volume for bcc1, also the zonotope-tile sum of box splines; the box-spline recurrence, and
@@ -18,7 +18,8 @@ usage: python3 scripts/exact/check.py [--quick] [--no-c] [--opencl] [--fft BCCSP
     support's boundary): the largest k with the two sides' difference divisible by ℓ^(k+1);
  7. the gradient's unfolding against exact central differences of the values;
  8. the generated header compiled as C (gcc) and run at a few thousand random points, float and
-    double, against the exact pieces and the independent evaluators; the header also compiled
+    double, against the exact pieces and the independent evaluators (and value_gradient against
+    value and gradient, bit for bit); the header also compiled
     as OpenCL C by clang (syntax) when clang is there;
  9. optional (--opencl): the headers built and run by the OpenCL implementation (PoCL), float;
 10. optional (--fft): the library's FFT table lookups (bccspline kernel --method fft).
@@ -189,10 +190,14 @@ int main(void) {
   while (scanf("%lf %lf %lf", &a, &b, &c) == 3) {
     float3 pf = {(float)a, (float)b, (float)c};
     double3 pd = {a, b, c};
-    float3 gf = exact_IDENT_gradient(pf);
-    double3 gd = exact_IDENT_gradient_double(pd);
-    printf("%.9g %.9g %.9g %.9g %.17g %.17g %.17g %.17g\n", exact_IDENT(pf), gf.x, gf.y, gf.z,
-           exact_IDENT_double(pd), gd.x, gd.y, gd.z);
+    float3 gf = exact_IDENT_gradient(pf), cf;
+    double3 gd = exact_IDENT_gradient_double(pd), cd;
+    float vf = exact_IDENT(pf), wf = exact_IDENT_value_gradient(pf, &cf);
+    double vd = exact_IDENT_double(pd), wd = exact_IDENT_value_gradient_double(pd, &cd);
+    /* the one-walk form must give the same bits as the two functions */
+    int same = wf == vf && cf.x == gf.x && cf.y == gf.y && cf.z == gf.z && wd == vd && cd.x == gd.x &&
+               cd.y == gd.y && cd.z == gd.z;
+    printf("%.9g %.9g %.9g %.9g %.17g %.17g %.17g %.17g %d\n", vf, gf.x, gf.y, gf.z, vd, gd.x, gd.y, gd.z, same);
   }
   return 0;
 }
@@ -398,7 +403,7 @@ def check_filter(pc, args, tmp):
     print("  gradient = exact central differences at %d points" % tried)
 
     # the generated header as C
-    header = os.path.join(HERE, "generated", "exact_%s.clh" % spec.ident)
+    header = os.path.join(generate.HEADERS, "exact_%s.clh" % spec.ident)
     if not args.no_c and shutil.which("gcc"):
         npts = 600 if quick else budget["c_points"]
         pts = [float_point(rng, B * F(21, 20)) for _ in range(npts)]
@@ -407,6 +412,8 @@ def check_filter(pc, args, tmp):
         out = run_c(header, spec.ident, pts, tmp)
         if out is not None:
             err = {"vf": 0, "gf": 0, "vd": 0, "gd": 0}
+            differ = sum(1 for r in out if r[8] != 1)
+            check(differ == 0, "%s: value_gradient differs from value and gradient at %d points" % (name, differ))
             for p, r in zip(pts, out):
                 v = pc.value(p)
                 g = pc.gradient(p)
@@ -484,7 +491,8 @@ def main():
     try:
         t0 = time.time()
         fresh = [n for n in args.filters if args.full or n not in SLOW]
-        built = generate.generate(tmp, fresh, log=lambda s: print("  generated " + s)) if fresh else {}
+        tmp_headers = os.path.join(tmp, "cl_exact")
+        built = generate.generate(tmp, tmp_headers, fresh, log=lambda s: print("  generated " + s)) if fresh else {}
         for name in args.filters:
             if name in built:
                 continue
@@ -493,23 +501,17 @@ def main():
                 continue
             # Not re-derived: the committed pieces, written out again (tree, counts, smoothness and
             # header recomputed from them), must give the same files.
-            pc = Q.load(name, path)
-            os.makedirs(os.path.join(tmp, "generated"), exist_ok=True)
-            for rel, text in (("pieces_%s.json" % name, emit.pieces_json(pc)),
-                              (os.path.join("generated", "exact_%s.clh" % pc.spec.ident), emit.opencl_header(pc))):
-                with open(os.path.join(tmp, rel), "w", encoding="utf-8", newline="\n") as f:
-                    f.write(text)
-            built[name] = pc
+            built.update(generate.rewrite(tmp, tmp_headers, [name], log=lambda s: None))
             print("  loaded %s from the committed pieces (not re-derived; --full re-derives it)" % name)
         same = True
         for name in args.filters:
             if name not in built:
                 continue
-            ident = Q.SPECS[name].ident
-            for rel in ("pieces_%s.json" % name, os.path.join("generated", "exact_%s.clh" % ident)):
-                a, b = os.path.join(tmp, rel), os.path.join(HERE, rel)
+            header = "exact_%s.clh" % Q.SPECS[name].ident
+            for a, b in ((os.path.join(tmp, "pieces_%s.json" % name), os.path.join(HERE, "pieces_%s.json" % name)),
+                         (os.path.join(tmp_headers, header), os.path.join(generate.HEADERS, header))):
                 eq = os.path.exists(b) and filecmp.cmp(a, b, shallow=False)
-                same &= check(eq, "%s differs from a fresh generation (run generate.py)" % rel)
+                same &= check(eq, "%s differs from a fresh generation (run generate.py)" % os.path.relpath(b))
         print("regenerated into %s: %s (%.1f s)" % (tmp, "identical" if same else "DIFFERENT", time.time() - t0))
         for name in args.filters:
             if name in built:

@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
-"""Generates scripts/exact/pieces_<filter>.json and scripts/exact/generated/exact_<ident>.clh.
+"""Generates scripts/exact/pieces_<filter>.json and cl/exact/exact_<ident>.clh.
 
-usage: python3 scripts/exact/generate.py [--out DIR] [filter ...]
-(default DIR: scripts/exact; default filters: box-linear bcc1 box-cubic, about 4 s;
- bcc2 only when named, about 7 min)
+usage: python3 scripts/exact/generate.py [--out DIR] [--headers DIR] [--from-pieces] [filter ...]
+(default DIR: scripts/exact; headers: cl/exact, where the library embeds them; default filters:
+ box-linear bcc1 box-cubic, about 4 s; bcc2 only when named, about 7 min. --from-pieces writes
+ the files again from the committed pieces_<filter>.json without re-deriving them: seconds)
 """
 import sys
 
@@ -14,6 +15,8 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
+# The library's kernel folder: cl/CMakeLists.txt embeds the headers from here.
+HEADERS = os.path.normpath(os.path.join(HERE, "..", "..", "cl", "exact"))
 
 import emit  # noqa: E402
 import pieces as Q  # noqa: E402
@@ -21,30 +24,57 @@ import pieces as Q  # noqa: E402
 DEFAULT = ["box-linear", "bcc1", "box-cubic"]
 
 
-def generate(out_dir, names=DEFAULT, log=print, progress=None):
-    os.makedirs(os.path.join(out_dir, "generated"), exist_ok=True)
+def header_name(pc):
+    return "exact_%s.clh" % pc.spec.ident
+
+
+def write(pc, out_dir, header_dir):
+    """Writes pieces_<filter>.json into out_dir and the OpenCL C header into header_dir."""
+    os.makedirs(out_dir, exist_ok=True)
+    os.makedirs(header_dir, exist_ok=True)
+    paths = [os.path.join(out_dir, "pieces_%s.json" % pc.spec.name), os.path.join(header_dir, header_name(pc))]
+    texts = [emit.pieces_json(pc), emit.opencl_header(pc)]
+    for path, text in zip(paths, texts):
+        with open(path, "w", encoding="utf-8", newline="\n") as f:
+            f.write(text)
+
+
+def generate(out_dir, header_dir, names=DEFAULT, log=print, progress=None):
     built = {}
     for name in names:
         t0 = time.time()
         pc = Q.build(Q.SPECS[name], log=progress)
         built[name] = pc
-        paths = [os.path.join(out_dir, "pieces_%s.json" % name),
-                 os.path.join(out_dir, "generated", "exact_%s.clh" % pc.spec.ident)]
-        texts = [emit.pieces_json(pc), emit.opencl_header(pc)]
-        for path, text in zip(paths, texts):
-            with open(path, "w", encoding="utf-8", newline="\n") as f:
-                f.write(text)
+        write(pc, out_dir, header_dir)
         log("%-10s %3d wedge cells, %3d pieces, %.1f s" % (name, len(pc.cells), len(pc.polys), time.time() - t0))
+    return built
+
+
+def rewrite(out_dir, header_dir, names, log=print):
+    """The files again from the committed pieces (tree, counts, smoothness, header recomputed)."""
+    built = {}
+    for name in names:
+        t0 = time.time()
+        pc = Q.load(name, os.path.join(HERE, "pieces_%s.json" % name))
+        built[name] = pc
+        write(pc, out_dir, header_dir)
+        log("%-10s written from its committed pieces, %.1f s" % (name, time.time() - t0))
     return built
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--out", default=HERE)
+    ap.add_argument("--out", default=HERE, help="folder of pieces_<filter>.json (default: scripts/exact)")
+    ap.add_argument("--headers", default=HEADERS, help="folder of exact_<ident>.clh (default: cl/exact)")
+    ap.add_argument("--from-pieces", action="store_true",
+                    help="write the files from the committed pieces instead of deriving them")
     ap.add_argument("--progress", action="store_true", help="report every cell")
     ap.add_argument("filters", nargs="*", default=DEFAULT)
     a = ap.parse_args()
-    generate(a.out, a.filters, progress=(lambda s: print("  " + s, flush=True)) if a.progress else None)
+    if a.from_pieces:
+        rewrite(a.out, a.headers, a.filters)
+    else:
+        generate(a.out, a.headers, a.filters, progress=(lambda s: print("  " + s, flush=True)) if a.progress else None)
 
 
 if __name__ == "__main__":
