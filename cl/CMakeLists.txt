@@ -20,6 +20,9 @@ bccspline_kernel_sources(bccspline_kernels
     raycast.cl
     prefilter.cl
     gradient.cl
+    reconstruct_exact.cl
+    exact/exact_reconstruct.clh
+    exact/exact_cc.clh
     exact/exact_box_linear.clh
     exact/exact_bcc1.clh
     exact/exact_box_cubic.clh

@@ -23,6 +23,7 @@ set(BCCSPLINE_CORE_SOURCES
   table/tabulate.cpp
   table/tabulate_derivative.cpp
   reconstruct/gradient_reconstruct.cpp
+  reconstruct/kernel_method.cpp
   reconstruct/precise.cpp
   reconstruct/prefilter.cpp
   reconstruct/prefilter_interpolate.cpp

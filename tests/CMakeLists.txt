@@ -4,6 +4,7 @@ include(Catch)
 add_executable(bccspline_tests
   test_context.cpp
   test_derivatives.cpp
+  test_exact.cpp
   test_filters.cpp
   test_frequency_response.cpp
   test_precise.cpp

@@ -13,6 +13,7 @@
 #include "bccspline/gradient_reconstruct.hpp"
 #include "bccspline/image.hpp"
 #include "bccspline/image_io.hpp"
+#include "bccspline/kernel_method.hpp"
 #include "bccspline/neighbours.hpp"
 #include "bccspline/precise.hpp"
 #include "bccspline/prefilter.hpp"

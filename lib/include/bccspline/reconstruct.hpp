@@ -2,8 +2,10 @@
 #include "bccspline/export.hpp"
 #include <array>
 #include <memory>
+#include <utility>
 #include <vector>
 
+#include "bccspline/kernel_method.hpp"
 #include "bccspline/neighbours.hpp"
 #include "bccspline/table.hpp"
 #include "bccspline/volume.hpp"
@@ -14,23 +16,41 @@ class Context;
 
 using Point = std::array<float, 3>;
 
-// f̃(x) = Σ_p f(p) φ((x − p)/h), by trilinear lookups in a kernel table, visiting only the
-// lattice points with a non-zero weight (see Neighbours): inside the support 8 for bcc1, 64 for
-// bcc3, 4 for box-linear, 32 for box-cubic, plus by default the few in the table's band.
-// Samples outside the volume are clamped to the edge.
-// The gradient is taken by central differences on f̃ with offset h/2 (docs/mathematics.md).
+// f̃(x) = Σ_p f(p) φ((x − p)/h) and its gradient at arbitrary points, by one of two methods
+// (kernel_method.hpp):
+//   table  trilinear lookups in a kernel table, visiting only the lattice points with a non-zero
+//          weight (see Neighbours): inside the support 8 for bcc1, 64 for bcc3, 4 for box-linear,
+//          32 for box-cubic, plus by default the few in the table's band. gradients() takes
+//          central differences on f̃ with offset h/2 (docs/mathematics.md).
+//   exact  the exact piecewise-polynomial kernel (docs/exact.md), exactly the lattice points of
+//          the open support (Filter::neighbours() at a generic point); gradients() is the
+//          analytic ∇f̃ = Σ_p f(p) ∇φ((x − p)/h)/h, from the same pass over the points as f̃.
+// Samples outside the volume are clamped to the edge, by either method.
 class Reconstructor {
  public:
+  // The table method with this table.
   Reconstructor(Context& context, const KernelTable& table, const Volume& volume,
                 Neighbours neighbours = Neighbours::table);
+  // By `method`, resolved for the filter (resolve_kernel_method: automatic picks exact where it
+  // is faster; exact for a filter without an exact method is an InvalidArgument). The table
+  // method tabulates with `table_options` (the on-disk cache applies) and visits Neighbours::table.
+  Reconstructor(Context& context, const Filter& filter, const Volume& volume,
+                KernelMethod method = KernelMethod::automatic, const TableOptions& table_options = {});
   ~Reconstructor();
   Reconstructor(Reconstructor&&) noexcept;
   Reconstructor& operator=(Reconstructor&&) noexcept;
 
+  // The method in use: exact or table.
+  KernelMethod method() const;
+
   std::vector<float> values(const std::vector<Point>& points);
-  // Central-difference gradients of f̃ at the points.
+  // ∇f̃ at the points: analytic by the exact method (InvalidArgument for the piecewise-constant
+  // bcc0 and cc0, whose gradient is zero wherever it exists), central differences by the table.
   std::vector<Point> gradients(const std::vector<Point>& points);
-  // Number of lattice points whose weight was looked up at each point.
+  // f̃ and ∇f̃ together: by the exact method from one pass (one kernel launch), by the table
+  // values() and gradients().
+  std::pair<std::vector<float>, std::vector<Point>> values_and_gradients(const std::vector<Point>& points);
+  // Number of lattice points whose weight was evaluated at each point.
   std::vector<int> neighbour_counts(const std::vector<Point>& points);
 
  private:
@@ -42,5 +62,15 @@ class Reconstructor {
 // (exact evaluation for the piecewise-constant filters, as in reconstruction).
 std::vector<float> lookup_table(Context& context, const KernelTable& table,
                                 const std::vector<Point>& points);
+
+// The kernel φ(y) at points y (units of h) on the device, by `method`: exact from its exact
+// form, table by a lookup in tabulate(context, filter, table_options) (as lookup_table).
+std::vector<float> evaluate_kernel(Context& context, const Filter& filter, const std::vector<Point>& points,
+                                   KernelMethod method = KernelMethod::automatic,
+                                   const TableOptions& table_options = {});
+// ∇φ(y) at points y (units of h) from the exact form, on the device; InvalidArgument for a
+// filter without an exact method and for bcc0, cc0. At a kink, the derivative of the piece the
+// point falls in (for cc<n> the mean of the one-sided values, as Filter::exact_gradient).
+std::vector<Point> evaluate_kernel_gradients(Context& context, const Filter& filter, const std::vector<Point>& points);
 
 }  // namespace bccspline

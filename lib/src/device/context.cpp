@@ -203,22 +203,26 @@ double Context::build_seconds() const { return impl_->build_seconds; }
 
 Context::Impl::~Impl() = default;
 
-const cl::Program& Context::Impl::program(const KernelSource& source, const std::string& options) {
-  const char* source_name = source.name;
-  std::string key = std::string(source_name) + "|" + options;
+const cl::Program& Context::Impl::program(const KernelSource& source, const std::string& options,
+                                          const std::vector<const KernelSource*>& headers) {
+  std::string source_name = source.name;
+  for (auto it = headers.rbegin(); it != headers.rend(); ++it) source_name = std::string((*it)->name) + "+" + source_name;
+  std::string key = source_name + "|" + options;
   auto it = programs_.find(key);
   if (it != programs_.end()) return it->second;
 
   auto start = std::chrono::steady_clock::now();
-  cl::Program::Sources sources{std::string(kernels::common_clh.text), std::string(source.text)};
+  cl::Program::Sources sources{std::string(kernels::common_clh.text)};
+  for (const KernelSource* header : headers) sources.emplace_back(header->text);
+  sources.emplace_back(source.text);
   cl_int status = CL_SUCCESS;
   cl::Program program(context, sources, &status);
-  detail::check(status, std::string("creating the OpenCL program ") + source_name);
+  detail::check(status, "creating the OpenCL program " + source_name);
   std::string all_options = "-cl-std=CL1.2 " + options;
   status = program.build(std::vector<cl::Device>{device}, all_options.c_str());
   if (status != CL_SUCCESS) {
     std::string log = program.getBuildInfo<CL_PROGRAM_BUILD_LOG>(device);
-    throw DeviceError(std::string("building OpenCL program ") + source_name + " (" + options + ") for " +
+    throw DeviceError("building OpenCL program " + source_name + " (" + options + ") for " +
                           info.device + " failed: " + detail::status_name(status) + "\nbuild log:\n" + log,
                       status, log);
   }
@@ -227,9 +231,9 @@ const cl::Program& Context::Impl::program(const KernelSource& source, const std:
 }
 
 cl::Kernel Context::Impl::kernel(const KernelSource& source, const std::string& options,
-                                 const char* kernel_name) {
+                                 const char* kernel_name, const std::vector<const KernelSource*>& headers) {
   cl_int status = CL_SUCCESS;
-  cl::Kernel k(program(source, options), kernel_name, &status);
+  cl::Kernel k(program(source, options, headers), kernel_name, &status);
   detail::check(status, std::string("creating kernel ") + kernel_name);
   return k;
 }

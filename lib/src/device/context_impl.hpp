@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "bccspline/context.hpp"
 #include "device/fft_plan.hpp"
@@ -19,11 +20,14 @@ struct Context::Impl {
   cl::Context context;
   cl::CommandQueue queue;
 
-  // A program built from the shared header plus one kernel source, with these build
-  // options; built on first use and kept for the life of the context.
-  const cl::Program& program(const KernelSource& source, const std::string& options);
+  // A program built from the shared header, then `headers` in order (the exact method's
+  // filter headers, cl/exact/), then one kernel source, with these build options; built on
+  // first use and kept for the life of the context.
+  const cl::Program& program(const KernelSource& source, const std::string& options,
+                             const std::vector<const KernelSource*>& headers = {});
   // A kernel from such a program (a fresh cl::Kernel, so callers may set arguments freely).
-  cl::Kernel kernel(const KernelSource& source, const std::string& options, const char* kernel_name);
+  cl::Kernel kernel(const KernelSource& source, const std::string& options, const char* kernel_name,
+                    const std::vector<const KernelSource*>& headers = {});
 
   // A device buffer of `bytes`, refusing clearly what the device cannot hold.
   cl::Buffer buffer(cl_mem_flags flags, std::size_t bytes, const std::string& what,

@@ -75,6 +75,8 @@ struct KernelRef {
   const KernelSource& source;
   const std::string& options;
   const char* name;
+  // The headers between common.clh and the source (Context::Impl::program); null for none.
+  const std::vector<const KernelSource*>* headers = nullptr;
 };
 
 // The launch the point queries share (reconstruct_values and its kin, the analytic gradients,
@@ -88,7 +90,8 @@ std::vector<T> run_over_points(Context::Impl& cl, const KernelRef& kernel, const
   const cl::NDRange range = point_range(points.size());
   std::vector<T> out(points.size() * components);
   if (points.empty()) return out;
-  cl::Kernel k = cl.kernel(kernel.source, kernel.options, kernel.name);
+  cl::Kernel k = kernel.headers ? cl.kernel(kernel.source, kernel.options, kernel.name, *kernel.headers)
+                                : cl.kernel(kernel.source, kernel.options, kernel.name);
   cl::Buffer in = cl.buffer(CL_MEM_READ_ONLY, points.size() * sizeof(Point), "the query points", points.data());
   cl::Buffer result = cl.buffer(CL_MEM_WRITE_ONLY, out.size() * sizeof(T), results);
   set_args(k, leading..., in, result, static_cast<cl_uint>(points.size()));

@@ -145,6 +145,10 @@ bool Filter::has_exact_spatial_form() const {
          (family_ == Family::box_spline && order_ == 1);
 }
 
+bool Filter::has_exact_method() const {
+  return family_ != Family::bcc_spline || order_ <= 2;
+}
+
 bool Filter::in_support(const std::array<double, 3>& y) const {
   double a = std::abs(y[0]), b = std::abs(y[1]), c = std::abs(y[2]);
   double B = half_width();

@@ -6,25 +6,61 @@
 #include "device/device_volume.hpp"
 #include "device/launch.hpp"
 #include "filter/filter_program.hpp"
+#include "reconstruct/exact_program.hpp"
 
 namespace bccspline {
+namespace {
+
+std::vector<Point> to_points(const std::vector<float>& flat, std::size_t stride, std::size_t first) {
+  std::vector<Point> p(flat.size() / stride);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    p[i] = {flat[stride * i + first], flat[stride * i + first + 1], flat[stride * i + first + 2]};
+  return p;
+}
+
+void require_gradient(const Filter& filter) {
+  if (filter.piecewise_constant())
+    throw InvalidArgument("filter " + filter.name() +
+                          " is piecewise constant: its gradient is zero wherever it exists, so the exact method has "
+                          "none; use the table method's central differences");
+}
+
+}  // namespace
 
 struct Reconstructor::Impl {
   explicit Impl(const Filter& f) : filter(f) {}
   Context::Impl* cl = nullptr;
   Filter filter;
+  KernelMethod method = KernelMethod::table;
   std::string options;
+  std::vector<const KernelSource*> headers;  // the exact method's (exact_headers)
   detail::DeviceVolume volume;
   cl::Buffer table;
   float inv_spacing = 0.0f;
   int half_res = 0;
 
-  // Runs `kernel_name` over the points, writing `components` values of type T per point.
+  void use_table(const KernelTable& t, Neighbours neighbours) {
+    method = KernelMethod::table;
+    options = detail::filter_build_options(t.filter) +
+              (neighbours == Neighbours::table ? " -DTABLE_SUPPORT=1" : " -DTABLE_SUPPORT=0");
+    table = cl->buffer(CL_MEM_READ_ONLY, t.values.size() * sizeof(float), "the kernel table of " + t.filter.name(),
+                       t.values.data());
+    inv_spacing = static_cast<float>(1.0 / t.layout.spacing());
+    half_res = t.layout.resolution() / 2;
+  }
+
+  // Runs `table_kernel` (cl/reconstruct.cl) or `exact_kernel` (cl/reconstruct_exact.cl) over the
+  // points, writing `components` values of type T per point.
   template <class T>
-  std::vector<T> run(const char* kernel_name, const std::vector<Point>& points, int components) {
-    return detail::run_over_points<T>(*cl, {kernels::reconstruct_cl, options, kernel_name}, points,
-                                      static_cast<std::size_t>(components), "the reconstruction results",
-                                      volume.samples, volume.dims, volume.origin_h, table, inv_spacing, half_res);
+  std::vector<T> run(const char* table_kernel, const char* exact_kernel, const std::vector<Point>& points,
+                     int components) {
+    const auto n = static_cast<std::size_t>(components);
+    if (method == KernelMethod::exact)
+      return detail::run_over_points<T>(*cl, {kernels::reconstruct_exact_cl, options, exact_kernel, &headers}, points,
+                                        n, "the reconstruction results", volume.samples, volume.dims, volume.origin_h);
+    return detail::run_over_points<T>(*cl, {kernels::reconstruct_cl, options, table_kernel}, points, n,
+                                      "the reconstruction results", volume.samples, volume.dims, volume.origin_h,
+                                      table, inv_spacing, half_res);
   }
 };
 
@@ -41,31 +77,53 @@ Reconstructor::Reconstructor(Context& context, const KernelTable& table, const V
   Impl& m = *impl_;
   m.cl = &detail::impl_of(context);
   m.volume = detail::DeviceVolume(*m.cl, volume, table.filter);
-  m.options = detail::filter_build_options(table.filter) +
-              (neighbours == Neighbours::table ? " -DTABLE_SUPPORT=1" : " -DTABLE_SUPPORT=0");
-  m.table = m.cl->buffer(CL_MEM_READ_ONLY, table.values.size() * sizeof(float),
-                         "the kernel table of " + table.filter.name(), table.values.data());
-  m.inv_spacing = static_cast<float>(1.0 / table.layout.spacing());
-  m.half_res = table.layout.resolution() / 2;
+  m.use_table(table, neighbours);
+}
+
+Reconstructor::Reconstructor(Context& context, const Filter& filter, const Volume& volume, KernelMethod method,
+                             const TableOptions& table_options)
+    : impl_(std::make_unique<Impl>(filter)) {
+  Impl& m = *impl_;
+  m.cl = &detail::impl_of(context);
+  const KernelMethod resolved = resolve_kernel_method(filter, method);  // bad input before any device work
+  if (resolved == KernelMethod::table) resolve_table_method(filter, table_options);
+  m.volume = detail::DeviceVolume(*m.cl, volume, filter);
+  if (resolved == KernelMethod::table) {
+    m.use_table(tabulate(context, filter, table_options), Neighbours::table);
+  } else {
+    m.method = KernelMethod::exact;
+    m.options = detail::exact_build_options(filter);
+    m.headers = detail::exact_headers(filter);
+  }
 }
 
 Reconstructor::~Reconstructor() = default;
 Reconstructor::Reconstructor(Reconstructor&&) noexcept = default;
 Reconstructor& Reconstructor::operator=(Reconstructor&&) noexcept = default;
 
+KernelMethod Reconstructor::method() const { return impl_->method; }
+
 std::vector<float> Reconstructor::values(const std::vector<Point>& points) {
-  return impl_->run<float>("reconstruct_values", points, 1);
+  return impl_->run<float>("reconstruct_values", "exact_values", points, 1);
 }
 
 std::vector<Point> Reconstructor::gradients(const std::vector<Point>& points) {
-  std::vector<float> flat = impl_->run<float>("reconstruct_gradients", points, 3);
-  std::vector<Point> g(points.size());
-  for (std::size_t i = 0; i < g.size(); ++i) g[i] = {flat[3 * i], flat[3 * i + 1], flat[3 * i + 2]};
-  return g;
+  if (impl_->method == KernelMethod::exact) return values_and_gradients(points).second;
+  return to_points(impl_->run<float>("reconstruct_gradients", nullptr, points, 3), 3, 0);
+}
+
+std::pair<std::vector<float>, std::vector<Point>> Reconstructor::values_and_gradients(const std::vector<Point>& points) {
+  Impl& m = *impl_;
+  if (m.method != KernelMethod::exact) return {values(points), gradients(points)};
+  require_gradient(m.filter);
+  std::vector<float> flat = m.run<float>(nullptr, "exact_values_gradients", points, 4);
+  std::vector<float> v(points.size());
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = flat[4 * i];
+  return {std::move(v), to_points(flat, 4, 1)};
 }
 
 std::vector<int> Reconstructor::neighbour_counts(const std::vector<Point>& points) {
-  return impl_->run<int>("count_neighbours", points, 1);
+  return impl_->run<int>("count_neighbours", "exact_neighbour_counts", points, 1);
 }
 
 std::vector<float> lookup_table(Context& context, const KernelTable& table, const std::vector<Point>& points) {
@@ -78,6 +136,32 @@ std::vector<float> lookup_table(Context& context, const KernelTable& table, cons
                                         points, 1, "the lookup results", t,
                                         static_cast<float>(1.0 / table.layout.spacing()),
                                         table.layout.resolution() / 2);
+}
+
+std::vector<float> evaluate_kernel(Context& context, const Filter& filter, const std::vector<Point>& points,
+                                   KernelMethod method, const TableOptions& table_options) {
+  if (resolve_kernel_method(filter, method) == KernelMethod::table) {
+    resolve_table_method(filter, table_options);
+    if (points.empty()) return {};
+    return lookup_table(context, tabulate(context, filter, table_options), points);
+  }
+  const std::string options = detail::exact_build_options(filter);
+  const std::vector<const KernelSource*> headers = detail::exact_headers(filter);
+  return detail::run_over_points<float>(detail::impl_of(context),
+                                        {kernels::reconstruct_exact_cl, options, "exact_kernel_values", &headers},
+                                        points, 1, "the kernel values");
+}
+
+std::vector<Point> evaluate_kernel_gradients(Context& context, const Filter& filter, const std::vector<Point>& points) {
+  resolve_kernel_method(filter, KernelMethod::exact);
+  require_gradient(filter);
+  const std::string options = detail::exact_build_options(filter);
+  const std::vector<const KernelSource*> headers = detail::exact_headers(filter);
+  return to_points(detail::run_over_points<float>(detail::impl_of(context),
+                                                  {kernels::reconstruct_exact_cl, options, "exact_kernel_gradients",
+                                                   &headers},
+                                                  points, 3, "the kernel gradients"),
+                   3, 0);
 }
 
 }  // namespace bccspline

@@ -1,0 +1,74 @@
+#include "bccspline/kernel_method.hpp"
+
+#include "bccspline/error.hpp"
+
+namespace bccspline {
+namespace {
+
+// What `automatic` picks, from the benchmark's exact-vs-table/<filter>/<pattern> rows (the exact
+// method's samples/s over the table path's, ML 64³×2 or 81³, resident points, PoCL's CPU
+// device): exact where it was at least as fast on both access patterns. See docs/exact.md.
+struct Measured {
+  const char* filter;
+  double random, ray;  // exact / table
+};
+constexpr Measured kExactOverTable[] = {
+    {"bcc0", 1.0, 1.0},  // the same indicator loop either way
+    {"bcc1", 1.0, 1.0},       {"bcc2", 1.0, 1.0},      {"box-linear", 1.0, 1.0}, {"box-cubic", 1.0, 1.0},
+    {"cc0", 1.0, 1.0},        {"cc1", 1.0, 1.0},       {"cc2", 1.0, 1.0},        {"cc3", 1.0, 1.0},
+};
+
+bool exact_is_faster(const Filter& filter) {
+  for (const Measured& m : kExactOverTable)
+    if (filter.name() == m.filter) return m.random >= 1.0 && m.ray >= 1.0;
+  return false;
+}
+
+std::string names(const std::vector<Filter>& filters) {
+  std::string text;
+  for (std::size_t i = 0; i < filters.size(); ++i)
+    text += (i == 0 ? "" : (i + 1 == filters.size() ? " and " : ", ")) + filters[i].name();
+  return text;
+}
+
+}  // namespace
+
+std::string to_string(KernelMethod method) {
+  switch (method) {
+    case KernelMethod::automatic: return "automatic";
+    case KernelMethod::exact: return "exact";
+    case KernelMethod::table: return "table";
+  }
+  return "?";
+}
+
+KernelMethod parse_kernel_method(const std::string& name) {
+  if (name == "automatic" || name == "auto") return KernelMethod::automatic;
+  if (name == "exact") return KernelMethod::exact;
+  if (name == "table") return KernelMethod::table;
+  throw InvalidArgument("unknown kernel method '" + name + "' (expected automatic, exact or table)");
+}
+
+std::vector<Filter> exact_method_filters() {
+  std::vector<Filter> filters;
+  for (const Filter& f : Filter::all())
+    if (f.has_exact_method()) filters.push_back(f);
+  return filters;
+}
+
+KernelMethod resolve_kernel_method(const Filter& filter, KernelMethod method) {
+  switch (method) {
+    case KernelMethod::automatic:
+      return filter.has_exact_method() && exact_is_faster(filter) ? KernelMethod::exact : KernelMethod::table;
+    case KernelMethod::exact:
+      if (!filter.has_exact_method())
+        throw InvalidArgument("filter " + filter.name() + " has no exact method (only " + names(exact_method_filters()) +
+                              " do); use --method table");
+      return KernelMethod::exact;
+    case KernelMethod::table:
+      return KernelMethod::table;
+  }
+  return KernelMethod::table;
+}
+
+}  // namespace bccspline
