@@ -85,4 +85,14 @@ int table_size(const Arguments& arguments) {
   return arguments.has("table") ? arguments.get_int("table", 256) : arguments.get_int("table-size", 256);
 }
 
+KernelMethod kernel_method(const Arguments& arguments) {
+  const std::string name = arguments.get("method", "table");
+  if (name == "fft")
+    throw InvalidArgument("unknown kernel method 'fft' (expected automatic, exact or table); how a table is made "
+                          "is --table-method automatic|exact|fft");
+  return parse_kernel_method(name);
+}
+
+TableMethod table_method(const Arguments& arguments) { return parse_table_method(arguments.get("table-method", "automatic")); }
+
 }  // namespace bccspline::cli

@@ -5,6 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "bccspline/kernel_method.hpp"
+#include "bccspline/table.hpp"
+
 namespace bccspline::cli {
 
 // Command-line arguments of one subcommand: options "--name value" or "--name=value", flags
@@ -28,6 +31,12 @@ class Arguments {
 // The kernel table resolution of --table-size N (default 256). The commands whose --table is
 // not a flag (filters, kernel) also take --table N for it; giving both is an error.
 int table_size(const Arguments& arguments);
+
+// --method M of kernel, reconstruct and error: how the kernel is evaluated (default table).
+// The option once named the table method; "--method fft" says so.
+KernelMethod kernel_method(const Arguments& arguments);
+// --table-method M: how a kernel table is made (default automatic).
+TableMethod table_method(const Arguments& arguments);
 
 // Parses "x,y,z" into three finite numbers; throws Error naming the bad text.
 std::array<float, 3> parse_point(const std::string& text);

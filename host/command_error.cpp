@@ -32,6 +32,11 @@ ErrorOptions error_options(const Arguments& a) {
   o.neighbours = parse_neighbours(a.get("neighbours", "table"));
   if (o.precise && o.neighbours != Neighbours::table)
     throw Error("--neighbours applies to the device path; --precise always sums every point with a non-zero weight");
+  o.method = kernel_method(a);
+  if (o.precise && o.method == KernelMethod::exact)
+    throw Error("--method exact applies to the device path; --precise evaluates the kernel in double on the host");
+  if (o.method == KernelMethod::exact && a.has("neighbours"))
+    throw Error("--neighbours applies to the table method; --method exact visits exactly the support's lattice points");
   return o;
 }
 
@@ -67,12 +72,12 @@ std::vector<ErrorSeries> list_series(const Arguments& a) {
 // Usage: kCommands in host/main.cpp.
 int run_error(const std::vector<std::string>& args) {
   Arguments a(args,
-              {"signal", "filter", "resolution", "lattice", "table-size", "method", "points", "seed", "device", "gradient",
-               "prefilter", "neighbours"},
+              {"signal", "filter", "resolution", "lattice", "table-size", "method", "table-method", "points", "seed",
+               "device", "gradient", "prefilter", "neighbours"},
               {"table", "json", "quiet", "precise"});
   if (!a.positional().empty()) throw Error("error takes no positional arguments (got '" + a.positional()[0] + "')");
   Signal signal = Signal::parse(a.get("signal", "ml"));
-  TableOptions table_options{a.get_int("table-size", 256), parse_table_method(a.get("method", "automatic"))};
+  TableOptions table_options{a.get_int("table-size", 256), table_method(a)};
   validate(table_options);
   ErrorOptions options = error_options(a);
 
@@ -84,6 +89,8 @@ int run_error(const std::vector<std::string>& args) {
     if (listed && (!a.has("filter") || !a.has("resolution")))
       throw Error("a series needs both --filter F1,F2,… and --resolution N1,N2,…");
     std::vector<ErrorSeries> series = a.has("table") ? paper_error_series() : list_series(a);
+    if (!options.precise)
+      for (const ErrorSeries& s : series) resolve_kernel_method(Filter::parse(s.filter), options.method);
     int total = 0;
     for (const ErrorSeries& s : series) total += 1 + static_cast<int>(s.resolutions.size());
     Context context(a.get("device", ""));
@@ -100,6 +107,7 @@ int run_error(const std::vector<std::string>& args) {
   Filter filter = Filter::parse(a.get("filter", ""));
   check_lattice(a, filter);
   resolve_table_method(filter, table_options);
+  if (!options.precise) resolve_kernel_method(filter, options.method);
   int resolution = a.get_int("resolution", 0);
   Context context(a.get("device", ""));
   KernelTable table = tabulate(context, filter, table_options);
@@ -114,7 +122,8 @@ int run_error(const std::vector<std::string>& args) {
 
 // Usage: kCommands in host/main.cpp.
 int run_reconstruct(const std::vector<std::string>& args) {
-  Arguments a(args, {"signal", "filter", "resolution", "lattice", "table-size", "method", "device", "neighbours"},
+  Arguments a(args,
+              {"signal", "filter", "resolution", "lattice", "table-size", "method", "table-method", "device", "neighbours"},
               {"quiet", "precise"});
   if (!a.has("filter")) throw Error("reconstruct needs --filter F");
   if (!a.has("resolution")) throw Error("reconstruct needs --resolution N");
@@ -122,16 +131,19 @@ int run_reconstruct(const std::vector<std::string>& args) {
   Signal signal = Signal::parse(a.get("signal", "ml"));
   Filter filter = Filter::parse(a.get("filter", ""));
   check_lattice(a, filter);
-  TableOptions table_options{a.get_int("table-size", 256), parse_table_method(a.get("method", "automatic"))};
+  TableOptions table_options{a.get_int("table-size", 256), table_method(a)};
   resolve_table_method(filter, table_options);
   int resolution = a.get_int("resolution", 0);
   std::vector<Point> points;
   for (const std::string& text : a.positional()) points.push_back(parse_point(text));
   Neighbours neighbours = parse_neighbours(a.get("neighbours", "table"));
+  const KernelMethod requested = kernel_method(a);
 
   if (a.has("precise")) {
     if (neighbours != Neighbours::table)
       throw Error("--neighbours applies to the device path; --precise always sums every point with a non-zero weight");
+    if (requested == KernelMethod::exact)
+      throw Error("--method exact applies to the device path; --precise evaluates the kernel in double on the host");
     // Double precision on the host (precise.hpp): 17 significant digits.
     PreciseKernel kernel(filter);
     PreciseReconstructor reconstructor(kernel, sample_signal_precise(signal, signal_grid(filter, resolution)));
@@ -140,11 +152,17 @@ int run_reconstruct(const std::vector<std::string>& args) {
       std::printf("%.9g %.9g %.9g %.17g\n", points[i][0], points[i][1], points[i][2], values[i]);
     return 0;
   }
+  const KernelMethod method = resolve_kernel_method(filter, requested);
+  if (method == KernelMethod::exact && a.has("neighbours"))
+    throw Error("--neighbours applies to the table method; --method exact visits exactly the support's lattice points");
   Context context(a.get("device", ""));
-  KernelTable table = tabulate(context, filter, table_options);
   Volume volume = sample_signal(context, signal, signal_grid(filter, resolution));
-  Reconstructor reconstructor(context, table, volume, neighbours);
-  std::vector<float> values = reconstructor.values(points);
+  std::vector<float> values;
+  if (method == KernelMethod::exact) {
+    values = Reconstructor(context, filter, volume, KernelMethod::exact).values(points);
+  } else {
+    values = Reconstructor(context, tabulate(context, filter, table_options), volume, neighbours).values(points);
+  }
   for (std::size_t i = 0; i < points.size(); ++i)
     std::printf("%.9g %.9g %.9g %.9g\n", points[i][0], points[i][1], points[i][2], values[i]);
   return 0;

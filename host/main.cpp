@@ -40,10 +40,11 @@ const Command kCommands[] = {
      "table accuracy",
      ""},
     {"kernel", bccspline::cli::run_kernel,
-     "kernel --filter F [--table-size N] [--method automatic|exact|fft] x,y,z [x,y,z ...]",
-     "the filter's value at each point, from its table", ""},
+     "kernel --filter F [--method table|exact|automatic] [--table-size N] [--table-method M]\n"
+     "       x,y,z [x,y,z ...]",
+     "the filter's value at each point, from its table or its exact form", ""},
     {"error", bccspline::cli::run_error,
-     "error --signal S --filter F --resolution N [--lattice bcc|cc] [--json]\n"
+     "error --signal S --filter F --resolution N [--lattice bcc|cc] [--method M] [--json]\n"
      "error --table [--signal S] [--json]\n"
      "error --filter F1,F2,... --resolution N1,N2,... [--json]",
      "error figures of one reconstruction (docs/mathematics.md); with --table the paper's\n"
@@ -51,13 +52,14 @@ const Command kCommands[] = {
      "sample count; with lists a convergence series: every filter at every N, with orders\n"
      "(CC filters at M = round(2^(1/3) N), the equal sample count)",
      "  --points P, --seed S        the random points (defaults 200000 and 20081)\n"
-     "  --gradient central|analytic ∇f̃ by central differences (default) or from the\n"
-     "                              derivative table\n"
+     "  --gradient central|analytic ∇f̃ by central differences (default) or analytic: from the\n"
+     "                              derivative table, or with --method exact the exact gradient\n"
+     "                              from the same pass as f̃\n"
      "  --precise                   double precision on the host, kernel error < 1e-8\n"
      "  --prefilter none|interp|quasi  plain (default), interpolating or quasi-interpolating\n"
      "                              reconstruction\n"
      "  --neighbours table|filter   visit every lattice point with a non-zero table weight\n"
-     "                              (default) or only those in the support\n"},
+     "                              (default) or only those in the support (table method)\n"},
     {"spectrum", bccspline::cli::run_spectrum,
      "spectrum --filter F [--json]\n"
      "spectrum --table [--json] [--no-error]\n"
@@ -69,7 +71,7 @@ const Command kCommands[] = {
      ""},
     {"reconstruct", bccspline::cli::run_reconstruct,
      "reconstruct --signal S --resolution N --filter F [--lattice bcc|cc] [--precise]\n"
-     "            [--neighbours table|filter] x,y,z [x,y,z ...]",
+     "            [--method M] [--neighbours table|filter] x,y,z [x,y,z ...]",
      "f̃ at each point: x y z value", ""},
     {"info", bccspline::cli::run_info, "info FILE [raw options]",
      "lattice, dims, spacing, origin, sample count, min, max, mean", kVolumeOptions},
@@ -102,7 +104,10 @@ const char* const kCommonOptions =
     "                 (default: $BCCSPLINE_DEVICE, else PoCL's CPU device, else the first)\n"
     "  --quiet        no progress display\n"
     "  --table-size N kernel table resolution (even, 16 ... 512; default 256)\n"
-    "  --method M     table method: automatic, exact or fft\n"
+    "  --table-method M  how a table is made: automatic (default), exact or fft\n"
+    "  --method M     kernel, reconstruct, error: how the kernel is evaluated: table (default),\n"
+    "                 exact (its exact piecewise-polynomial form, no table: bcc0, bcc1, bcc2,\n"
+    "                 box-linear, box-cubic, cc0 ... cc3) or automatic (exact where it is faster)\n"
     "\n"
     "filters: bcc0 ... bcc5, box-linear, box-cubic, cc0 ... cc3\n"
     "signals: ml (Marschner-Lobb), gauss, sphere, linear\n";

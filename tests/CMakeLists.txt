@@ -46,6 +46,18 @@ set_tests_properties(cli.error.json PROPERTIES PASS_REGULAR_EXPRESSION
 # bcc1 interpolates, and the origin is a lattice point of every grid: f̃(0) = f(0) = 0.6.
 add_test(NAME cli.reconstruct COMMAND ${cli} reconstruct --signal ml --resolution 16 --filter bcc1 0,0,0 0.1,0.2,0.3)
 set_tests_properties(cli.reconstruct PROPERTIES PASS_REGULAR_EXPRESSION "^0 0 0 0\\.(6|6000000[0-9]+|59999[0-9]+)\n0.1[0-9]* 0.2[0-9]* 0.3[0-9]* 0\\.[0-9]+\n$")
+# The exact method (tests/test_exact.cpp): bcc1 is 1 at the origin, 0 on the support's vertices and
+# 49/128 = 0.3828125 at (¼, ¼, ¼); the table method of old, under its new name; the exact gradient.
+add_test(NAME cli.kernel.exact COMMAND ${cli} kernel --filter bcc1 --method exact 0,0,0 0.5,0.5,0.5 0.25,0.25,0.25)
+set_tests_properties(cli.kernel.exact PROPERTIES PASS_REGULAR_EXPRESSION
+  "^0 0 0 1\n0.5 0.5 0.5 0\n0.25 0.25 0.25 0\\.3828[0-9]+\n$")
+add_test(NAME cli.kernel.table_method COMMAND ${cli} kernel --filter bcc1 --table-method fft --table-size 64 0,0,0)
+set_tests_properties(cli.kernel.table_method PROPERTIES PASS_REGULAR_EXPRESSION "^0 0 0 0\\.9[0-9]+\n$")
+add_test(NAME cli.reconstruct.exact COMMAND ${cli} reconstruct --signal ml --resolution 16 --filter bcc1 --method exact 0,0,0)
+set_tests_properties(cli.reconstruct.exact PROPERTIES PASS_REGULAR_EXPRESSION "^0 0 0 0\\.(6|6000000[0-9]+|59999[0-9]+)\n$")
+add_test(NAME cli.error.exact COMMAND ${cli} error --signal gauss --filter bcc2 --resolution 16 --method exact
+         --gradient analytic --points 2000 --json)
+set_tests_properties(cli.error.exact PROPERTIES PASS_REGULAR_EXPRESSION "\"gradient\":\"analytic\",\"method\":\"exact\"}\n$")
 # Analytic gradients and the precise mode (tests/test_derivatives.cpp, tests/test_precise.cpp).
 add_test(NAME cli.error.analytic COMMAND ${cli} error --signal gauss --filter bcc3 --resolution 16 --gradient analytic
          --table-size 64 --points 2000 --json)
@@ -73,7 +85,17 @@ foreach(case
     "no_points|at least one point|kernel --filter bcc1"
     "bad_resolution|resolution 7 is out of range|kernel --filter bcc1 --table-size 7 0,0,0"
     "not_a_number|--table-size expects a whole number|kernel --filter bcc1 --table-size many 0,0,0"
-    "no_exact_form|no exact spatial form|kernel --filter bcc3 --method exact 0,0,0"
+    "no_exact_form|no exact spatial form|kernel --filter bcc3 --table-method exact 0,0,0"
+    "unknown_table_method|unknown table method 'dft'|kernel --filter bcc1 --table-method dft 0,0,0"
+    "unknown_method|unknown kernel method 'fast' \\(expected automatic, exact or table\\)|kernel --filter bcc1 --method fast 0,0,0"
+    "method_fft|how a table is made is --table-method|kernel --filter bcc1 --method fft 0,0,0"
+    "no_exact_method|bcc3 has no exact method \\(only bcc0, bcc1, bcc2, box-linear, box-cubic, cc0, cc1, cc2 and cc3 do\\)|kernel --filter bcc3 --method exact 0,0,0"
+    "error_no_exact_method|bcc4 has no exact method|error --filter bcc4 --resolution 16 --method exact"
+    "error_table_no_exact_method|bcc3 has no exact method|error --table --method exact"
+    "reconstruct_no_exact_method|bcc5 has no exact method|reconstruct --filter bcc5 --resolution 8 --method exact 0,0,0"
+    "exact_neighbours|--neighbours applies to the table method|error --filter bcc1 --resolution 16 --method exact --neighbours filter"
+    "exact_precise|--method exact applies to the device path|reconstruct --filter bcc1 --resolution 16 --precise --method exact 0,0,0"
+    "exact_gradient_indicator|piecewise constant|error --filter cc0 --resolution 16 --method exact --gradient analytic --points 100"
     "unknown_device|no OpenCL device matches 'nosuch'|kernel --device nosuch --filter bcc1 0,0,0"
     "unknown_option|unknown option --colour|filters --colour"
     "unknown_signal|unknown signal 'ml2'|error --signal ml2 --filter bcc1 --resolution 16"

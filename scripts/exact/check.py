@@ -22,7 +22,7 @@ usage: python3 scripts/exact/check.py [--quick] [--no-c] [--opencl] [--fft BCCSP
     value and gradient, bit for bit); the header also compiled
     as OpenCL C by clang (syntax) when clang is there;
  9. optional (--opencl): the headers built and run by the OpenCL implementation (PoCL), float;
-10. optional (--fft): the library's FFT table lookups (bccspline kernel --method fft).
+10. optional (--fft): the library's FFT table lookups (bccspline kernel --table-method fft).
 Exits non-zero on any failure.
 """
 import sys
@@ -462,7 +462,7 @@ def check_filter(pc, args, tmp):
 def fft_compare(pc, binary, rng):
     name = pc.spec.name
     pts = [tuple(F(rng.randint(0, 2 ** 10), 2 ** 10) * BOUND[name] for _ in range(3)) for _ in range(200)]
-    r = subprocess.run([binary, "kernel", "--filter", name, "--method", "fft"] +
+    r = subprocess.run([binary, "kernel", "--filter", name, "--table-method", "fft"] +
                        ["%r,%r,%r" % tuple(float(v) for v in p) for p in pts], capture_output=True, text=True)
     if not check(r.returncode == 0, "%s: %s failed: %s" % (name, binary, r.stderr[-2000:])):
         return
@@ -479,7 +479,7 @@ def main():
     ap.add_argument("--no-c", action="store_true", help="skip compiling the generated headers")
     ap.add_argument("--opencl", action="store_true",
                     help="also build and run the headers with the OpenCL implementation (float)")
-    ap.add_argument("--fft", metavar="BCCSPLINE", help="also compare with `BCCSPLINE kernel --method fft`")
+    ap.add_argument("--fft", metavar="BCCSPLINE", help="also compare with `BCCSPLINE kernel --table-method fft`")
     ap.add_argument("--full", action="store_true", help="re-derive the slow filters too (bcc2: ~40 min)")
     ap.add_argument("filters", nargs="*")
     args = ap.parse_args()

@@ -267,7 +267,7 @@ int prefilter_margin(const Filter& filter, Prefilter prefilter) {
     case Prefilter::quasi: return 2;
     // The decay length plus 2: the mirror extension differs from the signal over a whole face,
     // whose summed influence is a small multiple of a single impulse's. (An interpolating filter
-    // tabulated by FFT, e.g. bcc1 with --method fft, has lattice samples close to an impulse:
+    // tabulated by FFT, e.g. bcc1 with --table-method fft, has lattice samples close to an impulse:
     // the 2 covers it.)
     case Prefilter::interpolate: return detail::interpolation_decay_length(filter) + 2;
   }

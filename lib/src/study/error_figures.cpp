@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <random>
 #include <sstream>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
@@ -57,6 +58,7 @@ nlohmann::ordered_json json_of(const ErrorFigures& f) {
   if (f.precise) j["precise"] = true;
   if (f.prefilter != Prefilter::none) j["prefilter"] = to_string(f.prefilter);
   if (f.neighbours != Neighbours::table) j["neighbours"] = to_string(f.neighbours);
+  if (f.method != KernelMethod::table) j["method"] = to_string(f.method);
   return j;
 }
 
@@ -66,21 +68,48 @@ std::string format(const char* spec, double v) {
   return buf;
 }
 
-// f̃ and ∇f̃ at the points on the device; ∇f̃ by central differences or, analytic, from the
-// derivative table at the kernel table's resolution.
+// f̃ and ∇f̃ at the points on the device. By the table method ∇f̃ by central differences or,
+// analytic, from the derivative table at the kernel table's resolution; by the exact method the
+// analytic ∇f̃ from the same pass as f̃, or central differences (offset h/2) of the exact f̃.
 void reconstruct_on_device(Context& context, const KernelTable& table, const Volume& volume,
                            const std::vector<Point>& points, bool analytic, Neighbours neighbours,
-                           std::vector<double>& values, std::vector<std::array<double, 3>>& gradients) {
-  Reconstructor reconstructor(context, table, volume, neighbours);
-  std::vector<float> v = reconstructor.values(points);
-  values.assign(v.begin(), v.end());
+                           KernelMethod method, std::vector<double>& values,
+                           std::vector<std::array<double, 3>>& gradients) {
+  std::vector<float> v;
   std::vector<Point> g;
-  if (analytic) {
-    DerivativeTable derivative = tabulate_derivative(context, table.filter, {table.layout.resolution()});
-    g = GradientReconstructor(context, derivative, volume).gradients(points);
+  if (method == KernelMethod::exact) {
+    Reconstructor reconstructor(context, table.filter, volume, KernelMethod::exact);
+    if (analytic) {
+      std::tie(v, g) = reconstructor.values_and_gradients(points);
+    } else {
+      v = reconstructor.values(points);
+      const float s = static_cast<float>(0.5 * volume.spacing);
+      std::vector<Point> shifted;
+      shifted.reserve(6 * points.size());
+      for (const Point& p : points)
+        for (int d = 0; d < 3; ++d)
+          for (float sign : {1.0f, -1.0f}) {
+            Point q = p;
+            q[d] += sign * s;
+            shifted.push_back(q);
+          }
+      std::vector<float> w = reconstructor.values(shifted);
+      g.resize(points.size());
+      for (std::size_t i = 0; i < points.size(); ++i)
+        for (int d = 0; d < 3; ++d)
+          g[i][d] = static_cast<float>((w[6 * i + 2 * d] - w[6 * i + 2 * d + 1]) / volume.spacing);
+    }
   } else {
-    g = reconstructor.gradients(points);
+    Reconstructor reconstructor(context, table, volume, neighbours);
+    v = reconstructor.values(points);
+    if (analytic) {
+      DerivativeTable derivative = tabulate_derivative(context, table.filter, {table.layout.resolution()});
+      g = GradientReconstructor(context, derivative, volume).gradients(points);
+    } else {
+      g = reconstructor.gradients(points);
+    }
   }
+  values.assign(v.begin(), v.end());
   gradients.resize(g.size());
   for (std::size_t i = 0; i < g.size(); ++i) gradients[i] = {g[i][0], g[i][1], g[i][2]};
 }
@@ -113,6 +142,9 @@ std::vector<Point> error_points(std::size_t count, std::uint64_t seed) {
 ErrorFigures measure_error(Context& context, const Signal& signal, const KernelTable& table, int resolution,
                            const ErrorOptions& options) {
   if (options.points == 0) throw InvalidArgument("the error figures need at least one point");
+  // The precise path evaluates exact forms or double tables on the host whatever the method.
+  const KernelMethod method =
+      options.precise ? KernelMethod::table : resolve_kernel_method(table.filter, options.method);
   SignalGrid grid = signal_grid(table.filter, resolution);
   // Prefiltering mirrors the volume about its faces; the wider margin keeps the extension's
   // effect on the coefficients below single precision inside the cube.
@@ -126,8 +158,8 @@ ErrorFigures measure_error(Context& context, const Signal& signal, const KernelT
   } else {
     Volume volume = sample_signal(context, signal, grid);
     if (options.prefilter != Prefilter::none) volume = prefilter(context, volume, table, options.prefilter);
-    reconstruct_on_device(context, table, volume, points, options.analytic_gradient, options.neighbours, values,
-                          gradients);
+    reconstruct_on_device(context, table, volume, points, options.analytic_gradient, options.neighbours, method,
+                          values, gradients);
   }
 
   ErrorFigures f;
@@ -138,7 +170,8 @@ ErrorFigures measure_error(Context& context, const Signal& signal, const KernelT
   f.analytic_gradient = options.analytic_gradient;
   f.precise = options.precise;
   f.prefilter = options.prefilter;
-  if (!options.precise) f.neighbours = options.neighbours;
+  if (!options.precise && method == KernelMethod::table) f.neighbours = options.neighbours;
+  f.method = method;
   f.samples = grid.nominal_samples();
   double sum_squares = 0.0;
   std::vector<double> angles;
@@ -205,14 +238,15 @@ std::string to_json(const std::vector<ErrorFigures>& rows) {
 
 std::string to_markdown(const std::vector<ErrorFigures>& rows) {
   bool prefiltered = std::any_of(rows.begin(), rows.end(), [](const ErrorFigures& f) { return f.prefilter != Prefilter::none; });
+  bool exact = std::any_of(rows.begin(), rows.end(), [](const ErrorFigures& f) { return f.method == KernelMethod::exact; });
   std::ostringstream o;
-  o << "| signal | lattice | filter | " << (prefiltered ? "prefilter | " : "")
+  o << "| signal | lattice | filter | " << (exact ? "method | " : "") << (prefiltered ? "prefilter | " : "")
     << "resolution | samples | rms | max | grad mean ° | grad p95 ° | order |\n"
-    << "|---|---|---|" << (prefiltered ? "---|" : "") << "---|---|---|---|---|---|---|\n";
+    << "|---|---|---|" << (exact ? "---|" : "") << (prefiltered ? "---|" : "") << "---|---|---|---|---|---|---|\n";
   for (const ErrorFigures& f : rows) {
     std::string res = f.lattice == Lattice::bcc ? std::to_string(f.resolution) + "³×2" : std::to_string(f.resolution) + "³";
     o << "| " << f.signal << " | " << to_string(f.lattice) << " | " << f.filter << " | "
-      << (prefiltered ? to_string(f.prefilter) + " | " : "") << res << " | "
+      << (exact ? to_string(f.method) + " | " : "") << (prefiltered ? to_string(f.prefilter) + " | " : "") << res << " | "
       << f.samples << " | " << format("%.4e", f.rms) << " | " << format("%.4e", f.max) << " | "
       << format("%.3f", f.grad_mean_deg) << " | " << format("%.3f", f.grad_p95_deg) << " | "
       << (f.order ? format("%.2f", *f.order) : std::string("")) << " |\n";

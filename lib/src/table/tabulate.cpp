@@ -46,7 +46,7 @@ TableMethod resolve_table_method(const Filter& filter, const TableOptions& optio
     case TableMethod::exact:
       if (!filter.has_exact_spatial_form())
         throw InvalidArgument("filter " + filter.name() +
-                    " has no exact spatial form (only bcc0, bcc1, box-linear and cc<n> do); use --method fft");
+                    " has no exact spatial form (only bcc0, bcc1, box-linear and cc<n> do); use --table-method fft");
       return TableMethod::exact;
     case TableMethod::fft:
       return TableMethod::fft;

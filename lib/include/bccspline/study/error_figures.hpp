@@ -32,6 +32,7 @@ struct ErrorFigures {
   std::optional<double> order;      // log(rms₁/rms₂)/log(N₂/N₁) against the previous resolution
   Prefilter prefilter = Prefilter::none;  // how the samples became coefficients
   Neighbours neighbours = Neighbours::table;  // which lattice points the device path visited
+  KernelMethod method = KernelMethod::table;  // how the device path evaluated the kernel (exact or table)
 };
 
 struct ErrorOptions {
@@ -51,6 +52,11 @@ struct ErrorOptions {
   // The lattice points the device path visits (neighbours.hpp); the precise path always sums
   // every point with a non-zero weight.
   Neighbours neighbours = Neighbours::table;
+  // How the device path evaluates the kernel (kernel_method.hpp), resolved per filter: exact
+  // reconstructs without a table (the kernel table then serves the prefilter only, and
+  // `neighbours` does not apply: the exact method visits the open support), and its analytic
+  // gradient is the exact one from the same pass instead of the derivative table's.
+  KernelMethod method = KernelMethod::table;
 };
 
 // The measurement points: uniform in [−1, 1]³ from std::mt19937_64 seeded with `seed`, each
@@ -82,11 +88,12 @@ std::vector<ErrorFigures> measure_error_series(
     const std::function<void(int, int, const std::string&)>& progress = {});
 
 // One JSON object (keys signal, lattice, filter, resolution, samples, rms, max, grad_mean_deg,
-// grad_p95_deg, and order where it applies; gradient, precise and prefilter only where they
-// differ from the defaults), or a JSON array of them.
+// grad_p95_deg, and order where it applies; gradient, precise, prefilter, neighbours and method
+// only where they differ from the defaults), or a JSON array of them.
 std::string to_json(const ErrorFigures& figures);
 std::string to_json(const std::vector<ErrorFigures>& rows);
-// A markdown table, one row per measurement (with a prefilter column when a row has one).
+// A markdown table, one row per measurement (with a prefilter column when a row has one, and a
+// method column when a row was measured by the exact method).
 std::string to_markdown(const std::vector<ErrorFigures>& rows);
 
 }  // namespace bccspline
