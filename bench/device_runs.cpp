@@ -6,6 +6,7 @@
 #include "device/context_impl.hpp"
 #include "device/launch.hpp"
 #include "filter/filter_program.hpp"
+#include "reconstruct/exact_program.hpp"
 #include "bench_kernel_sources.hpp"
 #include "timing.hpp"
 
@@ -96,6 +97,24 @@ DeviceReconstruction::DeviceReconstruction(Context& context, const KernelTable& 
                               static_cast<float>(volume.origin[2]), static_cast<float>(volume.spacing)}},
                    m.table, static_cast<float>(1.0 / table.layout.spacing()), table.layout.resolution() / 2, m.points,
                    m.result, static_cast<cl_uint>(points.size()));
+}
+
+DeviceReconstruction::DeviceReconstruction(Context& context, const Filter& filter, const Volume& volume,
+                                           const std::vector<Point>& points)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.cl = &detail::impl_of(context);
+  m.count = points.size();
+  m.kernel = m.cl->kernel(kernels::reconstruct_exact_cl, detail::exact_build_options(filter), "exact_values",
+                          detail::exact_headers(filter));
+  m.volume = m.cl->buffer(CL_MEM_READ_ONLY, volume.samples.size() * sizeof(float), "the volume",
+                          volume.samples.data());
+  m.points = m.cl->buffer(CL_MEM_READ_ONLY, points.size() * sizeof(Point), "the points", points.data());
+  m.result = m.cl->buffer(CL_MEM_WRITE_ONLY, points.size() * sizeof(float), "the values");
+  detail::set_args(m.kernel, m.volume, cl_int4{{volume.dims[0], volume.dims[1], volume.dims[2], 0}},
+                   cl_float4{{static_cast<float>(volume.origin[0]), static_cast<float>(volume.origin[1]),
+                              static_cast<float>(volume.origin[2]), static_cast<float>(volume.spacing)}},
+                   m.points, m.result, static_cast<cl_uint>(points.size()));
 }
 
 DeviceReconstruction::~DeviceReconstruction() = default;

@@ -30,13 +30,15 @@ class RawLookups {
   std::unique_ptr<Impl> impl_;
 };
 
-// The library's reconstruct_values kernel over resident points.
+// The library's reconstruct_values kernel (or exact_values) over resident points.
 class DeviceReconstruction {
  public:
   // box_loop: run bench/box_loop.cl's loop over the whole candidate box, a branch per
   // candidate and scalar lookups, instead of the library's.
   DeviceReconstruction(Context& context, const KernelTable& table, const Volume& volume,
                        const std::vector<Point>& points, bool box_loop = false);
+  // The exact method's exact_values kernel (cl/reconstruct_exact.cl), as Reconstructor sets it.
+  DeviceReconstruction(Context& context, const Filter& filter, const Volume& volume, const std::vector<Point>& points);
   ~DeviceReconstruction();
   // Median seconds of one pass over all points (the kernel is built and run once before).
   double seconds(int repeats);

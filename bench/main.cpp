@@ -43,7 +43,9 @@ int main(int argc, char** argv) {
       Run run{context, o, report, info.device, selector};
       tabulate_rows(run);
       lookup_rows(run);
-      reconstruct_rows(run);
+      const auto closed = closed_form_rows(run);
+      reconstruct_rows(run, closed);
+      exact_rows(run, closed);
       render_rows(run);
       startup_rows(run);
       out += "## " + info.device + " (" + info.platform + ", " + std::to_string(info.compute_units) +

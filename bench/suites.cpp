@@ -128,7 +128,7 @@ const char* closed_form_order(const std::string& filter) {
 std::map<std::string, double> closed_form_rows(Run& run) {
   const Options& o = run.options;
   std::map<std::string, double> rate;  // "<trilinear|tricubic>/<pattern>" → samples/s
-  if (!run.wants("closed-cpp/") && !run.wants("vs-closed-cpp/")) return rate;
+  if (!run.wants("closed-cpp/") && !run.wants("vs-closed-cpp/") && !run.wants("exact/")) return rate;
   const Volume volume = marschner_lobb_volume(Lattice::cc, o.volume_size);
   const std::string lattice_text = std::to_string(volume.dims[0]) + "^3";
   for (const char* pattern : {"random", "ray"}) {
@@ -164,9 +164,8 @@ std::map<std::string, double> closed_form_rows(Run& run) {
   return rate;
 }
 
-void reconstruct_rows(Run& run) {
+void reconstruct_rows(Run& run, const std::map<std::string, double>& closed) {
   const Options& o = run.options;
-  const std::map<std::string, double> closed = closed_form_rows(run);
   const char* filters[] = {"bcc1", "bcc3", "box-linear", "box-cubic", "cc1", "cc3"};
   const char* patterns[] = {"random", "ray"};
   std::map<std::string, double> rate;  // "<filter>/<pattern>" → samples/s
@@ -298,6 +297,65 @@ void reconstruct_rows(Run& run) {
         run.report.add({std::string("cost-ratio/") + bcc + "-" + box + "/" + pattern, run.device, get(box) / get(bcc),
                         "x", std::nullopt, std::nullopt, {},
                         std::string("time per sample of ") + bcc + " over " + box + " (paper: about 2)"});
+  }
+}
+
+void exact_rows(Run& run, const std::map<std::string, double>& closed) {
+  const Options& o = run.options;
+  // cc2 besides the six compared with the closed-form loops: KernelMethod::automatic's table
+  // (lib/src/reconstruct/kernel_method.cpp) is measured for every continuous filter with an exact form.
+  for (const char* name : {"cc1", "cc3", "box-linear", "bcc1", "box-cubic", "bcc2", "cc2"}) {
+    const std::string stem = std::string("exact/") + name, versus = std::string("exact-vs-table/") + name;
+    if (!run.wants(stem) && !run.wants(versus)) continue;
+    const Filter f = Filter::parse(name);
+    const KernelTable table = tabulate(run.context, f, {o.table_size, TableMethod::automatic});
+    const Volume volume = marschner_lobb_volume(f.lattice(), o.volume_size);
+    const std::string lattice_text = f.lattice() == Lattice::bcc ? std::to_string(o.volume_size) + "^3x2"
+                                                                 : std::to_string(volume.dims[0]) + "^3";
+    for (const char* pattern : {"random", "ray"}) {
+      const std::string row = stem + "/" + pattern;
+      progress(row);
+      const std::vector<Point> points = reconstruction_points(pattern, o.points, o.volume_size);
+      // Both methods over the same resident points, in alternating passes, so that the load of
+      // the machine moves both alike (as the ceiling rows do).
+      DeviceReconstruction exact(run.context, f, volume, points);
+      DeviceReconstruction by_table(run.context, table, volume, points);
+      exact.seconds_once();
+      by_table.seconds_once();
+      std::vector<double> exact_t, table_t;
+      for (int i = 0; i < o.repeats; ++i) {
+        exact_t.push_back(exact.seconds_once());
+        table_t.push_back(by_table.seconds_once());
+      }
+      const double n = static_cast<double>(points.size());
+      const double r = n / median(exact_t), table_r = n / median(table_t);
+      const std::vector<float> a = exact.values(), b = by_table.values();
+      double worst = 0.0;
+      for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, static_cast<double>(std::abs(a[i] - b[i])));
+      const std::string order = closed_form_order(name);
+      const std::string baseline = "closed-cpp/" + order + "/" + pattern;
+      std::map<std::string, double> extra{{"table_value", table_r},
+                                          {"exact_over_table", r / table_r},
+                                          {"points_per_sample", static_cast<double>(f.neighbours())},
+                                          {"max_abs_difference_vs_table", worst},
+                                          {"points", n}};
+      char note[200];
+      std::snprintf(note, sizeof note,
+                    "exact method, ML %s, %s, %d lattice points/sample, no table; |exact - table| <= %.1e",
+                    lattice_text.c_str(), pattern, f.neighbours(), worst);
+      if (closed.count(order + "/" + pattern)) {
+        const double c = closed.at(order + "/" + pattern);
+        extra["baseline_value"] = c;
+        run.report.add({row, run.device, r, "samples/s", baseline, r / c, extra, note});
+      } else {
+        run.report.add({row, run.device, r, "samples/s", std::nullopt, std::nullopt, extra, note});
+      }
+      run.report.add({versus + "/" + pattern, run.device, r, "samples/s",
+                      std::string("the table path (reconstruct_values, R = ") + std::to_string(o.table_size) +
+                          ", same points, alternating passes)",
+                      r / table_r, {{"baseline_value", table_r}},
+                      "the exact method against the table path: ratio exact / table"});
+    }
   }
 }
 

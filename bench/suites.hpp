@@ -25,11 +25,16 @@ void tabulate_rows(Run& run);
 // lookup/raw/<N>/<coherent|random>, lookup/raw-scalar/<N>/<coherent|random>
 void lookup_rows(Run& run);
 // closed-cpp/<trilinear|tricubic>/<random|ray>: the closed-form CC loops a cubic-grid user runs
-// (bench/closed_form.hpp); returns their rates ("<order>/<pattern>"). Called by reconstruct_rows.
+// (bench/closed_form.hpp); returns their rates ("<order>/<pattern>"), the baselines of
+// reconstruct_rows and exact_rows.
 std::map<std::string, double> closed_form_rows(Run& run);
 // reconstruct/…, reconstruct-ref/…, reconstruct-cpp/…, vs-tuned-cpp/…, reconstruct-boxloop/…,
 // vs-boxloop/…, ceiling/…, vs-cc1/…, vs-closed-cpp/…, sisl/…, cost-ratio/…, memory/…
-void reconstruct_rows(Run& run);
+void reconstruct_rows(Run& run, const std::map<std::string, double>& closed);
+// exact/<filter>/<random|ray> (the exact method against the closed-form CC loop of its order)
+// and exact-vs-table/<filter>/<random|ray> (against the table path, in alternating passes), for
+// cc1, cc3, box-linear, bcc1, box-cubic and bcc2 (and cc2, for KernelMethod::automatic's table)
+void exact_rows(Run& run, const std::map<std::string, double>& closed);
 // render/<filter>/iso (ML 64³×2) and render/<filter>/dvr (the brain): seconds per frame
 void render_rows(Run& run);
 // startup/cold, startup/warm, startup/first: fresh processes getting their tables
