@@ -352,6 +352,39 @@ TEST_CASE("exact method: gradients are the derivatives of the exact values", "[e
   }
 }
 
+TEST_CASE("exact method: the impulse response is the kernel", "[exact]") {
+  // One sample 1, the others 0: f̃(x) = φ((x − p)/h) and ∇f̃ = ∇φ((x − p)/h)/h. The reconstruction
+  // (lanes for box-linear, bcc1, box-cubic; one point at a time for bcc2; separable for cc<n>)
+  // against the one-point kernel functions evaluate_kernel and evaluate_kernel_gradients.
+  std::vector<Point> points = random_points(4000, -0.6f, 0.6f, 18);
+  for (const Filter& f : exact_filters()) {
+    INFO(f.name());
+    const double h = 0.25;
+    Volume v = covering_volume(f.lattice(), h, [](double, double, double) { return 0.0; });
+    // The sample of sub-lattice 1 nearest the origin, at (i + ½)h + origin.
+    const int s = f.lattice() == Lattice::bcc ? 1 : 0;
+    const int i = static_cast<int>(std::lround(-v.origin[0] / h - 0.5 * s));
+    v.samples[v.index(s, i, i, i)] = 1.0f;
+    const std::array<double, 3> p = v.position(s, i, i, i);
+    std::vector<Point> y(points.size());
+    for (std::size_t k = 0; k < points.size(); ++k)
+      for (int d = 0; d < 3; ++d) y[k][d] = static_cast<float>((points[k][d] - p[d]) / h);
+    Reconstructor r(context(), f, v, KernelMethod::exact);
+    std::vector<float> kernel = evaluate_kernel(context(), f, y, KernelMethod::exact);
+    std::vector<float> values = r.values(points);
+    double worst = 0.0, worst_gradient = 0.0;
+    for (std::size_t k = 0; k < points.size(); ++k) worst = std::max(worst, std::abs(double(values[k]) - kernel[k]));
+    CHECK(worst <= 1e-6);
+    if (f.piecewise_constant()) continue;
+    std::vector<Point> kernel_gradients = evaluate_kernel_gradients(context(), f, y);
+    std::vector<Point> gradients = r.gradients(points);
+    for (std::size_t k = 0; k < points.size(); ++k)
+      for (int d = 0; d < 3; ++d)
+        worst_gradient = std::max(worst_gradient, std::abs(double(gradients[k][d]) - kernel_gradients[k][d] / h));
+    CHECK(worst_gradient <= 1e-5);
+  }
+}
+
 TEST_CASE("exact method: reconstruction agrees with the table path, clamp to edge included", "[exact]") {
   // Points inside the volume and beyond its edges: both methods clamp the sample index to the
   // edge, so away from the table's interpolation error they agree everywhere.

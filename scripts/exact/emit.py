@@ -270,6 +270,108 @@ def _used(shifts, exprs):
     return " ".join(out)
 
 
+# Filters with at most this many pieces also get the lane form (below); bcc2's 99 pieces, each
+# evaluated in every lane, would cost far more than its branches.
+LANE_PIECES = 16
+
+
+def _tree_expression(t, lit):
+    """The decision tree as one nested conditional expression of piece numbers K(k); with float8
+    operands the conditions are lane masks and OpenCL C selects lane by lane."""
+    if "piece" in t:
+        return "K(%d)" % t["piece"]
+    n, c = t["plane"]
+    return "(%s < %s ? %s : %s)" % (_linear_expr(n, ("(x)", "(y)", "(z)")), lit(c),
+                                    _tree_expression(t["below"], lit), _tree_expression(t["above"], lit))
+
+
+def emit_lanes(pieces, w, tree, support):
+    """Eight points at once in the lanes of float8: every piece evaluated in every lane and each
+    lane's own piece selected, without a branch (OpenCL C only)."""
+    ident = pieces.spec.ident
+    lit = lambda c: literal(c, "f")
+    n = len(pieces.polys)
+    w("")
+    w("#ifdef __OPENCL_VERSION__")
+    w("// Lane form: eight points at once in the lanes of float8, for the exact method's reconstruction")
+    w("// (cl/exact/exact_reconstruct.clh). Every piece is evaluated in every lane and each lane takes")
+    w("// its own (exact_%s_locate, the decision tree as lane masks), so nothing branches; the values" % ident)
+    w("// and gradients are those of the functions above, lane by lane.")
+    w("#define exact_%s_has_lanes 1" % ident)
+    w("// The piece of folded points (x ≥ y ≥ z ≥ 0 inside the support), as K(piece number).")
+    w("#define exact_%s_locate(x, y, z, K) %s" % (ident, _tree_expression(tree, lit)))
+    for lab, q in enumerate(pieces.polys):
+        o = piece_origin(pieces, lab)
+        ql = P.shift(q, o)
+        shifts = []
+        for name, var, oc in (("u", "x", o[0]), ("v", "y", o[1]), ("w", "z", o[2])):
+            shifts.append("float8 %s = %s;" % (name, var if oc == 0 else "%s - %s" % (var, lit(oc))))
+        value = _horner(ql, ("u", "v", "w"), lit)
+        g = [_horner(P.deriv(ql, i), ("u", "v", "w"), lit) for i in range(3)]
+        used_v = _used(shifts, [value])
+        used_g = _used(shifts, g)
+        w("inline float8 exact_%s_piece%d_lanes(float8 x, float8 y, float8 z) {" % (ident, lab))
+        if used_v:
+            w("  " + used_v)
+        w("  return %s;" % value)
+        w("}")
+        w("inline void exact_%s_piece%d_gradient_lanes(float8 x, float8 y, float8 z, float8* gx, float8* gy, float8* gz) {"
+          % (ident, lab))
+        if used_g:
+            w("  " + used_g)
+        for axis, expr in zip(("gx", "gy", "gz"), g):
+            w("  *%s = %s;" % (axis, expr))
+        w("}")
+    lane_support = support  # the same inequalities, on float8 operands a lane mask
+    w("")
+    w("// %s at eight points (px, py, pz), lane by lane; zero outside the open support." % pieces.spec.name)
+    w("inline float8 exact_%s_lanes(float8 px, float8 py, float8 pz) {" % ident)
+    w("  float8 a = fabs(px), b = fabs(py), c = fabs(pz);")
+    w("  float8 t0 = fmax(a, b), t1 = fmin(a, b);")
+    w("  float8 x = fmax(t0, c), m = fmin(t0, c);")
+    w("  float8 y = fmax(t1, m), z = fmin(t1, m);")
+    w("  int8 piece = exact_%s_locate(x, y, z, (int8));" % ident)
+    w("  float8 value = (float8)(0.0f);")
+    for lab in range(n):
+        w("  value = select(value, exact_%s_piece%d_lanes(x, y, z), piece == %d);" % (ident, lab, lab))
+    w("  return select((float8)(0.0f), value, %s);" % lane_support)
+    w("}")
+    w("")
+    w("// %s and its gradient at eight points, lane by lane: returns the values, writes the gradients." %
+      pieces.spec.name)
+    w("inline float8 exact_%s_value_gradient_lanes(float8 px, float8 py, float8 pz, float8* gx, float8* gy, float8* gz) {"
+      % ident)
+    w("  float8 x = fabs(px), y = fabs(py), z = fabs(pz), t;")
+    w("  // The compare-swaps of the scalar form, as lane masks, so that they can be undone.")
+    w("  int8 s1 = y > x;")
+    w("  t = x; x = select(x, y, s1); y = select(y, t, s1);")
+    w("  int8 s2 = z > y;")
+    w("  t = y; y = select(y, z, s2); z = select(z, t, s2);")
+    w("  int8 s3 = y > x;")
+    w("  t = x; x = select(x, y, s3); y = select(y, t, s3);")
+    w("  int8 piece = exact_%s_locate(x, y, z, (int8));" % ident)
+    w("  int8 inside = %s;" % lane_support)
+    w("  float8 value = (float8)(0.0f), a = value, b = value, c = value, da, db, dc;")
+    for lab in range(n):
+        w("  {")
+        w("    int8 here = piece == %d;" % lab)
+        w("    value = select(value, exact_%s_piece%d_lanes(x, y, z), here);" % (ident, lab))
+        w("    exact_%s_piece%d_gradient_lanes(x, y, z, &da, &db, &dc);" % (ident, lab))
+        w("    a = select(a, da, here); b = select(b, db, here); c = select(c, dc, here);")
+        w("  }")
+    w("  a = select((float8)(0.0f), a, inside); b = select((float8)(0.0f), b, inside); c = select((float8)(0.0f), c, inside);")
+    w("  // Undo the sort (the swaps in reverse order), then the reflections.")
+    w("  t = a; a = select(a, b, s3); b = select(b, t, s3);")
+    w("  t = b; b = select(b, c, s2); c = select(c, t, s2);")
+    w("  t = a; a = select(a, b, s1); b = select(b, t, s1);")
+    w("  *gx = sign(px) * a;")
+    w("  *gy = sign(py) * b;")
+    w("  *gz = sign(pz) * c;")
+    w("  return select((float8)(0.0f), value, inside);")
+    w("}")
+    w("#endif  // __OPENCL_VERSION__")
+
+
 def opencl_header(pieces):
     spec = pieces.spec
     ident = spec.ident
@@ -411,6 +513,8 @@ def opencl_header(pieces):
         w("  *gradient = %s(sign(p.x) * g.x, sign(p.y) * g.y, sign(p.z) * g.z);" % MK)
         w("  return value;")
         w("}")
+        if kind == "f" and len(pieces.polys) <= LANE_PIECES:
+            emit_lanes(pieces, w, tree, support)
         if kind == "d":
             w("#endif  // cl_khr_fp64 || EXACT_WITH_DOUBLE")
     w("")

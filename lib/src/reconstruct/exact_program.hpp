@@ -36,19 +36,11 @@ inline std::vector<const KernelSource*> exact_headers(const Filter& filter) {
   return headers;
 }
 
-// Whether the exact method unrolls its candidate loop for the filter (EXACT_UNROLL): where the
-// exact form is a handful of small pieces, so that the copies stay small; bcc2's 99 sextic
-// pieces, copied for each of its 46 candidates, would take PoCL minutes to compile.
-inline bool exact_unrolled(const Filter& filter) {
-  return filter.family() == Filter::Family::box_spline || (filter.family() == Filter::Family::bcc_spline && filter.order() == 1);
-}
-
-// filter_build_options plus EXACT_IDENT and EXACT_UNROLL (cl/exact/exact_reconstruct.clh).
+// filter_build_options plus EXACT_IDENT (cl/exact/exact_reconstruct.clh).
 inline std::string exact_build_options(const Filter& filter) {
   std::string options = filter_build_options(filter);
   const std::string ident = exact_ident(filter);
   if (!ident.empty()) options += " -DEXACT_IDENT=" + ident;
-  if (exact_unrolled(filter)) options += " -DEXACT_UNROLL=1";
   return options;
 }
 
