@@ -166,8 +166,14 @@ void* Context::native_program(const std::string& name, const std::vector<std::st
 
 Context::Impl::~Impl() = default;
 
-const cl::Program& Context::Impl::program(const KernelSource& source, const std::string& options) {
-  return build(source.name, source.name, {kernels::common_clh.text, source.text}, options);
+const cl::Program& Context::Impl::program(const KernelSource& source, const std::string& options,
+                                          const std::vector<const KernelSource*>& headers) {
+  std::string name = source.name;
+  for (auto it = headers.rbegin(); it != headers.rend(); ++it) name = std::string((*it)->name) + "+" + name;
+  std::vector<std::string> sources{kernels::common_clh.text};
+  for (const KernelSource* header : headers) sources.emplace_back(header->text);
+  sources.emplace_back(source.text);
+  return build(name, name, sources, options);
 }
 
 const cl::Program& Context::Impl::build(const std::string& key, const std::string& name,
@@ -194,9 +200,9 @@ const cl::Program& Context::Impl::build(const std::string& key, const std::strin
 }
 
 cl::Kernel Context::Impl::kernel(const KernelSource& source, const std::string& options,
-                                 const char* kernel_name) {
+                                 const char* kernel_name, const std::vector<const KernelSource*>& headers) {
   cl_int status = CL_SUCCESS;
-  cl::Kernel k(program(source, options), kernel_name, &status);
+  cl::Kernel k(program(source, options, headers), kernel_name, &status);
   detail::check(status, std::string("creating kernel ") + kernel_name);
   return k;
 }

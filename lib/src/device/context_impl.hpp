@@ -20,15 +20,18 @@ struct Context::Impl {
   cl::Context context;
   cl::CommandQueue queue;
 
-  // A program built from the shared header plus one kernel source, with these build
-  // options; built on first use and kept for the life of the context.
-  const cl::Program& program(const KernelSource& source, const std::string& options);
+  // A program built from the shared header, then `headers` in order (the exact method's
+  // filter headers, cl/exact/), then one kernel source, with these build options; built on
+  // first use and kept for the life of the context.
+  const cl::Program& program(const KernelSource& source, const std::string& options,
+                             const std::vector<const KernelSource*>& headers = {});
   // A program built from `sources` (concatenated in order) with `options`, cached under `key`
   // and the options; `name` names it in messages. Context::native_program and program() share it.
   const cl::Program& build(const std::string& key, const std::string& name, const std::vector<std::string>& sources,
                            const std::string& options);
   // A kernel from such a program (a fresh cl::Kernel, so callers may set arguments freely).
-  cl::Kernel kernel(const KernelSource& source, const std::string& options, const char* kernel_name);
+  cl::Kernel kernel(const KernelSource& source, const std::string& options, const char* kernel_name,
+                    const std::vector<const KernelSource*>& headers = {});
 
   // A device buffer of `bytes`, refusing clearly what the device cannot hold.
   cl::Buffer buffer(cl_mem_flags flags, std::size_t bytes, const std::string& what,

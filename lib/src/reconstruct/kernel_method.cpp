@@ -1,0 +1,76 @@
+#include "bccspline/kernel_method.hpp"
+
+#include "bccspline/error.hpp"
+
+namespace bccspline {
+namespace {
+
+// What `automatic` picks, from the benchmark's exact-vs-table/<filter>/<pattern> rows: the exact
+// method's samples/s over the table path's (R = 256), ML 64³×2 or 81³, 4 M resident points, in
+// alternating passes, on PoCL's CPU device (2 cores), 2026-12-16 (docs/exact.md, "Speed").
+// Exact where it was at least as fast on both access patterns. bcc0 and cc0 run the same
+// indicator loop either way (the exact method only skips the table), so 1 by construction.
+struct Measured {
+  const char* filter;
+  double random, ray;  // exact / table
+};
+constexpr Measured kExactOverTable[] = {
+    {"bcc0", 1.0, 1.0},        {"bcc1", 0.90, 1.33}, {"bcc2", 0.34, 0.36}, {"box-linear", 2.20, 2.63},
+    {"box-cubic", 1.01, 1.07}, {"cc0", 1.0, 1.0},    {"cc1", 1.79, 3.43},  {"cc2", 8.26, 11.18},
+    {"cc3", 5.73, 6.36},
+};
+
+bool exact_is_faster(const Filter& filter) {
+  for (const Measured& m : kExactOverTable)
+    if (filter.name() == m.filter) return m.random >= 1.0 && m.ray >= 1.0;
+  return false;
+}
+
+std::string names(const std::vector<Filter>& filters) {
+  std::string text;
+  for (std::size_t i = 0; i < filters.size(); ++i)
+    text += (i == 0 ? "" : (i + 1 == filters.size() ? " and " : ", ")) + filters[i].name();
+  return text;
+}
+
+}  // namespace
+
+std::string to_string(KernelMethod method) {
+  switch (method) {
+    case KernelMethod::automatic: return "automatic";
+    case KernelMethod::exact: return "exact";
+    case KernelMethod::table: return "table";
+  }
+  return "?";
+}
+
+KernelMethod parse_kernel_method(const std::string& name) {
+  if (name == "automatic" || name == "auto") return KernelMethod::automatic;
+  if (name == "exact") return KernelMethod::exact;
+  if (name == "table") return KernelMethod::table;
+  throw InvalidArgument("unknown kernel method '" + name + "' (expected automatic, exact or table)");
+}
+
+std::vector<Filter> exact_method_filters() {
+  std::vector<Filter> filters;
+  for (const Filter& f : Filter::all())
+    if (f.has_exact_method()) filters.push_back(f);
+  return filters;
+}
+
+KernelMethod resolve_kernel_method(const Filter& filter, KernelMethod method) {
+  switch (method) {
+    case KernelMethod::automatic:
+      return filter.has_exact_method() && exact_is_faster(filter) ? KernelMethod::exact : KernelMethod::table;
+    case KernelMethod::exact:
+      if (!filter.has_exact_method())
+        throw InvalidArgument("filter " + filter.name() + " has no exact method (only " + names(exact_method_filters()) +
+                              " do); use --method table");
+      return KernelMethod::exact;
+    case KernelMethod::table:
+      return KernelMethod::table;
+  }
+  return KernelMethod::table;
+}
+
+}  // namespace bccspline
