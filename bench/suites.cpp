@@ -176,7 +176,7 @@ void reconstruct_rows(Run& run, const std::map<std::string, double>& closed) {
   for (const char* name : filters) {
     std::string stem = std::string("reconstruct/") + name;
     if (!run.wants(stem) && !run.wants("memory/") && !run.wants("cost-ratio/") && !run.wants("sisl/") &&
-        !run.wants("vs-cc1/") && !run.wants("ceiling/"))
+        !run.wants("vs-cc1/") && !run.wants("ceiling/") && !run.wants("vs-closed-cpp/"))
       continue;
     Filter f = Filter::parse(name);
     KernelTable table = tabulate(run.context, f, {o.table_size, TableMethod::automatic});

@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <sstream>
 
 #include "bccspline/error.hpp"
@@ -69,7 +70,37 @@ int parse_int(const std::string& text, const std::string& what) {
 }
 
 std::array<float, 3> parse_point(const std::string& text) {
+  const std::array<double, 3> d = parse_point_double(text);
   std::array<float, 3> p{};
+  for (int i = 0; i < 3; ++i) {
+    // A double that float cannot hold would become inf.
+    if (std::fabs(d[i]) > std::numeric_limits<float>::max())
+      throw Error("bad point '" + text + "': coordinate " + std::to_string(i + 1) +
+                  " is beyond single precision (at most 3.4e38 in magnitude)");
+    p[i] = static_cast<float>(d[i]);
+  }
+  return p;
+}
+
+std::array<double, 3> fold_towards(const std::array<double, 3>& p, const std::array<double, 3>& lo,
+                                   const std::array<double, 3>& hi, double margin, double period) {
+  // The point congruent to q modulo `period` in [edge, edge + period). fmod is exact, so this
+  // keeps q's place within a period even where q − edge would round away (|q| near 1e30).
+  auto wrap = [period](double q, double edge) {
+    double r = std::fmod(q, period) - std::fmod(edge, period);
+    r -= period * std::floor(r / period);
+    return edge + r;
+  };
+  std::array<double, 3> q = p;
+  for (int i = 0; i < 3; ++i) {
+    if (q[i] < lo[i] - margin) q[i] = wrap(q[i], lo[i] - margin - period);
+    if (q[i] > hi[i] + margin) q[i] = wrap(q[i], hi[i] + margin);
+  }
+  return q;
+}
+
+std::array<double, 3> parse_point_double(const std::string& text) {
+  std::array<double, 3> p{};
   std::stringstream in(text);
   std::string part;
   int n = 0;
@@ -80,7 +111,7 @@ std::array<float, 3> parse_point(const std::string& text) {
     double v = std::strtod(part.c_str(), &end);
     if (part.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
       throw Error("bad point '" + text + "': expected x,y,z with three finite numbers");
-    p[n++] = static_cast<float>(v);
+    p[n++] = v;
   }
   if (n != 3 || std::count(text.begin(), text.end(), ',') != 2)
     throw Error("bad point '" + text + "': expected x,y,z with three finite numbers");

@@ -40,6 +40,15 @@ TableMethod table_method(const Arguments& arguments);
 
 // Parses "x,y,z" into three finite numbers; throws Error naming the bad text.
 std::array<float, 3> parse_point(const std::string& text);
+// The same in double precision: what the commands fold into the volume before rounding to float
+// (fold_into_volume), so that a coordinate far outside keeps its meaning.
+std::array<double, 3> parse_point_double(const std::string& text);
+// Moves each coordinate of `p` that lies farther than `margin` outside [lo, hi] by a whole number
+// of `period`s towards the interval: reconstruction clamps to the edge there and the lattice is
+// invariant under translations by `period` (h along each axis, for BCC and CC), so the value
+// stays the same while the float coordinate keeps its position within a cell.
+std::array<double, 3> fold_towards(const std::array<double, 3>& p, const std::array<double, 3>& lo,
+                                   const std::array<double, 3>& hi, double margin, double period);
 // Parses a whole integer; throws Error naming the option.
 int parse_int(const std::string& text, const std::string& what);
 

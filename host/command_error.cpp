@@ -1,9 +1,12 @@
 #include <cstdio>
+#include <optional>
+#include <set>
 
 #include "arguments.hpp"
 #include "bccspline/study.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
+#include "volume_options.hpp"
 
 namespace bccspline::cli {
 namespace {
@@ -122,20 +125,57 @@ int run_error(const std::vector<std::string>& args) {
 
 // Usage: kCommands in host/main.cpp.
 int run_reconstruct(const std::vector<std::string>& args) {
-  Arguments a(args,
-              {"signal", "filter", "resolution", "lattice", "table-size", "method", "table-method", "device", "neighbours"},
-              {"quiet", "precise"});
+  std::set<std::string> values_options{"signal", "filter", "resolution", "lattice", "table-size", "method",
+                                       "table-method", "device", "neighbours", "volume"};
+  for (const std::string& o : volume_value_options()) values_options.insert(o);
+  Arguments a(args, values_options, {"quiet", "precise"});
   if (!a.has("filter")) throw Error("reconstruct needs --filter F");
-  if (!a.has("resolution")) throw Error("reconstruct needs --resolution N");
+  const bool scanned = a.has("volume");
+  if (scanned && (a.has("signal") || a.has("resolution")))
+    throw Error("reconstruct takes either --volume FILE or --signal S --resolution N, not both");
+  if (!scanned && !a.has("resolution")) throw Error("reconstruct needs --resolution N (or --volume FILE)");
   if (a.positional().empty()) throw Error("reconstruct needs at least one point x,y,z");
-  Signal signal = Signal::parse(a.get("signal", "ml"));
   Filter filter = Filter::parse(a.get("filter", ""));
   check_lattice(a, filter);
   TableOptions table_options{a.get_int("table-size", 256), table_method(a)};
   resolve_table_method(filter, table_options);
-  int resolution = a.get_int("resolution", 0);
+  std::optional<Signal> signal;
+  int resolution = 0;
+  Volume volume;  // the samples of a --volume; an analytic signal is sampled below
+  std::array<double, 3> lo{}, hi{};
+  double h = 0.0;
+  if (scanned) {
+    volume = load_volume(a.get("volume", ""), a);
+    if (volume.lattice != filter.lattice())
+      throw Error("--filter " + filter.name() + " reconstructs " + to_string(filter.lattice()) + " data, but '" +
+                  a.get("volume", "") + "' is " + to_string(volume.lattice));
+    h = volume.spacing;
+    for (int i = 0; i < 3; ++i) {
+      lo[i] = volume.origin[i];
+      hi[i] = volume.origin[i] + h * (volume.dims[i] - 1) + (volume.lattice == Lattice::bcc ? 0.5 * h : 0.0);
+    }
+  } else {
+    signal = Signal::parse(a.get("signal", "ml"));
+    resolution = a.get_int("resolution", 0);
+    if (resolution < 2 || resolution > 1024)
+      throw Error("--resolution " + std::to_string(resolution) + " is out of range (2 … 1024)");
+    const SignalGrid grid = signal_grid(filter, resolution);
+    h = grid.spacing();
+    for (int i = 0; i < 3; ++i) {
+      lo[i] = grid.origin();
+      hi[i] = grid.origin() + h * (grid.points_per_axis() - 1) + (filter.lattice() == Lattice::bcc ? 0.5 * h : 0.0);
+    }
+  }
+  // Points far outside the samples are folded towards them in double (clamp-to-edge keeps their
+  // value) before they become floats, which would lose their place within a cell.
   std::vector<Point> points;
-  for (const std::string& text : a.positional()) points.push_back(parse_point(text));
+  std::vector<std::array<double, 3>> given;  // printed as the user wrote them
+  for (const std::string& text : a.positional()) {
+    parse_point(text);  // the same checks as every point
+    given.push_back(parse_point_double(text));
+    const auto p = fold_towards(given.back(), lo, hi, (filter.half_width() + 1.0) * h, h);
+    points.push_back({static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])});
+  }
   Neighbours neighbours = parse_neighbours(a.get("neighbours", "table"));
   const KernelMethod requested = kernel_method(a);
 
@@ -146,17 +186,18 @@ int run_reconstruct(const std::vector<std::string>& args) {
       throw Error("--method exact applies to the device path; --precise evaluates the kernel in double on the host");
     // Double precision on the host (precise.hpp): 17 significant digits.
     PreciseKernel kernel(filter);
-    PreciseReconstructor reconstructor(kernel, sample_signal_precise(signal, signal_grid(filter, resolution)));
+    PreciseReconstructor reconstructor(kernel, scanned ? PreciseVolume::from(volume)
+                                                       : sample_signal_precise(*signal, signal_grid(filter, resolution)));
     std::vector<double> values = reconstructor.values(points);
     for (std::size_t i = 0; i < points.size(); ++i)
-      std::printf("%.9g %.9g %.9g %.17g\n", points[i][0], points[i][1], points[i][2], values[i]);
+      std::printf("%.9g %.9g %.9g %.17g\n", given[i][0], given[i][1], given[i][2], values[i]);
     return 0;
   }
   const KernelMethod method = resolve_kernel_method(filter, requested);
   if (method == KernelMethod::exact && a.has("neighbours"))
     throw Error("--neighbours applies to the table method; --method exact visits exactly the support's lattice points");
   Context context(a.get("device", ""));
-  Volume volume = sample_signal(context, signal, signal_grid(filter, resolution));
+  if (!scanned) volume = sample_signal(context, *signal, signal_grid(filter, resolution));
   std::vector<float> values;
   if (method == KernelMethod::exact) {
     values = Reconstructor(context, filter, volume, KernelMethod::exact).values(points);
@@ -164,7 +205,7 @@ int run_reconstruct(const std::vector<std::string>& args) {
     values = Reconstructor(context, tabulate(context, filter, table_options), volume, neighbours).values(points);
   }
   for (std::size_t i = 0; i < points.size(); ++i)
-    std::printf("%.9g %.9g %.9g %.9g\n", points[i][0], points[i][1], points[i][2], values[i]);
+    std::printf("%.9g %.9g %.9g %.9g\n", given[i][0], given[i][1], given[i][2], values[i]);
   return 0;
 }
 

@@ -16,13 +16,22 @@ int run_kernel(const std::vector<std::string>& args) {
   // Reject bad options before any OpenCL work.
   const KernelMethod method = resolve_kernel_method(filter, kernel_method(a));
   resolve_table_method(filter, options);
+  // φ is 0 beyond its support: points far out are folded to just beyond it in double before they
+  // become floats (which could round them back inside).
+  const double B = filter.half_width();
   std::vector<Point> points;
-  for (const std::string& text : a.positional()) points.push_back(parse_point(text));
+  std::vector<std::array<double, 3>> given;  // printed as the user wrote them
+  for (const std::string& text : a.positional()) {
+    parse_point(text);  // the same checks as every point
+    given.push_back(parse_point_double(text));
+    const auto p = fold_towards(given.back(), {-B, -B, -B}, {B, B, B}, 1.0, 1.0);
+    points.push_back({static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])});
+  }
 
   Context context(a.get("device", ""));
   std::vector<float> values = evaluate_kernel(context, filter, points, method, options);
   for (std::size_t i = 0; i < points.size(); ++i)
-    std::printf("%.9g %.9g %.9g %.9g\n", points[i][0], points[i][1], points[i][2], values[i]);
+    std::printf("%.9g %.9g %.9g %.9g\n", given[i][0], given[i][1], given[i][2], values[i]);
   return 0;
 }
 

@@ -70,9 +70,12 @@ const Command kCommands[] = {
      "direction to X (default 3) times the pass band's edge, or on ω_z = 0, as columns for plotting",
      ""},
     {"reconstruct", bccspline::cli::run_reconstruct,
-     "reconstruct --signal S --resolution N --filter F [--lattice bcc|cc] [--precise]\n"
-     "            [--method M] [--neighbours table|filter] x,y,z [x,y,z ...]",
-     "f̃ at each point: x y z value", ""},
+     "reconstruct (--signal S --resolution N | --volume FILE [raw options]) --filter F\n"
+     "            [--lattice bcc|cc] [--precise] [--method M] [--neighbours table|filter]\n"
+     "            x,y,z [x,y,z ...]",
+     "f̃ at each point, from an analytic signal's samples or a volume file: x y z value\n"
+     "(points far outside keep clamp-to-edge)",
+     kVolumeOptions},
     {"info", bccspline::cli::run_info, "info FILE [raw options]",
      "lattice, dims, spacing, origin, sample count, min, max, mean", kVolumeOptions},
     {"convert", bccspline::cli::run_convert, "convert IN -o OUT.nrrd [raw options]",

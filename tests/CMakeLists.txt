@@ -292,6 +292,17 @@ add_test(NAME cli.quiet.reconstruct_bcc4 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR
 add_test(NAME cli.quiet.downsample COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/quiet_stderr.sh ${cli}
          downsample ${colin} --to bcc --factor 4 -o out.nrrd --quiet)
 
+# reconstruct evaluates a volume file too (the brain on BCC, from the downsample test).
+add_test(NAME cli.reconstruct.volume COMMAND ${cli} reconstruct --volume ${colin_bcc} --filter box-linear
+         90,108,90 1e9,0,0)
+set_tests_properties(cli.reconstruct.volume PROPERTIES FIXTURES_REQUIRED colin_bcc
+  PASS_REGULAR_EXPRESSION "^90 108 90 [0-9.]+\n1e\\+09 0 0 [0-9.e+-]+\n$")
+add_test(NAME cli.fails.reconstruct_volume_and_signal COMMAND ${fails} "either --volume FILE or --signal"
+         ${cli} reconstruct --volume ${colin_bcc} --signal ml --filter box-linear 0,0,0)
+
+# Points far outside the volume (and outside the kernel's support) keep their meaning.
+add_test(NAME cli.far_points COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/far_points.sh ${cli})
+
 # "--" ends the options; what follows are operands.
 add_test(NAME cli.kernel.double_dash COMMAND ${cli} kernel --filter bcc1 -- 0,0,0 -0.5,0.5,0.5)
 set_tests_properties(cli.kernel.double_dash PROPERTIES PASS_REGULAR_EXPRESSION "^0 0 0 1\n-0.5 0.5 0.5 0\n$")

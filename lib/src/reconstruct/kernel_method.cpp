@@ -7,7 +7,8 @@ namespace {
 
 // What `automatic` picks, from the benchmark's exact-vs-table/<filter>/<pattern> rows: the exact
 // method's samples/s over the table path's (R = 256), ML 64³×2 or 81³, 4 M resident points, in
-// alternating passes, on PoCL's CPU device (2 cores), 2026-12-16 (docs/exact.md, "Speed").
+// alternating passes, on PoCL's CPU device (2 cores), 2026-12-16, the run of docs/exact.md, "Speed"
+// (docs/bench-exact.json).
 // Exact where it was at least as fast on both access patterns. bcc0 and cc0 run the same
 // indicator loop either way (the exact method only skips the table), so 1 by construction.
 struct Measured {
@@ -15,9 +16,9 @@ struct Measured {
   double random, ray;  // exact / table
 };
 constexpr Measured kExactOverTable[] = {
-    {"bcc0", 1.0, 1.0},        {"bcc1", 0.90, 1.33}, {"bcc2", 0.34, 0.36}, {"box-linear", 2.20, 2.63},
-    {"box-cubic", 1.01, 1.07}, {"cc0", 1.0, 1.0},    {"cc1", 1.79, 3.43},  {"cc2", 8.26, 11.18},
-    {"cc3", 5.73, 6.36},
+    {"bcc0", 1.0, 1.0},        {"bcc1", 0.89, 1.22}, {"bcc2", 0.34, 0.38}, {"box-linear", 1.89, 2.37},
+    {"box-cubic", 0.91, 1.10}, {"cc0", 1.0, 1.0},    {"cc1", 3.58, 4.47},  {"cc2", 10.33, 10.17},
+    {"cc3", 5.47, 5.11},
 };
 
 bool exact_is_faster(const Filter& filter) {
