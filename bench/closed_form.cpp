@@ -26,6 +26,21 @@ struct Grid {
   }
 };
 
+// The lattice cell of point p: its corner index (floor) and the offsets in it, per axis.
+struct Cell {
+  int index[3];
+  float t[3];
+};
+inline Cell cell_of(const Grid& g, const Point& p) {
+  Cell c;
+  for (int a = 0; a < 3; ++a) {
+    const float u = (p[a] - g.origin[a]) * g.inv_h, f = std::floor(u);
+    c.index[a] = static_cast<int>(f);
+    c.t[a] = u - f;
+  }
+  return c;
+}
+
 // The cubic B-spline's four weights at t ∈ [0, 1) (nodes −1, 0, 1, 2 relative to floor).
 inline void cubic_weights(float t, float w[4]) {
   const float t2 = t * t, t3 = t2 * t, s = 1.0f - t;
@@ -43,11 +58,9 @@ void closed_trilinear(const Volume& volume, const std::vector<Point>& points, st
   const long long n = static_cast<long long>(points.size());
 #pragma omp parallel for schedule(static)
   for (long long p = 0; p < n; ++p) {
-    const float u = (points[p][0] - g.origin[0]) * g.inv_h, v = (points[p][1] - g.origin[1]) * g.inv_h,
-                w = (points[p][2] - g.origin[2]) * g.inv_h;
-    const float fu = std::floor(u), fv = std::floor(v), fw = std::floor(w);
-    const int i = static_cast<int>(fu), j = static_cast<int>(fv), k = static_cast<int>(fw);
-    const float a = u - fu, b = v - fv, c = w - fw;
+    const Cell cell = cell_of(g, points[p]);
+    const int i = cell.index[0], j = cell.index[1], k = cell.index[2];
+    const float a = cell.t[0], b = cell.t[1], c = cell.t[2];
     const float c00 = g.at(i, j, k) + a * (g.at(i + 1, j, k) - g.at(i, j, k));
     const float c10 = g.at(i, j + 1, k) + a * (g.at(i + 1, j + 1, k) - g.at(i, j + 1, k));
     const float c01 = g.at(i, j, k + 1) + a * (g.at(i + 1, j, k + 1) - g.at(i, j, k + 1));
@@ -63,14 +76,12 @@ void closed_tricubic(const Volume& volume, const std::vector<Point>& points, std
   const long long n = static_cast<long long>(points.size());
 #pragma omp parallel for schedule(static)
   for (long long p = 0; p < n; ++p) {
-    const float u = (points[p][0] - g.origin[0]) * g.inv_h, v = (points[p][1] - g.origin[1]) * g.inv_h,
-                w = (points[p][2] - g.origin[2]) * g.inv_h;
-    const float fu = std::floor(u), fv = std::floor(v), fw = std::floor(w);
-    const int i = static_cast<int>(fu) - 1, j = static_cast<int>(fv) - 1, k = static_cast<int>(fw) - 1;
+    const Cell cell = cell_of(g, points[p]);
+    const int i = cell.index[0] - 1, j = cell.index[1] - 1, k = cell.index[2] - 1;
     float wx[4], wy[4], wz[4];
-    cubic_weights(u - fu, wx);
-    cubic_weights(v - fv, wy);
-    cubic_weights(w - fw, wz);
+    cubic_weights(cell.t[0], wx);
+    cubic_weights(cell.t[1], wy);
+    cubic_weights(cell.t[2], wz);
     float sum = 0.0f;
     for (int c = 0; c < 4; ++c) {
       float plane = 0.0f;

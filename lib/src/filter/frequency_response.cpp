@@ -9,12 +9,13 @@
 
 #include "bccspline/error.hpp"
 #include "bccspline/table.hpp"
+#include "core/constants.hpp"
 #include "core/parallel_for.hpp"
 
 namespace bccspline {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using detail::kPi;
 
 // Gauss–Legendre nodes and weights on [0, 1] (Newton on P_n from the Chebyshev guesses).
 struct GaussRule {
