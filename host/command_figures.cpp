@@ -165,12 +165,12 @@ class Figures {
 int run_figures(const std::vector<std::string>& raw_args) {
   std::vector<std::string> args;
   for (const std::string& t : raw_args) args.push_back(t == "-o" ? "--output" : t);
-  Arguments a(args, {"output", "size", "table-size", "device", "brain-iso", "points", "prefilter"}, {"quiet", "no-brain"});
+  Arguments a(args, {"output", "size", "table-size", "table-method", "device", "brain-iso", "points", "prefilter"}, {"quiet", "no-brain"});
   if (!a.positional().empty()) throw Error("figures takes no positional arguments, got '" + a.positional()[0] + "'");
   if (!a.has("output")) throw Error("figures needs -o DIR");
   int size = a.get_int("size", 512);
   if (size < 16 || size > 4096) throw Error("--size " + std::to_string(size) + " is out of range (16 … 4096)");
-  TableOptions table{a.get_int("table-size", 256), TableMethod::automatic};
+  TableOptions table{a.get_int("table-size", 256), table_method(a)};
   validate(table);
   ErrorOptions error;
   int points = a.get_int("points", static_cast<int>(error.points));

@@ -18,7 +18,7 @@ int run_render(const std::vector<std::string>& raw_args) {
   std::vector<std::string> args;
   for (const std::string& t : raw_args) args.push_back(t == "-o" ? "--output" : t);
   std::set<std::string> values{"signal", "resolution", "volume", "filter", "mode", "iso", "size", "step",
-                               "transfer", "output", "error-image", "depth-image", "table-size", "device", "devices",
+                               "transfer", "output", "error-image", "depth-image", "table-size", "table-method", "device", "devices",
                                "prefilter", "gradient"};
   for (const std::string& o : camera_value_options()) values.insert(o);
   for (const std::string& o : volume_value_options()) values.insert(o);
@@ -36,7 +36,7 @@ int run_render(const std::vector<std::string>& raw_args) {
   if (a.has("error-image")) check_image_path(a.get("error-image", ""), "--error-image");
   if (a.has("depth-image")) check_image_path(a.get("depth-image", ""), "--depth-image", true);
   Filter filter = Filter::parse(a.get("filter", ""));
-  TableOptions table_options{a.get_int("table-size", 256), TableMethod::automatic};
+  TableOptions table_options{a.get_int("table-size", 256), table_method(a)};
   resolve_table_method(filter, table_options);
 
   RenderOptions options;

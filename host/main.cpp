@@ -108,6 +108,7 @@ const char* const kCommonOptions =
     "  --quiet        no progress display\n"
     "  --table-size N kernel table resolution (even, 16 ... 512; default 256)\n"
     "  --table-method M  how a table is made: automatic (default), exact or fft\n"
+    "                 (kernel, reconstruct, error, render, figures; filters reports every method)\n"
     "  --method M     kernel, reconstruct, error: how the kernel is evaluated: table (default),\n"
     "                 exact (its exact piecewise-polynomial form, no table: bcc0, bcc1, bcc2,\n"
     "                 box-linear, box-cubic, cc0 ... cc3) or automatic (exact where it is faster)\n"

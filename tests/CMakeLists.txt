@@ -300,6 +300,11 @@ set_tests_properties(cli.reconstruct.volume PROPERTIES FIXTURES_REQUIRED colin_b
 add_test(NAME cli.fails.reconstruct_volume_and_signal COMMAND ${fails} "either --volume FILE or --signal"
          ${cli} reconstruct --volume ${colin_bcc} --signal ml --filter box-linear 0,0,0)
 
+# --table-method is a common option: render takes it too.
+add_test(NAME cli.render.table_method COMMAND ${cli} render --signal ml --resolution 8 --filter bcc1 --size 16
+         --table-method fft --table-size 32 --quiet -o ${CMAKE_CURRENT_BINARY_DIR}/table_method.png)
+set_tests_properties(cli.render.table_method PROPERTIES PASS_REGULAR_EXPRESSION "16x16 isosurface bcc1")
+
 # Points far outside the volume (and outside the kernel's support) keep their meaning.
 add_test(NAME cli.far_points COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/far_points.sh ${cli})
 
