@@ -300,6 +300,13 @@ set_tests_properties(cli.reconstruct.volume PROPERTIES FIXTURES_REQUIRED colin_b
 add_test(NAME cli.fails.reconstruct_volume_and_signal COMMAND ${fails} "either --volume FILE or --signal"
          ${cli} reconstruct --volume ${colin_bcc} --signal ml --filter box-linear 0,0,0)
 
+# bcc4 and bcc5 at the default 200 000 points: their gradient kernels once overflowed a PoCL
+# worker's stack with the work-groups PoCL chose itself.
+foreach(filter bcc4 bcc5)
+  add_test(NAME cli.error.${filter} COMMAND ${cli} error --signal ml --filter ${filter} --resolution 16 --quiet)
+  set_tests_properties(cli.error.${filter} PROPERTIES PASS_REGULAR_EXPRESSION "\\| ml \\| bcc \\| ${filter} \\| 16³×2 \\|")
+endforeach()
+
 # --table-method is a common option: render takes it too.
 add_test(NAME cli.render.table_method COMMAND ${cli} render --signal ml --resolution 8 --filter bcc1 --size 16
          --table-method fft --table-size 32 --quiet -o ${CMAKE_CURRENT_BINARY_DIR}/table_method.png)

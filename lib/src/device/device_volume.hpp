@@ -32,10 +32,14 @@ struct DeviceVolume {
 // The global size of a kernel with one work-item per point: a multiple of 64, since PoCL cannot
 // run non-uniform work-groups (the kernels skip g ≥ count). Throws Error for more points than
 // a kernel's uint count can address.
+inline constexpr std::size_t kPointGroup = 64;
 inline cl::NDRange point_range(std::size_t count) {
   if (count > 0xffffffffu) throw InvalidArgument("too many points for one reconstruction call");
-  const std::size_t group = 64;
-  return cl::NDRange(std::max<std::size_t>(group, (count + group - 1) / group * group));
+  return cl::NDRange(std::max<std::size_t>(kPointGroup, (count + kPointGroup - 1) / kPointGroup * kPointGroup));
 }
+// The work-group of those kernels, given explicitly: left to PoCL, it picks groups of thousands
+// of work-items, whose private arrays (candidates, lanes; six reconstructions for a gradient) it
+// keeps on a worker thread's stack, which overflowed for bcc4 at 200 000 points.
+inline cl::NDRange point_group() { return cl::NDRange(kPointGroup); }
 
 }  // namespace bccspline::detail

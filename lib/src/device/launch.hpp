@@ -108,7 +108,7 @@ std::vector<T> run_over_points(Context::Impl& cl, const KernelRef& kernel, const
   cl::Buffer in = cl.buffer(CL_MEM_READ_ONLY, points.size() * sizeof(Point), "the query points", points.data());
   cl::Buffer result = cl.buffer(CL_MEM_WRITE_ONLY, out.size() * sizeof(T), results);
   set_args(k, leading..., in, result, static_cast<cl_uint>(points.size()));
-  run(cl, k, range);
+  run(cl, k, range, point_group());
   read(cl, result, out, results);
   return out;
 }
