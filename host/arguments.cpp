@@ -69,17 +69,38 @@ int parse_int(const std::string& text, const std::string& what) {
   return static_cast<int>(v);
 }
 
-std::array<float, 3> parse_point(const std::string& text) {
-  const std::array<double, 3> d = parse_point_double(text);
-  std::array<float, 3> p{};
-  for (int i = 0; i < 3; ++i) {
-    // A double that float cannot hold would become inf.
+namespace {
+
+// Throws unless every coordinate of the point `text` (parsed as d) fits a float: a double that
+// float cannot hold would become inf.
+void check_single_precision(const std::string& text, const std::array<double, 3>& d) {
+  for (int i = 0; i < 3; ++i)
     if (std::fabs(d[i]) > std::numeric_limits<float>::max())
       throw Error("bad point '" + text + "': coordinate " + std::to_string(i + 1) +
                   " is beyond single precision (at most 3.4e38 in magnitude)");
-    p[i] = static_cast<float>(d[i]);
+}
+
+std::array<float, 3> to_float(const std::array<double, 3>& d) {
+  return {static_cast<float>(d[0]), static_cast<float>(d[1]), static_cast<float>(d[2])};
+}
+
+}  // namespace
+
+std::array<float, 3> parse_point(const std::string& text) {
+  const std::array<double, 3> d = parse_point_double(text);
+  check_single_precision(text, d);
+  return to_float(d);
+}
+
+QueryPoints query_points(const std::vector<std::string>& texts, const std::array<double, 3>& lo,
+                         const std::array<double, 3>& hi, double margin, double period) {
+  QueryPoints q;
+  for (const std::string& text : texts) {
+    q.given.push_back(parse_point_double(text));
+    check_single_precision(text, q.given.back());
+    q.folded.push_back(to_float(fold_towards(q.given.back(), lo, hi, margin, period)));
   }
-  return p;
+  return q;
 }
 
 std::array<double, 3> fold_towards(const std::array<double, 3>& p, const std::array<double, 3>& lo,

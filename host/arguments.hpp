@@ -49,6 +49,16 @@ std::array<double, 3> parse_point_double(const std::string& text);
 // stays the same while the float coordinate keeps its position within a cell.
 std::array<double, 3> fold_towards(const std::array<double, 3>& p, const std::array<double, 3>& lo,
                                    const std::array<double, 3>& hi, double margin, double period);
+
+// The query points of a command: each text parsed as parse_point_double (and refused where
+// parse_point refuses it), kept as given for printing, and folded by fold_towards before it is
+// rounded to the float the device takes.
+struct QueryPoints {
+  std::vector<std::array<double, 3>> given;
+  std::vector<std::array<float, 3>> folded;
+};
+QueryPoints query_points(const std::vector<std::string>& texts, const std::array<double, 3>& lo,
+                         const std::array<double, 3>& hi, double margin, double period);
 // Parses a whole integer; throws Error naming the option.
 int parse_int(const std::string& text, const std::string& what);
 

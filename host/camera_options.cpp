@@ -58,14 +58,18 @@ Camera camera_from(const Arguments& a, const std::optional<Box>& frame) {
   if (explicit_camera && orbit)
     throw Error("--position and --azimuth/--elevation/--distance both place the camera: give one or the other");
   if (a.has("up") && !explicit_camera) throw Error("--up needs --position (orbit cameras keep z up)");
-  Camera c = default_camera();
+  const Camera defaults = default_camera();
+  Camera c = defaults;
+  if (a.has("fov")) c.fov_deg = parse_number(a.get("fov", ""), "--fov");
+  const double az = a.has("azimuth") ? parse_number(a.get("azimuth", ""), "--azimuth") : 30.0;
+  const double el = a.has("elevation") ? parse_number(a.get("elevation", ""), "--elevation") : 35.0;
   Vec3 target = a.has("look-at") ? point_option(a, "look-at") : Vec3{0.0, 0.0, 0.0};
   if (frame && !explicit_camera && !a.has("distance")) {
-    // A volume of any extent and origin: look at its centre from the distance that fits it.
-    const double fov = a.has("fov") ? parse_number(a.get("fov", ""), "--fov") : c.fov_deg;
-    Camera framed = framing_camera(*frame, a.has("azimuth") ? parse_number(a.get("azimuth", ""), "--azimuth") : 30.0,
-                                   a.has("elevation") ? parse_number(a.get("elevation", ""), "--elevation") : 35.0,
-                                   fov > 0.0 && fov < 180.0 ? fov : c.fov_deg);
+    // A volume of any extent and origin: look at its centre from the distance that fits it. A
+    // field of view outside (0°, 180°) frames with the default one and is refused by validate()
+    // below, which names the value given.
+    const bool fov_ok = c.fov_deg > 0.0 && c.fov_deg < 180.0;
+    Camera framed = framing_camera(*frame, az, el, fov_ok ? c.fov_deg : defaults.fov_deg);
     if (a.has("look-at")) {
       // Keep the framing distance and direction, centred on the point asked for.
       for (int i = 0; i < 3; ++i) framed.position[i] += target[i] - framed.look_at[i];
@@ -74,18 +78,12 @@ Camera camera_from(const Arguments& a, const std::optional<Box>& frame) {
     c.position = framed.position;
     c.look_at = framed.look_at;
     c.up = framed.up;
-    // An orthographic view shows the box's bounding sphere whole.
-    const Vec3& lo = frame->lo;
-    const Vec3& hi = frame->hi;
-    c.view_height = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-                              (hi[2] - lo[2]) * (hi[2] - lo[2]));
+    c.view_height = framed.view_height;
   } else if (explicit_camera) {
     c.position = point_option(a, "position");
     c.look_at = target;
     c.up = a.has("up") ? point_option(a, "up") : Vec3{0.0, 0.0, 1.0};
   } else {
-    double az = a.has("azimuth") ? parse_number(a.get("azimuth", ""), "--azimuth") : 30.0;
-    double el = a.has("elevation") ? parse_number(a.get("elevation", ""), "--elevation") : 35.0;
     double d = a.has("distance") ? parse_number(a.get("distance", ""), "--distance") : 5.0;
     Camera o = Camera::orbit(az, el, d, target);
     c.position = o.position;
@@ -96,7 +94,6 @@ Camera camera_from(const Arguments& a, const std::optional<Box>& frame) {
   if (projection == "perspective") c.projection = Projection::perspective;
   else if (projection == "orthographic" || projection == "ortho") c.projection = Projection::orthographic;
   else throw Error("--projection expects perspective or orthographic, got '" + projection + "'");
-  if (a.has("fov")) c.fov_deg = parse_number(a.get("fov", ""), "--fov");
   if (a.has("view-height")) c.view_height = parse_number(a.get("view-height", ""), "--view-height");
   c.validate();
   return c;

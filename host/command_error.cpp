@@ -142,7 +142,9 @@ int run_reconstruct(const std::vector<std::string>& args) {
   std::optional<Signal> signal;
   int resolution = 0;
   Volume volume;  // the samples of a --volume; an analytic signal is sampled below
-  std::array<double, 3> lo{}, hi{};
+  // Where the samples lie: sub-lattice 0 from the origin, the BCC sub-lattice 1 half a spacing on.
+  std::array<double, 3> origin{};
+  std::array<int, 3> counts{};
   double h = 0.0;
   if (scanned) {
     volume = load_volume(a.get("volume", ""), a);
@@ -150,10 +152,8 @@ int run_reconstruct(const std::vector<std::string>& args) {
       throw Error("--filter " + filter.name() + " reconstructs " + to_string(filter.lattice()) + " data, but '" +
                   a.get("volume", "") + "' is " + to_string(volume.lattice));
     h = volume.spacing;
-    for (int i = 0; i < 3; ++i) {
-      lo[i] = volume.origin[i];
-      hi[i] = volume.origin[i] + h * (volume.dims[i] - 1) + (volume.lattice == Lattice::bcc ? 0.5 * h : 0.0);
-    }
+    origin = volume.origin;
+    counts = volume.dims;
   } else {
     signal = Signal::parse(a.get("signal", "ml"));
     resolution = a.get_int("resolution", 0);
@@ -161,21 +161,19 @@ int run_reconstruct(const std::vector<std::string>& args) {
       throw Error("--resolution " + std::to_string(resolution) + " is out of range (2 … 1024)");
     const SignalGrid grid = signal_grid(filter, resolution);
     h = grid.spacing();
-    for (int i = 0; i < 3; ++i) {
-      lo[i] = grid.origin();
-      hi[i] = grid.origin() + h * (grid.points_per_axis() - 1) + (filter.lattice() == Lattice::bcc ? 0.5 * h : 0.0);
-    }
+    origin = {grid.origin(), grid.origin(), grid.origin()};
+    counts = {grid.points_per_axis(), grid.points_per_axis(), grid.points_per_axis()};
+  }
+  std::array<double, 3> lo{}, hi{};
+  for (int i = 0; i < 3; ++i) {
+    lo[i] = origin[i];
+    hi[i] = origin[i] + h * (counts[i] - 1) + (filter.lattice() == Lattice::bcc ? 0.5 * h : 0.0);
   }
   // Points far outside the samples are folded towards them in double (clamp-to-edge keeps their
   // value) before they become floats, which would lose their place within a cell.
-  std::vector<Point> points;
-  std::vector<std::array<double, 3>> given;  // printed as the user wrote them
-  for (const std::string& text : a.positional()) {
-    parse_point(text);  // the same checks as every point
-    given.push_back(parse_point_double(text));
-    const auto p = fold_towards(given.back(), lo, hi, (filter.half_width() + 1.0) * h, h);
-    points.push_back({static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])});
-  }
+  const QueryPoints query = query_points(a.positional(), lo, hi, (filter.half_width() + 1.0) * h, h);
+  const std::vector<Point>& points = query.folded;
+  const auto& given = query.given;  // printed as the user wrote them
   Neighbours neighbours = parse_neighbours(a.get("neighbours", "table"));
   const KernelMethod requested = kernel_method(a);
 

@@ -19,14 +19,9 @@ int run_kernel(const std::vector<std::string>& args) {
   // φ is 0 beyond its support: points far out are folded to just beyond it in double before they
   // become floats (which could round them back inside).
   const double B = filter.half_width();
-  std::vector<Point> points;
-  std::vector<std::array<double, 3>> given;  // printed as the user wrote them
-  for (const std::string& text : a.positional()) {
-    parse_point(text);  // the same checks as every point
-    given.push_back(parse_point_double(text));
-    const auto p = fold_towards(given.back(), {-B, -B, -B}, {B, B, B}, 1.0, 1.0);
-    points.push_back({static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])});
-  }
+  const QueryPoints query = query_points(a.positional(), {-B, -B, -B}, {B, B, B}, 1.0, 1.0);
+  const std::vector<Point>& points = query.folded;
+  const auto& given = query.given;  // printed as the user wrote them
 
   Context context(a.get("device", ""));
   std::vector<float> values = evaluate_kernel(context, filter, points, method, options);

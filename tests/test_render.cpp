@@ -569,6 +569,7 @@ TEST_CASE("framing_camera: any box fills the view", "[render][camera]") {
   double d = std::sqrt(std::pow(c.position[0] - 90.0, 2) + std::pow(c.position[1] - 108.0, 2) + std::pow(c.position[2] - 90.0, 2));
   // The bounding sphere touches the cone of the field of view: sin(fov / 2) = r / d.
   CHECK(std::sin(c.fov_deg * M_PI / 360.0) == Approx(r / d));
+  CHECK(c.view_height == Approx(2.0 * r));
   CHECK_THROWS_AS(framing_camera(Box{{1, 1, 1}, {1, 1, 1}}), InvalidArgument);
   // volume_box is the box of the samples.
   Volume v;

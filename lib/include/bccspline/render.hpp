@@ -31,7 +31,8 @@ Box volume_box(const Volume& volume);
 
 // A perspective camera that looks at the centre of `box` from azimuth and elevation (as
 // Camera::orbit), at the distance where the box's bounding sphere fills the vertical field of
-// view: a default view that frames any volume, whatever its extent and origin.
+// view (and, for an orthographic projection, view_height = its diameter): a default view that
+// frames any volume, whatever its extent and origin.
 Camera framing_camera(const Box& box, double azimuth_deg = 30.0, double elevation_deg = 35.0,
                       double fov_deg = 35.0);
 

@@ -18,6 +18,7 @@
 #include "device/launch.hpp"
 #include "filter/filter_program.hpp"
 #include "core/constants.hpp"
+#include "core/format_number.hpp"
 
 namespace bccspline {
 namespace {
@@ -28,12 +29,6 @@ using detail::kPi;
 constexpr double kMaxSamplesPerRay = 65536.0;
 constexpr int kMaxImageSide = 16384;
 constexpr int kTransferEntries = 1024;  // the transfer function's resolution on the device
-
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
 
 cl_float4 f4(const Vec3& v, double w = 0.0) {
   return {{static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]), static_cast<float>(w)}};
@@ -73,6 +68,7 @@ Camera framing_camera(const Box& box, double azimuth_deg, double elevation_deg, 
   // The sphere touches the cone of the view at distance r / sin(fov/2) from the eye.
   Camera c = Camera::orbit(azimuth_deg, elevation_deg, radius / std::sin(0.5 * fov_deg * detail::kPi / 180.0), centre);
   c.fov_deg = fov_deg;
+  c.view_height = 2.0 * radius;  // an orthographic view of the same camera shows the sphere whole
   return c;
 }
 
@@ -87,9 +83,9 @@ void RenderOptions::validate() const {
     throw InvalidArgument("image size " + std::to_string(width) + "x" + std::to_string(height) + " is out of range (1 … " +
                 std::to_string(kMaxImageSide) + " pixels per side)");
   if (!(step > 0.0 && step <= 4.0))
-    throw InvalidArgument("ray step " + number(step) + " is out of range: it must lie in (0, 4] (units of h)");
+    throw InvalidArgument("ray step " + detail::format_number(step) + " is out of range: it must lie in (0, 4] (units of h)");
   if (!(refine_tolerance > 0.0 && refine_tolerance < 1.0))
-    throw InvalidArgument("refinement tolerance " + number(refine_tolerance) + " must lie in (0, 1) (units of h)");
+    throw InvalidArgument("refinement tolerance " + detail::format_number(refine_tolerance) + " must lie in (0, 1) (units of h)");
   if (!std::isfinite(iso_value)) throw InvalidArgument("iso value must be a finite number");
   if (bounds) {
     for (int a = 0; a < 3; ++a)
@@ -97,7 +93,7 @@ void RenderOptions::validate() const {
         throw InvalidArgument("render bounds are empty or not finite on axis " + std::string(1, "xyz"[a]));
   }
   if (!(termination_opacity > 0.0 && termination_opacity <= 1.0))
-    throw InvalidArgument("termination opacity " + number(termination_opacity) + " must lie in (0, 1]");
+    throw InvalidArgument("termination opacity " + detail::format_number(termination_opacity) + " must lie in (0, 1]");
   if (mode == RenderMode::dvr) transfer.validate();
 }
 
@@ -202,10 +198,10 @@ RenderResult Renderer::render_rows(const Camera& camera, const RenderOptions& o,
     diagonal = std::sqrt(diagonal);
     const double samples = diagonal / (o.step * m.volume.spacing);
     if (samples > kMaxSamplesPerRay)
-      throw InvalidArgument("ray step " + number(o.step) + " h takes up to " + number(std::ceil(samples)) +
-                            " samples per ray through this volume, more than the " + number(kMaxSamplesPerRay) +
+      throw InvalidArgument("ray step " + detail::format_number(o.step) + " h takes up to " + detail::format_number(std::ceil(samples)) +
+                            " samples per ray through this volume, more than the " + detail::format_number(kMaxSamplesPerRay) +
                             " allowed: use a step of at least " +
-                            number(diagonal / (kMaxSamplesPerRay * m.volume.spacing)) + " h");
+                            detail::format_number(diagonal / (kMaxSamplesPerRay * m.volume.spacing)) + " h");
   }
 
   std::vector<cl_char> states = m.block_states(o);

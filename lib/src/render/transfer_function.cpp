@@ -15,8 +15,6 @@
 namespace bccspline {
 namespace {
 
-std::string number(double v) { return detail::format_number(v); }
-
 TransferFunction parse_json(const std::string& text, const std::string& source) {
   nlohmann::json j;
   try {
@@ -116,12 +114,12 @@ void TransferFunction::validate() const {
     std::string where = "transfer function point " + std::to_string(i + 1) + ": ";
     if (!std::isfinite(p.value)) throw InvalidArgument(where + "the value is not finite");
     if (i > 0 && !(p.value > points[i - 1].value))
-      throw InvalidArgument(where + "value " + number(p.value) + " does not increase (previous " + number(points[i - 1].value) +
+      throw InvalidArgument(where + "value " + detail::format_number(p.value) + " does not increase (previous " + detail::format_number(points[i - 1].value) +
                   "); sort the points by value");
     for (double c : p.color)
-      if (!(c >= 0.0 && c <= 1.0)) throw InvalidArgument(where + "colour component " + number(c) + " is outside [0, 1]");
+      if (!(c >= 0.0 && c <= 1.0)) throw InvalidArgument(where + "colour component " + detail::format_number(c) + " is outside [0, 1]");
     if (!(p.opacity >= 0.0 && p.opacity <= 1.0))
-      throw InvalidArgument(where + "opacity " + number(p.opacity) + " is outside [0, 1]");
+      throw InvalidArgument(where + "opacity " + detail::format_number(p.opacity) + " is outside [0, 1]");
   }
 }
 
@@ -157,7 +155,7 @@ TransferFunction TransferFunction::read(const std::string& path) {
 TransferFunction TransferFunction::ramp(double lo, double hi) {
   if (!(lo < hi))
     throw InvalidArgument("a default transfer function needs a range of values, but the volume is constant "
-                          "(every sample is " + number(hi) + "); give a transfer function");
+                          "(every sample is " + detail::format_number(hi) + "); give a transfer function");
   TransferFunction tf;
   tf.points.push_back({lo, {1.0, 1.0, 1.0}, 0.0});
   tf.points.push_back({hi, {1.0, 1.0, 1.0}, 0.2});
