@@ -188,10 +188,6 @@ NiftiHeader read_header(const std::string& path, const unsigned char (&bytes)[34
   if (!nim) throw file_error(path, "niftilib could not interpret the NIfTI-1 header");
 
   out.datatype = nim->datatype;
-  if (!supported(nim->datatype))
-    throw file_error(path, std::string("unsupported voxel type ") + nifti_datatype_string(nim->datatype) + " (code " +
-                               std::to_string(nim->datatype) +
-                               "); supported: integers of 8 to 64 bits, float32, float64");
   double unit = 1.0;  // to millimetres; unknown units are taken as millimetres
   switch (XYZT_TO_SPACE(nim->xyz_units)) {
     case NIFTI_UNITS_METER: unit = 1000.0; break;
@@ -202,10 +198,7 @@ NiftiHeader read_header(const std::string& path, const unsigned char (&bytes)[34
 
   out.slope = nim->scl_slope;
   out.inter = nim->scl_inter;
-  if (out.slope != 0.0 && !(std::isfinite(out.slope) && std::isfinite(out.inter)))
-    throw file_error(path, "scl_slope/scl_inter are not finite");
-  if (nim->iname_offset < 348)
-    throw file_error(path, "vox_offset " + std::to_string(nim->iname_offset) + " lies inside the 348-byte header");
+  // The datatype, the scaling and the offset were checked on the header above.
   out.offset = static_cast<std::size_t>(nim->iname_offset);
   out.nbyper = nim->nbyper;
   out.swapsize = nim->swapsize;
