@@ -15,14 +15,23 @@
 // sample inside the block; the samples are the same t_k as without skipping, so is the image.
 
 // The derivative table (derivative_table.hpp) is read only when the program is built with
-// -DANALYTIC_GRADIENT=1; otherwise the host passes any buffer and zeros.
+// -DANALYTIC_GRADIENT=1; otherwise the host passes any buffer and zeros. Built with
+// -DEXACT_METHOD=1, the program reconstructs by the exact method (value_at).
 #define VOLUME_PARAMS __global const float *volume, int4 dims, __global const float *table, float inv_spacing, int half_res, \
                       __global const float *derivative, float d_inv_spacing, int d_half_res, int d_plane_size
 #define VOLUME_ARGS volume, dims, table, inv_spacing, half_res, derivative, d_inv_spacing, d_half_res, d_plane_size
 
+// f̃ at u (lattice units): the table's lookups, or with EXACT_METHOD the exact piecewise
+// polynomials of cl/exact/ (the program then holds the filter's exact header and
+// exact_reconstruct.clh; its `table` is a stand-in, never read).
 inline float value_at(VOLUME_PARAMS, float3 u) {
   int visited;
+#if EXACT_METHOD
+  float3 unused;
+  return exact_reconstruct_at(volume, dims, u, false, &unused, &visited);
+#else
   return reconstruct_at(volume, dims, u, table, inv_spacing, half_res, &visited);
+#endif
 }
 
 // ∂f̃/∂u by central differences with offset ½ in lattice units (h/2, docs/mathematics.md); the world
@@ -37,6 +46,29 @@ inline float3 gradient_at(VOLUME_PARAMS, float3 u) {
   d.y = value_at(VOLUME_ARGS, u + (float3)(0.0f, 0.5f, 0.0f)) - value_at(VOLUME_ARGS, u - (float3)(0.0f, 0.5f, 0.0f));
   d.z = value_at(VOLUME_ARGS, u + (float3)(0.0f, 0.0f, 0.5f)) - value_at(VOLUME_ARGS, u - (float3)(0.0f, 0.0f, 0.5f));
   return d;
+#endif
+}
+
+// ONE_PASS_GRADIENT (the host's choice, RenderOptions::gradient): the exact method of a
+// continuous filter takes f̃ and its analytic ∂f̃/∂u from one pass over the lattice points, so
+// shading costs one evaluation instead of seven.
+
+#if ONE_PASS_GRADIENT
+// f̃ and ∂f̃/∂u at u (lattice units) from one pass.
+inline float value_gradient_at(VOLUME_PARAMS, float3 u, float3 *gradient) {
+  int visited;
+  return exact_reconstruct_at(volume, dims, u, true, gradient, &visited);
+}
+#endif
+
+// ∂f̃/∂u for the shading: analytic by the exact method, otherwise gradient_at.
+inline float3 shading_gradient_at(VOLUME_PARAMS, float3 u) {
+#if ONE_PASS_GRADIENT
+  float3 gradient;
+  value_gradient_at(VOLUME_ARGS, u, &gradient);
+  return gradient;
+#else
+  return gradient_at(VOLUME_ARGS, u);
 #endif
 }
 
@@ -236,7 +268,7 @@ __kernel void raycast_iso(VOLUME_PARAMS, float4 origin_h, __global const char *b
   float w = f_lo != f_hi ? clamp(f_lo / (f_lo - f_hi), 0.0f, 1.0f) : 0.5f;
   float offset = lo + w * (hi - lo);
   float3 uh = ua + offset * ud;
-  float3 grad = gradient_at(VOLUME_ARGS, uh) / h;
+  float3 grad = shading_gradient_at(VOLUME_ARGS, uh) / h;
   float3 normal = length(grad) > 0.0f ? normalize(grad) : -d;
   color[g] = (float4)(shade(surface.xyz, normal, d, shading), 1.0f);
   depth[g] = ta + offset;
@@ -276,13 +308,20 @@ __kernel void raycast_dvr(VOLUME_PARAMS, float4 origin_h, __global const char *b
       if (last > k) k = min(last, n);
       continue;
     }
+#if ONE_PASS_GRADIENT
+    float3 grad;
+    float v = value_gradient_at(VOLUME_ARGS, u, &grad);
+#else
     float v = value_at(VOLUME_ARGS, u);
+#endif
     float x = clamp((v - tf_range.x) * scale, 0.0f, (float)(tf_size - 1));
     int i = min((int)x, tf_size - 2);
     float4 c = mix(tf[i], tf[i + 1], x - (float)i);
     float a = 1.0f - pow(1.0f - clamp(c.w, 0.0f, 1.0f), step);
     if (a <= 1e-5f) continue;
-    float3 grad = gradient_at(VOLUME_ARGS, u);
+#if !ONE_PASS_GRADIENT
+    float3 grad = gradient_at(VOLUME_ARGS, u);  // six more reconstructions, for opaque samples only
+#endif
     float3 lit = length(grad) > 0.0f ? shade(c.xyz, normalize(grad), d, shading) : c.xyz * shading.x;
     if (isnan(first)) first = t;
     sum += (1.0f - alpha_sum) * a * lit;

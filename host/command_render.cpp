@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
@@ -18,8 +19,8 @@ int run_render(const std::vector<std::string>& raw_args) {
   std::vector<std::string> args;
   for (const std::string& t : raw_args) args.push_back(t == "-o" ? "--output" : t);
   std::set<std::string> values{"signal", "resolution", "volume", "filter", "mode", "iso", "size", "step",
-                               "transfer", "output", "error-image", "depth-image", "table-size", "table-method", "device", "devices",
-                               "prefilter", "gradient"};
+                               "transfer", "output", "error-image", "depth-image", "table-size", "table-method", "method", "device",
+                               "devices", "prefilter", "gradient"};
   for (const std::string& o : camera_value_options()) values.insert(o);
   for (const std::string& o : volume_value_options()) values.insert(o);
   Arguments a(args, values, {"quiet", "no-skipping"});
@@ -37,7 +38,8 @@ int run_render(const std::vector<std::string>& raw_args) {
   if (a.has("depth-image")) check_image_path(a.get("depth-image", ""), "--depth-image", true);
   Filter filter = Filter::parse(a.get("filter", ""));
   TableOptions table_options{a.get_int("table-size", 256), table_method(a)};
-  resolve_table_method(filter, table_options);
+  const KernelMethod method = resolve_kernel_method(filter, kernel_method(a));
+  if (method == KernelMethod::table) resolve_table_method(filter, table_options);
 
   RenderOptions options;
   options.mode = parse_render_mode(a.get("mode", "iso"));
@@ -49,13 +51,10 @@ int run_render(const std::vector<std::string>& raw_args) {
   if (a.has("step")) options.step = parse_number(a.get("step", ""), "--step");
   if (a.has("iso")) options.iso_value = parse_number(a.get("iso", ""), "--iso");
   options.empty_space_skipping = !a.has("no-skipping");
-  std::string gradient = a.get("gradient", "central");
-  if (gradient != "central" && gradient != "analytic")
-    throw Error("--gradient expects central or analytic, got '" + gradient + "'");
-  options.analytic_gradient = gradient == "analytic";
-  if (options.analytic_gradient && filter.piecewise_constant())
-    throw Error("--gradient analytic needs a derivative table, and " + filter.name() +
-                " (an indicator) has none: use central differences");
+  options.gradient = parse_shading_gradient(a.get("gradient", "automatic"));
+  if (options.gradient == ShadingGradient::analytic && filter.piecewise_constant())
+    throw Error("--gradient analytic: " + filter.name() +
+                " is an indicator, whose gradient is zero wherever it exists: use central differences");
   if (a.has("transfer")) {
     if (options.mode != RenderMode::dvr) throw Error("--transfer applies to --mode dvr only");
     options.transfer = TransferFunction::read(a.get("transfer", ""));
@@ -78,6 +77,18 @@ int run_render(const std::vector<std::string>& raw_args) {
       throw Error("--resolution " + std::to_string(resolution) + " is out of range (2 … 1024)");
     if (!a.has("iso")) options.iso_value = signal->iso_value();
     options.bounds = Box{};  // analytic signals are rendered on [−1, 1]³ only
+    if (options.mode == RenderMode::dvr && !a.has("transfer")) {
+      // The signal's range over [−1, 1]³ from a 33³ grid, as a scanned volume's from its samples.
+      double lo = INFINITY, hi = -INFINITY;
+      for (int k = 0; k <= 32; ++k)
+        for (int j = 0; j <= 32; ++j)
+          for (int i = 0; i <= 32; ++i) {
+            const double v = signal->value({i / 16.0 - 1.0, j / 16.0 - 1.0, k / 16.0 - 1.0});
+            lo = std::min(lo, v);
+            hi = std::max(hi, v);
+          }
+      options.transfer = TransferFunction::ramp(lo + 0.3 * (hi - lo), hi);
+    }
   }
   // The angular error against the signal's exact gradient, from the hits and the gradients there.
   const bool measured = analytic && options.mode == RenderMode::isosurface;
@@ -107,7 +118,7 @@ int run_render(const std::vector<std::string>& raw_args) {
   std::string devices_used;
   if (a.has("devices")) {
     progress.step("opening every OpenCL device");
-    TiledRenderer tiled = TiledRenderer::all_devices(filter, table_options);
+    TiledRenderer tiled = TiledRenderer::all_devices(filter, table_options, method);
     progress.step("sampling and uploading the volume");
     if (analytic) load_signal(tiled, *signal, resolution, prefilter_kind);
     else tiled.load_volume(volume, prefilter_kind);
@@ -118,15 +129,21 @@ int run_render(const std::vector<std::string>& raw_args) {
     devices_used = std::to_string(tiled.devices()) + " devices";
   } else {
     Context context(a.get("device", ""));
-    progress.step("tabulating " + filter.name());
-    KernelTable table = tabulate(context, filter, table_options);
+    std::optional<KernelTable> table;
+    if (method == KernelMethod::table) {
+      progress.step("tabulating " + filter.name());
+      table.emplace(tabulate(context, filter, table_options));
+    } else {
+      progress.step("sampling the volume");
+    }
     if (analytic) {
-      volume = sample_coefficients(context, *signal, table, resolution, prefilter_kind);
+      volume = table ? sample_coefficients(context, *signal, *table, resolution, prefilter_kind)
+                     : sample_coefficients(context, *signal, filter, resolution, prefilter_kind);
     } else if (prefilter_kind != Prefilter::none) {
-      volume = prefilter(context, volume, table, prefilter_kind);
+      volume = table ? prefilter(context, volume, *table, prefilter_kind) : prefilter(context, volume, filter, prefilter_kind);
     }
     progress.step("building the ray caster");
-    Renderer renderer(context, table, volume);
+    Renderer renderer = table ? Renderer(context, *table, volume) : Renderer(context, filter, volume, KernelMethod::exact);
     progress.step("rendering");
     result = renderer.render(camera, options);
     frame_seconds = result.seconds;
@@ -147,7 +164,7 @@ int run_render(const std::vector<std::string>& raw_args) {
     ErrorStatistics stats = error_statistics(angles);
     std::printf(", %zu hits, angular error mean %.3f deg, p95 %.3f deg", stats.hits, stats.mean_deg, stats.p95_deg);
   }
-  std::printf(" (%s)\n", devices_used.c_str());
+  std::printf(" (%s method, %s)\n", to_string(method).c_str(), devices_used.c_str());
   // An image of background only is almost always a camera or an isovalue that misses: say so.
   bool anything = false;
   for (int y = 0; y < result.color.height && !anything; ++y)

@@ -90,9 +90,11 @@ const Command kCommands[] = {
      "render (--signal S --resolution N | --volume FILE [raw options]) --filter F\n"
      "       [--mode iso|dvr] [--iso V] [--size W[xH]] [--step S] [--transfer FILE]\n"
      "       [camera options] -o IMAGE [--error-image IMAGE] [--depth-image IMAGE.exr]\n"
-     "       [--prefilter none|interp|quasi] [--gradient central|analytic] [--no-skipping]\n"
-     "       [--devices all]",
+     "       [--method M] [--prefilter none|interp|quasi] [--gradient automatic|central|analytic]\n"
+     "       [--no-skipping] [--devices all]",
      "ray-cast an isosurface or a volume rendering (.png/.exr)",
+     "--gradient automatic (default): analytic with the exact method (from the value's pass),\n"
+     "  central differences with a table\n"
      "camera options: [--projection perspective|orthographic] [--fov DEG] [--view-height H]\n"
      "  --position X,Y,Z [--look-at X,Y,Z] [--up X,Y,Z] | --azimuth A --elevation E --distance D\n"},
     {"figures", bccspline::cli::run_figures,
@@ -109,7 +111,7 @@ const char* const kCommonOptions =
     "  --table-size N kernel table resolution (even, 16 ... 512; default 256)\n"
     "  --table-method M  how a table is made: automatic (default), exact or fft\n"
     "                 (kernel, reconstruct, error, render, figures; filters reports every method)\n"
-    "  --method M     kernel, reconstruct, error: how the kernel is evaluated: table (default),\n"
+    "  --method M     kernel, reconstruct, error, render: how the kernel is evaluated: table (default),\n"
     "                 exact (its exact piecewise-polynomial form, no table: bcc0, bcc1, bcc2,\n"
     "                 box-linear, box-cubic, cc0 ... cc3) or automatic (exact where it is faster)\n"
     "\n"

@@ -11,6 +11,7 @@ add_executable(bccspline_tests
   test_prefilter.cpp
   test_reconstruct.cpp
   test_render.cpp
+  test_render_exact.cpp
   test_resample.cpp
   test_signals.cpp
   test_table_cache.cpp
@@ -202,6 +203,15 @@ add_test(NAME cli.render.iso COMMAND ${cli} render ${render_ml} -o ${render_out}
          --error-image ${render_out}/ml_error.exr --depth-image ${render_out}/ml_depth.exr)
 set_tests_properties(cli.render.iso PROPERTIES
   PASS_REGULAR_EXPRESSION "ml.png: 48x32 isosurface bcc1, ml 16\\^3x2, [0-9.]+ s, [0-9]+ hits, angular error mean [0-9.]+ deg")
+# The exact method: analytic one-pass gradients in the ray caster; the method named in the report.
+add_test(NAME cli.render.exact COMMAND ${cli} render --signal ml --resolution 16 --filter box-cubic --size 32
+         --method exact --quiet -o ${render_out}/exact.png --error-image ${render_out}/exact_error.png)
+set_tests_properties(cli.render.exact PROPERTIES
+  PASS_REGULAR_EXPRESSION "32x32 isosurface box-cubic, ml 16\\^3x2, [0-9.]+ s, [1-9][0-9]* hits, angular error mean [0-9.]+ deg.*\\(exact method, ")
+add_test(NAME cli.render.exact_dvr_devices_all COMMAND ${cli} render --signal gauss --resolution 16 --filter bcc1
+         --size 32 --mode dvr --method exact --devices all --quiet -o ${render_out}/exact_dvr.png)
+set_tests_properties(cli.render.exact_dvr_devices_all PROPERTIES
+  PASS_REGULAR_EXPRESSION "32x32 dvr bcc1, gauss 16\\^3x2.*\\(exact method, [0-9]+ devices")
 add_test(NAME cli.render.dvr_devices_all COMMAND ${cli} render --signal gauss --resolution 16 --filter bcc1 --size 32
          --mode dvr --transfer ${CMAKE_CURRENT_SOURCE_DIR}/data/golden_dvr.tf --devices all --quiet -o ${render_out}/gauss.exr)
 set_tests_properties(cli.render.dvr_devices_all PROPERTIES PASS_REGULAR_EXPRESSION "32x32 dvr bcc1, gauss 16\\^3x2.*devices")
@@ -242,8 +252,10 @@ foreach(case
     "error_image_dvr|--error-image needs --mode iso|--signal ml --resolution 16 --filter bcc1 --mode dvr -o x.png --error-image e.png"
     "devices|--devices expects 'all', got 'gpu'|--signal ml --resolution 16 --filter bcc1 --devices gpu -o x.png"
     "prefilter|unknown prefilter 'spline'|--signal ml --resolution 16 --filter bcc3 --prefilter spline -o x.png"
-    "gradient|--gradient expects central or analytic, got 'exact'|--signal ml --resolution 16 --filter bcc3 --gradient exact -o x.png"
-    "gradient_indicator|bcc0 .an indicator. has none|--signal ml --resolution 16 --filter bcc0 --gradient analytic -o x.png"
+    "gradient|unknown gradient 'exact' .expected automatic, central or analytic.|--signal ml --resolution 16 --filter bcc3 --gradient exact -o x.png"
+    "gradient_indicator|bcc0 is an indicator, whose gradient is zero|--signal ml --resolution 16 --filter bcc0 --gradient analytic -o x.png"
+    "method|unknown kernel method 'fast'|--signal ml --resolution 16 --filter bcc1 --method fast -o x.png"
+    "method_bcc3|filter bcc3 has no exact method|--signal ml --resolution 16 --filter bcc3 --method exact -o x.png"
     "volume_iso|--volume in --mode iso needs --iso V|--volume /usr/share/mricron/templates/ch2.nii.gz --filter cc1 -o x.png"
     "volume_lattice|bccspline downsample puts CC data on a BCC lattice|--volume /usr/share/mricron/templates/ch2.nii.gz --filter bcc1 --iso 50 -o x.png")
   string(REPLACE "|" ";" parts "${case}")

@@ -13,7 +13,7 @@ args=(render --signal ml --resolution 16 --filter bcc1 --size 48 --mode "$mode" 
 "$cli" "${args[@]}" -o "$dir/one.png" >"$dir/one.log" 2>&1 || fail "single-device render failed: $(cat "$dir/one.log")"
 POCL_DEVICES="pthread basic" "$cli" "${args[@]}" --devices all -o "$dir/two.png" >"$dir/two.log" 2>&1 ||
   fail "two-device render failed: $(cat "$dir/two.log")"
-grep -q "(2 devices)" "$dir/two.log" || fail "not rendered on two devices: $(cat "$dir/two.log")"
+grep -q ", 2 devices)" "$dir/two.log" || fail "not rendered on two devices: $(cat "$dir/two.log")"
 cmp "$dir/one.png" "$dir/two.png" || fail "the two-device image differs"
 cat "$dir/two.log"
 echo "ok: two devices, $mode"

@@ -6,6 +6,7 @@
 
 #include "bccspline/camera.hpp"
 #include "bccspline/image.hpp"
+#include "bccspline/kernel_method.hpp"
 #include "bccspline/table.hpp"
 #include "bccspline/transfer_function.hpp"
 #include "bccspline/volume.hpp"
@@ -35,6 +36,18 @@ Box volume_box(const Volume& volume);
 // frames any volume, whatever its extent and origin.
 Camera framing_camera(const Box& box, double azimuth_deg = 30.0, double elevation_deg = 35.0,
                       double fov_deg = 35.0);
+
+// The gradient of f̃ that shades a sample (the normal) and RenderResult::gradients holds.
+enum class ShadingGradient {
+  automatic,  // analytic where it comes with the value (the exact method of a continuous filter),
+              //   central differences otherwise
+  central,    // central differences of f̃ with offset h/2: six more reconstructions
+  analytic    // the exact ∇f̃: by the exact method from the same pass over the lattice points as f̃,
+              //   by the table method from the filter's derivative table (derivative_table.hpp).
+              //   Not for the piecewise-constant bcc0 and cc0, whose gradient is zero.
+};
+ShadingGradient parse_shading_gradient(const std::string& name);  // "automatic", "central" or "analytic"
+std::string to_string(ShadingGradient gradient);
 
 // Blinn–Phong with a headlight (the light sits at the eye, so the half vector is the view
 // direction). Two-sided: the normal is turned towards the viewer.
@@ -66,10 +79,8 @@ struct RenderOptions {
   // where the transfer function is transparent), judged from the samples under the filter's
   // support. The image is the same with and without it.
   bool empty_space_skipping = true;
-  // The normal (and RenderResult::gradients) from the filter's derivative table (the exact
-  // gradient of f̃, derivative_table.hpp) instead of central differences with offset h/2.
-  // Not for the piecewise-constant filters.
-  bool analytic_gradient = false;
+  // How the normal (and RenderResult::gradients) is found (ShadingGradient).
+  ShadingGradient gradient = ShadingGradient::automatic;
   Shading shading;
   std::array<float, 3> background{0.0f, 0.0f, 0.0f};
   TransferFunction transfer;  // DVR mode
@@ -88,16 +99,28 @@ struct RenderResult {
   // ray missed (everywhere in DVR mode):
   Image hits;       // the world position of the hit: the refined crossing of the isovalue
   Image gradients;  // ∇f̃ there in world units, as the shading has it (not normalised): central
-                    //   differences, or the derivative table with analytic_gradient
+                    //   differences, or analytic (RenderOptions::gradient)
   double seconds = 0.0;  // device time of the frame (programs already built)
 };
 
-// Ray casting of a volume on one device, reconstructing with a kernel table by the same
-// table-lookup code as Reconstructor (reconstruct_at in cl/common.clh). The volume and the
-// table are uploaded once; each render() casts one frame.
+// Ray casting of a volume on one device, reconstructing by the same code as Reconstructor, by
+// one of its two methods (kernel_method.hpp):
+//   table  trilinear lookups in a kernel table (reconstruct_at in cl/common.clh); the normal by
+//          central differences of f̃ (six more reconstructions) or the derivative table
+//   exact  the kernel's exact piecewise-polynomial form (cl/exact/): f̃ and the analytic ∇f̃ for
+//          the shading from one pass over the lattice points (DVR: at every sample it composites;
+//          isosurfaces: at the refined hit). The piecewise-constant bcc0 and cc0, whose gradient is
+//          zero, are shaded by central differences of their exact values.
+// The volume (and the table) are uploaded once; each render() casts one frame.
 class Renderer {
  public:
+  // The table method with this table.
   Renderer(Context& context, const KernelTable& table, const Volume& volume);
+  // By `method`, resolved for the filter (resolve_kernel_method: automatic picks exact where it
+  // is faster; exact for a filter without an exact form is an InvalidArgument); the table method
+  // tabulates with `table_options`.
+  Renderer(Context& context, const Filter& filter, const Volume& volume, KernelMethod method = KernelMethod::automatic,
+           const TableOptions& table_options = {});
   ~Renderer();
   Renderer(Renderer&&) noexcept;
   Renderer& operator=(Renderer&&) noexcept;
@@ -109,6 +132,8 @@ class Renderer {
 
   const Volume& volume() const;
   double spacing() const;
+  // The method in use: exact or table.
+  KernelMethod method() const;
 
  private:
   struct BCCSPLINE_NO_EXPORT Impl;

@@ -10,7 +10,7 @@
 namespace bccspline BCCSPLINE_EXPORT {
 
 // A frame split over several OpenCL devices. Each device has its own Context (context, queue,
-// programs), its own kernel table and its own copy of the volume; the frame is cut into bands of
+// programs), its own kernel table (table method) and its own copy of the volume; the frame is cut into bands of
 // rows that the devices take from a shared queue as they finish the previous one, so a device
 // renders in proportion to its measured speed. Every pixel is computed exactly as by a single
 // Renderer, so the image is the same whichever device renders which band (for devices that
@@ -18,23 +18,30 @@ namespace bccspline BCCSPLINE_EXPORT {
 class TiledRenderer {
  public:
   // One device per selector (Context's syntax); the same selector twice opens the device twice.
-  TiledRenderer(const std::vector<std::string>& selectors, const Filter& filter, const TableOptions& table = {});
+  // `method` as Renderer's (resolved for the filter); the table method tabulates with `table`.
+  TiledRenderer(const std::vector<std::string>& selectors, const Filter& filter, const TableOptions& table = {},
+                KernelMethod method = KernelMethod::table);
   // Every OpenCL device present. Throws Error when there is none.
-  static TiledRenderer all_devices(const Filter& filter, const TableOptions& table = {});
+  static TiledRenderer all_devices(const Filter& filter, const TableOptions& table = {},
+                                   KernelMethod method = KernelMethod::table);
   ~TiledRenderer();
   TiledRenderer(TiledRenderer&&) noexcept;
   TiledRenderer& operator=(TiledRenderer&&) noexcept;
 
   // The data to render: a volume uploaded to every device, prefiltered on each device
-  // (prefilter.hpp) unless `prefilter` is none.
+  // (prefilter.hpp; interpolation by the lattice values of the method's kernel) unless
+  // `prefilter` is none.
   void load_volume(const Volume& volume, Prefilter prefilter = Prefilter::none);
 
   // Renders the whole frame; `seconds` is the wall time of the frame.
   RenderResult render(const Camera& camera, const RenderOptions& options);
 
   int devices() const;
+  const Filter& filter() const;
+  // The method in use: exact or table.
+  KernelMethod method() const;
   // Device i's context and kernel table (0 ≤ i < devices()), for work of one's own on the same
-  // devices. Throws InvalidArgument for another i.
+  // devices. Throws InvalidArgument for another i, and table() for the exact method, which has none.
   Context& context(int device);
   const KernelTable& table(int device) const;
   // Rows each device rendered in the last frame, in device order.

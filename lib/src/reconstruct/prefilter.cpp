@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "bccspline/error.hpp"
+#include "bccspline/reconstruct.hpp"
 #include "filter/lattice_check.hpp"
 #include "reconstruct/prefilter_detail.hpp"
 
@@ -58,11 +59,21 @@ Volume prefilter(Context& context, const Volume& samples, const KernelTable& tab
 Volume prefilter(Context& context, const Volume& samples, const Filter& filter, Prefilter prefilter) {
   std::vector<LatticeTap> values;
   if (prefilter == Prefilter::interpolate) {
-    // The exact forms give the lattice values directly; the others come from their table.
-    if (filter.has_exact_spatial_form() || filter.piecewise_constant())
+    // The closed forms give the lattice values in double; the piecewise polynomials of the exact
+    // method (box-cubic, bcc2) on the device, in float as the reconstruction evaluates them; the
+    // others come from their table.
+    if (filter.has_exact_spatial_form() || filter.piecewise_constant()) {
       values = detail::exact_lattice_samples(filter);
-    else
+    } else if (filter.has_exact_method()) {
+      std::vector<Point> points;
+      for (const auto& p : detail::lattice_points_in_support(filter))
+        points.push_back({static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])});
+      const std::vector<float> phi = evaluate_kernel(context, filter, points, KernelMethod::exact);
+      for (std::size_t i = 0; i < points.size(); ++i)
+        if (phi[i] != 0.0f) values.push_back({{points[i][0], points[i][1], points[i][2]}, phi[i]});
+    } else {
       values = lattice_samples(tabulate(context, filter));
+    }
   }
   return run(context, samples, filter, prefilter, &values);
 }

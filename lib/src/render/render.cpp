@@ -17,6 +17,7 @@
 #include "device/device_volume.hpp"
 #include "device/launch.hpp"
 #include "filter/filter_program.hpp"
+#include "reconstruct/exact_program.hpp"
 #include "core/constants.hpp"
 #include "core/format_number.hpp"
 
@@ -72,6 +73,22 @@ Camera framing_camera(const Box& box, double azimuth_deg, double elevation_deg, 
   return c;
 }
 
+ShadingGradient parse_shading_gradient(const std::string& name) {
+  if (name == "automatic" || name == "auto") return ShadingGradient::automatic;
+  if (name == "central") return ShadingGradient::central;
+  if (name == "analytic") return ShadingGradient::analytic;
+  throw InvalidArgument("unknown gradient '" + name + "' (expected automatic, central or analytic)");
+}
+
+std::string to_string(ShadingGradient gradient) {
+  switch (gradient) {
+    case ShadingGradient::automatic: return "automatic";
+    case ShadingGradient::central: return "central";
+    case ShadingGradient::analytic: return "analytic";
+  }
+  return "?";
+}
+
 RenderMode parse_render_mode(const std::string& name) {
   if (name == "iso" || name == "isosurface") return RenderMode::isosurface;
   if (name == "dvr") return RenderMode::dvr;
@@ -102,7 +119,9 @@ struct Renderer::Impl {
   Context* context = nullptr;
   Context::Impl* cl = nullptr;
   Filter filter;
-  int table_resolution = 0;
+  KernelMethod method = KernelMethod::table;
+  std::vector<const KernelSource*> headers;  // the exact method's (exact_headers)
+  int table_resolution = 256;  // of the derivative table, as the kernel table's
   // The derivative table, tabulated on the first frame that asks for analytic gradients.
   std::optional<cl::Buffer> derivative;
   float d_inv_spacing = 0.0f;
@@ -120,7 +139,7 @@ struct Renderer::Impl {
   Volume volume;  // the samples are kept for the block ranges; the device holds its own copy
   std::string options;
   detail::DeviceVolume samples;
-  cl::Buffer table;
+  cl::Buffer table;  // the exact method's programs never read it: one float stands in
   float inv_spacing = 0.0f;
   int half_res = 0;
   detail::BlockRanges ranges;
@@ -151,7 +170,7 @@ Renderer::Renderer(Context& context, const KernelTable& table, const Volume& vol
   m.samples = detail::DeviceVolume(*m.cl, volume, table.filter);
   m.table_resolution = table.layout.resolution();
   m.volume = volume;
-  m.options = detail::filter_build_options(table.filter);
+  m.options = detail::filter_build_options(table.filter) + " -DEXACT_METHOD=0";
   m.table = m.cl->buffer(CL_MEM_READ_ONLY, table.values.size() * sizeof(float),
                          "the kernel table of " + table.filter.name(), table.values.data());
   m.inv_spacing = static_cast<float>(1.0 / table.layout.spacing());
@@ -159,11 +178,35 @@ Renderer::Renderer(Context& context, const KernelTable& table, const Volume& vol
   m.ranges = detail::block_ranges(volume, table.filter, 2);
 }
 
+Renderer::Renderer(Context& context, const Filter& filter, const Volume& volume, KernelMethod method,
+                   const TableOptions& table_options) {
+  const KernelMethod resolved = resolve_kernel_method(filter, method);  // bad input before any device work
+  if (resolved == KernelMethod::table) {
+    resolve_table_method(filter, table_options);
+    *this = Renderer(context, tabulate(context, filter, table_options), volume);
+    impl_->table_resolution = table_options.resolution;
+    return;
+  }
+  impl_ = std::make_unique<Impl>(filter);
+  Impl& m = *impl_;
+  m.context = &context;
+  m.cl = &detail::impl_of(context);
+  m.samples = detail::DeviceVolume(*m.cl, volume, filter);
+  m.volume = volume;
+  m.method = KernelMethod::exact;
+  m.options = detail::exact_build_options(filter) + " -DEXACT_METHOD=1";
+  m.headers = detail::exact_headers(filter);
+  const float unused = 0.0f;
+  m.table = m.cl->buffer(CL_MEM_READ_ONLY, sizeof(float), "a stand-in for the kernel table", &unused);
+  m.ranges = detail::block_ranges(volume, filter, 2);
+}
+
 Renderer::~Renderer() = default;
 Renderer::Renderer(Renderer&&) noexcept = default;
 Renderer& Renderer::operator=(Renderer&&) noexcept = default;
 
 const Volume& Renderer::volume() const { return impl_->volume; }
+KernelMethod Renderer::method() const { return impl_->method; }
 double Renderer::spacing() const { return impl_->volume.spacing; }
 
 RenderResult Renderer::render(const Camera& camera, const RenderOptions& options) {
@@ -216,16 +259,25 @@ RenderResult Renderer::render_rows(const Camera& camera, const RenderOptions& o,
   cl::Buffer transfer;
 
   bool iso = o.mode == RenderMode::isosurface;
-  if (o.analytic_gradient) m.ensure_derivative();
-  const std::string options = o.analytic_gradient
-                                  ? detail::gradient_build_options(m.filter) + " -DANALYTIC_GRADIENT=1"
-                                  : m.options + " -DANALYTIC_GRADIENT=0";
-  cl::Kernel k = m.cl->kernel(kernels::raycast_cl, options, iso ? "raycast_iso" : "raycast_dvr");
+  if (o.gradient == ShadingGradient::analytic && m.filter.piecewise_constant())
+    throw InvalidArgument("an analytic gradient is zero wherever it exists for " + m.filter.name() +
+                          " (piecewise constant): shade it by central differences");
+  // The exact method of a continuous filter has the analytic gradient with the value; the table
+  // method has it from the derivative table, only when asked for.
+  const bool one_pass = m.method == KernelMethod::exact && !m.filter.piecewise_constant() &&
+                        o.gradient != ShadingGradient::central;
+  const bool derivative_table = o.gradient == ShadingGradient::analytic && m.method == KernelMethod::table;
+  if (derivative_table) m.ensure_derivative();
+  const std::string options =
+      (derivative_table ? detail::gradient_build_options(m.filter) + " -DEXACT_METHOD=0 -DANALYTIC_GRADIENT=1"
+                        : m.options + " -DANALYTIC_GRADIENT=0") +
+      (one_pass ? " -DONE_PASS_GRADIENT=1" : " -DONE_PASS_GRADIENT=0");
+  cl::Kernel k = m.cl->kernel(kernels::raycast_cl, options, iso ? "raycast_iso" : "raycast_dvr", m.headers);
   // The arguments of raycast_iso and raycast_dvr (cl/raycast.cl): a shared head, the mode's own
   // block, a shared tail.
   cl_uint a = detail::set_args(
       k, m.samples.samples, m.samples.dims, m.table, m.inv_spacing, m.half_res,
-      o.analytic_gradient ? *m.derivative : m.table, m.d_inv_spacing, m.d_half_res, m.d_plane_size,
+      derivative_table ? *m.derivative : m.table, m.d_inv_spacing, m.d_half_res, m.d_plane_size,
       m.samples.origin_h, blocks, cl_int4{{m.ranges.blocks[0], m.ranges.blocks[1], m.ranges.blocks[2], m.ranges.size}},
       static_cast<cl_int>(o.empty_space_skipping ? 1 : 0), f4(box.lo), f4(box.hi), f4(camera.position),
       f4(frame.forward), f4(right), f4(up), static_cast<cl_int>(camera.projection == Projection::perspective ? 1 : 0),

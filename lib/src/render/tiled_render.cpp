@@ -14,6 +14,9 @@
 namespace bccspline {
 
 struct TiledRenderer::Impl {
+  explicit Impl(const Filter& f) : filter(f) {}
+  Filter filter;
+  KernelMethod method = KernelMethod::table;
   struct Device {
     std::unique_ptr<Context> context;  // heap-held: Renderer keeps a pointer into it
     std::optional<KernelTable> table;  // optional: a KernelTable has no empty state
@@ -24,25 +27,29 @@ struct TiledRenderer::Impl {
 };
 
 TiledRenderer::TiledRenderer(const std::vector<std::string>& selectors, const Filter& filter,
-                             const TableOptions& table_options)
-    : impl_(std::make_unique<Impl>()) {
+                             const TableOptions& table_options, KernelMethod method)
+    : impl_(std::make_unique<Impl>(filter)) {
   if (selectors.empty()) throw InvalidArgument("a tiled render needs at least one device");
-  validate(table_options);
-  resolve_table_method(filter, table_options);
+  impl_->method = resolve_kernel_method(filter, method);
+  const bool table = impl_->method == KernelMethod::table;
+  if (table) {
+    validate(table_options);
+    resolve_table_method(filter, table_options);
+  }
   for (const std::string& s : selectors) {
     Impl::Device d;
     d.context = std::make_unique<Context>(s);
-    d.table.emplace(tabulate(*d.context, filter, table_options));
+    if (table) d.table.emplace(tabulate(*d.context, filter, table_options));
     impl_->devices.push_back(std::move(d));
   }
 }
 
-TiledRenderer TiledRenderer::all_devices(const Filter& filter, const TableOptions& table) {
+TiledRenderer TiledRenderer::all_devices(const Filter& filter, const TableOptions& table, KernelMethod method) {
   std::vector<std::string> selectors;
   for (const DeviceInfo& d : list_devices())
     selectors.push_back(d.platform + ":" + std::to_string(d.device_index));
   if (selectors.empty()) throw InvalidArgument("no OpenCL device found");
-  return TiledRenderer(selectors, filter, table);
+  return TiledRenderer(selectors, filter, table, method);
 }
 
 TiledRenderer::~TiledRenderer() = default;
@@ -50,6 +57,8 @@ TiledRenderer::TiledRenderer(TiledRenderer&&) noexcept = default;
 TiledRenderer& TiledRenderer::operator=(TiledRenderer&&) noexcept = default;
 
 int TiledRenderer::devices() const { return static_cast<int>(impl_->devices.size()); }
+const Filter& TiledRenderer::filter() const { return impl_->filter; }
+KernelMethod TiledRenderer::method() const { return impl_->method; }
 const std::vector<int>& TiledRenderer::rows_rendered() const { return impl_->rows; }
 
 namespace {
@@ -67,15 +76,21 @@ Context& TiledRenderer::context(int device) {
 
 const KernelTable& TiledRenderer::table(int device) const {
   check_device(device, devices());
+  if (!impl_->devices[device].table)
+    throw InvalidArgument("a tiled render by the exact method has no kernel table");
   return *impl_->devices[device].table;
 }
 
 void TiledRenderer::load_volume(const Volume& volume, Prefilter prefilter_kind) {
+  const Filter& f = impl_->filter;
   for (auto& d : impl_->devices) {
-    if (prefilter_kind == Prefilter::none) {
-      d.renderer.emplace(*d.context, *d.table, volume);
+    if (d.table) {
+      d.renderer.emplace(*d.context, *d.table,
+                         prefilter_kind == Prefilter::none ? volume : prefilter(*d.context, volume, *d.table, prefilter_kind));
     } else {
-      d.renderer.emplace(*d.context, *d.table, prefilter(*d.context, volume, *d.table, prefilter_kind));
+      d.renderer.emplace(*d.context, f,
+                         prefilter_kind == Prefilter::none ? volume : prefilter(*d.context, volume, f, prefilter_kind),
+                         KernelMethod::exact);
     }
   }
 }

@@ -169,9 +169,16 @@ Volume sample_coefficients(Context& context, const Signal& signal, const KernelT
   return prefilter(context, samples, table, prefilter_kind);
 }
 
+Volume sample_coefficients(Context& context, const Signal& signal, const Filter& filter, int resolution,
+                           Prefilter prefilter_kind) {
+  Volume samples = sample_signal(context, signal, coefficient_grid(filter, resolution, prefilter_kind));
+  if (prefilter_kind == Prefilter::none) return samples;
+  return prefilter(context, samples, filter, prefilter_kind);
+}
+
 void load_signal(TiledRenderer& renderer, const Signal& signal, int resolution, Prefilter prefilter_kind) {
   Volume samples =
-      sample_signal(renderer.context(0), signal, coefficient_grid(renderer.table(0).filter, resolution, prefilter_kind));
+      sample_signal(renderer.context(0), signal, coefficient_grid(renderer.filter(), resolution, prefilter_kind));
   renderer.load_volume(samples, prefilter_kind);
 }
 

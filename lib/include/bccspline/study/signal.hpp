@@ -76,6 +76,10 @@ PreciseVolume sample_signal_precise(const Signal& signal, const SignalGrid& grid
 // signal.
 Volume sample_coefficients(Context& context, const Signal& signal, const KernelTable& table, int resolution,
                            Prefilter prefilter);
+// The same for the exact method: the interpolation divides by the DTFT of the exact kernel's
+// lattice values (prefilter() for a Filter).
+Volume sample_coefficients(Context& context, const Signal& signal, const Filter& filter, int resolution,
+                           Prefilter prefilter);
 // The same as the data of a tiled render: sampled on its first device and loaded on every one
 // (TiledRenderer::load_volume, which prefilters on each device).
 void load_signal(TiledRenderer& renderer, const Signal& signal, int resolution, Prefilter prefilter = Prefilter::none);
