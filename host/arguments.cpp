@@ -145,8 +145,9 @@ int table_size(const Arguments& arguments) {
   return arguments.has("table") ? arguments.get_int("table", 256) : arguments.get_int("table-size", 256);
 }
 
-KernelMethod kernel_method(const Arguments& arguments) {
-  const std::string name = arguments.get("method", "table");
+KernelMethod kernel_method(const Arguments& arguments, KernelMethod fallback) {
+  if (!arguments.has("method")) return fallback;
+  const std::string name = arguments.get("method", "");
   if (name == "fft")
     throw InvalidArgument("unknown kernel method 'fft' (expected automatic, exact or table); how a table is made "
                           "is --table-method automatic|exact|fft");

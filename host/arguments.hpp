@@ -34,7 +34,8 @@ int table_size(const Arguments& arguments);
 
 // --method M of kernel, reconstruct and error: how the kernel is evaluated (default table).
 // The option once named the table method; "--method fft" says so.
-KernelMethod kernel_method(const Arguments& arguments);
+// --method, or `fallback` without it (automatic: the faster method, measured per filter).
+KernelMethod kernel_method(const Arguments& arguments, KernelMethod fallback = KernelMethod::automatic);
 // --table-method M: how a kernel table is made (default automatic).
 TableMethod table_method(const Arguments& arguments);
 

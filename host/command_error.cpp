@@ -35,7 +35,8 @@ ErrorOptions error_options(const Arguments& a) {
   o.neighbours = parse_neighbours(a.get("neighbours", "table"));
   if (o.precise && o.neighbours != Neighbours::table)
     throw Error("--neighbours applies to the device path; --precise always sums every point with a non-zero weight");
-  o.method = kernel_method(a);
+  // --neighbours and --precise choose the table's own paths, so without --method they mean it.
+  o.method = kernel_method(a, a.has("neighbours") || o.precise ? KernelMethod::table : KernelMethod::automatic);
   if (o.precise && o.method == KernelMethod::exact)
     throw Error("--method exact applies to the device path; --precise evaluates the kernel in double on the host");
   if (o.method == KernelMethod::exact && a.has("neighbours"))
@@ -175,7 +176,9 @@ int run_reconstruct(const std::vector<std::string>& args) {
   const std::vector<Point>& points = query.folded;
   const auto& given = query.given;  // printed as the user wrote them
   Neighbours neighbours = parse_neighbours(a.get("neighbours", "table"));
-  const KernelMethod requested = kernel_method(a);
+  // --neighbours and --precise choose the table's own paths, so without --method they mean it.
+  const KernelMethod requested =
+      kernel_method(a, a.has("neighbours") || a.has("precise") ? KernelMethod::table : KernelMethod::automatic);
 
   if (a.has("precise")) {
     if (neighbours != Neighbours::table)

@@ -43,8 +43,9 @@ void write_text(const std::filesystem::path& path, const std::string& text) {
 class Figures {
  public:
   Figures(Context& context, const std::filesystem::path& dir, int size, const TableOptions& table,
-          const ErrorOptions& error, Progress& progress)
-      : context_(context), dir_(dir), size_(size), table_options_(table), error_options_(error), progress_(progress) {}
+          const ErrorOptions& error, KernelMethod method, Progress& progress)
+      : context_(context), dir_(dir), size_(size), table_options_(table), error_options_(error), method_(method),
+        progress_(progress) {}
 
   // A comparison sheet of Marschner–Lobb: one row of shaded isosurfaces per filter, then one
   // row of angular-error images per filter, one column per resolution (the paper's layout).
@@ -58,8 +59,10 @@ class Figures {
         std::string res = std::to_string(n) + (filter.lattice() == Lattice::bcc ? "^3x2" : "^3");
         progress_.step(name + ": " + f + " at " + res);
         const Signal ml = Signal::parse("ml");
-        Volume v = sample_coefficients(context_, ml, table(f), n, error_options_.prefilter);
-        Renderer renderer(context_, table(f), v);
+        const bool exact = method_for(filter) == KernelMethod::exact;
+        Volume v = exact ? sample_coefficients(context_, ml, filter, n, error_options_.prefilter)
+                         : sample_coefficients(context_, ml, table(f), n, error_options_.prefilter);
+        Renderer renderer = exact ? Renderer(context_, filter, v, KernelMethod::exact) : Renderer(context_, table(f), v);
         RenderOptions o;
         o.width = o.height = size_;
         o.bounds = Box{};
@@ -86,8 +89,15 @@ class Figures {
 
   // The error table of the paper's comparison.
   void table_files() {
-    auto rows = measure_error_series(context_, Signal::parse("ml"), paper_error_series(), table_options_, error_options_,
-                                     [&](int, int, const std::string& what) { progress_.step("error table: " + what); });
+    // One series at a time, each by its filter's method.
+    std::vector<ErrorFigures> rows;
+    for (const ErrorSeries& series : paper_error_series()) {
+      ErrorOptions options = error_options_;
+      options.method = method_for(Filter::parse(series.filter));
+      auto part = measure_error_series(context_, Signal::parse("ml"), {series}, table_options_, options,
+                                       [&](int, int, const std::string& what) { progress_.step("error table: " + what); });
+      rows.insert(rows.end(), part.begin(), part.end());
+    }
     write_text(dir_ / "table.md", to_markdown(rows));
     write_text(dir_ / "table.json", to_json(rows) + "\n");
     written_.push_back("table.md");
@@ -120,10 +130,13 @@ class Figures {
     std::vector<Panel> panels;
     for (const char* f : {"bcc1", "box-linear", "bcc3", "box-cubic"}) {
       progress_.step(std::string("figure6: ") + f);
-      Volume coefficients = error_options_.prefilter == Prefilter::none
-                                ? bcc
-                                : prefilter(context_, bcc, table(f), error_options_.prefilter);
-      Renderer renderer(context_, table(f), coefficients);
+      const Filter filter = Filter::parse(f);
+      const bool exact = method_for(filter) == KernelMethod::exact;
+      Volume coefficients = error_options_.prefilter == Prefilter::none ? bcc
+                            : exact ? prefilter(context_, bcc, filter, error_options_.prefilter)
+                                    : prefilter(context_, bcc, table(f), error_options_.prefilter);
+      Renderer renderer = exact ? Renderer(context_, filter, coefficients, KernelMethod::exact)
+                                : Renderer(context_, table(f), coefficients);
       RenderOptions o;
       o.width = o.height = size_;
       o.iso_value = iso;
@@ -143,6 +156,13 @@ class Figures {
   const std::vector<std::string>& written() const { return written_; }
 
  private:
+  // --method: table; exact wherever the filter has an exact form (the table for bcc3); automatic
+  // as resolve_kernel_method picks it.
+  KernelMethod method_for(const Filter& filter) const {
+    if (method_ == KernelMethod::exact) return filter.has_exact_method() ? KernelMethod::exact : KernelMethod::table;
+    return resolve_kernel_method(filter, method_);
+  }
+
   const KernelTable& table(const std::string& name) {
     auto it = tables_.find(name);
     if (it == tables_.end()) it = tables_.emplace(name, tabulate(context_, Filter::parse(name), table_options_)).first;
@@ -154,6 +174,7 @@ class Figures {
   int size_;
   TableOptions table_options_;
   ErrorOptions error_options_;
+  KernelMethod method_;
   Progress& progress_;
   std::map<std::string, KernelTable> tables_;
   std::vector<std::string> written_;
@@ -165,7 +186,7 @@ class Figures {
 int run_figures(const std::vector<std::string>& raw_args) {
   std::vector<std::string> args;
   for (const std::string& t : raw_args) args.push_back(t == "-o" ? "--output" : t);
-  Arguments a(args, {"output", "size", "table-size", "table-method", "device", "brain-iso", "points", "prefilter"}, {"quiet", "no-brain"});
+  Arguments a(args, {"output", "size", "table-size", "table-method", "method", "device", "brain-iso", "points", "prefilter"}, {"quiet", "no-brain"});
   if (!a.positional().empty()) throw Error("figures takes no positional arguments, got '" + a.positional()[0] + "'");
   if (!a.has("output")) throw Error("figures needs -o DIR");
   int size = a.get_int("size", 512);
@@ -198,7 +219,7 @@ int run_figures(const std::vector<std::string>& raw_args) {
   bool brain = !a.has("no-brain");
   // 6 + 6 + 6 renders, 18 error measurements, and the brain's downsampling and 4 renders.
   Progress progress(36 + (brain ? 5 : 0), a.has("quiet"));
-  Figures figures(context, dir, size, table, error, progress);
+  Figures figures(context, dir, size, table, error, kernel_method(a, KernelMethod::table), progress);
   std::vector<int> bcc{32, 64, 96}, cc;
   for (int n : bcc) cc.push_back(equal_sample_count_resolution(n));
   figures.ml_sheet("figure4", "Figure 4: Marschner-Lobb, bcc1 and box-linear (shaded isosurface, angular error 0-30 deg)",

@@ -98,8 +98,10 @@ const Command kCommands[] = {
      "camera options: [--projection perspective|orthographic] [--fov DEG] [--view-height H]\n"
      "  --position X,Y,Z [--look-at X,Y,Z] [--up X,Y,Z] | --azimuth A --elevation E --distance D\n"},
     {"figures", bccspline::cli::run_figures,
-     "figures -o DIR [--size N] [--points P] [--prefilter P] [--brain-iso V] [--no-brain]",
-     "the paper's Figures 4-6, the CC sheet, table.md/json", ""},
+     "figures -o DIR [--size N] [--points P] [--prefilter P] [--brain-iso V] [--no-brain]\n"
+     "        [--method table|exact|automatic]",
+     "the paper's Figures 4-6, the CC sheet, table.md/json",
+     "--method exact: the exact method for every filter that has one (the table for bcc3)\n"},
     {"version", run_version, "version", "print the library version", ""},
 };
 
@@ -111,9 +113,10 @@ const char* const kCommonOptions =
     "  --table-size N kernel table resolution (even, 16 ... 512; default 256)\n"
     "  --table-method M  how a table is made: automatic (default), exact or fft\n"
     "                 (kernel, reconstruct, error, render, figures; filters reports every method)\n"
-    "  --method M     kernel, reconstruct, error, render: how the kernel is evaluated: table (default),\n"
-    "                 exact (its exact piecewise-polynomial form, no table: bcc0, bcc1, bcc2,\n"
-    "                 box-linear, box-cubic, cc0 ... cc3) or automatic (exact where it is faster)\n"
+    "  --method M     how the kernel is evaluated (kernel, reconstruct, error, render, figures):\n"
+    "                 automatic (the default; figures: table): the faster of the two, measured\n"
+    "                 per filter; exact: its exact piecewise-polynomial form, no table (bcc0, bcc1,\n"
+    "                 bcc2, box-linear, box-cubic, cc0 ... cc3); table: the kernel table\n"
     "\n"
     "filters: bcc0 ... bcc5, box-linear, box-cubic, cc0 ... cc3\n"
     "signals: ml (Marschner-Lobb), gauss, sphere, linear\n";
