@@ -16,6 +16,7 @@ option(BCCSPLINE_BUILD_TOOLS "Build the bccspline command-line program" ON)
 option(BCCSPLINE_BUILD_BENCH "Build bccspline-bench (needs FFTW and OpenMP)" ON)
 option(BCCSPLINE_SANITIZE "Build everything with -fsanitize=address,undefined (host code; kernels run on PoCL as usual)" OFF)
 option(BCCSPLINE_FUZZ "Build the libFuzzer targets of the volume readers in fuzz/ (clang)" OFF)
+option(BCCSPLINE_BUILD_PYTHON "Build the Python extension in python/ (pip install . turns it on; needs pybind11)" OFF)
 if(BCCSPLINE_SANITIZE)
   # -fno-sanitize-recover: undefined behaviour fails the test that triggers it instead of
   # only printing a line nobody reads.
@@ -43,6 +44,9 @@ if(BCCSPLINE_BUILD_TESTS)
 endif()
 if(BCCSPLINE_FUZZ)
   add_subdirectory(fuzz)
+endif()
+if(BCCSPLINE_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 # After the tests: it registers its smoke run with ctest.
 if(BCCSPLINE_BUILD_BENCH)

@@ -1,0 +1,95 @@
+"""Ray casting into numpy images."""
+
+import os
+
+import numpy as np
+
+from . import _core
+from ._arrays import as_float32
+from ._camera import camera_from
+from ._context import handle_of
+from ._volume import check_volume
+
+
+def _transfer_rows(transfer):
+    """(transfer rows, transfer file) for the compiled render."""
+    if transfer is None:
+        return None, None
+    if isinstance(transfer, (str, os.PathLike)):
+        return None, os.fspath(transfer)
+    rows = np.asarray(transfer)
+    if rows.dtype.kind not in "fiu":
+        raise TypeError(f"transfer must hold real numbers, got dtype {rows.dtype}")
+    rows = rows.astype(np.float64)
+    if rows.ndim != 2 or rows.shape[1] != 5:
+        raise ValueError(f"transfer must be control points (value, r, g, b, opacity), shape (n, 5); got shape {rows.shape}")
+    return [tuple(r) for r in rows], None
+
+
+def _size(size):
+    if isinstance(size, int):
+        return size, size
+    try:
+        w, h = size
+        return int(w), int(h)
+    except (TypeError, ValueError):
+        raise ValueError(f"size must be W or (W, H), got {size!r}") from None
+
+
+def render(context, volume, filter, size=(512, 512), mode="iso", iso=None, camera=None, *, projection=None,
+           position=None, look_at=None, up=None, azimuth=None, elevation=None, distance=None, fov=None,
+           view_height=None, step=0.5, transfer=None, skipping=True, gradient="central", prefilter="none",
+           table_size=256, error_image=False):
+    """Casts one frame of ``volume`` reconstructed with ``filter``, as ``bccspline render`` does.
+
+    Returns the colour image, an ``(h, w, 4)`` float32 RGBA array (rows top to bottom; alpha 1
+    where a ray hit the isosurface, the accumulated opacity in DVR); with ``error_image=True``
+    the pair ``(rgba, angles)``, angles an ``(h, w)`` float32 array of the angle in degrees
+    between ∇f̃ and the exact gradient at each hit, NaN where the ray missed (volumes from
+    sample_signal in mode ``"iso"`` only; error_statistics() summarises it).
+
+    - ``mode``: ``"iso"`` (the first crossing of ``iso``, shaded) or ``"dvr"``
+      (emission–absorption through ``transfer``).
+    - ``iso``: the isovalue; an analytic signal's is 0.5, a volume of data needs one in mode iso.
+    - ``transfer``: DVR control points ``(value, r, g, b, opacity)``, an (n, 5) array, or the
+      path of a transfer-function file (text or JSON, as ``--transfer``); for data the default
+      is a grey ramp over the upper 70 % of the values.
+    - The camera: ``camera`` (a Camera), or the keywords of the CLI's options ``projection``
+      (``"perspective"``, ``"orthographic"``), ``position``, ``look_at``, ``up``, ``azimuth``,
+      ``elevation``, ``distance``, ``fov``, ``view_height``; by default the figures' view of
+      [−1, 1]³ for an analytic signal and the view that frames the volume's box for data.
+    - ``step`` (units of h), ``skipping`` (empty-space skipping; the image is the same),
+      ``gradient`` (``"central"`` or ``"analytic"``: the shading normal from the derivative
+      table), ``prefilter`` (``"none"``, ``"interp"``, ``"quasi"``), ``table_size``.
+
+    The GIL is released while the frame is cast.
+    """
+    handle = check_volume(volume)
+    width, height = _size(size)
+    frame = None if handle.signal is not None else volume.box
+    cam = camera_from(camera, frame, projection=projection, position=position, look_at=look_at, up=up,
+                      azimuth=azimuth, elevation=elevation, distance=distance, fov=fov, view_height=view_height)
+    rows, transfer_file = _transfer_rows(transfer)
+    rgba, angles = _core.render(handle_of(context), handle, filter, cam, width, height, mode,
+                                None if iso is None else float(iso), float(step), rows, transfer_file,
+                                bool(skipping), gradient, prefilter, int(table_size), bool(error_image))
+    return (rgba, angles) if error_image else rgba
+
+
+def error_statistics(angles):
+    """Statistics of an angular-error image over the pixels whose ray hit: a dict with ``hits``,
+    ``mean_deg`` and ``p95_deg`` (the value at rank ⌈0.95·n⌉ of the sorted angles), the numbers
+    bccspline render prints."""
+    return _core.error_statistics(as_float32(angles, "angles"))
+
+
+def read_image(path):
+    """An image file (PNG, EXR, anything OpenImageIO reads) as float32 ``(h, w)`` or
+    ``(h, w, channels)``; 8-bit files are scaled to [0, 1]."""
+    return _core.read_image(os.fspath(path))
+
+
+def write_image(path, image):
+    """Writes ``(h, w)`` or ``(h, w, 1…4)`` values: ``.png`` (8 bits, clamped to [0, 1]) or
+    ``.exr`` (32-bit float, NaN kept), through a temporary file renamed when complete."""
+    _core.write_image(os.fspath(path), as_float32(image, "image"))

@@ -1,0 +1,199 @@
+// Ray casting: cameras, render options, the rendered image and the angular-error image; image
+// files.
+#include "bindings.hpp"
+
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <cstring>
+#include <optional>
+
+namespace bccspline::python {
+namespace {
+
+py::array_t<float> image_array(Image&& image) {
+  std::vector<py::ssize_t> shape{image.height, image.width};
+  if (image.channels != 1) shape.push_back(image.channels);
+  return hand_over(std::move(image.pixels), shape);
+}
+
+Image image_from(const py::array_t<float, py::array::c_style>& pixels) {
+  if (pixels.ndim() != 2 && pixels.ndim() != 3)
+    throw InvalidArgument("an image is an array of shape (height, width) or (height, width, channels)");
+  const int channels = pixels.ndim() == 3 ? static_cast<int>(pixels.shape(2)) : 1;
+  if (channels < 1 || channels > 4) throw InvalidArgument("an image has 1 to 4 channels, got " + std::to_string(channels));
+  Image image(static_cast<int>(pixels.shape(1)), static_cast<int>(pixels.shape(0)), channels);
+  std::memcpy(image.pixels.data(), pixels.data(), image.pixels.size() * sizeof(float));
+  return image;
+}
+
+std::string projection_name(Projection p) { return p == Projection::perspective ? "perspective" : "orthographic"; }
+Projection parse_projection(const std::string& name) {
+  if (name == "perspective") return Projection::perspective;
+  if (name == "orthographic" || name == "ortho") return Projection::orthographic;
+  throw InvalidArgument("projection expects perspective or orthographic, got '" + name + "'");
+}
+
+// One frame, as bccspline render makes it: tabulate, prefilter, cast; for an analytic signal in
+// isosurface mode also the angular error of the gradients against the signal's exact ones.
+py::tuple render_frame(SharedContext context, const VolumeHandle& volume, py::handle filter_arg, const Camera& camera,
+                       int width, int height, const std::string& mode, std::optional<double> iso, double step,
+                       std::optional<std::vector<std::array<double, 5>>> transfer,
+                       std::optional<std::string> transfer_file, bool skipping, const std::string& gradient,
+                       const std::string& prefilter_name, int table_size, bool error_image) {
+  const Filter filter = filter_from(filter_arg);
+  if (volume.volume.lattice != filter.lattice())
+    throw InvalidArgument("filter " + filter.name() + " reconstructs " + to_string(filter.lattice()) +
+                          " data, but the volume is " + to_string(volume.volume.lattice) +
+                          (volume.volume.lattice == Lattice::cc ? " (downsample_to_bcc puts CC data on a BCC lattice)" : ""));
+  TableOptions table_options;
+  table_options.resolution = table_size;
+  validate(table_options);
+  const Prefilter prefilter_kind = parse_prefilter(prefilter_name);
+  const bool analytic = !volume.signal.empty();
+  RenderOptions options;
+  options.width = width;
+  options.height = height;
+  options.mode = parse_render_mode(mode);
+  options.step = step;
+  options.empty_space_skipping = skipping;
+  if (gradient != "central" && gradient != "analytic")
+    throw InvalidArgument("gradient expects central or analytic, got '" + gradient + "'");
+  options.analytic_gradient = gradient == "analytic";
+  if (options.analytic_gradient && filter.piecewise_constant())
+    throw InvalidArgument("gradient='analytic' needs a derivative table, and " + filter.name() +
+                          " (an indicator) has none: use central differences");
+  if ((transfer || transfer_file) && options.mode != RenderMode::dvr)
+    throw InvalidArgument("a transfer function applies to mode='dvr' only");
+  if (transfer) {
+    for (const auto& row : *transfer) options.transfer.points.push_back({row[0], {row[1], row[2], row[3]}, row[4]});
+  } else if (transfer_file) {
+    options.transfer = TransferFunction::read(*transfer_file);
+  }
+  std::optional<Signal> signal;
+  if (analytic) {
+    signal = Signal::parse(volume.signal);
+    options.iso_value = iso ? *iso : signal->iso_value();
+    options.bounds = Box{};  // an analytic signal is defined on [−1, 1]³
+  } else {
+    if (options.mode == RenderMode::isosurface && !iso)
+      throw InvalidArgument("a volume of data in mode='iso' needs iso= (the isovalue)");
+    if (iso) options.iso_value = *iso;
+    if (options.mode == RenderMode::dvr && !transfer && !transfer_file) {
+      // bccspline render's first look at data: a grey ramp over the upper 70 % of the values.
+      auto [lo, hi] = std::minmax_element(volume.volume.samples.begin(), volume.volume.samples.end());
+      options.transfer = TransferFunction::ramp(*lo + 0.3 * (*hi - *lo), *hi);
+    }
+  }
+  if (error_image && !analytic)
+    throw InvalidArgument("the angular-error image needs a volume of an analytic signal (sample_signal): "
+                          "it compares with the signal's exact gradient");
+  if (error_image && options.mode != RenderMode::isosurface)
+    throw InvalidArgument("the angular-error image needs mode='iso'");
+  options.surface_outputs = error_image;
+  options.validate();
+  camera.validate();
+
+  RenderResult frame;
+  Image angles;
+  {
+    DeviceWork work(*context);
+    Context& c = context->context;
+    KernelTable table = tabulate(c, filter, table_options);
+    // The samples are prefiltered as they are given (bccspline render --signal widens an analytic
+    // signal's grid by the prefilter's margin first; here the caller chose the volume).
+    Volume coefficients = prefilter_kind == Prefilter::none ? Volume{} : prefilter(c, volume.volume, table, prefilter_kind);
+    Renderer renderer(c, table, prefilter_kind == Prefilter::none ? volume.volume : coefficients);
+    frame = renderer.render(camera, options);
+    if (error_image) angles = angular_error_image(c, frame, *signal);
+  }
+  py::object angle_array = error_image ? py::object(image_array(std::move(angles))) : py::none();
+  return py::make_tuple(image_array(std::move(frame.color)), angle_array);
+}
+
+}  // namespace
+
+void bind_render(py::module_& m) {
+  py::class_<Camera>(m, "Camera",
+                     "A perspective (pinhole) or orthographic camera in world coordinates. Perspective: rays start "
+                     "at position and the image spans fov degrees vertically; orthographic: parallel rays from the "
+                     "image plane through position, the image spans view_height world units vertically.")
+      .def(py::init([](const std::string& projection, Vec3 position, Vec3 look_at, Vec3 up, double fov,
+                       double view_height) {
+             Camera c;
+             c.projection = parse_projection(projection);
+             c.position = position;
+             c.look_at = look_at;
+             c.up = up;
+             c.fov_deg = fov;
+             c.view_height = view_height;
+             c.validate();
+             return c;
+           }),
+           py::arg("projection") = "perspective", py::arg("position") = Vec3{0.0, 0.0, 6.0},
+           py::arg("look_at") = Vec3{0.0, 0.0, 0.0}, py::arg("up") = Vec3{0.0, 1.0, 0.0}, py::arg("fov") = 35.0,
+           py::arg("view_height") = 3.2)
+      .def_property(
+          "projection", [](const Camera& c) { return projection_name(c.projection); },
+          [](Camera& c, const std::string& name) { c.projection = parse_projection(name); })
+      .def_readwrite("position", &Camera::position)
+      .def_readwrite("look_at", &Camera::look_at)
+      .def_readwrite("up", &Camera::up)
+      .def_readwrite("fov", &Camera::fov_deg, "Perspective: the vertical field of view in degrees.")
+      .def_readwrite("view_height", &Camera::view_height, "Orthographic: the image's height in world units.")
+      .def_static("orbit", &Camera::orbit, py::arg("azimuth"), py::arg("elevation"), py::arg("distance"),
+                  py::arg("target") = Vec3{0.0, 0.0, 0.0},
+                  "A perspective camera on a sphere around target: azimuth in the xy plane from +x towards +y, "
+                  "elevation towards +z (z is up), in degrees.")
+      .def("validate", &Camera::validate)
+      .def("__repr__", [](const Camera& c) {
+        auto v = [](const Vec3& p) {
+          return "(" + std::to_string(p[0]) + ", " + std::to_string(p[1]) + ", " + std::to_string(p[2]) + ")";
+        };
+        return "Camera(projection='" + projection_name(c.projection) + "', position=" + v(c.position) +
+               ", look_at=" + v(c.look_at) + ", up=" + v(c.up) + ", fov=" + std::to_string(c.fov_deg) +
+               ", view_height=" + std::to_string(c.view_height) + ")";
+      });
+  m.def("default_camera", &default_camera);
+  m.def(
+      "framing_camera",
+      [](Vec3 lo, Vec3 hi, double azimuth, double elevation, double fov) {
+        return framing_camera(Box{lo, hi}, azimuth, elevation, fov);
+      },
+      py::arg("lo"), py::arg("hi"), py::arg("azimuth"), py::arg("elevation"), py::arg("fov"));
+
+  m.def("render", &render_frame, py::arg("context"), py::arg("volume"), py::arg("filter"), py::arg("camera"),
+        py::arg("width"), py::arg("height"), py::arg("mode"), py::arg("iso"), py::arg("step"), py::arg("transfer"),
+        py::arg("transfer_file"), py::arg("skipping"), py::arg("gradient"), py::arg("prefilter"),
+        py::arg("table_size"), py::arg("error_image"));
+
+  m.def(
+      "error_statistics",
+      [](const py::array_t<float, py::array::c_style>& angles) {
+        ErrorStatistics s = error_statistics(image_from(angles));
+        py::dict d;
+        d["hits"] = s.hits;
+        d["mean_deg"] = s.mean_deg;
+        d["p95_deg"] = s.p95_deg;
+        return d;
+      },
+      py::arg("angles").noconvert());
+  m.def("read_image", [](const std::string& path) {
+    Image image;
+    {
+      py::gil_scoped_release release;
+      image = read_image(path);
+    }
+    return image_array(std::move(image));
+  });
+  m.def(
+      "write_image",
+      [](const std::string& path, const py::array_t<float, py::array::c_style>& pixels) {
+        Image image = image_from(pixels);
+        py::gil_scoped_release release;
+        write_image(path, image);
+      },
+      py::arg("path"), py::arg("pixels").noconvert());
+}
+
+}  // namespace bccspline::python
