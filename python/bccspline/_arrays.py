@@ -13,7 +13,10 @@ def as_float32(array, what):
     a = np.asarray(array)
     if a.dtype.kind not in "fiu":
         raise TypeError(f"{what} must hold real numbers (float or integer dtype), got dtype {a.dtype}")
-    return np.ascontiguousarray(a, dtype=np.float32)
+    # Values beyond float32's range become infinite here; the callers refuse non-finite values
+    # with a message of their own, so numpy's overflow warning would only repeat it.
+    with np.errstate(over="ignore"):
+        return np.ascontiguousarray(a, dtype=np.float32)
 
 
 def as_points(points):

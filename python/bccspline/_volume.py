@@ -61,6 +61,11 @@ class Volume:
         return tuple(self._handle.shape)
 
     @property
+    def size(self):
+        """The number of samples (2·X·Y·Z for BCC)."""
+        return self._handle.size
+
+    @property
     def spacing(self):
         """The lattice spacing h."""
         return self._handle.spacing

@@ -1,0 +1,87 @@
+"""The package as a whole: version, devices, contexts, filters as data, exceptions."""
+
+import pathlib
+import re
+
+import pytest
+
+import bccspline
+
+from conftest import REPOSITORY
+
+
+def test_version_is_the_librarys(cli):
+    cmake = (REPOSITORY / "CMakeLists.txt").read_text()
+    expected = re.search(r"project\(bccspline VERSION ([0-9.]+)", cmake).group(1)
+    assert bccspline.__version__ == expected
+    assert cli("version").split() == ["bccspline", expected]
+
+
+def test_devices_list_the_clis_devices(cli):
+    devices = bccspline.devices()
+    assert devices, "at least PoCL's CPU device"
+    listing = cli("devices")
+    for d in devices:
+        assert d.name and d.platform
+        assert d.name in listing and d.platform in listing
+        assert d.compute_units >= 1 and d.global_memory > 0
+
+
+def test_context_selects_a_device():
+    first = bccspline.devices()[0]
+    by_info = bccspline.Context(first)
+    assert by_info.device.name == first.name and by_info.device.platform == first.platform
+    by_selector = bccspline.Context(first.selector)
+    assert by_selector.device.name == first.name
+    assert bccspline.Context().device.name  # the default device
+
+
+def test_unknown_device_is_an_error_naming_it():
+    with pytest.raises(bccspline.Error, match="no-such-platform"):
+        bccspline.Context("no-such-platform")
+    with pytest.raises(TypeError, match="device must be"):
+        bccspline.Context(3)
+
+
+def test_filters_as_data_agree_with_the_filter_report(cli):
+    report = cli("filters", "--table", "16")
+    rows = {}
+    for line in report.splitlines():
+        cells = [c.strip() for c in line.strip("|").split("|")]
+        if len(cells) > 4 and re.fullmatch(r"(bcc\d|cc\d|box-linear|box-cubic)", cells[0]):
+            rows.setdefault(cells[0], cells)
+    filters = bccspline.filters()
+    assert [f.name for f in filters] == list(rows)
+    for f in filters:
+        name, lattice, box, neighbours = rows[f.name][:4]
+        assert f.lattice == lattice
+        assert box == f"[−{f.support:g}, {f.support:g}]³"
+        assert f.neighbours == int(neighbours)
+    orders = {f.name: (f.order, f.approximation_order) for f in filters}
+    assert orders["bcc3"] == (3, 4) and orders["box-cubic"] == (2, 4) and orders["cc1"] == (1, 2)
+    assert bccspline.Filter("bcc1") == filters[1] and {f.name for f in filters if f.has_exact_method} == {
+        "bcc0", "bcc1", "bcc2", "box-linear", "box-cubic", "cc0", "cc1", "cc2", "cc3"}
+    assert bccspline.Filter("bcc1").integral == 0.5 and bccspline.Filter("cc3").integral == 1.0
+
+
+def test_exceptions_are_typed_and_carry_the_librarys_message():
+    assert issubclass(bccspline.InvalidArgument, ValueError)
+    assert issubclass(bccspline.FileError, OSError)
+    for kind in (bccspline.InvalidArgument, bccspline.FileError, bccspline.DeviceError):
+        assert issubclass(kind, bccspline.Error)
+    with pytest.raises(bccspline.InvalidArgument) as caught:
+        bccspline.Filter("bcc9")
+    assert str(caught.value) == "filter order out of range in 'bcc9': bcc takes orders 0…5"
+    with pytest.raises(ValueError, match=r"unknown filter 'gaussian' \(expected bcc0…bcc5"):
+        bccspline.Filter("gaussian")
+
+
+def test_signals():
+    assert bccspline.signals() == ["ml", "gauss", "sphere", "linear"]
+
+
+def test_stubs_name_every_public_function():
+    stub = (pathlib.Path(bccspline.__file__).parent / "__init__.pyi").read_text()
+    for name in bccspline.__all__:
+        if name != "__version__":
+            assert re.search(rf"^(def|class) {name}\b|^{name} = |^{name}: ", stub, re.M), name

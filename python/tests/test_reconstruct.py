@@ -1,0 +1,183 @@
+"""Reconstruction: the CLI's numbers at the same points, independent checks of values and
+gradients, conversions, bad input, and the GIL released during device work."""
+
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import bccspline
+
+from conftest import cli_values, point_arguments
+
+# (filter, lattice, method) as the CLI's reconstruct takes them.
+CASES = [("bcc1", "bcc", "table"), ("bcc3", "bcc", "table"), ("box-linear", "bcc", "exact"),
+         ("box-cubic", "bcc", "table"), ("bcc2", "bcc", "exact"), ("cc3", "cc", "exact"), ("cc1", "cc", "table")]
+
+
+@pytest.mark.parametrize("name,lattice,method", CASES)
+def test_values_are_the_clis(context, cli, points, name, lattice, method):
+    volume = bccspline.sample_signal("ml", lattice, 16, filter=name, context=context)
+    values = bccspline.Reconstructor(context, name, volume, method=method).values(points)
+    assert values.shape == (len(points),) and values.dtype == np.float32
+    printed = cli_values(cli("reconstruct", "--signal", "ml", "--resolution", 16, "--filter", name,
+                             "--method", method, *point_arguments(points)))
+    # The CLI prints 9 significant digits: exactly the float32 value.
+    np.testing.assert_array_equal(values, printed.astype(np.float32))
+
+
+def test_a_volume_file_reconstructs_as_the_cli_does(context, cli, points, tmp_path):
+    rng = np.random.default_rng(3)
+    volume = bccspline.Volume.from_array(rng.normal(size=(2, 9, 10, 11)), "bcc", spacing=0.3, origin=(-1.5, -1.4, -1.3))
+    bccspline.write_volume(volume, tmp_path / "noise.nrrd")
+    inside = points * 1.2
+    values = bccspline.Reconstructor(context, "bcc3", volume, method="table").values(inside)
+    printed = cli_values(cli("reconstruct", "--volume", tmp_path / "noise.nrrd", "--filter", "bcc3",
+                             *point_arguments(inside)))
+    np.testing.assert_array_equal(values, printed.astype(np.float32))
+
+
+@pytest.mark.parametrize("name", ["bcc1", "bcc3", "box-linear", "box-cubic", "cc1", "cc3"])
+def test_linear_signal_is_reproduced(context, points, name):
+    lattice = "cc" if name.startswith("cc") else "bcc"
+    volume = bccspline.sample_signal("linear", lattice, 8, filter=name, context=context)
+    for method in ("table", "exact") if bccspline.Filter(name).has_exact_method else ("table",):
+        r = bccspline.Reconstructor(context, name, volume, method=method)
+        exact = 0.5 + 0.2 * points[:, 0] - 0.3 * points[:, 1] + 0.4 * points[:, 2]
+        np.testing.assert_allclose(r.values(points), exact, atol=5e-6)
+        # Generic points only: on a kink of the kernel (points[0] and points[1] are lattice points)
+        # the exact method's gradient is that of one piece.
+        generic = points[2:]
+        np.testing.assert_allclose(r.gradients(generic), np.broadcast_to([0.2, -0.3, 0.4], generic.shape), atol=5e-5)
+
+
+def test_table_gradients_are_central_differences_of_the_values(context, points):
+    volume = bccspline.sample_signal("ml", "bcc", 16, filter="bcc3", context=context)
+    r = bccspline.Reconstructor(context, "bcc3", volume, method="table")
+    h = volume.spacing
+    gradients = r.gradients(points)
+    assert gradients.shape == (len(points), 3) and gradients.dtype == np.float32
+    for axis in range(3):
+        step = np.zeros(3, np.float32)
+        step[axis] = h / 2
+        expected = (r.values(points + step).astype(np.float64) - r.values(points - step)) / h
+        np.testing.assert_allclose(gradients[:, axis], expected, atol=2e-5)
+
+
+def test_exact_gradients_are_the_derivative_of_the_values(context, points):
+    volume = bccspline.sample_signal("gauss", "bcc", 16, filter="box-cubic", context=context)
+    r = bccspline.Reconstructor(context, "box-cubic", volume, method="exact")
+    assert r.method == "exact"
+    d = 1e-2
+    for axis in range(3):
+        step = np.zeros(3, np.float32)
+        step[axis] = d
+        difference = (r.values(points + step).astype(np.float64) - r.values(points - step)) / (2 * d)
+        np.testing.assert_allclose(r.gradients(points)[:, axis], difference, atol=2e-3)
+
+
+def test_interpolating_prefilter_meets_the_samples(context):
+    volume = bccspline.sample_signal("ml", "bcc", 12, filter="bcc3", context=context)
+    r = bccspline.Reconstructor(context, "bcc3", volume, prefilter="interp")
+    assert r.prefilter == "interp"
+    lattice_points = volume.coordinates()[:, 4:-4, 4:-4, 4:-4].reshape(-1, 3)
+    expected = volume.array[:, 4:-4, 4:-4, 4:-4].reshape(-1)
+    np.testing.assert_allclose(r.values(lattice_points), expected, atol=2e-5)
+    plain = bccspline.Reconstructor(context, "bcc3", volume).values(lattice_points)
+    assert np.abs(plain - expected).max() > 1e-2  # the plain reconstruction smooths
+
+
+def test_points_cross_without_copy_and_other_layouts_convert(context, points):
+    volume = bccspline.sample_signal("ml", "bcc", 12, filter="bcc1", context=context)
+    r = bccspline.Reconstructor(context, "bcc1", volume, method="table")
+    from bccspline._arrays import as_points
+    assert as_points(points) is points  # float32 C order: no conversion
+    values = r.values(points)
+    assert values.base is not None and values.flags.owndata is False  # the library's vector, handed over
+    np.testing.assert_array_equal(r.values(points.astype(np.float64)), values)
+    np.testing.assert_array_equal(r.values(np.asfortranarray(points)), values)
+    np.testing.assert_array_equal(r.values(points.tolist()), values)
+    assert r.values(np.zeros((0, 3), np.float32)).shape == (0,)
+
+
+def test_volume_changes_after_construction_do_not_reach_the_reconstructor(context, points):
+    volume = bccspline.sample_signal("ml", "bcc", 12, filter="bcc1", context=context)
+    r = bccspline.Reconstructor(context, "bcc1", volume, method="table")
+    before = r.values(points)
+    volume.array[:] = 0.0
+    np.testing.assert_array_equal(r.values(points), before)
+    assert (bccspline.Reconstructor(context, "bcc1", volume, method="table").values(points) == 0).all()
+
+
+def test_bad_input_raises_clear_errors(context):
+    bcc = bccspline.sample_signal("ml", "bcc", 8, filter="bcc1", context=context)
+    cc = bccspline.sample_signal("ml", "cc", 8, filter="cc1", context=context)
+    r = bccspline.Reconstructor(context, "bcc1", bcc)
+    with pytest.raises(ValueError, match=r"shape \(n, 3\), got shape \(4, 2\)"):
+        r.values(np.zeros((4, 2), np.float32))
+    with pytest.raises(ValueError, match=r"shape \(n, 3\), got shape \(3,\)"):
+        r.gradients(np.zeros(3, np.float32))
+    with pytest.raises(TypeError, match="real numbers.*complex"):
+        r.values(np.zeros((4, 3), np.complex128))
+    with pytest.raises(ValueError, match="finite"):
+        r.values(np.array([[0.0, np.nan, 0.0]]))
+    with pytest.raises(ValueError, match="finite"):
+        r.values(np.array([[0.0, 1e300, 0.0]]))
+    with pytest.raises(ValueError, match=r"filter cc1 reconstructs cc data, but the volume is bcc"):
+        bccspline.Reconstructor(context, "cc1", bcc)
+    with pytest.raises(ValueError, match=r"filter bcc3 reconstructs bcc data, but the volume is cc \(downsample_to_bcc"):
+        bccspline.Reconstructor(context, "bcc3", cc)
+    with pytest.raises(ValueError, match="unknown filter 'bcc-cubic'"):
+        bccspline.Reconstructor(context, "bcc-cubic", bcc)
+    with pytest.raises(ValueError, match="bcc3"):
+        bccspline.Reconstructor(context, "bcc3", bcc, method="exact")
+    with pytest.raises(ValueError, match="unknown kernel method|method"):
+        bccspline.Reconstructor(context, "bcc1", bcc, method="fft")
+    with pytest.raises(ValueError, match="prefilter|interp"):
+        bccspline.Reconstructor(context, "bcc1", bcc, prefilter="cubic")
+    with pytest.raises(ValueError, match="table"):
+        bccspline.Reconstructor(context, "bcc1", bcc, method="table", table_size=17)
+    with pytest.raises(ValueError):
+        bccspline.Reconstructor(context, "bcc0", bcc, method="exact").gradients(np.zeros((1, 3)))
+    with pytest.raises(TypeError, match="bccspline.Context"):
+        bccspline.Reconstructor("pocl", "bcc1", bcc)
+    with pytest.raises(TypeError, match="bccspline.Volume"):
+        bccspline.Reconstructor(context, "bcc1", bcc.array)
+    with pytest.raises(TypeError, match="filter is a name"):
+        bccspline.Reconstructor(context, 3, bcc)
+
+
+def test_gil_is_released_during_device_work():
+    # Each thread its own context: work on one context takes turns (docs/python.md).
+    contexts = [bccspline.Context(), bccspline.Context()]
+    volume = bccspline.sample_signal("ml", "bcc", 32, filter="bcc3", context=contexts[0])
+    many = bccspline.error_points(300000, 7)
+    readers = [bccspline.Reconstructor(c, "bcc3", volume, method="table") for c in contexts]
+    expected = readers[0].values(many)
+    results, spans, ticks = [None, None], [None, None], []
+
+    def work(k):
+        t0 = time.perf_counter()
+        results[k] = readers[k].values(many)
+        spans[k] = (t0, time.perf_counter())
+
+    threads = [threading.Thread(target=work, args=(k,)) for k in range(2)]
+    start = time.perf_counter()
+    for t in threads:
+        t.start()
+    # Python keeps running while both threads are inside the library: with the GIL held there,
+    # this loop would stall until they return.
+    while any(t.is_alive() for t in threads):
+        ticks.append(time.perf_counter())
+        time.sleep(0.001)
+    for t in threads:
+        t.join()
+    elapsed = time.perf_counter() - start
+    for r in results:
+        np.testing.assert_array_equal(r, expected)
+    assert elapsed > 0.05, "the work was too short to show anything"
+    gaps = np.diff([start] + ticks)
+    assert len(ticks) > 10 and gaps.max() < 0.5 * elapsed, (len(ticks), gaps.max(), elapsed)
+    # The two reconstructions ran at the same time: each began before the other ended.
+    assert max(s[0] for s in spans) < min(s[1] for s in spans), spans
