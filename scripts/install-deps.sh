@@ -14,6 +14,7 @@ packages=(
   nlohmann-json3-dev
   libfftw3-dev
   gnuplot-nox
+  python3-venv python3-dev ninja-build
 )
 
 missing=()

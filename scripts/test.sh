@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds, and runs the whole test suite through ctest; then
+# Installs what is missing, builds, and runs the whole test suite through ctest; then the Python
+# package's tests (scripts/test-python.sh: pip install . into build/python-venv/, pytest); then
 #   (a) the same suite built with AddressSanitizer and UBSan (build-asan/, BCCSPLINE_SANITIZE=ON),
 #   (b) each volume reader's libFuzzer target for a bounded time (build-fuzz/, clang,
 #       BCCSPLINE_FUZZ=ON), failing on any crash, leak or sanitizer report.
-# Arguments go to the first ctest run. BCCSPLINE_SKIP_HARDENING=1 stops after it;
+# Arguments go to the first ctest run. BCCSPLINE_SKIP_HARDENING=1 stops after the Python stage;
 # BCCSPLINE_FUZZ_SECONDS (default 60) is each fuzzer's time; the three run side by side.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -15,6 +16,8 @@ stage "build (build/)"
 bash "$root/scripts/build.sh"
 stage "ctest (build/)"
 (cd "$root/build" && ctest --output-on-failure -j"$jobs" "$@")
+stage "python package (pip install . into build/python-venv/, pytest python/tests)"
+bash "$root/scripts/test-python.sh"
 
 if [ "${BCCSPLINE_SKIP_HARDENING:-0}" = 1 ]; then
   stage "done (sanitizer and fuzz stages skipped: BCCSPLINE_SKIP_HARDENING=1)"
