@@ -12,6 +12,20 @@ Filter filter_from(const py::handle& filter) {
                        std::string(py::str(py::type::handle_of(filter).attr("__name__"))));
 }
 
+void check_lattice(const Filter& filter, const Volume& volume) {
+  if (volume.lattice != filter.lattice())
+    throw InvalidArgument("filter " + filter.name() + " reconstructs " + to_string(filter.lattice()) +
+                          " data, but the volume is " + to_string(volume.lattice) +
+                          (volume.lattice == Lattice::cc ? " (downsample_to_bcc puts CC data on a BCC lattice)" : ""));
+}
+
+TableOptions table_options_of(int table_size) {
+  TableOptions options;
+  options.resolution = table_size;
+  validate(options);
+  return options;
+}
+
 void bind_filters(py::module_& m) {
   py::class_<Filter>(m, "Filter", "A reconstruction filter (docs/mathematics.md), defined for spacing h = 1.")
       .def(py::init([](const std::string& name) { return Filter::parse(name); }), py::arg("name"))

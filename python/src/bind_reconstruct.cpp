@@ -33,13 +33,8 @@ std::shared_ptr<ReconstructorHandle> make_reconstructor(SharedContext context, p
   const KernelMethod method = parse_kernel_method(method_name);
   const Prefilter prefilter_kind = parse_prefilter(prefilter_name);
   auto handle = std::make_shared<ReconstructorHandle>(ReconstructorHandle{context, filter, prefilter_kind, {}});
-  if (volume.volume.lattice != filter.lattice())
-    throw InvalidArgument("filter " + filter.name() + " reconstructs " + to_string(filter.lattice()) +
-                          " data, but the volume is " + to_string(volume.volume.lattice) +
-                          (volume.volume.lattice == Lattice::cc ? " (downsample_to_bcc puts CC data on a BCC lattice)" : ""));
-  TableOptions table_options;
-  table_options.resolution = table_size;
-  validate(table_options);
+  check_lattice(filter, volume.volume);
+  const TableOptions table_options = table_options_of(table_size);
   DeviceWork work(*context);
   Context& c = context->context;
   if (prefilter_kind == Prefilter::none) {
@@ -57,6 +52,31 @@ std::shared_ptr<ReconstructorHandle> make_reconstructor(SharedContext context, p
   return handle;
 }
 
+// One of the reconstructor's per-point calls on the device (GIL released), its result handed to
+// numpy as (n,) or (n, 3) float32 without a copy.
+template <typename T, std::vector<T> (Reconstructor::*call)(const std::vector<Point>&), int columns>
+py::array_t<float> at_points(ReconstructorHandle& h, const py::array_t<float, py::array::c_style>& points) {
+  std::vector<Point> list = points_from(points);
+  std::vector<T> result;
+  {
+    DeviceWork work(*h.context);
+    result = (*h.reconstructor.*call)(list);
+  }
+  std::vector<py::ssize_t> shape{static_cast<py::ssize_t>(list.size())};
+  if (columns > 1) shape.push_back(columns);
+  return hand_over(std::move(result), shape);
+}
+
+py::array_t<int> neighbour_counts(ReconstructorHandle& h, const py::array_t<float, py::array::c_style>& points) {
+  std::vector<Point> list = points_from(points);
+  std::vector<int> counts;
+  {
+    DeviceWork work(*h.context);
+    counts = h.reconstructor->neighbour_counts(list);
+  }
+  return py::array_t<int>(static_cast<py::ssize_t>(counts.size()), counts.data());
+}
+
 }  // namespace
 
 void bind_reconstruct(py::module_& m) {
@@ -67,42 +87,9 @@ void bind_reconstruct(py::module_& m) {
       .def_property_readonly("filter", [](const ReconstructorHandle& h) { return h.filter; })
       .def_property_readonly("prefilter", [](const ReconstructorHandle& h) { return to_string(h.prefilter); })
       .def_property_readonly("context", [](const ReconstructorHandle& h) { return h.context; })
-      .def(
-          "values",
-          [](ReconstructorHandle& h, const py::array_t<float, py::array::c_style>& points) {
-            std::vector<Point> list = points_from(points);
-            std::vector<float> values;
-            {
-              DeviceWork work(*h.context);
-              values = h.reconstructor->values(list);
-            }
-            return hand_over(std::move(values), {static_cast<py::ssize_t>(list.size())});
-          },
-          py::arg("points").noconvert())
-      .def(
-          "gradients",
-          [](ReconstructorHandle& h, const py::array_t<float, py::array::c_style>& points) {
-            std::vector<Point> list = points_from(points);
-            std::vector<Point> gradients;
-            {
-              DeviceWork work(*h.context);
-              gradients = h.reconstructor->gradients(list);
-            }
-            return hand_over(std::move(gradients), {static_cast<py::ssize_t>(list.size()), 3});
-          },
-          py::arg("points").noconvert())
-      .def(
-          "neighbour_counts",
-          [](ReconstructorHandle& h, const py::array_t<float, py::array::c_style>& points) {
-            std::vector<Point> list = points_from(points);
-            std::vector<int> counts;
-            {
-              DeviceWork work(*h.context);
-              counts = h.reconstructor->neighbour_counts(list);
-            }
-            return py::array_t<int>(static_cast<py::ssize_t>(counts.size()), counts.data());
-          },
-          py::arg("points").noconvert());
+      .def("values", &at_points<float, &Reconstructor::values, 1>, py::arg("points").noconvert())
+      .def("gradients", &at_points<Point, &Reconstructor::gradients, 3>, py::arg("points").noconvert())
+      .def("neighbour_counts", &neighbour_counts, py::arg("points").noconvert());
 }
 
 }  // namespace bccspline::python

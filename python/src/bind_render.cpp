@@ -42,13 +42,8 @@ py::tuple render_frame(SharedContext context, const VolumeHandle& volume, py::ha
                        std::optional<std::string> transfer_file, bool skipping, const std::string& gradient,
                        const std::string& prefilter_name, int table_size, bool error_image) {
   const Filter filter = filter_from(filter_arg);
-  if (volume.volume.lattice != filter.lattice())
-    throw InvalidArgument("filter " + filter.name() + " reconstructs " + to_string(filter.lattice()) +
-                          " data, but the volume is " + to_string(volume.volume.lattice) +
-                          (volume.volume.lattice == Lattice::cc ? " (downsample_to_bcc puts CC data on a BCC lattice)" : ""));
-  TableOptions table_options;
-  table_options.resolution = table_size;
-  validate(table_options);
+  check_lattice(filter, volume.volume);
+  const TableOptions table_options = table_options_of(table_size);
   const Prefilter prefilter_kind = parse_prefilter(prefilter_name);
   const bool analytic = !volume.signal.empty();
   RenderOptions options;

@@ -22,8 +22,7 @@ std::string error_figures_json(SharedContext context, const std::string& signal_
   options.prefilter = parse_prefilter(prefilter_name);
   options.neighbours = parse_neighbours(neighbours_name);
   options.method = parse_kernel_method(method_name);
-  TableOptions table_options;
-  table_options.resolution = table_size;
+  const TableOptions table_options = table_options_of(table_size);
   resolve_table_method(filter, table_options);
   if (!precise) resolve_kernel_method(filter, options.method);
   DeviceWork work(*context);

@@ -62,6 +62,10 @@ std::vector<Point> points_from(const py::array_t<float, py::array::c_style>& poi
 // Filter names (or Filter objects) in, Filter out; an unknown name is the library's
 // InvalidArgument.
 Filter filter_from(const py::handle& filter);
+// InvalidArgument unless the filter reconstructs the volume's lattice.
+void check_lattice(const Filter& filter, const Volume& volume);
+// Tables of table_size³ (checked: even, 16 … 512), the method chosen per filter.
+TableOptions table_options_of(int table_size);
 
 void register_errors(py::module_& m);
 void bind_devices(py::module_& m);
