@@ -1,0 +1,95 @@
+// Reconstruction at arbitrary points: f̃ and ∇f̃.
+#include "bindings.hpp"
+
+#include <pybind11/stl.h>
+
+#include <cstring>
+#include <optional>
+
+namespace bccspline::python {
+
+std::vector<Point> points_from(const py::array_t<float, py::array::c_style>& points) {
+  if (points.ndim() != 2 || points.shape(1) != 3)
+    throw InvalidArgument("points must be an array of shape (n, 3)");
+  std::vector<Point> list(static_cast<std::size_t>(points.shape(0)));
+  if (!list.empty()) std::memcpy(list.data(), points.data(), list.size() * sizeof(Point));
+  return list;
+}
+
+namespace {
+
+// A Reconstructor with the context it runs on (kept alive with it) and what it was built from.
+struct ReconstructorHandle {
+  SharedContext context;
+  Filter filter;
+  Prefilter prefilter;
+  std::optional<Reconstructor> reconstructor;
+};
+
+std::shared_ptr<ReconstructorHandle> make_reconstructor(SharedContext context, py::handle filter_arg,
+                                                        const VolumeHandle& volume, const std::string& method_name,
+                                                        const std::string& prefilter_name, int table_size) {
+  const Filter filter = filter_from(filter_arg);
+  const KernelMethod method = parse_kernel_method(method_name);
+  const Prefilter prefilter_kind = parse_prefilter(prefilter_name);
+  auto handle = std::make_shared<ReconstructorHandle>(ReconstructorHandle{context, filter, prefilter_kind, {}});
+  check_lattice(filter, volume.volume);
+  const TableOptions table_options = table_options_of(table_size);
+  DeviceWork work(*context);
+  Context& c = context->context;
+  if (prefilter_kind == Prefilter::none) {
+    handle->reconstructor.emplace(c, filter, volume.volume, method, table_options);
+  } else {
+    // The coefficients from the table the reconstruction will use, so that interpolation meets
+    // f̃(q) = f(q) to rounding for the table method too (prefilter.hpp).
+    KernelTable table = tabulate(c, filter, table_options);
+    Volume coefficients = prefilter(c, volume.volume, table, prefilter_kind);
+    if (resolve_kernel_method(filter, method) == KernelMethod::table)
+      handle->reconstructor.emplace(c, table, coefficients);
+    else
+      handle->reconstructor.emplace(c, filter, coefficients, method, table_options);
+  }
+  return handle;
+}
+
+// One of the reconstructor's per-point calls on the device (GIL released), its result handed to
+// numpy as (n,) or (n, 3) float32 without a copy.
+template <typename T, std::vector<T> (Reconstructor::*call)(const std::vector<Point>&), int columns>
+py::array_t<float> at_points(ReconstructorHandle& h, const py::array_t<float, py::array::c_style>& points) {
+  std::vector<Point> list = points_from(points);
+  std::vector<T> result;
+  {
+    DeviceWork work(*h.context);
+    result = (*h.reconstructor.*call)(list);
+  }
+  std::vector<py::ssize_t> shape{static_cast<py::ssize_t>(list.size())};
+  if (columns > 1) shape.push_back(columns);
+  return hand_over(std::move(result), shape);
+}
+
+py::array_t<int> neighbour_counts(ReconstructorHandle& h, const py::array_t<float, py::array::c_style>& points) {
+  std::vector<Point> list = points_from(points);
+  std::vector<int> counts;
+  {
+    DeviceWork work(*h.context);
+    counts = h.reconstructor->neighbour_counts(list);
+  }
+  return py::array_t<int>(static_cast<py::ssize_t>(counts.size()), counts.data());
+}
+
+}  // namespace
+
+void bind_reconstruct(py::module_& m) {
+  py::class_<ReconstructorHandle, std::shared_ptr<ReconstructorHandle>>(m, "Reconstructor")
+      .def(py::init(&make_reconstructor), py::arg("context"), py::arg("filter"), py::arg("volume"),
+           py::arg("method"), py::arg("prefilter"), py::arg("table_size"))
+      .def_property_readonly("method", [](const ReconstructorHandle& h) { return to_string(h.reconstructor->method()); })
+      .def_property_readonly("filter", [](const ReconstructorHandle& h) { return h.filter; })
+      .def_property_readonly("prefilter", [](const ReconstructorHandle& h) { return to_string(h.prefilter); })
+      .def_property_readonly("context", [](const ReconstructorHandle& h) { return h.context; })
+      .def("values", &at_points<float, &Reconstructor::values, 1>, py::arg("points").noconvert())
+      .def("gradients", &at_points<Point, &Reconstructor::gradients, 3>, py::arg("points").noconvert())
+      .def("neighbour_counts", &neighbour_counts, py::arg("points").noconvert());
+}
+
+}  // namespace bccspline::python
