@@ -78,16 +78,8 @@ int run_render(const std::vector<std::string>& raw_args) {
     if (!a.has("iso")) options.iso_value = signal->iso_value();
     options.bounds = Box{};  // analytic signals are rendered on [−1, 1]³ only
     if (options.mode == RenderMode::dvr && !a.has("transfer")) {
-      // The signal's range over [−1, 1]³ from a 33³ grid, as a scanned volume's from its samples.
-      double lo = INFINITY, hi = -INFINITY;
-      for (int k = 0; k <= 32; ++k)
-        for (int j = 0; j <= 32; ++j)
-          for (int i = 0; i <= 32; ++i) {
-            const double v = signal->value({i / 16.0 - 1.0, j / 16.0 - 1.0, k / 16.0 - 1.0});
-            lo = std::min(lo, v);
-            hi = std::max(hi, v);
-          }
-      options.transfer = TransferFunction::ramp(lo + 0.3 * (hi - lo), hi);
+      const auto [lo, hi] = signal->range();
+      options.transfer = TransferFunction::for_range(lo, hi);
     }
   }
   // The angular error against the signal's exact gradient, from the hits and the gradients there.
@@ -105,7 +97,7 @@ int run_render(const std::vector<std::string>& raw_args) {
     camera = camera_from(a, options.bounds ? *options.bounds : volume_box(volume));
     if (options.mode == RenderMode::dvr && !a.has("transfer")) {
       auto [lo, hi] = std::minmax_element(volume.samples.begin(), volume.samples.end());
-      options.transfer = TransferFunction::ramp(*lo + 0.3 * (*hi - *lo), *hi);
+      options.transfer = TransferFunction::for_range(*lo, *hi);
     }
   }
   options.validate();

@@ -154,7 +154,9 @@ def render(context: Context, volume: Volume, filter: _FilterName, size: Union[in
            look_at: Optional[Sequence[float]] = None, up: Optional[Sequence[float]] = None,
            azimuth: Optional[float] = None, elevation: Optional[float] = None, distance: Optional[float] = None,
            fov: Optional[float] = None, view_height: Optional[float] = None, step: float = 0.5,
-           transfer: _Transfer = None, skipping: bool = True, gradient: Literal["central", "analytic"] = "central",
+           transfer: _Transfer = None, skipping: bool = True,
+           gradient: Literal["automatic", "central", "analytic"] = "automatic",
+           method: Optional[Literal["automatic", "exact", "table"]] = None,
            prefilter: Literal["none", "interp", "quasi"] = "none", table_size: int = 256,
            error_image: Literal[False] = False) -> npt.NDArray[np.float32]: ...
 @overload
@@ -164,7 +166,9 @@ def render(context: Context, volume: Volume, filter: _FilterName, size: Union[in
            look_at: Optional[Sequence[float]] = None, up: Optional[Sequence[float]] = None,
            azimuth: Optional[float] = None, elevation: Optional[float] = None, distance: Optional[float] = None,
            fov: Optional[float] = None, view_height: Optional[float] = None, step: float = 0.5,
-           transfer: _Transfer = None, skipping: bool = True, gradient: Literal["central", "analytic"] = "central",
+           transfer: _Transfer = None, skipping: bool = True,
+           gradient: Literal["automatic", "central", "analytic"] = "automatic",
+           method: Optional[Literal["automatic", "exact", "table"]] = None,
            prefilter: Literal["none", "interp", "quasi"] = "none", table_size: int = 256,
            error_image: Literal[True] = ...) -> Tuple[npt.NDArray[np.float32], npt.NDArray[np.float32]]: ...
 
@@ -176,7 +180,7 @@ def error_figures(signal: str, filter: _FilterName, resolution: int, lattice: _L
                   points: int = 200000, seed: int = 20081, gradient: Literal["central", "analytic"] = "central",
                   precise: bool = False, prefilter: Literal["none", "interp", "quasi"] = "none",
                   neighbours: Optional[Literal["table", "filter"]] = None,
-                  method: Literal["table", "exact", "automatic"] = "table", table_size: int = 256,
+                  method: Optional[Literal["automatic", "exact", "table"]] = None, table_size: int = 256,
                   context: Optional[Context] = None) -> dict[str, Any]: ...
 def error_points(count: int = 200000, seed: int = 20081) -> npt.NDArray[np.float32]: ...
 def signal_values(signal: str, points: _Points) -> npt.NDArray[np.float64]: ...

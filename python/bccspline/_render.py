@@ -38,7 +38,7 @@ def _size(size):
 
 def render(context, volume, filter, size=(512, 512), mode="iso", iso=None, camera=None, *, projection=None,
            position=None, look_at=None, up=None, azimuth=None, elevation=None, distance=None, fov=None,
-           view_height=None, step=0.5, transfer=None, skipping=True, gradient="central", prefilter="none",
+           view_height=None, step=0.5, transfer=None, skipping=True, gradient="automatic", method=None, prefilter="none",
            table_size=256, error_image=False):
     """Casts one frame of ``volume`` reconstructed with ``filter``, as ``bccspline render`` does.
 
@@ -59,8 +59,11 @@ def render(context, volume, filter, size=(512, 512), mode="iso", iso=None, camer
       ``elevation``, ``distance``, ``fov``, ``view_height``; by default the figures' view of
       [−1, 1]³ for an analytic signal and the view that frames the volume's box for data.
     - ``step`` (units of h), ``skipping`` (empty-space skipping; the image is the same),
-      ``gradient`` (``"central"`` or ``"analytic"``: the shading normal from the derivative
-      table), ``prefilter`` (``"none"``, ``"interp"``, ``"quasi"``), ``table_size``.
+      ``gradient`` (``"automatic"``: analytic where it comes with the value, the exact method's
+      one pass, central differences otherwise; ``"central"``; ``"analytic"``: by the table
+      method from the derivative table), ``method`` (how the kernel is evaluated: ``None`` or
+      ``"automatic"`` the faster, ``"exact"``, ``"table"``), ``prefilter`` (``"none"``,
+      ``"interp"``, ``"quasi"``), ``table_size``.
 
     The GIL is released while the frame is cast.
     """
@@ -72,7 +75,8 @@ def render(context, volume, filter, size=(512, 512), mode="iso", iso=None, camer
     rows, transfer_file = _transfer_rows(transfer)
     rgba, angles = _core.render(handle_of(context), handle, filter, cam, width, height, mode,
                                 None if iso is None else float(iso), float(step), rows, transfer_file,
-                                bool(skipping), gradient, prefilter, int(table_size), bool(error_image))
+                                bool(skipping), gradient, "automatic" if method is None else method, prefilter,
+                                int(table_size), bool(error_image))
     return (rgba, angles) if error_image else rgba
 
 

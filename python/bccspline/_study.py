@@ -45,7 +45,7 @@ def equal_sample_count_resolution(bcc_resolution):
 
 
 def error_figures(signal, filter, resolution, lattice="bcc", *, points=200000, seed=20081, gradient="central",
-                  precise=False, prefilter="none", neighbours=None, method="table", table_size=256, context=None):
+                  precise=False, prefilter="none", neighbours=None, method=None, table_size=256, context=None):
     """The error figures of one reconstruction, as ``bccspline error --signal S --filter F
     --resolution N --json`` prints them: a dict with the keys signal, lattice, filter,
     resolution, samples, rms, max, grad_mean_deg, grad_p95_deg (and prefilter, gradient,
@@ -55,9 +55,12 @@ def error_figures(signal, filter, resolution, lattice="bcc", *, points=200000, s
     ``resolution`` is N of BCC N³×2 or M of CC M³. The options are the CLI's: ``points``,
     ``seed``, ``gradient`` (``"central"``, ``"analytic"``), ``precise`` (double on the host),
     ``prefilter`` (``"none"``, ``"interp"``, ``"quasi"``), ``neighbours`` (``"table"`` or
-    ``"filter"``; the table method only), ``method`` (``"table"``, the default here as in the
-    CLI, ``"exact"``, ``"automatic"``), ``table_size``.
+    ``"filter"``; the table method only), ``method`` (``None``, as the CLI without --method:
+    ``"automatic"``, or ``"table"`` where ``precise`` or ``neighbours`` ask for the table's paths;
+    ``"exact"``, ``"automatic"``, ``"table"``), ``table_size``.
     """
+    if method is None:
+        method = "table" if precise or neighbours is not None else "automatic"
     f = filter if isinstance(filter, _core.Filter) else _core.Filter(filter)
     if lattice not in ("bcc", "cc"):
         raise _core.InvalidArgument(f"unknown lattice '{lattice}' (expected bcc or cc)")

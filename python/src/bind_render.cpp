@@ -40,7 +40,8 @@ py::tuple render_frame(SharedContext context, const VolumeHandle& volume, py::ha
                        int width, int height, const std::string& mode, std::optional<double> iso, double step,
                        std::optional<std::vector<std::array<double, 5>>> transfer,
                        std::optional<std::string> transfer_file, bool skipping, const std::string& gradient,
-                       const std::string& prefilter_name, int table_size, bool error_image) {
+                       const std::string& method_name, const std::string& prefilter_name, int table_size,
+                       bool error_image) {
   const Filter filter = filter_from(filter_arg);
   check_lattice(filter, volume.volume);
   const TableOptions table_options = table_options_of(table_size);
@@ -52,12 +53,11 @@ py::tuple render_frame(SharedContext context, const VolumeHandle& volume, py::ha
   options.mode = parse_render_mode(mode);
   options.step = step;
   options.empty_space_skipping = skipping;
-  if (gradient != "central" && gradient != "analytic")
-    throw InvalidArgument("gradient expects central or analytic, got '" + gradient + "'");
-  options.analytic_gradient = gradient == "analytic";
-  if (options.analytic_gradient && filter.piecewise_constant())
-    throw InvalidArgument("gradient='analytic' needs a derivative table, and " + filter.name() +
-                          " (an indicator) has none: use central differences");
+  options.gradient = parse_shading_gradient(gradient);
+  if (options.gradient == ShadingGradient::analytic && filter.piecewise_constant())
+    throw InvalidArgument("gradient='analytic': " + filter.name() +
+                          " is an indicator, whose gradient is zero wherever it exists: use central differences");
+  const KernelMethod method = resolve_kernel_method(filter, parse_kernel_method(method_name));
   if ((transfer || transfer_file) && options.mode != RenderMode::dvr)
     throw InvalidArgument("a transfer function applies to mode='dvr' only");
   if (transfer) {
@@ -70,14 +70,18 @@ py::tuple render_frame(SharedContext context, const VolumeHandle& volume, py::ha
     signal = Signal::parse(volume.signal);
     options.iso_value = iso ? *iso : signal->iso_value();
     options.bounds = Box{};  // an analytic signal is defined on [−1, 1]³
+    if (options.mode == RenderMode::dvr && !transfer && !transfer_file) {
+      const auto [lo, hi] = signal->range();
+      options.transfer = TransferFunction::for_range(lo, hi);
+    }
   } else {
     if (options.mode == RenderMode::isosurface && !iso)
       throw InvalidArgument("a volume of data in mode='iso' needs iso= (the isovalue)");
     if (iso) options.iso_value = *iso;
     if (options.mode == RenderMode::dvr && !transfer && !transfer_file) {
-      // bccspline render's first look at data: a grey ramp over the upper 70 % of the values.
+      // bccspline render's first look at data.
       auto [lo, hi] = std::minmax_element(volume.volume.samples.begin(), volume.volume.samples.end());
-      options.transfer = TransferFunction::ramp(*lo + 0.3 * (*hi - *lo), *hi);
+      options.transfer = TransferFunction::for_range(*lo, *hi);
     }
   }
   if (error_image && !analytic)
@@ -94,11 +98,15 @@ py::tuple render_frame(SharedContext context, const VolumeHandle& volume, py::ha
   {
     DeviceWork work(*context);
     Context& c = context->context;
-    KernelTable table = tabulate(c, filter, table_options);
+    std::optional<KernelTable> table;
+    if (method == KernelMethod::table) table.emplace(tabulate(c, filter, table_options));
     // The samples are prefiltered as they are given (bccspline render --signal widens an analytic
     // signal's grid by the prefilter's margin first; here the caller chose the volume).
-    Volume coefficients = prefilter_kind == Prefilter::none ? Volume{} : prefilter(c, volume.volume, table, prefilter_kind);
-    Renderer renderer(c, table, prefilter_kind == Prefilter::none ? volume.volume : coefficients);
+    Volume coefficients = prefilter_kind == Prefilter::none ? Volume{}
+                          : table ? prefilter(c, volume.volume, *table, prefilter_kind)
+                                  : prefilter(c, volume.volume, filter, prefilter_kind);
+    const Volume& data = prefilter_kind == Prefilter::none ? volume.volume : coefficients;
+    Renderer renderer = table ? Renderer(c, *table, data) : Renderer(c, filter, data, KernelMethod::exact);
     frame = renderer.render(camera, options);
     if (error_image) angles = angular_error_image(c, frame, *signal);
   }
@@ -159,7 +167,7 @@ void bind_render(py::module_& m) {
 
   m.def("render", &render_frame, py::arg("context"), py::arg("volume"), py::arg("filter"), py::arg("camera"),
         py::arg("width"), py::arg("height"), py::arg("mode"), py::arg("iso"), py::arg("step"), py::arg("transfer"),
-        py::arg("transfer_file"), py::arg("skipping"), py::arg("gradient"), py::arg("prefilter"),
+        py::arg("transfer_file"), py::arg("skipping"), py::arg("gradient"), py::arg("method"), py::arg("prefilter"),
         py::arg("table_size"), py::arg("error_image"));
 
   m.def(

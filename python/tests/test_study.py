@@ -16,8 +16,11 @@ import bccspline
 def test_error_figures_are_the_clis(context, cli, args, options):
     figures = bccspline.error_figures(*args, points=5000, context=context)
     assert figures == json.loads(cli("error", *options, "--points", 5000, "--json"))
-    assert list(figures) == ["signal", "lattice", "filter", "resolution", "samples", "rms", "max", "grad_mean_deg",
-                             "grad_p95_deg"]
+    # The default method is automatic: exact for cc3 (the faster there), so the row names it.
+    exact = args[1] == "cc3"
+    assert figures.get("method") == ("exact" if exact else None)
+    assert [k for k in figures if k != "method"] == ["signal", "lattice", "filter", "resolution", "samples", "rms",
+                                                     "max", "grad_mean_deg", "grad_p95_deg"]
 
 
 def test_error_figures_options_are_the_clis(context, cli):

@@ -36,6 +36,9 @@ struct TransferFunction {
 
   // A grey ramp from `lo` (transparent) to `hi` (opacity 0.2 per h), for a first look at data.
   static TransferFunction ramp(double lo, double hi);
+  // The default for values spanning [min, max]: the ramp over their upper 70 %, which leaves the
+  // background of a scan (air, the low values) transparent.
+  static TransferFunction for_range(double min, double max);
 };
 
 }  // namespace bccspline

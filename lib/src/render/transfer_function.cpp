@@ -152,6 +152,8 @@ TransferFunction TransferFunction::read(const std::string& path) {
   return parse(content, "'" + path + "'");
 }
 
+TransferFunction TransferFunction::for_range(double min, double max) { return ramp(min + 0.3 * (max - min), max); }
+
 TransferFunction TransferFunction::ramp(double lo, double hi) {
   if (!(lo < hi))
     throw InvalidArgument("a default transfer function needs a range of values, but the volume is constant "

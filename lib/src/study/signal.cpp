@@ -162,6 +162,18 @@ PreciseVolume sample_signal_precise(const Signal& signal, const SignalGrid& grid
   return v;
 }
 
+std::array<double, 2> Signal::range() const {
+  double lo = INFINITY, hi = -INFINITY;
+  for (int k = 0; k <= 32; ++k)
+    for (int j = 0; j <= 32; ++j)
+      for (int i = 0; i <= 32; ++i) {
+        const double v = value({i / 16.0 - 1.0, j / 16.0 - 1.0, k / 16.0 - 1.0});
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+      }
+  return {lo, hi};
+}
+
 Volume sample_coefficients(Context& context, const Signal& signal, const KernelTable& table, int resolution,
                            Prefilter prefilter_kind) {
   Volume samples = sample_signal(context, signal, coefficient_grid(table.filter, resolution, prefilter_kind));

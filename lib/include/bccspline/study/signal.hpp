@@ -33,6 +33,9 @@ class Signal {
   std::string name() const;
   // The isovalue at which the signal is rendered.
   double iso_value() const { return 0.5; }
+  // The smallest and largest value on a grid of 33³ points over [−1, 1]³: the range a default
+  // transfer function spans (TransferFunction::for_range).
+  std::array<double, 2> range() const;
 
   double value(const std::array<double, 3>& x) const;
   std::array<double, 3> gradient(const std::array<double, 3>& x) const;
