@@ -2,8 +2,8 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
+#include <vector>
 
 #include "arguments.hpp"
 #include "bccspline/study.hpp"
@@ -29,28 +29,37 @@ Image rgb_of(const Image& rgba) {
   return rgb;
 }
 
-void write_text(const std::filesystem::path& path, const std::string& text) {
-  std::filesystem::path tmp = path;
-  tmp += ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    if (!out) throw Error("cannot write '" + path.string() + "'");
+// Creates `dir` and the folders above it that are missing, recording each one it made in
+// `created` (outermost first), so that a failed run can remove them again.
+void make_folders(const std::filesystem::path& dir, std::vector<std::filesystem::path>& created) {
+  std::vector<std::filesystem::path> missing;
+  std::error_code ec;
+  for (std::filesystem::path p = dir; !p.empty() && !std::filesystem::exists(p, ec); p = p.parent_path()) {
+    missing.push_back(p);
+    if (p == p.parent_path()) break;
   }
-  std::filesystem::rename(tmp, path);
+  for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
+    if (!std::filesystem::create_directory(*it, ec) && ec)
+      throw Error("cannot create the output folder '" + it->string() + "': " + ec.message());
+    created.push_back(*it);
+  }
+  if (!std::filesystem::is_directory(dir, ec)) throw Error("cannot create the output folder '" + dir.string() + "': not a folder");
 }
 
 class Figures {
  public:
+  // Every file goes into `out`, under a temporary name until the caller commits it; the folders
+  // made on the way are added to `folders`.
   Figures(Context& context, const std::filesystem::path& dir, int size, const TableOptions& table,
-          const ErrorOptions& error, Progress& progress)
-      : context_(context), dir_(dir), size_(size), table_options_(table), error_options_(error), progress_(progress) {}
+          const ErrorOptions& error, Progress& progress, OutputFiles& out, std::vector<std::filesystem::path>& folders)
+      : context_(context), dir_(dir), size_(size), table_options_(table), error_options_(error), progress_(progress),
+        out_(out), folders_(folders) {}
 
   // A comparison sheet of Marschner–Lobb: one row of shaded isosurfaces per filter, then one
   // row of angular-error images per filter, one column per resolution (the paper's layout).
   void ml_sheet(const std::string& name, const std::string& title, const std::vector<std::string>& filters,
                 const std::vector<int>& resolutions) {
-    std::filesystem::create_directories(dir_ / name);
+    make_folders(dir_ / name, folders_);
     std::vector<Panel> shaded, errors;
     for (const std::string& f : filters)
       for (int n : resolutions) {
@@ -69,9 +78,9 @@ class Figures {
         std::string label = f + "  " + res + "  mean " + format("%.2f", error_statistics(angles).mean_deg) + " deg";
         std::string stem = f + "_" + std::to_string(n);
         Image colour = rgb_of(r.color), error = angular_error_view(angles);
-        write_image((dir_ / name / (stem + "_iso.png")).string(), colour);
-        write_image((dir_ / name / (stem + "_error.png")).string(), error);
-        write_image((dir_ / name / (stem + "_error.exr")).string(), angles);
+        out_.add_image((dir_ / name / (stem + "_iso.png")).string(), colour);
+        out_.add_image((dir_ / name / (stem + "_error.png")).string(), error);
+        out_.add_image((dir_ / name / (stem + "_error.exr")).string(), angles);
         shaded.push_back({colour, label});
         errors.push_back({error, label});
       }
@@ -80,7 +89,7 @@ class Figures {
     SheetOptions s;
     s.columns = static_cast<int>(resolutions.size());
     s.title = title;
-    write_image((dir_ / (name + ".png")).string(), contact_sheet(all, s));
+    out_.add_image((dir_ / (name + ".png")).string(), contact_sheet(all, s));
     written_.push_back(name + ".png");
   }
 
@@ -88,8 +97,8 @@ class Figures {
   void table_files() {
     auto rows = measure_error_series(context_, Signal::parse("ml"), paper_error_series(), table_options_, error_options_,
                                      [&](int, int, const std::string& what) { progress_.step("error table: " + what); });
-    write_text(dir_ / "table.md", to_markdown(rows));
-    write_text(dir_ / "table.json", to_json(rows) + "\n");
+    out_.add_text((dir_ / "table.md").string(), to_markdown(rows));
+    out_.add_text((dir_ / "table.json").string(), to_json(rows) + "\n");
     written_.push_back("table.md");
     written_.push_back("table.json");
   }
@@ -103,7 +112,7 @@ class Figures {
     }
     progress_.step("figure6: downsampling the Colin27 brain onto BCC");
     Volume bcc = downsample_to_bcc(context_, read_volume(kBrain), 2);
-    std::filesystem::create_directories(dir_ / "figure6");
+    make_folders(dir_ / "figure6", folders_);
     Vec3 centre;
     double radius = 0.0;
     for (int a = 0; a < 3; ++a) {
@@ -129,13 +138,13 @@ class Figures {
       o.iso_value = iso;
       RenderResult r = renderer.render(camera, o);
       Image colour = rgb_of(r.color);
-      write_image((dir_ / "figure6" / (std::string(f) + "_iso.png")).string(), colour);
+      out_.add_image((dir_ / "figure6" / (std::string(f) + "_iso.png")).string(), colour);
       panels.push_back({colour, std::string(f) + "  " + res + "  iso " + format("%g", iso)});
     }
     SheetOptions s;
     s.columns = 2;
     s.title = "Figure 6: Colin27 T1 MRI on BCC (ideal FCC low-pass, 2 mm), isosurface";
-    write_image((dir_ / "figure6.png").string(), contact_sheet(panels, s));
+    out_.add_image((dir_ / "figure6.png").string(), contact_sheet(panels, s));
     written_.push_back("figure6.png");
     return true;
   }
@@ -155,6 +164,8 @@ class Figures {
   TableOptions table_options_;
   ErrorOptions error_options_;
   Progress& progress_;
+  OutputFiles& out_;
+  std::vector<std::filesystem::path>& folders_;
   std::map<std::string, KernelTable> tables_;
   std::vector<std::string> written_;
 };
@@ -188,17 +199,26 @@ int run_figures(const std::vector<std::string>& raw_args) {
       throw Error("--brain-iso expects a finite number, got '" + text + "'");
   }
   std::filesystem::path dir = a.get("output", "");
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir))
-    throw Error("cannot create the output folder '" + dir.string() + "'" + (ec ? ": " + ec.message() : ""));
+  // All the files or none: until the end they are temporary files (removed on failure, by an
+  // exception or a signal), and the folders this run made are removed again on failure.
+  OutputFiles out;
+  std::vector<std::filesystem::path> folders;
+  struct RemoveFolders {
+    std::vector<std::filesystem::path>& folders;
+    bool keep = false;
+    ~RemoveFolders() {
+      std::error_code ec;  // remove() takes empty folders only: nothing of the user's goes
+      for (auto it = folders.rbegin(); !keep && it != folders.rend(); ++it) std::filesystem::remove(*it, ec);
+    }
+  } remove_folders{folders};
+  make_folders(dir, folders);
 
   auto start = std::chrono::steady_clock::now();
   Context context(a.get("device", ""));
   bool brain = !a.has("no-brain");
   // 6 + 6 + 6 renders, 18 error measurements, and the brain's downsampling and 4 renders.
   Progress progress(36 + (brain ? 5 : 0), a.has("quiet"));
-  Figures figures(context, dir, size, table, error, progress);
+  Figures figures(context, dir, size, table, error, progress, out, folders);
   std::vector<int> bcc{32, 64, 96}, cc;
   for (int n : bcc) cc.push_back(equal_sample_count_resolution(n));
   figures.ml_sheet("figure4", "Figure 4: Marschner-Lobb, bcc1 and box-linear (shaded isosurface, angular error 0-30 deg)",
@@ -209,6 +229,8 @@ int run_figures(const std::vector<std::string>& raw_args) {
                    {"cc1", "cc3"}, cc);
   figures.table_files();
   if (brain) figures.brain(brain_iso);
+  out.commit();
+  remove_folders.keep = true;
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::string list;
   for (const std::string& f : figures.written()) list += (list.empty() ? "" : ", ") + f;

@@ -35,6 +35,17 @@ int run_render(const std::vector<std::string>& raw_args) {
   check_image_path(a.get("output", ""), "-o");
   if (a.has("error-image")) check_image_path(a.get("error-image", ""), "--error-image");
   if (a.has("depth-image")) check_image_path(a.get("depth-image", ""), "--depth-image", true);
+  {
+    std::vector<std::pair<std::string, std::string>> outputs{{"-o", a.get("output", "")}};
+    for (const char* o : {"error-image", "depth-image"})
+      if (a.has(o)) outputs.push_back({std::string("--") + o, a.get(o, "")});
+    for (std::size_t i = 0; i < outputs.size(); ++i) {
+      for (std::size_t j = i + 1; j < outputs.size(); ++j)
+        refuse_same_output(outputs[i].second, outputs[i].first, outputs[j].second, outputs[j].first);
+      // A raw volume may carry any name, an image's included.
+      if (a.has("volume")) refuse_output_onto_input(a.get("volume", ""), outputs[i].second);
+    }
+  }
   Filter filter = Filter::parse(a.get("filter", ""));
   TableOptions table_options{a.get_int("table-size", 256), table_method(a)};
   resolve_table_method(filter, table_options);
@@ -133,9 +144,12 @@ int run_render(const std::vector<std::string>& raw_args) {
     if (measured) angles = angular_error_image(context, result, *signal);
     devices_used = context.device().device;
   }
-  write_color(a.get("output", ""), result.color);
-  if (a.has("error-image")) write_error(a.get("error-image", ""), angles);
-  if (a.has("depth-image")) write_depth(a.get("depth-image", ""), result.depth);
+  // All the images or none: a failed one (a missing folder, a full disk) leaves no other.
+  OutputFiles out;
+  write_color(out, a.get("output", ""), result.color);
+  if (a.has("error-image")) write_error(out, a.get("error-image", ""), angles);
+  if (a.has("depth-image")) write_depth(out, a.get("depth-image", ""), result.depth);
+  out.commit();
 
   std::string what = analytic ? signal->name() + " " + std::to_string(resolution) +
                                     (filter.lattice() == Lattice::bcc ? "^3x2" : "^3")

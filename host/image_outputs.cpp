@@ -1,6 +1,7 @@
 #include "image_outputs.hpp"
 
 #include <cctype>
+#include <filesystem>
 
 #include "bccspline/error.hpp"
 #include "bccspline/image_io.hpp"
@@ -30,19 +31,36 @@ void check_image_path(const std::string& path, const std::string& option, bool f
     throw Error(option + " '" + path + "': unknown image extension '" + e + "' (expected .png or .exr)");
 }
 
-void write_color(const std::string& path, const Image& rgba) {
-  if (is_exr(path)) return write_image(path, rgba);
+void refuse_same_output(const std::string& a, const std::string& option_a, const std::string& b,
+                        const std::string& option_b) {
+  namespace fs = std::filesystem;
+  // Existing files: equivalent() compares device and inode (hard and symbolic links count). New
+  // ones: the paths with every existing folder and link resolved ("./x", "d/../x", "link/x").
+  auto resolved = [](const std::string& p) {
+    std::error_code e;
+    fs::path absolute = fs::absolute(p, e).lexically_normal();
+    fs::path r = fs::weakly_canonical(absolute, e);
+    return e ? absolute : r;
+  };
+  std::error_code error;
+  bool both_exist = fs::exists(a, error) && fs::exists(b, error);
+  if (both_exist ? fs::equivalent(a, b, error) : resolved(a) == resolved(b))
+    throw Error(option_a + " '" + a + "' and " + option_b + " '" + b + "' name the same file: give each output its own name");
+}
+
+void write_color(OutputFiles& out, const std::string& path, const Image& rgba) {
+  if (is_exr(path)) return out.add_image(path, rgba);
   // The kernels already composited misses over the background: drop alpha for the view.
   Image rgb(rgba.width, rgba.height, 3);
   for (std::size_t i = 0, n = static_cast<std::size_t>(rgba.width) * rgba.height; i < n; ++i)
     for (int c = 0; c < 3; ++c) rgb.pixels[3 * i + c] = rgba.pixels[4 * i + c];
-  write_image(path, rgb);
+  out.add_image(path, rgb);
 }
 
-void write_error(const std::string& path, const Image& angles) {
-  write_image(path, is_exr(path) ? angles : angular_error_view(angles));
+void write_error(OutputFiles& out, const std::string& path, const Image& angles) {
+  out.add_image(path, is_exr(path) ? angles : angular_error_view(angles));
 }
 
-void write_depth(const std::string& path, const Image& depth) { write_image(path, depth); }
+void write_depth(OutputFiles& out, const std::string& path, const Image& depth) { out.add_image(path, depth); }
 
 }  // namespace bccspline::cli

@@ -2,6 +2,7 @@
 #include <string>
 
 #include "bccspline/image.hpp"
+#include "bccspline/output_files.hpp"
 
 namespace bccspline::cli {
 
@@ -13,8 +14,15 @@ namespace bccspline::cli {
 void check_image_path(const std::string& path, const std::string& option, bool float_only = false);
 bool is_exr(const std::string& path);
 
-void write_color(const std::string& path, const Image& rgba);
-void write_error(const std::string& path, const Image& angles);
-void write_depth(const std::string& path, const Image& depth);
+// Throws Error when the two options name one file: the same path, another spelling of it, or
+// a link to it. One output would silently replace the other.
+void refuse_same_output(const std::string& a, const std::string& option_a, const std::string& b,
+                        const std::string& option_b);
+
+// Each writes its image into `out` (under a temporary name); out.commit() puts them in place
+// together, so a failed write leaves none of a command's images.
+void write_color(OutputFiles& out, const std::string& path, const Image& rgba);
+void write_error(OutputFiles& out, const std::string& path, const Image& angles);
+void write_depth(OutputFiles& out, const std::string& path, const Image& depth);
 
 }  // namespace bccspline::cli

@@ -2,12 +2,15 @@
 //
 // Every command's usage text lives in kCommands below, once: `bccspline --help` prints the
 // overview made from it, `bccspline <command> --help` that command's entry.
+#include <signal.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <string>
 #include <vector>
 
+#include "bccspline/cleanup.hpp"
 #include "bccspline/study.hpp"
 #include "commands.hpp"
 
@@ -163,6 +166,29 @@ void print_usage(std::FILE* out, const Command& c) {
 
 bool is_help(const std::string& s) { return s == "--help" || s == "-h"; }
 
+// Ctrl-C, kill, a closed terminal: the temporary files of outputs being written are removed,
+// then the signal takes its default course, so the exit status still says which signal ended
+// the program (a shell sees 128 + the signal number).
+extern "C" void on_termination_signal(int sig) {
+  bccspline::remove_temporary_files();
+  ::signal(sig, SIG_DFL);
+  ::raise(sig);
+}
+
+void remove_temporary_files_on_signals() {
+  for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) {
+    struct sigaction old {};
+    // A signal the caller ignores (nohup, a background job's SIGINT) stays ignored.
+    if (::sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
+    struct sigaction action {};
+    action.sa_handler = on_termination_signal;
+    sigemptyset(&action.sa_mask);
+    // SA_RESETHAND: a second signal while the first is handled kills at once.
+    action.sa_flags = SA_RESETHAND;
+    ::sigaction(sig, &action, nullptr);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -186,6 +212,7 @@ int main(int argc, char** argv) {
     print_usage(stdout, *found);
     return 0;
   }
+  remove_temporary_files_on_signals();
   try {
     return found->run(args);
   } catch (const bccspline::Error& e) {

@@ -39,6 +39,7 @@ set(BCCSPLINE_CORE_SOURCES
   render/tiled_render.cpp
   render/transfer_function.cpp
   io/atomic_file.cpp
+  io/temporary_file.cpp
   io/image_io.cpp
   io/volume_io.cpp
   io/volume_io_nifti.cpp

@@ -3,6 +3,7 @@
 // (analytic test signals, angular errors, reference path, error figures, contact sheets, the
 // figures' camera) are a library of their own: <bccspline/study.hpp>, target bccspline::study.
 #include "bccspline/camera.hpp"
+#include "bccspline/cleanup.hpp"
 #include "bccspline/context.hpp"
 #include "bccspline/lattice.hpp"
 #include "bccspline/derivative_layout.hpp"
@@ -15,6 +16,7 @@
 #include "bccspline/image_io.hpp"
 #include "bccspline/kernel_method.hpp"
 #include "bccspline/neighbours.hpp"
+#include "bccspline/output_files.hpp"
 #include "bccspline/precise.hpp"
 #include "bccspline/prefilter.hpp"
 #include "bccspline/reconstruct.hpp"

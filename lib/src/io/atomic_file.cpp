@@ -6,41 +6,16 @@
 
 #include <cerrno>
 #include <cstring>
-#include <vector>
 
+#include "io/temporary_file.hpp"
 #include "io/volume_io_internal.hpp"
 
 namespace bccspline::io {
-namespace {
-
-std::string folder_of(const std::string& path) {
-  auto slash = path.find_last_of('/');
-  if (slash == std::string::npos) return ".";
-  if (slash == 0) return "/";
-  return path.substr(0, slash);
-}
-
-std::string name_of(const std::string& path) {
-  auto slash = path.find_last_of('/');
-  return slash == std::string::npos ? path : path.substr(slash + 1);
-}
-
-}  // namespace
 
 AtomicFile::AtomicFile(const std::string& path) : path_(path) {
-  if (path.empty() || path.back() == '/') throw file_error(path, "cannot write: not a file name");
-  // Hidden and marked, so a leftover (after a crash) is recognisable and not mistaken for data.
-  std::string pattern = folder_of(path) + "/." + name_of(path) + ".tmp-XXXXXX";
-  std::vector<char> buffer(pattern.begin(), pattern.end());
-  buffer.push_back('\0');
-  int fd = ::mkstemp(buffer.data());
-  if (fd < 0)
-    throw file_error(path, "cannot create a temporary file in '" + folder_of(path) + "': " + std::strerror(errno));
-  temp_ = buffer.data();
-  // mkstemp creates 0600; an output file gets the usual permissions (0666 less the umask).
-  mode_t mask = ::umask(0);
-  ::umask(mask);
-  ::fchmod(fd, 0666 & ~mask);
+  // Hidden and marked, so a leftover (after a crash) is recognisable and not mistaken for data;
+  // registered, so that an interrupted program removes it (cleanup.hpp).
+  int fd = create_temporary(path, "", temp_);
   file_ = ::fdopen(fd, "wb");
   if (!file_) {
     int e = errno;
@@ -57,7 +32,10 @@ AtomicFile::~AtomicFile() {
 void AtomicFile::discard() {
   if (file_) std::fclose(file_);
   file_ = nullptr;
-  if (!temp_.empty()) ::unlink(temp_.c_str());
+  if (!temp_.empty()) {
+    ::unlink(temp_.c_str());
+    unregister_temporary(temp_);
+  }
   temp_.clear();
 }
 
@@ -71,7 +49,11 @@ void AtomicFile::commit() {
   int closed = std::fclose(file_);
   file_ = nullptr;
   if (closed != 0) throw fail("closing", errno);
-  if (::rename(temp_.c_str(), path_.c_str()) != 0) throw fail("renaming the temporary file onto it", errno);
+  {
+    SignalBlock block;  // the rename and the registry agree at every signal
+    if (::rename(temp_.c_str(), path_.c_str()) != 0) throw fail("renaming the temporary file onto it", errno);
+    unregister_temporary(temp_);
+  }
   temp_.clear();
   done_ = true;
 }

@@ -2,17 +2,22 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
-#include <atomic>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <vector>
 
-#include <unistd.h>
-
 #include "bccspline/error.hpp"
+#include "bccspline/output_files.hpp"
+#include "io/temporary_file.hpp"
 
 namespace bccspline {
 namespace {
@@ -26,36 +31,35 @@ std::string extension(const std::string& path) {
   return e;
 }
 
-// A name next to `path` (same folder, so rename() stays on one file system), hidden, unique
-// within this process and across processes, keeping the extension OIIO chooses the format by.
-std::string temporary_name(const std::string& path, const std::string& ext) {
-  static std::atomic<unsigned> counter{0};
-  std::size_t slash = path.find_last_of('/');
-  std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
-  std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
-  return dir + "." + base + ".tmp" + std::to_string(getpid()) + "-" + std::to_string(counter++) + ext;
+// One file of an OutputFiles set: the temporary file written, and the target it becomes.
+struct Staged {
+  std::string target, temp;
+};
+
+// Flushes a written temporary file to the disk, so that a crash after the rename cannot leave
+// an empty or partial file under the target's name.
+void sync_file(const std::string& temp, const std::string& target) {
+  int fd = ::open(temp.c_str(), O_RDONLY);
+  int e = fd < 0 ? errno : (::fsync(fd) == 0 ? 0 : errno);
+  if (fd >= 0) ::close(fd);
+  if (e) throw FileError("cannot write '" + target + "' (syncing): " + std::strerror(e));
 }
 
-}  // namespace
-
-void write_image(const std::string& path, const Image& image) {
-  std::string ext = extension(path);
+// Encodes `image` into the file `temp` (already created) in the format of `target`'s extension.
+void encode_image(const std::string& target, const std::string& temp, const Image& image) {
+  std::string ext = extension(target);
   bool png = ext == ".png", exr = ext == ".exr";
   if (!png && !exr)
-    throw InvalidArgument("cannot write image '" + path + "': unknown extension '" + ext + "' (expected .png or .exr)");
+    throw InvalidArgument("cannot write image '" + target + "': unknown extension '" + ext + "' (expected .png or .exr)");
   if (image.width <= 0 || image.height <= 0 || image.channels < 1 || image.channels > 4 ||
       image.pixels.size() != static_cast<std::size_t>(image.width) * image.height * image.channels)
-    throw InvalidArgument("cannot write image '" + path + "': the image is empty or malformed");
+    throw InvalidArgument("cannot write image '" + target + "': the image is empty or malformed");
 
   OIIO::ImageSpec spec(image.width, image.height, image.channels, png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
   if (exr) spec.attribute("compression", "zip");
-  std::string tmp = temporary_name(path, ext);
-  auto out = OIIO::ImageOutput::create(tmp);
-  if (!out) throw FileError("cannot write image '" + path + "': " + OIIO::geterror());
-  if (!out->open(tmp, spec)) {
-    std::string why = out->geterror();
-    throw FileError("cannot write image '" + path + "': " + why);
-  }
+  auto out = OIIO::ImageOutput::create(temp);
+  if (!out) throw FileError("cannot write image '" + target + "': " + OIIO::geterror());
+  if (!out->open(temp, spec)) throw FileError("cannot write image '" + target + "': " + out->geterror());
   bool ok;
   if (png) {
     std::vector<unsigned char> bytes(image.pixels.size());
@@ -70,14 +74,113 @@ void write_image(const std::string& path, const Image& image) {
   }
   std::string why = ok ? "" : out->geterror();
   ok = out->close() && ok;
-  if (ok && std::rename(tmp.c_str(), path.c_str()) != 0) {
-    why = "renaming the finished file failed";
-    ok = false;
+  if (!ok) throw FileError("cannot write image '" + target + "': " + (why.empty() ? out->geterror() : why));
+  sync_file(temp, target);
+}
+
+}  // namespace
+
+struct OutputFiles::Impl {
+  std::vector<Staged> files;
+
+  // A temporary file for `target`, created and registered, added to the set before anything is
+  // written into it (so that a failure below removes it).
+  Staged& stage(const std::string& target, const std::string& suffix) {
+    for (const Staged& f : files)
+      if (f.target == target) throw InvalidArgument("'" + target + "' is written twice by one command");
+    std::string temp;
+    int fd = io::create_temporary(target, suffix, temp);
+    ::close(fd);
+    files.push_back({target, temp});
+    return files.back();
   }
-  if (!ok) {
-    std::remove(tmp.c_str());
-    throw FileError("cannot write image '" + path + "': " + (why.empty() ? out->geterror() : why));
+  // Removes the temporary file of the last staged file (its write failed) from disk and set.
+  void drop_last() {
+    ::unlink(files.back().temp.c_str());
+    io::unregister_temporary(files.back().temp);
+    files.pop_back();
   }
+  void discard() {
+    while (!files.empty()) drop_last();
+  }
+};
+
+OutputFiles::OutputFiles() : impl_(std::make_unique<Impl>()) {}
+OutputFiles::~OutputFiles() { impl_->discard(); }
+std::size_t OutputFiles::size() const { return impl_->files.size(); }
+
+void OutputFiles::add_image(const std::string& path, const Image& image) {
+  // The temporary name keeps the extension: OpenImageIO chooses the format by it.
+  Staged& f = impl_->stage(path, extension(path));
+  try {
+    encode_image(f.target, f.temp, image);
+  } catch (...) {
+    impl_->drop_last();
+    throw;
+  }
+}
+
+void OutputFiles::add_text(const std::string& path, const std::string& text) {
+  Staged& f = impl_->stage(path, "");
+  std::FILE* out = std::fopen(f.temp.c_str(), "wb");
+  int e = out ? 0 : errno;
+  if (out && std::fwrite(text.data(), 1, text.size(), out) != text.size()) e = errno ? errno : EIO;
+  if (out && std::fclose(out) != 0 && !e) e = errno;
+  if (e) {
+    std::string target = f.target;
+    impl_->drop_last();
+    throw FileError("cannot write '" + target + "': " + std::strerror(e));
+  }
+  try {
+    sync_file(f.temp, f.target);
+  } catch (...) {
+    impl_->drop_last();
+    throw;
+  }
+}
+
+void OutputFiles::commit() {
+  std::vector<Staged>& files = impl_->files;
+  // For each target renamed onto: the second link to what was there before ("" if nothing).
+  std::vector<std::string> backups;
+  io::SignalBlock block;
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    const Staged& f = files[i];
+    std::string backup;
+    struct stat st {};
+    if (::lstat(f.target.c_str(), &st) == 0 && !S_ISDIR(st.st_mode)) {
+      backup = io::backup_name(f.target);
+      // Without hard links (some file systems) the old file cannot be kept: it is replaced.
+      if (::link(f.target.c_str(), backup.c_str()) != 0) backup.clear();
+    }
+    if (::rename(f.temp.c_str(), f.target.c_str()) != 0) {
+      int e = errno;
+      if (!backup.empty()) ::unlink(backup.c_str());
+      // Undo: the earlier targets get back what they held, in reverse order.
+      for (std::size_t j = i; j-- > 0;) {
+        if (!backups[j].empty()) ::rename(backups[j].c_str(), files[j].target.c_str());
+        else ::unlink(files[j].target.c_str());
+        io::unregister_temporary(files[j].temp);
+      }
+      files.erase(files.begin(), files.begin() + static_cast<std::ptrdiff_t>(i));
+      std::string target = f.target;
+      impl_->discard();
+      throw FileError("cannot write '" + target + "' (renaming the temporary file onto it): " + std::strerror(e) +
+                      (i ? "; the " + std::to_string(i) + " file(s) renamed before it were put back" : ""));
+    }
+    backups.push_back(backup);
+  }
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    if (!backups[i].empty()) ::unlink(backups[i].c_str());
+    io::unregister_temporary(files[i].temp);
+  }
+  files.clear();
+}
+
+void write_image(const std::string& path, const Image& image) {
+  OutputFiles out;
+  out.add_image(path, image);
+  out.commit();
 }
 
 Image read_image(const std::string& path) {

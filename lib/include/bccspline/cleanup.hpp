@@ -1,0 +1,15 @@
+#pragma once
+#include "bccspline/export.hpp"
+
+namespace bccspline BCCSPLINE_EXPORT {
+
+// Every file the library writes (volumes, images, OutputFiles) goes to a temporary file next to
+// its target first, renamed onto the target when complete. A program killed by a signal would
+// leave those temporary files behind; its handler for SIGINT and SIGTERM can call this to
+// remove every temporary file the library holds at that moment, then re-raise the signal.
+// Async-signal-safe: it calls unlink() and reads lock-free atomics, nothing else. Files being
+// renamed onto their targets are not affected (those renames run with the termination signals
+// blocked), and finished outputs are never removed.
+void remove_temporary_files() noexcept;
+
+}  // namespace bccspline

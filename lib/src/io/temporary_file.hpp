@@ -1,0 +1,51 @@
+#pragma once
+// Temporary files next to their targets, and the registry behind remove_temporary_files().
+//
+// Every file the library writes goes first to a temporary file in the target's folder (so that
+// the final rename stays on one file system and is atomic). The temporary files that exist at
+// any moment are registered here, in storage a signal handler can read, so that an interrupted
+// program (SIGINT, SIGTERM) can remove them before it dies (cleanup.hpp).
+#include <signal.h>
+
+#include <string>
+
+namespace bccspline::io {
+
+// The folder part of `path` ("." when it has none) and its last component.
+std::string folder_of(const std::string& path);
+std::string name_of(const std::string& path);
+
+// A new, empty file next to `path`: hidden (a leading dot), marked ("." NAME ".tmp-XXXXXX"
+// SUFFIX, NAME shortened where the whole would pass the folder's NAME_MAX, so that a legal long
+// output name still gets a legal temporary name), created exclusively, with the permissions of
+// a new file (0666 less the umask), and registered. `suffix` keeps an extension a writer chooses its format by. Returns the open
+// descriptor and sets `created` to the name; throws FileError naming `path` on failure.
+// Termination signals are blocked while the file is created and registered, so no handler
+// runs between the two and misses it.
+int create_temporary(const std::string& path, const std::string& suffix, std::string& created);
+
+// A name next to `path` for a second link to it (".NAME.old-PID-N"), within NAME_MAX; not
+// created and not registered.
+std::string backup_name(const std::string& path);
+
+// Removes a registered name from the registry (the file was renamed onto its target or
+// unlinked). Unknown names are ignored.
+void unregister_temporary(const std::string& created);
+
+// Blocks SIGINT, SIGTERM, SIGHUP and SIGQUIT in this thread for its lifetime, and makes
+// remove_temporary_files() wait until every block has ended: a few renames that must complete
+// (or be undone) together are not cut in half by a signal, neither in this thread (the signal is
+// delivered when the block ends) nor in another one (PoCL's workers, a tiled render's threads),
+// whose handler waits. Hold one only for a few system calls.
+class SignalBlock {
+ public:
+  SignalBlock();
+  ~SignalBlock();
+  SignalBlock(const SignalBlock&) = delete;
+  SignalBlock& operator=(const SignalBlock&) = delete;
+
+ private:
+  sigset_t saved_;
+};
+
+}  // namespace bccspline::io
