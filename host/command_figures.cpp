@@ -201,7 +201,6 @@ int run_figures(const std::vector<std::string>& raw_args) {
   std::filesystem::path dir = a.get("output", "");
   // All the files or none: until the end they are temporary files (removed on failure, by an
   // exception or a signal), and the folders this run made are removed again on failure.
-  OutputFiles out;
   std::vector<std::filesystem::path> folders;
   struct RemoveFolders {
     std::vector<std::filesystem::path>& folders;
@@ -211,6 +210,7 @@ int run_figures(const std::vector<std::string>& raw_args) {
       for (auto it = folders.rbegin(); !keep && it != folders.rend(); ++it) std::filesystem::remove(*it, ec);
     }
   } remove_folders{folders};
+  OutputFiles out;  // after remove_folders: destroyed first, it empties the folders before they go
   make_folders(dir, folders);
 
   auto start = std::chrono::steady_clock::now();

@@ -263,6 +263,12 @@ add_test(NAME cli.render.fails.figures_no_output COMMAND ${fails} "figures needs
 add_test(NAME cli.render.fails.figures_size COMMAND ${fails} "--size 8 is out of range" ${cli} figures -o x --size 8)
 add_test(NAME cli.render.fails.figures_prefilter COMMAND ${fails} "unknown prefilter 'best'" ${cli} figures -o x --prefilter best)
 
+# All outputs or none, no temporary file left (a failure, a signal), a long name's temporary
+# name within NAME_MAX, two outputs never one file.
+foreach(case render_failed_output render_same_output long_name figures_write_failure figures_rename_failure interrupted)
+  add_test(NAME cli.outputs.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/outputs.sh ${case} ${cli})
+endforeach()
+
 # Every add_test of this folder above: no user table cache (see catch_discover_tests).
 get_property(_cli_tests DIRECTORY PROPERTY TESTS)
 set_property(TEST ${_cli_tests} APPEND PROPERTY ENVIRONMENT "${BCCSPLINE_TEST_ENVIRONMENT}")

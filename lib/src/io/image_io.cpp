@@ -162,8 +162,8 @@ void OutputFiles::commit() {
         else ::unlink(files[j].target.c_str());
         io::unregister_temporary(files[j].temp);
       }
+      std::string target = f.target;  // f is erased next
       files.erase(files.begin(), files.begin() + static_cast<std::ptrdiff_t>(i));
-      std::string target = f.target;
       impl_->discard();
       throw FileError("cannot write '" + target + "' (renaming the temporary file onto it): " + std::strerror(e) +
                       (i ? "; the " + std::to_string(i) + " file(s) renamed before it were put back" : ""));

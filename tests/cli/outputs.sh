@@ -1,0 +1,126 @@
+#!/usr/bin/env bash
+# A command writes all its outputs or none, never leaves a temporary file, and never lets one
+# output replace another. Each case runs in a scratch folder.
+# usage: outputs.sh CASE BCCSPLINE
+#   render_failed_output  render with one image that cannot be written (a folder that is missing
+#                         or cannot hold files) writes none: no new -o image, an old one unchanged
+#   render_same_output    -o and --error-image / --depth-image naming one file (another spelling,
+#                         a link to its folder, a hard link) are refused before any work
+#   long_name             a 250-byte output name (legal) is written: the temporary name fits
+#   figures_write_failure figures that fails mid-run leaves nothing: no panels, no folders of its
+#                         own, an old sheet unchanged
+#   figures_rename_failure figures whose last rename fails (a folder in the way) puts back what
+#                         it had already replaced and removes what it had added
+#   interrupted           SIGINT and SIGTERM during a large convert's write: the temporary file
+#                         is removed and the exit status is the signal's
+set -u
+case_name=$1
+cli=$2
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+fail() { echo "FAIL: $*"; ls -laR "$dir" | head -n 60; exit 1; }
+# Every entry below the folder, hidden ones included, with the checksum of each file.
+snapshot() { (cd "$dir" && find . -path ./err -prune -o -print | sort | while read -r f; do
+  if [ -f "$f" ]; then echo "$f $(cksum <"$f")"; else echo "$f"; fi; done); }
+render=(render --signal ml --resolution 8 --filter bcc1 --size 16 --quiet)
+
+case $case_name in
+  render_failed_output)
+    cd "$dir" || exit 1
+    echo "old image" >old.png
+    before=$(snapshot)
+    for bad in "--error-image /proc/e.png" "--error-image nodir/e.png" "--depth-image /proc/d.exr"; do
+      for out in new.png old.png; do
+        # shellcheck disable=SC2086
+        if "$cli" "${render[@]}" -o "$out" $bad 2>err; then fail "render -o $out $bad succeeded"; fi
+        grep -q "cannot create a temporary file in" err || fail "stderr: $(cat err)"
+        [ "$(snapshot)" = "$before" ] || fail "render -o $out $bad left or changed files"
+      done
+    done
+    ;;
+  render_same_output)
+    cd "$dir" || exit 1
+    mkdir sub
+    ln -s sub link
+    echo "old image" >sub/x.exr
+    ln sub/x.exr hard.exr
+    before=$(snapshot)
+    for pair in "-o x.png --error-image ./x.png" "-o sub/y.png --error-image link/y.png" \
+                "-o sub/../z.png --error-image z.png" "-o sub/x.exr --depth-image link/x.exr" \
+                "-o hard.exr --depth-image sub/x.exr" "-o a.png --error-image e.exr --depth-image ./e.exr"; do
+      # shellcheck disable=SC2086
+      if "$cli" "${render[@]}" $pair 2>err; then fail "render $pair succeeded"; fi
+      grep -q "name the same file" err || fail "render $pair: stderr: $(cat err)"
+      [ "$(snapshot)" = "$before" ] || fail "render $pair left or changed files"
+    done
+    ;;
+  long_name)
+    cd "$dir" || exit 1
+    png=$(printf 'n%.0s' $(seq 246)).png  # 250 bytes
+    nrrd=$(printf 'n%.0s' $(seq 245)).nrrd
+    "$cli" "${render[@]}" -o "$png" >/dev/null 2>err || fail "render to a 250-byte name: $(cat err)"
+    head -c 64 /dev/zero >v.raw
+    "$cli" convert v.raw --dims 4,4,4 --type uint8 -o "$nrrd" 2>err || fail "convert to a 250-byte name: $(cat err)"
+    rm err
+    [ "$(ls -A | sort)" = "$(printf '%s\n' "$nrrd" "$png" v.raw | sort)" ] || fail "files: $(ls -A)"
+    ;;
+  figures_write_failure)
+    # A file where figures needs its folder figure5 makes it fail mid-run, after figure4's 18
+    # panels and its sheet were written, as a full disk would (which cannot be had on demand).
+    cd "$dir" || exit 1
+    mkdir fig
+    echo "old sheet" >fig/figure4.png
+    echo "not a folder" >fig/figure5
+    before=$(snapshot)
+    if "$cli" figures -o fig --size 24 --table-size 64 --points 1000 --no-brain --quiet 2>err; then
+      fail "figures succeeded with a file at figure5"
+    fi
+    grep -q "cannot create the output folder 'fig/figure5'" err || fail "stderr: $(cat err)"
+    [ "$(snapshot)" = "$before" ] || fail "figures left or changed files"
+    ;;
+  figures_rename_failure)
+    cd "$dir" || exit 1
+    mkdir -p fig/figure4 fig/table.json
+    echo "old sheet" >fig/figure4.png
+    echo "old panel" >fig/figure4/bcc1_32_iso.png
+    before=$(snapshot)
+    if "$cli" figures -o fig --size 24 --table-size 64 --points 1000 --no-brain --quiet 2>err; then
+      fail "figures succeeded with a folder at table.json"
+    fi
+    grep -q "table.json.*renaming the temporary file onto it" err || fail "stderr: $(cat err)"
+    [ "$(snapshot)" = "$before" ] || fail "figures left or changed files"
+    ;;
+  interrupted)
+    cd "$dir" || exit 1
+    # 400³ uint8 (a sparse file) becomes 256 MB of float NRRD: the write takes a while.
+    truncate -s 64000000 big.raw
+    set -m  # background jobs of a script ignore SIGINT otherwise
+    for sig in INT TERM; do
+      caught=0
+      for attempt in 1 2 3; do
+        "$cli" convert big.raw --dims 400,400,400 --type uint8 -o big.nrrd 2>err &
+        pid=$!
+        seen=0
+        for _ in $(seq 2000); do
+          if ls -A | grep -q '^\.big\.nrrd\.tmp-'; then seen=1; break; fi
+          kill -0 "$pid" 2>/dev/null || break
+          sleep 0.005
+        done
+        [ "$seen" = 1 ] && kill -s "$sig" "$pid"
+        wait "$pid"
+        status=$?
+        rm -f big.nrrd
+        if [ "$seen" = 1 ] && [ "$status" -ne 0 ]; then caught=1; break; fi
+        # The write finished before the signal: try again.
+      done
+      [ "$caught" = 1 ] || fail "SIG$sig never arrived during the write"
+      expected=$((128 + $(kill -l "$sig")))
+      [ "$status" -eq "$expected" ] || fail "SIG$sig: exit status $status, expected $expected ($(cat err))"
+      rm err
+      [ "$(ls -A)" = "big.raw" ] || fail "SIG$sig left: $(ls -A)"
+    done
+    ;;
+  *)
+    echo "unknown case $case_name"; exit 2 ;;
+esac
+echo "ok: $case_name"
