@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -217,6 +218,11 @@ int main(int argc, char** argv) {
     return found->run(args);
   } catch (const bccspline::Error& e) {
     std::fprintf(stderr, "bccspline %s: error: %s\n", command.c_str(), e.what());
+    return 1;
+  } catch (const std::bad_alloc&) {
+    // An allocation without a message of its own (the library's volumes and buffers say how
+    // much and for what): at least not "std::bad_alloc".
+    std::fprintf(stderr, "bccspline %s: error: out of memory\n", command.c_str());
     return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bccspline %s: unexpected error: %s\n", command.c_str(), e.what());

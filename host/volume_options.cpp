@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -38,12 +39,16 @@ double parse_spacing(const std::string& text) {
 
 std::set<std::string> volume_value_options() { return {"dims", "type", "endian", "spacing"}; }
 
-Volume load_volume(const std::string& path, const Arguments& args) {
+namespace {
+
+// The raw format the options describe, or nothing for a file with a header (whose reader the
+// extension chooses).
+std::optional<RawFormat> raw_format(const Arguments& args) {
   if (!args.has("dims")) {
     for (const char* raw_only : {"type", "endian", "spacing"})
       if (args.has(raw_only))
         throw Error(std::string("--") + raw_only + " applies to raw input only (give --dims X,Y,Z as well)");
-    return read_volume(path);
+    return std::nullopt;
   }
   if (!args.has("type")) throw Error("raw input needs --type uint8|uint16|int16|float32 with --dims");
   RawFormat format;
@@ -54,7 +59,19 @@ Volume load_volume(const std::string& path, const Arguments& args) {
     throw Error("--endian expects little or big, got '" + endian + "'");
   format.big_endian = endian == "big";
   format.spacing = args.has("spacing") ? parse_spacing(args.get("spacing", "")) : 1.0;
-  return read_raw(path, format);
+  return format;
+}
+
+}  // namespace
+
+Volume load_volume(const std::string& path, const Arguments& args) {
+  std::optional<RawFormat> raw = raw_format(args);
+  return raw ? read_raw(path, *raw) : read_volume(path);
+}
+
+VolumeSummary summarize_volume(const std::string& path, const Arguments& args) {
+  std::optional<RawFormat> raw = raw_format(args);
+  return raw ? bccspline::summarize_raw(path, *raw) : bccspline::summarize_volume(path);
 }
 
 void refuse_output_onto_input(const std::string& input, const std::string& output) {

@@ -4,6 +4,7 @@
 
 #include "arguments.hpp"
 #include "bccspline/volume.hpp"
+#include "bccspline/volume_io.hpp"
 
 namespace bccspline::cli {
 
@@ -16,6 +17,10 @@ std::set<std::string> volume_value_options();
 
 // Reads the volume at `path` as the options in `args` say; throws Error naming the problem.
 bccspline::Volume load_volume(const std::string& path, const Arguments& args);
+
+// The summary of the same volume (bccspline/volume_io.hpp: summarize_volume), read piece by
+// piece in a few MiB of memory.
+bccspline::VolumeSummary summarize_volume(const std::string& path, const Arguments& args);
 
 // Throws Error when `output` names the same file as `input` (also through a link, a hard link or
 // another spelling of the path): a command never overwrites the user's input.

@@ -269,6 +269,11 @@ foreach(case render_failed_output render_same_output long_name figures_write_fai
   add_test(NAME cli.outputs.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/outputs.sh ${case} ${cli})
 endforeach()
 
+# info reads piece by piece (a 2 GiB file under a 600 MB limit); out of memory says how much.
+foreach(case info_raw_sparse info_nrrd_sparse out_of_memory)
+  add_test(NAME cli.memory.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/memory.sh ${case} ${cli})
+endforeach()
+
 # Every add_test of this folder above: no user table cache (see catch_discover_tests).
 get_property(_cli_tests DIRECTORY PROPERTY TESTS)
 set_property(TEST ${_cli_tests} APPEND PROPERTY ENVIRONMENT "${BCCSPLINE_TEST_ENVIRONMENT}")

@@ -572,3 +572,90 @@ TEST_CASE("write_volume: atomic, nothing left behind on failure", "[volume_io]")
   CHECK_THROWS_MATCHES(write_volume(broken, dir / "broken.nrrd"), FileError, testing::Says(Catch::Contains("cannot write: volume holds 127 samples")));
   CHECK(dir.entries() == std::vector<std::string>{"out.nrrd"});
 }
+
+namespace {
+
+// The figures of summarize_volume, from a whole volume: min, max, and the mean summed in double
+// in storage order.
+void require_summary_of(const VolumeSummary& s, const Volume& v) {
+  REQUIRE(s.lattice == v.lattice);
+  REQUIRE(s.dims == v.dims);
+  REQUIRE(s.spacing == v.spacing);
+  REQUIRE(s.origin == v.origin);
+  REQUIRE(s.samples == v.size());
+  double lo = v.samples[0], hi = v.samples[0], sum = 0.0;
+  for (float x : v.samples) {
+    lo = std::min<double>(lo, x);
+    hi = std::max<double>(hi, x);
+    sum += x;
+  }
+  CHECK(s.min == lo);
+  CHECK(s.max == hi);
+  CHECK(s.mean == sum / static_cast<double>(v.size()));
+}
+
+}  // namespace
+
+// The readers hand on their samples in pieces of 2^20: volumes of a little more than one piece,
+// in every format, read whole and summarized, cross the pieces' boundaries.
+TEST_CASE("volume files larger than one piece: read and summarized alike", "[volume_io]") {
+  ScratchDir dir;
+  SECTION("NRRD") {
+    Volume v = random_volume(Lattice::bcc, {80, 90, 75}, 4);  // 1 080 000 samples
+    write_volume(v, dir / "v.nrrd");
+    require_identical(read_volume(dir / "v.nrrd"), v);
+    require_summary_of(summarize_volume(dir / "v.nrrd"), v);
+    // A NaN in the second piece is found there, with its index.
+    v.samples[(std::size_t(1) << 20) + 5] = std::nanf("");
+    std::string path = dir / "nan.nrrd";
+    {
+      // write_volume refuses NaN: patch a copy of the file instead (the data end it).
+      Bytes bytes = read_file(dir / "v.nrrd");
+      std::size_t at = bytes.size() - (v.size() - ((std::size_t(1) << 20) + 5)) * 4;
+      std::memcpy(bytes.data() + at, &v.samples[(std::size_t(1) << 20) + 5], 4);
+      write_file(path, bytes);
+    }
+    CHECK_THAT(error_of([&] { summarize_volume(path); }), Catch::Matchers::Contains("sample 1048581 ") &&
+                                                                Catch::Matchers::Contains("is NaN"));
+    CHECK_THAT(error_of([&] { read_volume(path); }), Catch::Matchers::Contains("sample 1048581 "));
+  }
+  SECTION("NIfTI, big-endian int16, scaled, plain and gzip") {
+    NiftiSpec spec;
+    spec.datatype = DT_INT16;
+    spec.bitpix = 16;
+    spec.dims = {128, 128, 70};  // 1 146 880 voxels
+    spec.slope = 0.5f;
+    spec.inter = -3.0f;
+    spec.big_endian = true;
+    std::vector<std::int16_t> values(128 * 128 * 70);
+    for (std::size_t i = 0; i < values.size(); ++i) values[i] = static_cast<std::int16_t>((i * 7919) % 65536 - 32768);
+    Bytes file = nifti_bytes(spec, as_bytes(values, true));
+    write_file(dir / "v.nii", file);
+    write_gzip(dir / "v.nii.gz", file);
+    for (const char* name : {"v.nii", "v.nii.gz"}) {
+      Volume v = read_volume(dir / name);
+      REQUIRE(v.size() == values.size());
+      for (std::size_t i : {std::size_t(0), std::size_t(1) << 20, values.size() - 1})
+        CHECK(v.samples[i] == static_cast<float>(values[i] * 0.5 - 3.0));
+      require_summary_of(summarize_volume(dir / name), v);
+    }
+  }
+  SECTION("raw float32 and uint8") {
+    Volume v = random_volume(Lattice::cc, {128, 100, 90}, 5);  // 1 152 000 samples
+    write_file(dir / "v.raw", as_bytes(v.samples));
+    RawFormat format;
+    format.dims = v.dims;
+    format.type = VoxelType::float32;
+    Volume r = read_raw(dir / "v.raw", format);
+    REQUIRE(std::memcmp(r.samples.data(), v.samples.data(), v.size() * 4) == 0);
+    r.spacing = v.spacing;  // the raw file carries neither spacing nor origin
+    r.origin = v.origin;
+    VolumeSummary s = summarize_raw(dir / "v.raw", format);
+    s.spacing = v.spacing;
+    s.origin = v.origin;
+    require_summary_of(s, r);
+    format.type = VoxelType::uint8;
+    format.dims = {128, 100, 360};
+    require_summary_of(summarize_raw(dir / "v.raw", format), read_raw(dir / "v.raw", format));
+  }
+}

@@ -28,6 +28,14 @@ class FileError : public Error {
   using Error::Error;
 };
 
+// An allocation the memory at hand cannot satisfy (the host's, under its limits, or the
+// device's): the message says how much was asked for and for what, so that a user can judge
+// what a smaller problem would need.
+class OutOfMemory : public Error {
+ public:
+  using Error::Error;
+};
+
 // An OpenCL or clFFT failure: no platform or device, a refused allocation, a failed call, a
 // kernel that does not build. status() is the OpenCL (or clFFT) status code where there is one
 // (0 otherwise); build_log() holds the compiler's log for a build failure (empty otherwise).

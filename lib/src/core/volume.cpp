@@ -1,5 +1,7 @@
 #include "bccspline/volume.hpp"
 
+#include "core/allocate.hpp"
+
 #include <cmath>
 
 #include "bccspline/error.hpp"
@@ -37,7 +39,7 @@ Volume Volume::sample(Lattice lattice, std::array<int, 3> dims, double spacing,
     if (d <= 0) {
       v.validate();  // throws with the message for bad dimensions
     }
-  v.samples.resize(v.size());
+  detail::resize(v.samples, v.size(), "the volume's samples");
   for (int s = 0; s < v.sublattices(); ++s)
     for (int k = 0; k < dims[2]; ++k)
       for (int j = 0; j < dims[1]; ++j)

@@ -44,14 +44,14 @@ std::string compression_word(const std::string& path) {
   return has_suffix(path, ".gz") ? "gzip stream" : "file";
 }
 
-// Reads bytes [from, to) of a part of `total` bytes into out[from, to), or throws naming how
+// Reads bytes [from, to) of a part of `total` bytes into out[0, to − from), or throws naming how
 // far it got and why (zlib's message for a corrupt stream, "truncated" when the data end).
 void read_exactly(gzFile f, const std::string& path, unsigned char* out, std::size_t from, std::size_t to,
                   std::size_t total, const std::string& what) {
   std::size_t done = from;
   while (done < to) {
     unsigned chunk = static_cast<unsigned>(std::min<std::size_t>(to - done, std::size_t(1) << 24));
-    int got = gzread(f, out + done, chunk);
+    int got = gzread(f, out + (done - from), chunk);
     if (got < 0) {
       throw file_error(path, "corrupt " + compression_word(path) + " in the " + what + " after " + std::to_string(done) +
                                  " of " + std::to_string(total) + " bytes: " + gz_problem(f));
@@ -208,8 +208,8 @@ NiftiHeader read_header(const std::string& path, const unsigned char (&bytes)[34
 
 }  // namespace
 
-Volume read_nifti(const std::string& path) {
-  readable_file_size(path);
+void stream_nifti(const std::string& path, SampleSink& sink) {
+  const std::uint64_t file_size = readable_file_size(path);
   // zlib reads the whole file, header included: a damaged gzip stream gets zlib's diagnosis.
   GzFile f(gzopen(path.c_str(), "rb"));
   if (!f) throw file_error(path, "cannot open");
@@ -228,42 +228,46 @@ Volume read_nifti(const std::string& path) {
     }
   }
 
-  std::size_t count = static_cast<std::size_t>(h.dims[0] * h.dims[1] * h.dims[2]);
-  std::size_t bytes = count * static_cast<std::size_t>(h.nbyper);
-  // Grow with the data: a header that claims far more voxels than the file holds costs only
-  // what the file holds before "truncated" is reported.
-  std::vector<unsigned char> data;
-  std::size_t done = 0;
-  while (done < bytes) {
-    std::size_t chunk = std::min<std::size_t>(bytes - done, std::size_t(1) << 24);
-    data.resize(done + chunk);
-    read_exactly(f.get(), path, data.data(), done, done + chunk, bytes,
-                 "voxel data (" + std::to_string(h.dims[0]) + "×" + std::to_string(h.dims[1]) + "×" +
-                     std::to_string(h.dims[2]) + " voxels of " + std::to_string(h.nbyper) + " bytes)");
-    done += chunk;
+  const std::size_t count = static_cast<std::size_t>(h.dims[0] * h.dims[1] * h.dims[2]);
+  const std::size_t bytes = count * static_cast<std::size_t>(h.nbyper);
+  Volume shape;
+  shape.lattice = Lattice::cc;
+  shape.dims = {static_cast<int>(h.dims[0]), static_cast<int>(h.dims[1]), static_cast<int>(h.dims[2])};
+  shape.spacing = h.spacing;
+  shape.origin = {0.0, 0.0, 0.0};
+  // An uncompressed file holds at most what its size allows; of a gzip stream nothing is
+  // certain before it is read. A header that claims far more voxels than the file holds thus
+  // costs only what the file holds before "truncated" is reported.
+  std::size_t present = 0;
+  if (!has_suffix(path, ".gz") && file_size > h.offset)
+    present = std::min<std::uint64_t>(count, (file_size - h.offset) / static_cast<std::uint64_t>(h.nbyper));
+  sink.begin(shape, present);
+
+  // Piece by piece: the bytes, swapped to this machine's order, converted and scaled.
+  const std::size_t piece = std::min(count, kChunkSamples);
+  std::vector<unsigned char> data(piece * static_cast<std::size_t>(h.nbyper));
+  std::vector<float> values(piece);
+  const std::string what = "voxel data (" + std::to_string(h.dims[0]) + "×" + std::to_string(h.dims[1]) + "×" +
+                           std::to_string(h.dims[2]) + " voxels of " + std::to_string(h.nbyper) + " bytes)";
+  for (std::size_t first = 0; first < count; first += piece) {
+    const std::size_t n = std::min(piece, count - first);
+    const std::size_t done = first * static_cast<std::size_t>(h.nbyper);
+    read_exactly(f.get(), path, data.data(), done, done + n * static_cast<std::size_t>(h.nbyper), bytes, what);
+    if (h.swap && h.swapsize > 1) nifti_swap_Nbytes(n, h.swapsize, data.data());
+    const unsigned char* p = data.data();
+    for (std::size_t i = 0; i < n; ++i, p += h.nbyper) {
+      double x = convert(h.datatype, p);
+      if (h.slope != 0.0) x = x * h.slope + h.inter;
+      values[i] = static_cast<float>(x);
+    }
+    check_finite(path, shape, first, values.data(), n);
+    sink.take(values.data(), n);
   }
   // Reading one byte more drives zlib to the end of the stream, where it checks the CRC: a
   // corrupt trailer is reported here. Extra bytes after the data are allowed.
   unsigned char extra;
   if (gzread(f.get(), &extra, 1) < 0)
     throw file_error(path, "corrupt " + compression_word(path) + " after the voxel data: " + gz_problem(f.get()));
-
-  if (h.swap && h.swapsize > 1) nifti_swap_Nbytes(count, h.swapsize, data.data());
-
-  Volume v;
-  v.lattice = Lattice::cc;
-  v.dims = {static_cast<int>(h.dims[0]), static_cast<int>(h.dims[1]), static_cast<int>(h.dims[2])};
-  v.spacing = h.spacing;
-  v.origin = {0.0, 0.0, 0.0};
-  v.samples.resize(count);
-  const unsigned char* p = data.data();
-  for (std::size_t i = 0; i < count; ++i, p += h.nbyper) {
-    double x = convert(h.datatype, p);
-    if (h.slope != 0.0) x = x * h.slope + h.inter;
-    v.samples[i] = static_cast<float>(x);
-  }
-  check_finite(path, v);
-  return v;
 }
 
 }  // namespace bccspline::io

@@ -19,6 +19,8 @@
 #include <memory>
 #include <mutex>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include <teem/nrrd.h>
 
@@ -76,9 +78,27 @@ std::string folder_of(const std::string& path) {
   return slash == std::string::npos ? "." : path.substr(0, slash == 0 ? 1 : slash);
 }
 
+// Where attached data begin: the byte after the header's first empty line ("\n\n", also with
+// "\r\n"); 0 when the first `limit` bytes hold no empty line.
+std::uint64_t attached_data_offset(const std::string& path, std::uint64_t limit) {
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
+  if (!f) return 0;
+  bool line_start = false;  // the first line (the magic) is never empty
+  std::uint64_t at = 0;
+  for (int c; at < limit && (c = std::getc(f.get())) != EOF; ++at) {
+    if (c == '\n') {
+      if (line_start) return at + 1;
+      line_start = true;
+    } else if (c != '\r') {
+      line_start = false;
+    }
+  }
+  return 0;
+}
+
 }  // namespace
 
-Volume read_nrrd(const std::string& path) {
+void stream_nrrd(const std::string& path, SampleSink& sink) {
   std::uint64_t file_size = readable_file_size(path);
   // teem guesses the format from the content and would read PNM, VTK, PNG or plain text
   // numbers under any name; only real NRRD is ours.
@@ -91,7 +111,7 @@ Volume read_nrrd(const std::string& path) {
         (magic[8] != '\n' && magic[8] != '\r'))
       throw file_error(path, "not an NRRD file (its first line is not NRRD0001 … NRRD0005)");
   }
-  std::lock_guard<std::mutex> lock(teem_mutex);
+  std::unique_lock<std::mutex> lock(teem_mutex);
 
   // Pass 1, header only: everything that decides how much memory the data take is checked
   // before teem allocates it.
@@ -160,21 +180,65 @@ Volume read_nrrd(const std::string& path) {
                                (data_files ? "data file holds " : "file holds ") + std::to_string(available) +
                                " bytes in all");
 
-  // Pass 2: the data.
-  std::unique_ptr<Nrrd, NrrdDeleter> full(nrrdNew());
-  if (nrrdLoad(full.get(), path.c_str(), nullptr)) throw file_error(path, "cannot read the NRRD data: " + teem_error());
-  if (full->type != nrrdTypeFloat || nrrdElementNumber(full.get()) * 4 != needed || !full->data)
-    throw file_error(path, "changed while being read");
+  Volume shape;
+  shape.lattice = lattice;
+  shape.dims = {static_cast<int>(dims[0]), static_cast<int>(dims[1]), static_cast<int>(dims[2])};
+  shape.spacing = spacing;
+  shape.origin = origin;
+  const std::size_t count = shape.size();
 
-  Volume v;
-  v.lattice = lattice;
-  v.dims = {static_cast<int>(dims[0]), static_cast<int>(dims[1]), static_cast<int>(dims[2])};
-  v.spacing = spacing;
-  v.origin = origin;
-  v.samples.resize(v.size());
-  std::memcpy(v.samples.data(), full->data, needed);
-  check_finite(path, v);
-  return v;
+  // Pass 2, the data: read directly, piece by piece, where they are one plain run of floats
+  // (attached after the header, or the whole of one detached file: what write_volume writes);
+  // anything else (skipped lines or bytes) through teem, all at once.
+  std::string data_path = path;
+  std::uint64_t offset = 0;
+  if (data_files == 1) {
+    std::string name = nio->dataFN[0];
+    data_path = name.front() == '/' ? name : folder_of(path) + "/" + name;
+  } else {
+    offset = attached_data_offset(path, file_size);
+  }
+  const bool direct = nio->lineSkip == 0 && nio->byteSkip == 0 && (data_files == 1 || offset > 0) &&
+                      (nio->endian == airEndianLittle || nio->endian == airEndianBig);
+  if (!direct) {
+    std::unique_ptr<Nrrd, NrrdDeleter> full(nrrdNew());
+    if (nrrdLoad(full.get(), path.c_str(), nullptr)) throw file_error(path, "cannot read the NRRD data: " + teem_error());
+    lock.unlock();
+    if (full->type != nrrdTypeFloat || nrrdElementNumber(full.get()) * 4 != needed || !full->data)
+      throw file_error(path, "changed while being read");
+    sink.begin(shape, count);
+    const float* data = static_cast<const float*>(full->data);
+    for (std::size_t first = 0; first < count; first += kChunkSamples) {
+      std::size_t n = std::min(kChunkSamples, count - first);
+      check_finite(path, shape, first, data + first, n);
+      sink.take(data + first, n);
+    }
+    return;
+  }
+  const bool swap = nio->endian != airMyEndian();
+  lock.unlock();
+  if (offset + needed > (data_files == 1 ? available : file_size))
+    throw file_error(path, "truncated: the header announces " + std::to_string(needed) + " bytes of data after its " +
+                               std::to_string(offset) + " bytes, the file holds " + std::to_string(file_size) + " bytes");
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(data_path.c_str(), "rb"), &std::fclose);
+  if (!f || std::fseek(f.get(), static_cast<long>(offset), SEEK_SET) != 0)
+    throw file_error(data_path, std::string("cannot open: ") + std::strerror(errno));
+  sink.begin(shape, count);  // the file's size was checked
+  std::vector<float> values(std::min(count, kChunkSamples));
+  for (std::size_t first = 0; first < count; first += kChunkSamples) {
+    std::size_t n = std::min(kChunkSamples, count - first);
+    if (std::fread(values.data(), sizeof(float), n, f.get()) != n)
+      throw file_error(path, "changed while being read (the data end after " + std::to_string(first * 4) + " of " +
+                                 std::to_string(needed) + " bytes)");
+    if (swap)
+      for (std::size_t i = 0; i < n; ++i) {
+        unsigned char* b = reinterpret_cast<unsigned char*>(&values[i]);
+        std::swap(b[0], b[3]);
+        std::swap(b[1], b[2]);
+      }
+    check_finite(path, shape, first, values.data(), n);
+    sink.take(values.data(), n);
+  }
 }
 
 }  // namespace io

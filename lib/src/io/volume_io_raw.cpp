@@ -1,4 +1,5 @@
 // Headerless raw volumes: dims × voxel type × byte order, nothing else in the file.
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -35,51 +36,54 @@ std::uint32_t load(const unsigned char* p, std::size_t n, bool big_endian) {
 
 }  // namespace
 
-Volume read_raw(const std::string& path, const RawFormat& format) {
-  io::check_dims(path, {format.dims[0], format.dims[1], format.dims[2]}, 1);
+namespace io {
+
+void stream_raw(const std::string& path, const RawFormat& format, SampleSink& sink) {
+  check_dims(path, {format.dims[0], format.dims[1], format.dims[2]}, 1);
   if (!(format.spacing > 0.0) || !std::isfinite(format.spacing))
-    throw io::file_error(path, "spacing must be a positive finite number");
-  std::uint64_t actual = io::readable_file_size(path);
+    throw file_error(path, "spacing must be a positive finite number");
+  std::uint64_t actual = readable_file_size(path);
   std::size_t bpv = bytes_per_voxel(format.type);
   std::size_t count = static_cast<std::size_t>(format.dims[0]) * format.dims[1] * format.dims[2];
   std::uint64_t expected = static_cast<std::uint64_t>(count) * bpv;
   // Checked before anything is allocated: a wrong --dims must not cost gigabytes.
   if (actual != expected)
-    throw io::file_error(path, "file size " + std::to_string(actual) + " bytes does not match " +
-                                   std::to_string(format.dims[0]) + "×" + std::to_string(format.dims[1]) + "×" +
-                                   std::to_string(format.dims[2]) + " voxels of " + std::to_string(bpv) +
-                                   " bytes = " + std::to_string(expected) + " bytes");
+    throw file_error(path, "file size " + std::to_string(actual) + " bytes does not match " +
+                               std::to_string(format.dims[0]) + "×" + std::to_string(format.dims[1]) + "×" +
+                               std::to_string(format.dims[2]) + " voxels of " + std::to_string(bpv) +
+                               " bytes = " + std::to_string(expected) + " bytes");
 
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
-  if (!f) throw io::file_error(path, std::string("cannot open: ") + std::strerror(errno));
-  std::vector<unsigned char> bytes(expected);
-  if (std::fread(bytes.data(), 1, bytes.size(), f.get()) != bytes.size())
-    throw io::file_error(path, "read error after " + std::to_string(std::ftell(f.get())) + " of " +
-                                   std::to_string(expected) + " bytes");
+  if (!f) throw file_error(path, std::string("cannot open: ") + std::strerror(errno));
+  Volume shape;
+  shape.lattice = Lattice::cc;
+  shape.dims = format.dims;
+  shape.spacing = format.spacing;
+  shape.origin = {0.0, 0.0, 0.0};
+  sink.begin(shape, count);  // the file size is checked: every sample is there
 
-  Volume v;
-  v.lattice = Lattice::cc;
-  v.dims = format.dims;
-  v.spacing = format.spacing;
-  v.origin = {0.0, 0.0, 0.0};
-  v.samples.resize(count);
-  const unsigned char* p = bytes.data();
-  for (std::size_t i = 0; i < count; ++i, p += bpv) {
-    std::uint32_t u = load(p, bpv, format.big_endian);
-    switch (format.type) {
-      case VoxelType::uint8:
-      case VoxelType::uint16: v.samples[i] = static_cast<float>(u); break;
-      case VoxelType::int16: v.samples[i] = static_cast<float>(static_cast<std::int16_t>(static_cast<std::uint16_t>(u))); break;
-      case VoxelType::float32: {
-        float x;
-        std::memcpy(&x, &u, sizeof x);
-        v.samples[i] = x;
-        break;
+  // One piece at a time: the bytes of the piece, then its floats.
+  std::vector<unsigned char> bytes(std::min(count, kChunkSamples) * bpv);
+  std::vector<float> values(std::min(count, kChunkSamples));
+  for (std::size_t first = 0; first < count; first += kChunkSamples) {
+    std::size_t n = std::min(kChunkSamples, count - first);
+    if (std::fread(bytes.data(), 1, n * bpv, f.get()) != n * bpv)
+      throw file_error(path, "read error after " + std::to_string(first * bpv) + " of " + std::to_string(expected) +
+                                 " bytes" + (std::ferror(f.get()) ? std::string(": ") + std::strerror(errno) : ""));
+    const unsigned char* p = bytes.data();
+    for (std::size_t i = 0; i < n; ++i, p += bpv) {
+      std::uint32_t u = load(p, bpv, format.big_endian);
+      switch (format.type) {
+        case VoxelType::uint8:
+        case VoxelType::uint16: values[i] = static_cast<float>(u); break;
+        case VoxelType::int16: values[i] = static_cast<float>(static_cast<std::int16_t>(static_cast<std::uint16_t>(u))); break;
+        case VoxelType::float32: std::memcpy(&values[i], &u, sizeof(float)); break;
       }
     }
+    if (format.type == VoxelType::float32) check_finite(path, shape, first, values.data(), n);
+    sink.take(values.data(), n);
   }
-  if (format.type == VoxelType::float32) io::check_finite(path, v);
-  return v;
 }
 
+}  // namespace io
 }  // namespace bccspline

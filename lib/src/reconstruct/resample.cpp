@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "bccspline/error.hpp"
+#include "core/allocate.hpp"
 #include "device/context_impl.hpp"
 #include "device/launch.hpp"
 #include "reconstruct/resample_detail.hpp"
@@ -68,7 +69,7 @@ DeviceVolume output_volume(Context::Impl& cl, Lattice lattice, const std::array<
   out.volume.dims = dims;
   out.volume.spacing = spacing;
   out.volume.origin = origin;
-  out.volume.samples.resize(out.volume.size());
+  detail::resize(out.volume.samples, out.volume.size(), "the resampled volume");
   out.samples = cl.buffer(CL_MEM_WRITE_ONLY, out.volume.samples.size() * sizeof(float), what);
   return out;
 }

@@ -5,6 +5,7 @@
 #include "bccspline/context.hpp"
 #include "bccspline/error.hpp"
 #include "bccspline/tiled_render.hpp"
+#include "core/allocate.hpp"
 #include "core/constants.hpp"
 #include "core/parallel_for.hpp"
 #include "study/native_device.hpp"
@@ -127,7 +128,8 @@ Volume sample_signal(Context& context, const Signal& signal, const SignalGrid& g
   v.dims = {n, n, n};
   v.spacing = grid.spacing();
   v.origin = {grid.origin(), grid.origin(), grid.origin()};
-  v.samples.resize(v.size());
+  detail::resize(v.samples, v.size(), "the samples of " + signal.name() + " (" + std::to_string(n) + "³" +
+                                          (v.sublattices() == 2 ? "×2" : "") + " floats)");
 
   detail::NativeDevice device(context);
   cl::Kernel k = device.kernel(study_kernels::signals_cl, "sample_signal");
@@ -149,7 +151,9 @@ PreciseVolume sample_signal_precise(const Signal& signal, const SignalGrid& grid
   v.dims = {n, n, n};
   v.spacing = grid.spacing();
   v.origin = {grid.origin(), grid.origin(), grid.origin()};
-  v.samples.resize(static_cast<std::size_t>(n) * n * n * v.sublattices());
+  detail::resize(v.samples, static_cast<std::size_t>(n) * n * n * v.sublattices(),
+                 "the samples of " + signal.name() + " (" + std::to_string(n) + "³" + (v.sublattices() == 2 ? "×2" : "") +
+                     " doubles)");
   detail::parallel_for(n * v.sublattices(), [&](int slab) {
     const int s = slab / n, k = slab % n;
     for (int j = 0; j < n; ++j)

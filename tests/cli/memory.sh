@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# Memory: `info` reads piece by piece, and running out of memory says how much, for what.
+# usage: memory.sh CASE BCCSPLINE
+#   info_raw_sparse   info on a 2 GiB raw file (sparse: zeros) under a 600 MB address-space
+#                     limit prints the exact figures (the whole volume as float would be 8 GiB)
+#   info_nrrd_sparse  the same for a 2 GiB NRRD file (header, then sparse zeros)
+#   out_of_memory     reconstruct at resolution 512 under an 800 MB limit fails with one line
+#                     naming the size and what it was for, not std::bad_alloc
+set -u
+case_name=$1
+cli=$2
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+# The program and its libraries (OpenImageIO, OpenCL) take about 400 MB of address space.
+limit=600000
+
+case $case_name in
+  info_raw_sparse)
+    truncate -s 2G "$dir/big.raw"
+    out=$( (ulimit -v $limit; exec "$cli" info "$dir/big.raw" --dims 2048,1024,1024 --type uint8) 2>"$dir/err") ||
+      fail "info failed: $(cat "$dir/err")"
+    expected="file: $dir/big.raw
+lattice: cc
+dims: 2048 1024 1024
+spacing: 1
+origin: 0 0 0
+samples: 2147483648
+min: 0
+max: 0
+mean: 0"
+    [ "$out" = "$expected" ] || fail "info printed:
+$out"
+    ;;
+  info_nrrd_sparse)
+    # 1024×1024×512 floats, as write_volume lays them out.
+    printf 'NRRD0004\ntype: float\ndimension: 3\nsizes: 1024 1024 512\nendian: little\nencoding: raw\nbccspline_lattice:=cc\nbccspline_spacing:=0.5\nbccspline_origin:=1 2 3\n\n' >"$dir/big.nrrd"
+    truncate -s $(( $(stat -c %s "$dir/big.nrrd") + 2147483648 )) "$dir/big.nrrd"
+    out=$( (ulimit -v $limit; exec "$cli" info "$dir/big.nrrd") 2>"$dir/err") || fail "info failed: $(cat "$dir/err")"
+    expected="file: $dir/big.nrrd
+lattice: cc
+dims: 1024 1024 512
+spacing: 0.5
+origin: 1 2 3
+samples: 536870912
+min: 0
+max: 0
+mean: 0"
+    [ "$out" = "$expected" ] || fail "info printed:
+$out"
+    ;;
+  out_of_memory)
+    if (ulimit -v 800000; exec "$cli" reconstruct --signal ml --resolution 512 --filter bcc1 0,0,0) >"$dir/out" 2>"$dir/err"; then
+      fail "reconstruct succeeded under the limit"
+    fi
+    grep -q -E "^bccspline reconstruct: error: cannot allocate [0-9]+ MiB for the samples of ml \(517³×2 floats\)" "$dir/err" ||
+      fail "stderr: $(cat "$dir/err")"
+    [ "$(wc -l <"$dir/err")" -eq 1 ] || fail "more than one line: $(cat "$dir/err")"
+    [ -s "$dir/out" ] && fail "stdout: $(cat "$dir/out")"
+    ;;
+  *)
+    echo "unknown case $case_name"; exit 2 ;;
+esac
+echo "ok: $case_name"
