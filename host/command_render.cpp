@@ -112,6 +112,8 @@ int run_render(const std::vector<std::string>& raw_args) {
 
   bool quiet = a.has("quiet");
   Progress progress(a.has("devices") ? 4 : 3, quiet);
+  // A large frame takes minutes: its progress, where progress is shown (a band of rows at a time).
+  if (progress.enabled()) options.progress = [&progress](double done) { progress.fraction(done); };
   RenderResult result;
   Image angles;
   double frame_seconds = 0.0;

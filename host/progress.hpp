@@ -1,4 +1,5 @@
 #pragma once
+#include <chrono>
 #include <string>
 
 namespace bccspline::cli {
@@ -10,11 +11,19 @@ class Progress {
   Progress(int total, bool quiet);
   ~Progress();
   void step(const std::string& what);
+  // The fraction (0 … 1) done of the current step, appended to its line ("[3/3] rendering
+  // 45%"); redrawn at most every quarter second, and always at 1.
+  void fraction(double done);
+  // Whether anything is shown: work that costs something to report (a render in bands) is
+  // reported only then.
+  bool enabled() const { return enabled_; }
 
  private:
   int total_;
   int done_ = 0;
   bool enabled_;
+  std::string what_;
+  std::chrono::steady_clock::time_point last_;
 };
 
 }  // namespace bccspline::cli

@@ -274,6 +274,9 @@ foreach(case info_raw_sparse info_nrrd_sparse out_of_memory)
   add_test(NAME cli.memory.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/memory.sh ${case} ${cli})
 endforeach()
 
+# A render's progress on a terminal, none with --quiet or off a terminal.
+add_test(NAME cli.render.progress COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/progress.sh ${cli})
+
 # Every add_test of this folder above: no user table cache (see catch_discover_tests).
 get_property(_cli_tests DIRECTORY PROPERTY TESTS)
 set_property(TEST ${_cli_tests} APPEND PROPERTY ENVIRONMENT "${BCCSPLINE_TEST_ENVIRONMENT}")

@@ -581,3 +581,34 @@ TEST_CASE("framing_camera: any box fills the view", "[render][camera]") {
   CHECK(b.lo == Vec3{1.0, -1.0, 0.5});
   CHECK(b.hi == Vec3{5.0, 5.0, 8.5});
 }
+
+TEST_CASE("a render with a progress callback: the same pixels, in bands, fractions rising to 1", "[render]") {
+  Volume v = signal_volume("ml", "bcc1", 16);
+  Renderer r(context(), table_of("bcc1"), v);
+  RenderOptions o = analytic_options("ml", 40);
+  o.height = 100;  // 13 bands of 8 rows
+  o.surface_outputs = true;
+  Camera cam = default_camera();
+  RenderResult whole = r.render(cam, o);
+  std::vector<double> calls;
+  o.progress = [&](double f) { calls.push_back(f); };
+  RenderResult banded = r.render(cam, o);
+  CHECK(same_bits(whole.color, banded.color));
+  CHECK(same_bits(whole.depth, banded.depth));
+  CHECK(same_bits(whole.hits, banded.hits));
+  CHECK(same_bits(whole.gradients, banded.gradients));
+  REQUIRE(calls.size() == 13);
+  CHECK(std::is_sorted(calls.begin(), calls.end()));
+  CHECK(calls.front() == Approx(0.08));
+  CHECK(calls.back() == 1.0);
+
+  // Over two contexts, one call a band.
+  calls.clear();
+  TiledRenderer tiled({"", ""}, Filter::parse("bcc1"), {128, TableMethod::automatic});
+  load_signal(tiled, Signal::parse("ml"), 16);
+  RenderResult t = tiled.render(cam, o);
+  CHECK(same_bits(whole.color, t.color));
+  REQUIRE(calls.size() >= 2);
+  CHECK(std::is_sorted(calls.begin(), calls.end()));
+  CHECK(calls.back() == 1.0);
+}

@@ -1,6 +1,7 @@
 #pragma once
 #include "bccspline/export.hpp"
 #include <array>
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -75,6 +76,11 @@ struct RenderOptions {
   TransferFunction transfer;  // DVR mode
   // DVR: a ray stops once its accumulated opacity exceeds this.
   double termination_opacity = 0.99;
+  // For a progress display: with it, render() casts the frame in bands of rows (the same pixels
+  // as in one piece) and calls it after each band with the fraction of rows done, increasing to
+  // 1 at the end; TiledRenderer::render calls it as its devices finish bands, one call at a
+  // time, from its threads. Without it, a frame is one launch. render_rows() never calls it.
+  std::function<void(double fraction)> progress;
 
   // Throws Error naming the bad option (size, step, tolerance, iso value, bounds, transfer function).
   void validate() const;

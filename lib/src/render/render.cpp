@@ -167,7 +167,35 @@ const Volume& Renderer::volume() const { return impl_->volume; }
 double Renderer::spacing() const { return impl_->volume.spacing; }
 
 RenderResult Renderer::render(const Camera& camera, const RenderOptions& options) {
-  return render_rows(camera, options, 0, options.height);
+  if (!options.progress) return render_rows(camera, options, 0, options.height);
+  options.validate();
+  // About 20 bands, whole 8-row tiles each: progress in steps of 5 %, for a few launches more.
+  const int band = std::max(8, (options.height + 20 * 8 - 1) / (20 * 8) * 8);
+  RenderResult r;
+  for (int row0 = 0; row0 < options.height; row0 += band) {
+    const int row1 = std::min(options.height, row0 + band);
+    RenderResult part = render_rows(camera, options, row0, row1);
+    if (row0 == 0) {
+      r.color = Image(options.width, options.height, part.color.channels);
+      r.depth = Image(options.width, options.height, part.depth.channels);
+      if (!part.hits.pixels.empty()) {
+        r.hits = Image(options.width, options.height, part.hits.channels);
+        r.gradients = Image(options.width, options.height, part.gradients.channels);
+      }
+    }
+    auto copy_rows = [row0](Image& into, const Image& from) {
+      std::copy(from.pixels.begin(), from.pixels.end(), into.pixels.begin() + into.offset(0, row0));
+    };
+    copy_rows(r.color, part.color);
+    copy_rows(r.depth, part.depth);
+    if (!part.hits.pixels.empty()) {
+      copy_rows(r.hits, part.hits);
+      copy_rows(r.gradients, part.gradients);
+    }
+    r.seconds += part.seconds;
+    options.progress(static_cast<double>(row1) / options.height);
+  }
+  return r;
 }
 
 RenderResult Renderer::render_rows(const Camera& camera, const RenderOptions& o, int row_begin, int row_end) {

@@ -100,8 +100,9 @@ RenderResult TiledRenderer::render(const Camera& camera, const RenderOptions& op
   }
   m.rows.assign(n, 0);
   std::atomic<int> next{0};
-  std::mutex failure_lock;
+  std::mutex failure_lock, progress_lock;
   std::exception_ptr failure;
+  int rows_done = 0;  // under progress_lock
 
   auto copy_rows = [](Image& into, const Image& band_image, int row0) {
     std::copy(band_image.pixels.begin(), band_image.pixels.end(), into.pixels.begin() + into.offset(0, row0));
@@ -120,6 +121,11 @@ RenderResult TiledRenderer::render(const Camera& camera, const RenderOptions& op
           copy_rows(r.gradients, part.gradients, row0);
         }
         m.rows[device] += row1 - row0;
+        if (options.progress) {
+          std::lock_guard<std::mutex> lock(progress_lock);
+          rows_done += row1 - row0;
+          options.progress(static_cast<double>(rows_done) / options.height);
+        }
       }
     } catch (...) {
       std::lock_guard<std::mutex> lock(failure_lock);
