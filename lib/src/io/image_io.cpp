@@ -111,7 +111,16 @@ std::size_t OutputFiles::size() const { return impl_->files.size(); }
 
 void OutputFiles::add_image(const std::string& path, const Image& image) {
   // The temporary name keeps the extension: OpenImageIO chooses the format by it.
-  Staged& f = impl_->stage(path, extension(path));
+  std::string ext = extension(path);
+  if (ext != ".png" && ext != ".exr")
+    throw InvalidArgument("cannot write image '" + path + "': unknown extension '" + ext + "' (expected .png or .exr)");
+  Staged* staged = nullptr;
+  try {
+    staged = &impl_->stage(path, ext);
+  } catch (const FileError& e) {
+    throw FileError(std::string("cannot write image ") + e.what());  // "'path': cannot create ..."
+  }
+  Staged& f = *staged;
   try {
     encode_image(f.target, f.temp, image);
   } catch (...) {
