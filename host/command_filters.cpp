@@ -77,6 +77,68 @@ double lookup_error(Context& context, const KernelTable& table) {
   return worst;
 }
 
+// The kernel methods of one filter side by side: how fast each reconstructs (points per second
+// over a volume of random samples, after a first call that builds the programs) and how far each
+// one's kernel lies from the double-precision exact value (Filter::exact_value) at random points
+// of the support box. For box-cubic and bcc2, which have no closed form on the host, the table
+// is compared with the exact method's piecewise polynomials instead.
+struct MethodReport {
+  double table_rate = 0.0, exact_rate = 0.0;  // points per second
+  double table_deviation = NAN, exact_deviation = NAN;
+  bool table_against_exact_method = false;
+};
+
+double points_per_second(Reconstructor& r, const std::vector<Point>& points) {
+  r.values({points.begin(), points.begin() + 64});  // builds the program
+  auto start = std::chrono::steady_clock::now();
+  r.values(points);
+  return points.size() / std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+MethodReport compare_methods(Context& context, const KernelTable& table) {
+  const Filter& f = table.filter;
+  MethodReport m;
+  const int n = 24;
+  std::mt19937 rng(kSeed + 2);
+  std::uniform_real_distribution<double> sample(0.0, 1.0);
+  Volume volume = Volume::sample(f.lattice(), {n, n, n}, 1.0, {0, 0, 0}, [&](double, double, double) { return sample(rng); });
+  std::vector<Point> points = random_points(4.0f, n - 5.0f, kSeed + 3);
+  for (int copies = 0; copies < 4; ++copies) points.insert(points.end(), points.begin(), points.begin() + kSamplePoints);
+  Reconstructor by_table(context, table, volume);
+  m.table_rate = points_per_second(by_table, points);
+
+  const float B = static_cast<float>(f.half_width());
+  const std::vector<Point> ys = random_points(-B, B, kSeed + 1);
+  const std::vector<float> looked_up = lookup_table(context, table, ys);
+  std::vector<float> exact;
+  if (f.has_exact_method()) {
+    Reconstructor by_exact(context, f, volume, KernelMethod::exact);
+    m.exact_rate = points_per_second(by_exact, points);
+    exact = evaluate_kernel(context, f, ys, KernelMethod::exact);
+  }
+  if (f.has_exact_spatial_form()) {
+    m.table_deviation = m.exact_deviation = 0.0;
+    for (std::size_t i = 0; i < ys.size(); ++i) {
+      const double reference = f.exact_value({ys[i][0], ys[i][1], ys[i][2]});
+      m.table_deviation = std::max(m.table_deviation, std::abs(looked_up[i] - reference));
+      if (!exact.empty()) m.exact_deviation = std::max(m.exact_deviation, std::abs(exact[i] - reference));
+    }
+  } else if (!exact.empty()) {
+    m.table_against_exact_method = true;
+    m.table_deviation = 0.0;
+    for (std::size_t i = 0; i < ys.size(); ++i)
+      m.table_deviation = std::max(m.table_deviation, double(std::abs(looked_up[i] - exact[i])));
+  }
+  return m;
+}
+
+std::string deviation_text(double d) {
+  if (std::isnan(d)) return "—";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2e", d);
+  return text;
+}
+
 std::string bytes_text(std::size_t b) {
   char text[32];
   if (b >= (1u << 20))
@@ -105,6 +167,7 @@ int run_filters(const std::vector<std::string>& args) {
     KernelTable table;
     PartitionCheck pou, pou_support_only;
     double integral;
+    MethodReport methods;
   };
   std::vector<Row> rows;
   struct Comparison {
@@ -112,12 +175,16 @@ int run_filters(const std::vector<std::string>& args) {
     double exact_error, fft_error, fft_origin;
   };
   std::vector<Comparison> comparisons;
-  Progress progress(static_cast<int>(filters.size()) + 2, a.has("quiet"));
+  Progress progress(2 * static_cast<int>(filters.size()) + 2, a.has("quiet"));
   for (const Filter& f : filters) {
     progress.step("tabulating " + f.name());
     KernelTable t = tabulate(context, f, options);
     rows.push_back({f, t, partition_of_unity(context, t, Neighbours::table),
-                    partition_of_unity(context, t, Neighbours::filter), table_integral(t)});
+                    partition_of_unity(context, t, Neighbours::filter), table_integral(t), {}});
+  }
+  for (Row& r : rows) {
+    progress.step("timing the kernel methods of " + r.filter.name());
+    r.methods = compare_methods(context, r.table);
   }
   for (const char* name : {"bcc1", "box-linear"}) {
     progress.step(std::string("comparing the exact and FFT tables of ") + name);
@@ -150,6 +217,25 @@ int run_filters(const std::vector<std::string>& args) {
   std::printf("| filter | exact table | FFT table | FFT table at the origin (exact: 1) |\n|---|---|---|---|\n");
   for (const Comparison& c : comparisons)
     std::printf("| %s | %.2e | %.2e | %.6f |\n", c.filter.c_str(), c.exact_error, c.fft_error, c.fft_origin);
+  std::printf("\nThe kernel methods (--method): reconstruction speed over a 24³ volume of random samples, %d points "
+              "(one run: only the ratios mean much on a busy machine), and the kernel's largest deviation from its "
+              "exact value in double at the %d points above:\n\n",
+              5 * kSamplePoints, kSamplePoints);
+  std::printf("| filter | automatic picks | table M points/s | exact M points/s | exact / table | table deviation | "
+              "exact deviation |\n|---|---|---|---|---|---|---|\n");
+  for (const Row& r : rows) {
+    const MethodReport& m = r.methods;
+    const bool exact = r.filter.has_exact_method();
+    char rates[96];
+    if (exact)
+      std::snprintf(rates, sizeof rates, "%.2f | %.2f | %.2f", m.table_rate / 1e6, m.exact_rate / 1e6, m.exact_rate / m.table_rate);
+    else
+      std::snprintf(rates, sizeof rates, "%.2f | — | —", m.table_rate / 1e6);
+    std::printf("| %s | %s | %s | %s%s | %s |\n", r.filter.name().c_str(),
+                to_string(resolve_kernel_method(r.filter, KernelMethod::automatic)).c_str(), rates,
+                deviation_text(m.table_deviation).c_str(), m.table_against_exact_method ? " (from the exact method)" : "",
+                deviation_text(m.exact_deviation).c_str());
+  }
   std::printf("\nProgram builds and FFT plan baking: %.2f s (not included in the tabulation times).\n",
               context.build_seconds());
   return 0;

@@ -77,6 +77,11 @@ add_test(NAME cli.filters COMMAND ${cli} filters --table-size 32 --quiet)
 add_test(NAME cli.filters.table_alias COMMAND ${cli} filters --table 32 --quiet)
 set_tests_properties(cli.filters.table_alias PROPERTIES PASS_REGULAR_EXPRESSION "\\| bcc3 \\| bcc \\| \\[−2, 2\\]³ \\| 64 \\| [0-9.]+, [0-9]+–[0-9]+ \\| fft \\|")
 set_tests_properties(cli.filters PROPERTIES PASS_REGULAR_EXPRESSION "\\| box-cubic \\| bcc \\| \\[−2, 2\\]³ \\| 32 \\|")
+# The kernel methods side by side: box-linear's exact form is exact in float (its table errs at
+# the kinks), bcc3 has no exact method.
+add_test(NAME cli.filters.methods COMMAND ${cli} filters --table-size 32 --quiet)
+set_tests_properties(cli.filters.methods PROPERTIES PASS_REGULAR_EXPRESSION
+  "\\| box-linear \\| exact \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+e-0[2-4] \\| ([0-9.]+e-(0[7-9]|[1-9][0-9])|0\\.00e\\+00) \\|.*\\| bcc3 \\| table \\| [0-9.]+ \\| — \\| — \\| — \\| — \\|")
 
 foreach(case
     "unknown_filter|unknown filter 'bcc-x'|kernel --filter bcc-x 0,0,0"
