@@ -81,7 +81,10 @@ set_tests_properties(cli.filters PROPERTIES PASS_REGULAR_EXPRESSION "\\| box-cub
 # the kinks), bcc3 has no exact method.
 add_test(NAME cli.filters.methods COMMAND ${cli} filters --table-size 32 --quiet)
 set_tests_properties(cli.filters.methods PROPERTIES PASS_REGULAR_EXPRESSION
-  "\\| box-linear \\| exact \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+e-0[2-4] \\| ([0-9.]+e-(0[7-9]|[1-9][0-9])|0\\.00e\\+00) \\|.*\\| bcc3 \\| table \\| [0-9.]+ \\| — \\| — \\| — \\| — \\|")
+  "\\| box-linear \\| exact \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+e-0[2-4] \\| ([0-9.]+e-(0[7-9]|[1-9][0-9])|0\\.00e\\+00) \\|")
+add_test(NAME cli.filters.methods_bcc3 COMMAND ${cli} filters --table-size 32 --quiet)
+set_tests_properties(cli.filters.methods_bcc3 PROPERTIES PASS_REGULAR_EXPRESSION
+  "\\| bcc3 \\| table \\| [0-9.]+ \\| — \\| — \\| — \\| — \\|")
 
 foreach(case
     "unknown_filter|unknown filter 'bcc-x'|kernel --filter bcc-x 0,0,0"
