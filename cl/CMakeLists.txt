@@ -20,6 +20,7 @@ bccspline_kernel_sources(bccspline_kernels
     prefilter.cl
     gradient.cl
     reconstruct_exact.cl
+    reconstruct_exact_double.cl
     exact/exact_reconstruct.clh
     exact/exact_cc.clh
     exact/exact_box_linear.clh

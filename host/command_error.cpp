@@ -185,11 +185,16 @@ int run_reconstruct(const std::vector<std::string>& args) {
       throw Error("--neighbours applies to the device path; --precise always sums every point with a non-zero weight");
     if (requested == KernelMethod::exact)
       throw Error("--method exact applies to the device path; --precise evaluates the kernel in double on the host");
-    // Double precision on the host (precise.hpp): 17 significant digits.
-    PreciseKernel kernel(filter);
-    PreciseReconstructor reconstructor(kernel, scanned ? PreciseVolume::from(volume)
-                                                       : sample_signal_precise(*signal, signal_grid(filter, resolution)));
-    std::vector<double> values = reconstructor.values(points);
+    // Double precision (precise.hpp): 17 significant digits; on the device from the exact
+    // piecewise polynomials where it has them (box-cubic, bcc2), on the host otherwise.
+    PreciseVolume samples = scanned ? PreciseVolume::from(volume) : sample_signal_precise(*signal, signal_grid(filter, resolution));
+    std::vector<double> values;
+    std::optional<Context> context;
+    if (filter.has_exact_method() && !filter.has_exact_spatial_form()) context.emplace(a.get("device", ""));
+    if (context && device_precise_filter(*context, filter))
+      values = PreciseDeviceReconstructor(*context, filter, samples).values(points);
+    else
+      values = PreciseReconstructor(PreciseKernel(filter), std::move(samples)).values(points);
     for (std::size_t i = 0; i < points.size(); ++i)
       std::printf("%.9g %.9g %.9g %.17g\n", given[i][0], given[i][1], given[i][2], values[i]);
     return 0;

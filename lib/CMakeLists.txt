@@ -26,6 +26,7 @@ set(BCCSPLINE_CORE_SOURCES
   reconstruct/gradient_reconstruct.cpp
   reconstruct/kernel_method.cpp
   reconstruct/precise.cpp
+  reconstruct/precise_device.cpp
   reconstruct/prefilter.cpp
   reconstruct/prefilter_interpolate.cpp
   reconstruct/prefilter_precise.cpp

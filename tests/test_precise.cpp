@@ -141,3 +141,70 @@ TEST_CASE("precise mode refuses what it cannot do", "[precise][errors]") {
   v.samples.pop_back();
   CHECK_THROWS_MATCHES(PreciseReconstructor(PreciseKernel(Filter::parse("cc1")), v), InvalidArgument, testing::Says(Catch::Contains("samples, not")));
 }
+
+TEST_CASE("the precise mode on the device: exact piecewise polynomials in double", "[precise][exact]") {
+  REQUIRE(context().device().double_precision);  // PoCL's CPU device has cl_khr_fp64
+  Signal gauss = Signal::parse("gauss");
+  std::vector<Point> points = random_points(400, -0.8f, 0.8f, 9);
+  for (const char* name : {"box-cubic", "bcc2"}) {
+    INFO(name);
+    Filter f = Filter::parse(name);
+    CHECK(device_precise_filter(context(), f));
+    PreciseVolume volume = sample_signal_precise(gauss, signal_grid(f, 8));
+    PreciseDeviceReconstructor device(context(), f, volume);
+    auto [values, gradients] = device.values_and_gradients(points);
+    CHECK(device.values(points) == values);  // the same sum with or without the gradient
+    // Against the host's double tables, an independent evaluation of the same f̃ by tricubic
+    // interpolation of φ's Fourier series: they converge towards the exact values as R grows
+    // (slowly near the knots, where these kernels are only C¹ or C²).
+    auto deviation = [&](int resolution) {
+      PreciseReconstructor host(PreciseKernel(f, {resolution, true}), volume);
+      std::vector<double> host_values = host.values(points);
+      std::vector<std::array<double, 3>> host_gradients = host.analytic_gradients(points);
+      std::array<double, 2> worst{0.0, 0.0};
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        worst[0] = std::max(worst[0], std::abs(values[i] - host_values[i]));
+        for (int d = 0; d < 3; ++d) worst[1] = std::max(worst[1], std::abs(gradients[i][d] - host_gradients[i][d]));
+      }
+      return worst;
+    };
+    const auto coarse = deviation(64), fine = deviation(128);
+    INFO("R = 64: value " << coarse[0] << ", gradient " << coarse[1] << "; R = 128: " << fine[0] << ", " << fine[1]);
+    CHECK(fine[0] < 1e-6);
+    CHECK(fine[0] < 0.5 * coarse[0]);
+    CHECK(fine[1] < 2e-4);
+    CHECK(fine[1] < 0.7 * coarse[1]);
+    // And the float exact method within float rounding.
+    std::vector<float> single = Reconstructor(context(), f, Volume::sample(f.lattice(), volume.dims, volume.spacing,
+                                                                           volume.origin, [&](double x, double y, double z) {
+                                                                             return gauss.value({x, y, z});
+                                                                           }),
+                                              KernelMethod::exact)
+                                    .values(points);
+    for (std::size_t i = 0; i < points.size(); ++i) CHECK(std::abs(single[i] - values[i]) < 2e-6);
+  }
+  // box-cubic(0) = 2/5 exactly: one sample 1 at a lattice point, read there.
+  Filter cubic = Filter::parse("box-cubic");
+  PreciseVolume impulse;
+  impulse.lattice = Lattice::bcc;
+  impulse.dims = {9, 9, 9};
+  impulse.samples.assign(2 * 9 * 9 * 9, 0.0);
+  impulse.samples[(4 * 9 + 4) * 9 + 4] = 1.0;  // sub-lattice 0, (4, 4, 4): world (4, 4, 4)
+  CHECK(PreciseDeviceReconstructor(context(), cubic, impulse).values({{4.0f, 4.0f, 4.0f}})[0] == Approx(0.4).epsilon(1e-15));
+
+  // The precise error figures say which path they took.
+  ErrorOptions options;
+  options.points = 2000;
+  options.precise = true;
+  ErrorFigures by_device = measure_error(context(), gauss, tabulate(context(), cubic, {32}), 12, options);
+  CHECK(by_device.precise_path == "device exact");
+  CHECK(to_json(by_device).find("\"precise_path\":\"device exact\"") != std::string::npos);
+  CHECK(measure_error(context(), gauss, tabulate(context(), Filter::parse("bcc1"), {32}), 12, options).precise_path ==
+        "host exact");
+  CHECK_FALSE(device_precise_filter(context(), Filter::parse("bcc1")));  // closed form on the host
+  CHECK_FALSE(device_precise_filter(context(), Filter::parse("bcc3")));  // no exact form
+  CHECK_THROWS_MATCHES(PreciseDeviceReconstructor(context(), Filter::parse("bcc3"), impulse), InvalidArgument,
+                       testing::Says(Catch::Contains("exact piecewise-polynomial form")));
+  CHECK_THROWS_MATCHES(PreciseDeviceReconstructor(context(), Filter::parse("cc3"), impulse), InvalidArgument,
+                       testing::Says(Catch::Contains("not cc3")));
+}

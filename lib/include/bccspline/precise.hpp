@@ -2,6 +2,7 @@
 #include "bccspline/export.hpp"
 #include <array>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "bccspline/filter.hpp"
@@ -12,6 +13,8 @@
 // that contributes less than 1e-8 to f̃ (docs/prefilters.md, "Precise mode"). It runs on all cores
 // with std::thread, not on the OpenCL device.
 namespace bccspline BCCSPLINE_EXPORT {
+
+class Context;
 
 struct PreciseOptions {
   // Resolution R of the double-precision tables of the filters without an exact spatial form
@@ -91,5 +94,36 @@ class PreciseReconstructor {
   PreciseKernel kernel_;
   PreciseVolume volume_;
 };
+
+// The precise mode on the device: f̃ and its analytic gradient in double precision from the exact
+// piecewise polynomials of the exact method (cl/exact/, their double form), summed over every
+// lattice point of the support box (cl/reconstruct_exact_double.cl), on a device with
+// cl_khr_fp64 (PoCL's CPU device has it). It stands in for PreciseReconstructor's double tables
+// where a filter has an exact piecewise-polynomial form but no closed form on the host:
+// box-cubic and bcc2 (device_precise_filter).
+class PreciseDeviceReconstructor {
+ public:
+  // Throws InvalidArgument for a filter without an exact method or a lattice mismatch, and
+  // DeviceError for a device without double precision.
+  PreciseDeviceReconstructor(Context& context, const Filter& filter, const PreciseVolume& volume);
+  ~PreciseDeviceReconstructor();
+  PreciseDeviceReconstructor(PreciseDeviceReconstructor&&) noexcept;
+  PreciseDeviceReconstructor& operator=(PreciseDeviceReconstructor&&) noexcept;
+
+  std::vector<double> values(const std::vector<Point>& points);
+  // f̃ and Σ_p f(p) ∇φ((x − p)/h)/h from the same pass.
+  std::pair<std::vector<double>, std::vector<std::array<double, 3>>> values_and_gradients(
+      const std::vector<Point>& points);
+
+ private:
+  struct BCCSPLINE_NO_EXPORT Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Whether the precise mode takes PreciseDeviceReconstructor for this filter on this device: a
+// filter with an exact method but no exact spatial form (box-cubic, bcc2) on a device with
+// double precision. The others keep PreciseReconstructor (exact forms on the host, or double
+// tables for bcc3 … bcc5).
+bool device_precise_filter(const Context& context, const Filter& filter);
 
 }  // namespace bccspline

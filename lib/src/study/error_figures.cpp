@@ -56,6 +56,7 @@ nlohmann::ordered_json json_of(const ErrorFigures& f) {
   // Only where they differ from the defaults, so that the default output keeps its keys.
   if (f.analytic_gradient) j["gradient"] = "analytic";
   if (f.precise) j["precise"] = true;
+  if (f.precise) j["precise_path"] = f.precise_path;
   if (f.prefilter != Prefilter::none) j["prefilter"] = to_string(f.prefilter);
   if (f.neighbours != Neighbours::table) j["neighbours"] = to_string(f.neighbours);
   if (f.method != KernelMethod::table) j["method"] = to_string(f.method);
@@ -114,15 +115,45 @@ void reconstruct_on_device(Context& context, const KernelTable& table, const Vol
   for (std::size_t i = 0; i < g.size(); ++i) gradients[i] = {g[i][0], g[i][1], g[i][2]};
 }
 
-// The same in precise mode: the signal sampled in double and f̃, ∇f̃ on the host (precise.hpp),
-// with double tables at the kernel table's resolution for the filters without an exact form.
-void reconstruct_precisely(Context& context, const Signal& signal, const KernelTable& table, const SignalGrid& grid,
-                           const std::vector<Point>& points, bool analytic, Prefilter prefiltering,
-                           std::vector<double>& values, std::vector<std::array<double, 3>>& gradients) {
+// The same in precise mode: the signal sampled in double and f̃, ∇f̃ in double. On the device
+// from the exact piecewise polynomials where device_precise_filter() and nothing is prefiltered
+// (the prefilters' precise path takes PreciseKernel); otherwise on the host (precise.hpp), with
+// double tables at the kernel table's resolution for the filters without an exact form. Returns
+// the path taken (ErrorFigures::precise_path).
+std::string reconstruct_precisely(Context& context, const Signal& signal, const KernelTable& table,
+                                  const SignalGrid& grid, const std::vector<Point>& points, bool analytic,
+                                  Prefilter prefiltering, std::vector<double>& values,
+                                  std::vector<std::array<double, 3>>& gradients) {
+  if (prefiltering == Prefilter::none && device_precise_filter(context, table.filter)) {
+    PreciseVolume samples = sample_signal_precise(signal, grid);
+    PreciseDeviceReconstructor reconstructor(context, table.filter, samples);
+    if (analytic) {
+      std::tie(values, gradients) = reconstructor.values_and_gradients(points);
+      return "device exact";
+    }
+    values = reconstructor.values(points);
+    // Central differences with offset h/2, as PreciseReconstructor::gradients.
+    const float s = static_cast<float>(0.5 * samples.spacing);
+    std::vector<Point> shifted;
+    shifted.reserve(6 * points.size());
+    for (const Point& p : points)
+      for (int d = 0; d < 3; ++d)
+        for (float sign : {1.0f, -1.0f}) {
+          Point q = p;
+          q[d] += sign * s;
+          shifted.push_back(q);
+        }
+    const std::vector<double> w = reconstructor.values(shifted);
+    gradients.resize(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i)
+      for (int d = 0; d < 3; ++d) gradients[i][d] = (w[6 * i + 2 * d] - w[6 * i + 2 * d + 1]) / samples.spacing;
+    return "device exact";
+  }
   PreciseKernel kernel(table.filter, {table.layout.resolution(), analytic});
   PreciseReconstructor reconstructor(kernel, prefilter(context, sample_signal_precise(signal, grid), kernel, prefiltering));
   values = reconstructor.values(points);
   gradients = analytic ? reconstructor.analytic_gradients(points) : reconstructor.gradients(points);
+  return kernel.exact() ? "host exact" : "host tables";
 }
 
 }  // namespace
@@ -152,9 +183,10 @@ ErrorFigures measure_error(Context& context, const Signal& signal, const KernelT
   std::vector<Point> points = error_points(options.points, options.seed);
   std::vector<double> values;
   std::vector<std::array<double, 3>> gradients;
+  std::string precise_path;
   if (options.precise) {
-    reconstruct_precisely(context, signal, table, grid, points, options.analytic_gradient, options.prefilter, values,
-                          gradients);
+    precise_path = reconstruct_precisely(context, signal, table, grid, points, options.analytic_gradient,
+                                         options.prefilter, values, gradients);
   } else {
     Volume volume = sample_signal(context, signal, grid);
     if (options.prefilter != Prefilter::none) volume = prefilter(context, volume, table, options.prefilter);
@@ -169,6 +201,7 @@ ErrorFigures measure_error(Context& context, const Signal& signal, const KernelT
   f.resolution = resolution;
   f.analytic_gradient = options.analytic_gradient;
   f.precise = options.precise;
+  f.precise_path = precise_path;
   f.prefilter = options.prefilter;
   if (!options.precise && method == KernelMethod::table) f.neighbours = options.neighbours;
   f.method = method;

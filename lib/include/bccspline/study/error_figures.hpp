@@ -27,7 +27,11 @@ struct ErrorFigures {
   double grad_mean_deg = 0.0;  // angle between ∇f̃ (central differences, s = h/2, or analytic) and ∇f,
   double grad_p95_deg = 0.0;   //   over the points with |∇f| > 0.5
   bool analytic_gradient = false;  // ∇f̃ from the derivative table instead of central differences
-  bool precise = false;            // measured by the precise (double, host) path
+  bool precise = false;            // measured by the precise (double) path
+  // Which precise path: "device exact" (PreciseDeviceReconstructor: the exact piecewise
+  // polynomials in double on the device, box-cubic and bcc2 on a device with fp64), "host exact"
+  // (closed forms) or "host tables" (PreciseReconstructor's double tables); empty otherwise.
+  std::string precise_path;
   std::size_t gradient_points = 0;  // how many points that was
   std::optional<double> order;      // log(rms₁/rms₂)/log(N₂/N₁) against the previous resolution
   Prefilter prefilter = Prefilter::none;  // how the samples became coefficients
@@ -41,10 +45,11 @@ struct ErrorOptions {
   // ∇f̃ exactly from a derivative table (tabulate_derivative, at the kernel table's resolution)
   // instead of central differences with offset h/2.
   bool analytic_gradient = false;
-  // Precise mode (precise.hpp): the signal sampled and f̃, ∇f̃ evaluated in double precision on
-  // the host, with kernel evaluation contributing < 1e-8 to f̃ (exact forms, or tricubic
-  // interpolation of double tables at PreciseOptions' resolution); the kernel table then only
-  // names the filter.
+  // Precise mode (precise.hpp): the signal sampled and f̃, ∇f̃ evaluated in double precision,
+  // with kernel evaluation contributing < 1e-8 to f̃: on the device from the exact piecewise
+  // polynomials where device_precise_filter() (without a prefilter), otherwise on the host (exact
+  // forms, or tricubic interpolation of double tables at PreciseOptions' resolution); the kernel
+  // table then only names the filter. ErrorFigures::precise_path says which.
   bool precise = false;
   // Prefiltered reconstruction (prefilter.hpp). The sampled volume is widened by
   // prefilter_margin() spacings so that the mirror extension does not reach the cube.
