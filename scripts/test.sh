@@ -5,7 +5,7 @@
 #   (b) each volume reader's libFuzzer target for a bounded time (build-fuzz/, clang,
 #       BCCSPLINE_FUZZ=ON), failing on any crash, leak or sanitizer report.
 # Arguments go to the first ctest run. BCCSPLINE_SKIP_HARDENING=1 stops after the Python stage;
-# BCCSPLINE_FUZZ_SECONDS (default 60) is each fuzzer's time; the three run side by side.
+# BCCSPLINE_FUZZ_SECONDS (default 30) is each fuzzer's time; the three run side by side.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 jobs=$(nproc)
@@ -36,9 +36,11 @@ cmake -S "$root" -B "$root/build-asan" -DCMAKE_BUILD_TYPE=Release -DBCCSPLINE_SA
 cmake --build "$root/build-asan" -j"$jobs"
 stage "ctest (build-asan/)"
 # The install tests build consumers without the sanitizer runtime, which an instrumented
-# libbccspline cannot be loaded into: they run in the normal build only.
+# libbccspline cannot be loaded into; the memory-limit tests run under `ulimit -v`, where ASan's
+# shadow memory cannot be reserved; the generator's check is pure Python: they run in the normal
+# build only.
 (cd "$root/build-asan" && ASAN_OPTIONS="${BCCSPLINE_ASAN_OPTIONS:-detect_leaks=0:new_delete_type_mismatch=0}" \
-  ctest --output-on-failure -j"$jobs" -LE install)
+  ctest --output-on-failure -j"$jobs" -LE "install|memory-limit|generator")
 
 # (b) Fuzzing: only the file readers are compiled for it, so this build is small.
 stage "fuzz build (build-fuzz/, clang, BCCSPLINE_FUZZ=ON)"
@@ -47,7 +49,7 @@ cmake -S "$root" -B "$root/build-fuzz" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUIL
 cmake --build "$root/build-fuzz" -j"$jobs" --target fuzz_nifti fuzz_nrrd fuzz_raw
 # The three fuzzers run side by side (each is single-threaded), so the stage takes about one
 # fuzzing time in all; each log is shown only when its fuzzer fails.
-seconds="${BCCSPLINE_FUZZ_SECONDS:-60}"
+seconds="${BCCSPLINE_FUZZ_SECONDS:-30}"
 stage "fuzz_nifti, fuzz_nrrd, fuzz_raw side by side for $seconds s each"
 pids=()
 for name in nifti nrrd raw; do

@@ -290,8 +290,11 @@ foreach(case render_failed_output render_same_output long_name figures_write_fai
 endforeach()
 
 # info reads piece by piece (a 2 GiB file under a 600 MB limit); out of memory says how much.
+# Label memory-limit: under AddressSanitizer, whose shadow memory needs terabytes of address
+# space, a `ulimit -v` run cannot start, so the sanitizer stage leaves them out.
 foreach(case info_raw_sparse info_nrrd_sparse out_of_memory)
   add_test(NAME cli.memory.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/memory.sh ${case} ${cli})
+  set_tests_properties(cli.memory.${case} PROPERTIES LABELS memory-limit)
 endforeach()
 
 # A render's progress on a terminal, none with --quiet or off a terminal.
@@ -365,7 +368,9 @@ set_tests_properties(cli.help.overview PROPERTIES PASS_REGULAR_EXPRESSION "bccsp
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME exact.generator COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/exact/check.py --quick)
-  set_tests_properties(exact.generator PROPERTIES TIMEOUT 900 PASS_REGULAR_EXPRESSION "all checks passed")
+  # Label generator: pure Python, which the sanitizer stage has nothing to instrument in.
+  set_tests_properties(exact.generator PROPERTIES TIMEOUT 900 PASS_REGULAR_EXPRESSION "all checks passed"
+                       LABELS generator)
 endif()
 
 # The shared libraries export their public API only (symbols are hidden by default).
