@@ -42,27 +42,32 @@ std::shared_ptr<ReconstructorHandle> make_reconstructor(SharedContext context, p
   } else {
     // The coefficients from the table the reconstruction will use, so that interpolation meets
     // f̃(q) = f(q) to rounding for the table method too (prefilter.hpp).
-    KernelTable table = tabulate(c, filter, table_options);
-    Volume coefficients = prefilter(c, volume.volume, table, prefilter_kind);
-    if (resolve_kernel_method(filter, method) == KernelMethod::table)
-      handle->reconstructor.emplace(c, table, coefficients);
-    else
-      handle->reconstructor.emplace(c, filter, coefficients, method, table_options);
+    // The exact method's coefficients divide by its own lattice values (no table is made).
+    if (resolve_kernel_method(filter, method) == KernelMethod::table) {
+      KernelTable table = tabulate(c, filter, table_options);
+      handle->reconstructor.emplace(c, table, prefilter(c, volume.volume, table, prefilter_kind));
+    } else {
+      handle->reconstructor.emplace(c, filter, prefilter(c, volume.volume, filter, prefilter_kind), KernelMethod::exact);
+    }
   }
   return handle;
 }
 
-// One of the reconstructor's per-point calls on the device (GIL released), its result handed to
+// One of the reconstructor's per-point calls on the device (GIL released), the points read in
+// place from the numpy array (float32, C order: (n, 3) floats are n Points), the result handed to
 // numpy as (n,) or (n, 3) float32 without a copy.
-template <typename T, std::vector<T> (Reconstructor::*call)(const std::vector<Point>&), int columns>
+template <typename T, std::vector<T> (Reconstructor::*call)(const Point*, std::size_t), int columns>
 py::array_t<float> at_points(ReconstructorHandle& h, const py::array_t<float, py::array::c_style>& points) {
-  std::vector<Point> list = points_from(points);
+  if (points.ndim() != 2 || points.shape(1) != 3) throw InvalidArgument("points must be an array of shape (n, 3)");
+  static_assert(sizeof(Point) == 3 * sizeof(float), "a Point is three packed floats");
+  const auto count = static_cast<std::size_t>(points.shape(0));
+  const Point* view = reinterpret_cast<const Point*>(points.data());
   std::vector<T> result;
   {
     DeviceWork work(*h.context);
-    result = (*h.reconstructor.*call)(list);
+    result = (*h.reconstructor.*call)(view, count);
   }
-  std::vector<py::ssize_t> shape{static_cast<py::ssize_t>(list.size())};
+  std::vector<py::ssize_t> shape{static_cast<py::ssize_t>(count)};
   if (columns > 1) shape.push_back(columns);
   return hand_over(std::move(result), shape);
 }

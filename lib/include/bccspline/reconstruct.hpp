@@ -43,13 +43,18 @@ class Reconstructor {
   // The method in use: exact or table.
   KernelMethod method() const;
 
+  // Each call also takes `count` points from an array of the caller's (`points`), read in
+  // place: no copy on the host (the Python package passes numpy arrays so).
   std::vector<float> values(const std::vector<Point>& points);
+  std::vector<float> values(const Point* points, std::size_t count);
   // ∇f̃ at the points: analytic by the exact method (InvalidArgument for the piecewise-constant
   // bcc0 and cc0, whose gradient is zero wherever it exists), central differences by the table.
   std::vector<Point> gradients(const std::vector<Point>& points);
+  std::vector<Point> gradients(const Point* points, std::size_t count);
   // f̃ and ∇f̃ together: by the exact method from one pass (one kernel launch), by the table
   // values() and gradients().
   std::pair<std::vector<float>, std::vector<Point>> values_and_gradients(const std::vector<Point>& points);
+  std::pair<std::vector<float>, std::vector<Point>> values_and_gradients(const Point* points, std::size_t count);
   // Number of lattice points whose weight was evaluated at each point.
   std::vector<int> neighbour_counts(const std::vector<Point>& points);
 

@@ -97,20 +97,27 @@ struct KernelRef {
 // values of T per point) and the point count as a cl_uint, and runs one work-item per point
 // (point_range). Uploads the points, runs, and returns the results; `results` names them for
 // messages. Throws InvalidArgument for more points than a uint counts, before any device work.
+// The points are `count` of them from `points` (the caller's array: nothing is copied on the host).
 template <class T, class... Leading>
-std::vector<T> run_over_points(Context::Impl& cl, const KernelRef& kernel, const std::vector<Point>& points,
+std::vector<T> run_over_points(Context::Impl& cl, const KernelRef& kernel, const Point* points, std::size_t count,
                                std::size_t components, const std::string& results, const Leading&... leading) {
-  const cl::NDRange range = point_range(points.size());
-  std::vector<T> out(points.size() * components);
-  if (points.empty()) return out;
+  const cl::NDRange range = point_range(count);
+  std::vector<T> out(count * components);
+  if (count == 0) return out;
   cl::Kernel k = kernel.headers ? cl.kernel(kernel.source, kernel.options, kernel.name, *kernel.headers)
                                 : cl.kernel(kernel.source, kernel.options, kernel.name);
-  cl::Buffer in = cl.buffer(CL_MEM_READ_ONLY, points.size() * sizeof(Point), "the query points", points.data());
+  cl::Buffer in = cl.buffer(CL_MEM_READ_ONLY, count * sizeof(Point), "the query points", points);
   cl::Buffer result = cl.buffer(CL_MEM_WRITE_ONLY, out.size() * sizeof(T), results);
-  set_args(k, leading..., in, result, static_cast<cl_uint>(points.size()));
+  set_args(k, leading..., in, result, static_cast<cl_uint>(count));
   run(cl, k, range, point_group());
   read(cl, result, out, results);
   return out;
+}
+
+template <class T, class... Leading>
+std::vector<T> run_over_points(Context::Impl& cl, const KernelRef& kernel, const std::vector<Point>& points,
+                               std::size_t components, const std::string& results, const Leading&... leading) {
+  return run_over_points<T>(cl, kernel, points.data(), points.size(), components, results, leading...);
 }
 
 }  // namespace bccspline::detail

@@ -52,13 +52,14 @@ struct Reconstructor::Impl {
   // Runs `table_kernel` (cl/reconstruct.cl) or `exact_kernel` (cl/reconstruct_exact.cl) over the
   // points, writing `components` values of type T per point.
   template <class T>
-  std::vector<T> run(const char* table_kernel, const char* exact_kernel, const std::vector<Point>& points,
+  std::vector<T> run(const char* table_kernel, const char* exact_kernel, const Point* points, std::size_t count,
                      int components) {
     const auto n = static_cast<std::size_t>(components);
     if (method == KernelMethod::exact)
       return detail::run_over_points<T>(*cl, {kernels::reconstruct_exact_cl, options, exact_kernel, &headers}, points,
-                                        n, "the reconstruction results", volume.samples, volume.dims, volume.origin_h);
-    return detail::run_over_points<T>(*cl, {kernels::reconstruct_cl, options, table_kernel}, points, n,
+                                        count, n, "the reconstruction results", volume.samples, volume.dims,
+                                        volume.origin_h);
+    return detail::run_over_points<T>(*cl, {kernels::reconstruct_cl, options, table_kernel}, points, count, n,
                                       "the reconstruction results", volume.samples, volume.dims, volume.origin_h,
                                       table, inv_spacing, half_res);
   }
@@ -103,27 +104,38 @@ Reconstructor& Reconstructor::operator=(Reconstructor&&) noexcept = default;
 
 KernelMethod Reconstructor::method() const { return impl_->method; }
 
-std::vector<float> Reconstructor::values(const std::vector<Point>& points) {
-  return impl_->run<float>("reconstruct_values", "exact_values", points, 1);
+std::vector<float> Reconstructor::values(const std::vector<Point>& points) { return values(points.data(), points.size()); }
+
+std::vector<float> Reconstructor::values(const Point* points, std::size_t count) {
+  return impl_->run<float>("reconstruct_values", "exact_values", points, count, 1);
 }
 
 std::vector<Point> Reconstructor::gradients(const std::vector<Point>& points) {
-  if (impl_->method == KernelMethod::exact) return values_and_gradients(points).second;
-  return to_points(impl_->run<float>("reconstruct_gradients", nullptr, points, 3), 3, 0);
+  return gradients(points.data(), points.size());
+}
+
+std::vector<Point> Reconstructor::gradients(const Point* points, std::size_t count) {
+  if (impl_->method == KernelMethod::exact) return values_and_gradients(points, count).second;
+  return to_points(impl_->run<float>("reconstruct_gradients", nullptr, points, count, 3), 3, 0);
 }
 
 std::pair<std::vector<float>, std::vector<Point>> Reconstructor::values_and_gradients(const std::vector<Point>& points) {
+  return values_and_gradients(points.data(), points.size());
+}
+
+std::pair<std::vector<float>, std::vector<Point>> Reconstructor::values_and_gradients(const Point* points,
+                                                                                      std::size_t count) {
   Impl& m = *impl_;
-  if (m.method != KernelMethod::exact) return {values(points), gradients(points)};
+  if (m.method != KernelMethod::exact) return {values(points, count), gradients(points, count)};
   require_gradient(m.filter);
-  std::vector<float> flat = m.run<float>(nullptr, "exact_values_gradients", points, 4);
-  std::vector<float> v(points.size());
+  std::vector<float> flat = m.run<float>(nullptr, "exact_values_gradients", points, count, 4);
+  std::vector<float> v(count);
   for (std::size_t i = 0; i < v.size(); ++i) v[i] = flat[4 * i];
   return {std::move(v), to_points(flat, 4, 1)};
 }
 
 std::vector<int> Reconstructor::neighbour_counts(const std::vector<Point>& points) {
-  return impl_->run<int>("count_neighbours", "exact_neighbour_counts", points, 1);
+  return impl_->run<int>("count_neighbours", "exact_neighbour_counts", points.data(), points.size(), 1);
 }
 
 std::vector<float> lookup_table(Context& context, const KernelTable& table, const std::vector<Point>& points) {
