@@ -108,8 +108,7 @@ class Figures {
       rows.insert(rows.end(), part.begin(), part.end());
     }
     out_.add_text((dir_ / "table.md").string(), to_markdown(rows));
-    out_.add_text((dir_ / "table.json").string(), to_json(rows) + "
-");
+    out_.add_text((dir_ / "table.json").string(), to_json(rows) + "\n");
     written_.push_back("table.md");
     written_.push_back("table.json");
   }
