@@ -32,6 +32,8 @@ add_executable(bccspline_bench
 set_target_properties(bccspline_bench PROPERTIES OUTPUT_NAME bccspline-bench)
 target_link_libraries(bccspline_bench PRIVATE bccspline_bench_baselines bccspline_bench_kernels)
 target_compile_options(bccspline_bench PRIVATE -Wall -Wextra)
+# Where the bench finds vtk_peer.py, the VTK peer of the render-brain rows (render_rows.cpp).
+target_compile_definitions(bccspline_bench PRIVATE BCCSPLINE_BENCH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 if(BCCSPLINE_BUILD_TESTS)
   # The smoke run: every row family at toy sizes, then the JSON is checked for its keys.

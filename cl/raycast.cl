@@ -114,8 +114,27 @@ inline bool clip_ray(float3 o, float3 d, float3 lo, float3 hi, float *t0, float 
   return enter <= leave;
 }
 
+// Jittered ray starts (RenderOptions::jitter_seed): a fraction in [0, 1) of a step per pixel,
+// from an integer hash of the seed and the pixel's position in the whole image (not in the band
+// of rows), so that a frame cast in bands or over several devices is the same frame. Integer
+// arithmetic and 24 bits to the float: the same offsets on every device.
+inline uint mix32(uint h) {  // MurmurHash3's finaliser: every input bit moves every output bit
+  h ^= h >> 16;
+  h *= 0x85ebca6bu;
+  h ^= h >> 13;
+  h *= 0xc2b2ae35u;
+  h ^= h >> 16;
+  return h;
+}
+inline float jitter_fraction(uint seed, int px, int py) {
+  uint h = mix32(seed + mix32((uint)px + mix32((uint)py)));
+  return (float)(h >> 8) * (1.0f / 16777216.0f);
+}
+
 // A pixel's primary ray, clipped to the box and in lattice units: u(t) = uo + t·ud, sampled at
-// t0 + k·dt for k = 0…n.
+// t0 + k·dt for k = 0…n. With jitter, t0 is the box's entry plus the pixel's jitter fraction of a
+// step: neighbouring rays sample at different depths, which turns the wood-grain banding of a
+// fixed step into fine noise.
 typedef struct {
   int g;          // the pixel's index in the band of rows
   float3 d;       // the world direction (unit)
@@ -129,8 +148,8 @@ typedef struct {
 // no pixel (r->g is then −1) or the ray misses the box.
 inline bool begin_ray(size_t id, int width, int height, int row0, int rows, float4 cam_position,
                       float4 cam_forward, float4 cam_right, float4 cam_up, int perspective, float4 box_lo,
-                      float4 box_hi, float4 origin_h, float step, float4 background, __global float4 *color,
-                      __global float *depth, Ray *r) {
+                      float4 box_hi, float4 origin_h, float step, uint jitter_seed, float4 background,
+                      __global float4 *color, __global float *depth, Ray *r) {
   int px, py;
   r->g = -1;
   if (!tile_pixel(id, width, rows, row0, &px, &py, &r->g)) return false;
@@ -144,7 +163,8 @@ inline bool begin_ray(size_t id, int width, int height, int row0, int rows, floa
   r->uo = (o - origin_h.xyz) / h;
   r->ud = r->d / h;
   r->dt = step * h;
-  r->n = (int)floor((t1 - r->t0) / r->dt);
+  if (jitter_seed != 0u) r->t0 += jitter_fraction(jitter_seed, px, py) * r->dt;
+  r->n = (int)floor((t1 - r->t0) / r->dt);  // negative when the jitter steps past a short chord
   return true;
 }
 
@@ -178,12 +198,12 @@ inline float3 shade(float3 base, float3 normal, float3 d, float4 shading) {
 __kernel void raycast_iso(VOLUME_PARAMS, float4 origin_h, __global const char *blocks, int4 block_dims,
                           int skipping, float4 box_lo, float4 box_hi, float4 cam_position, float4 cam_forward,
                           float4 cam_right, float4 cam_up, int perspective, int width, int height, int row0,
-                          int rows, float iso, float step, float tolerance, int surface_outputs, float4 surface,
+                          int rows, uint jitter_seed, float iso, float step, float tolerance, int surface_outputs, float4 surface,
                           float4 shading, float4 background, __global float4 *color, __global float *depth,
                           __global float *hits, __global float *gradients) {
   Ray r;
   bool traced = begin_ray(get_global_id(0), width, height, row0, rows, cam_position, cam_forward, cam_right, cam_up,
-                          perspective, box_lo, box_hi, origin_h, step, background, color, depth, &r);
+                          perspective, box_lo, box_hi, origin_h, step, jitter_seed, background, color, depth, &r);
   // The surface outputs (render.hpp): three floats a pixel, NaN for a miss.
   if (surface_outputs && r.g >= 0) {
     vstore3((float3)(NAN), r.g, hits);
@@ -286,12 +306,12 @@ __kernel void raycast_iso(VOLUME_PARAMS, float4 origin_h, __global const char *b
 __kernel void raycast_dvr(VOLUME_PARAMS, float4 origin_h, __global const char *blocks, int4 block_dims,
                           int skipping, float4 box_lo, float4 box_hi, float4 cam_position, float4 cam_forward,
                           float4 cam_right, float4 cam_up, int perspective, int width, int height, int row0,
-                          int rows, float step, __global const float4 *tf, int tf_size, float2 tf_range,
+                          int rows, uint jitter_seed, float step, __global const float4 *tf, int tf_size, float2 tf_range,
                           float termination, float4 shading, float4 background, __global float4 *color,
                           __global float *depth) {
   Ray r;
   if (!begin_ray(get_global_id(0), width, height, row0, rows, cam_position, cam_forward, cam_right, cam_up,
-                 perspective, box_lo, box_hi, origin_h, step, background, color, depth, &r))
+                 perspective, box_lo, box_hi, origin_h, step, jitter_seed, background, color, depth, &r))
     return;
   int g = r.g, n = r.n;
   float h = origin_h.w, t0 = r.t0, dt = r.dt;

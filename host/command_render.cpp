@@ -20,7 +20,7 @@ int run_render(const std::vector<std::string>& raw_args) {
   for (const std::string& t : raw_args) args.push_back(t == "-o" ? "--output" : t);
   std::set<std::string> values{"signal", "resolution", "volume", "filter", "mode", "iso", "size", "step",
                                "transfer", "output", "error-image", "depth-image", "table-size", "table-method", "method", "device",
-                               "devices", "prefilter", "gradient"};
+                               "devices", "prefilter", "gradient", "jitter"};
   for (const std::string& o : camera_value_options()) values.insert(o);
   for (const std::string& o : volume_value_options()) values.insert(o);
   Arguments a(args, values, {"quiet", "no-skipping"});
@@ -62,6 +62,13 @@ int run_render(const std::vector<std::string>& raw_args) {
   if (a.has("step")) options.step = parse_number(a.get("step", ""), "--step");
   if (a.has("iso")) options.iso_value = parse_number(a.get("iso", ""), "--iso");
   options.empty_space_skipping = !a.has("no-skipping");
+  if (a.has("jitter")) {
+    // A seed of RenderOptions::jitter_seed: an integer in [0, 2^32), 0 meaning no jitter.
+    const double seed = parse_number(a.get("jitter", ""), "--jitter");
+    if (!(seed >= 0.0 && seed <= 4294967295.0 && seed == std::floor(seed)))
+      throw Error("--jitter expects a seed, an integer from 0 (no jitter) to 4294967295, got '" + a.get("jitter", "") + "'");
+    options.jitter_seed = static_cast<std::uint32_t>(seed);
+  }
   options.gradient = parse_shading_gradient(a.get("gradient", "automatic"));
   if (options.gradient == ShadingGradient::analytic && filter.piecewise_constant())
     throw Error("--gradient analytic: " + filter.name() +

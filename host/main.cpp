@@ -95,10 +95,12 @@ const Command kCommands[] = {
      "       [--mode iso|dvr] [--iso V] [--size W[xH]] [--step S] [--transfer FILE]\n"
      "       [camera options] -o IMAGE [--error-image IMAGE] [--depth-image IMAGE.exr]\n"
      "       [--method M] [--prefilter none|interp|quasi] [--gradient automatic|central|analytic]\n"
-     "       [--no-skipping] [--devices all]",
+     "       [--no-skipping] [--jitter SEED] [--devices all]",
      "ray-cast an isosurface or a volume rendering (.png/.exr)",
      "--gradient automatic (default): analytic with the exact method (from the value's pass),\n"
      "  central differences with a table\n"
+     "--jitter SEED: each ray starts a hashed fraction of a step in (no banding; the same\n"
+     "  image for the same seed); 0, the default, starts every ray at the volume's box\n"
      "camera options: [--projection perspective|orthographic] [--fov DEG] [--view-height H]\n"
      "  --position X,Y,Z [--look-at X,Y,Z] [--up X,Y,Z] | --azimuth A --elevation E --distance D\n"},
     {"figures", bccspline::cli::run_figures,

@@ -496,6 +496,84 @@ TEST_CASE("bad cameras, options and transfer functions fail clearly", "[render]"
   CHECK_THROWS_MATCHES(Renderer(context(), table_of("bcc1"), cc), InvalidArgument, testing::Says(Catch::Contains("but the volume is cc")));
 }
 
+TEST_CASE("jittered ray starts: a fraction of a step per pixel, reproducible from the seed", "[render]") {
+  const int size = 32;
+  Volume v = signal_volume("gauss", "bcc1", 16);
+  Renderer r(context(), table_of("bcc1"), v);
+  Camera cam = default_camera();
+  RenderOptions o = analytic_options("gauss", size);
+  o.mode = RenderMode::dvr;
+  const double dt = o.step * v.spacing;  // the step in world units
+
+  // Opaque everywhere: the first composited sample is the ray's first, so DVR's depth is where a
+  // ray starts. The jitter moves it into the box by a fraction of a step in [0, 1), and the
+  // fractions spread over that interval.
+  o.transfer = TransferFunction::parse("-10 1 1 1 0.05\n10 1 1 1 0.05\n", "test");
+  RenderResult plain = r.render(cam, o);
+  RenderOptions jittered = o;
+  jittered.jitter_seed = 7;
+  RenderResult j = r.render(cam, jittered);
+  double lo = 1.0, hi = 0.0, sum = 0.0;
+  int rays = 0, grazing = 0;
+  for (int i = 0; i < size * size; ++i) {
+    const float a = plain.depth.pixels[i], b = j.depth.pixels[i];
+    // A ray that only grazes the box, over less than a step, may be jittered past its chord.
+    if (std::isnan(a) || std::isnan(b)) {
+      CHECK(std::isnan(b));
+      grazing += !std::isnan(a);
+      continue;
+    }
+    const double f = (b - a) / dt;
+    CHECK(f >= -1e-4);
+    CHECK(f < 1.0 + 1e-4);
+    lo = std::min(lo, f), hi = std::max(hi, f), sum += f, ++rays;
+  }
+  REQUIRE(rays > size * size / 4);
+  CHECK(grazing <= rays / 50);
+  CHECK(lo < 0.05);
+  CHECK(hi > 0.95);
+  CHECK(sum / rays == Approx(0.5).margin(0.05));
+
+  // A transfer function with transparent ranges, so that skipping and early termination act.
+  o.transfer = TransferFunction::parse("0.2 1 0.5 0 0\n0.9 1 1 1 0.3\n", "test");
+  jittered.transfer = o.transfer;
+  RenderResult a = r.render(cam, jittered);
+  CHECK(same_bits(a.color, r.render(cam, jittered).color));  // the same seed, the same image
+  RenderOptions no_skip = jittered;
+  no_skip.empty_space_skipping = false;
+  CHECK(same_bits(a.color, r.render(cam, no_skip).color));
+  RenderOptions banded = jittered;  // cast in bands of rows: the offsets follow the whole image's pixels
+  banded.progress = [](double) {};
+  CHECK(same_bits(a.color, r.render(cam, banded).color));
+  RenderOptions other = jittered;
+  other.jitter_seed = 8;
+  RenderResult b = r.render(cam, other), none = r.render(cam, o);
+  CHECK_FALSE(same_bits(a.color, b.color));
+  CHECK_FALSE(same_bits(a.color, none.color));
+  // Noise, not a different picture: the mean opacity moves by little.
+  double mean_a = 0.0, mean_none = 0.0;
+  for (int i = 0; i < size * size; ++i) mean_a += a.color.pixels[4 * i + 3], mean_none += none.color.pixels[4 * i + 3];
+  CHECK(mean_a / (size * size) == Approx(mean_none / (size * size)).margin(0.01));
+
+  // Isosurfaces: the refined crossing does not depend on where the march started (within the
+  // refinement's tolerance), except where a jittered march finds a crossing the other missed.
+  RenderOptions iso = analytic_options("gauss", size);
+  RenderResult s0 = r.render(cam, iso);
+  iso.jitter_seed = 12345;
+  RenderResult s1 = r.render(cam, iso);
+  RenderOptions iso_no_skip = iso;
+  iso_no_skip.empty_space_skipping = false;
+  CHECK(same_bits(s1.color, r.render(cam, iso_no_skip).color));
+  int hits = 0, moved = 0;
+  for (int i = 0; i < size * size; ++i) {
+    if (std::isnan(s0.depth.pixels[i]) || std::isnan(s1.depth.pixels[i])) continue;
+    ++hits;
+    if (std::fabs(s0.depth.pixels[i] - s1.depth.pixels[i]) > 1e-3 * v.spacing) ++moved;
+  }
+  REQUIRE(hits > 0);
+  CHECK(moved <= hits / 50);
+}
+
 TEST_CASE("error statistics over the hit pixels", "[render]") {
   Image a(4, 1, 1);
   a.pixels = {1.0f, NAN, 3.0f, 8.0f};

@@ -1,6 +1,7 @@
 #pragma once
 #include "bccspline/export.hpp"
 #include <array>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -87,6 +88,13 @@ struct RenderOptions {
   TransferFunction transfer;  // DVR mode
   // DVR: a ray stops once its accumulated opacity exceeds this.
   double termination_opacity = 0.99;
+  // Jittered ray starts: with a seed other than 0, each ray's first sample is moved into the
+  // volume by a fraction in [0, 1) of a step, hashed from the seed and the pixel, so the banding
+  // of a fixed step (DVR's wood grain, an isosurface's terraces) becomes fine noise. The same
+  // seed gives the same image, bit for bit, on the same device (banded, tiled or in one piece;
+  // with or without empty-space skipping). 0, the default, casts every ray from the box's entry,
+  // as before jitter existed, so that images made without a seed stay as they were.
+  std::uint32_t jitter_seed = 0;
   // For a progress display: with it, render() casts the frame in bands of rows (the same pixels
   // as in one piece) and calls it after each band with the fraction of rows done, increasing to
   // 1 at the end; TiledRenderer::render calls it as its devices finish bands, one call at a

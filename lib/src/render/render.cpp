@@ -310,7 +310,7 @@ RenderResult Renderer::render_rows(const Camera& camera, const RenderOptions& o,
       static_cast<cl_int>(o.empty_space_skipping ? 1 : 0), f4(box.lo), f4(box.hi), f4(camera.position),
       f4(frame.forward), f4(right), f4(up), static_cast<cl_int>(camera.projection == Projection::perspective ? 1 : 0),
       static_cast<cl_int>(o.width), static_cast<cl_int>(o.height), static_cast<cl_int>(row_begin),
-      static_cast<cl_int>(rows));
+      static_cast<cl_int>(rows), static_cast<cl_uint>(o.jitter_seed));
   cl_float4 shading{{o.shading.ambient, o.shading.diffuse, o.shading.specular, o.shading.shininess}};
   if (iso) {
     a = detail::set_args_from(k, a, static_cast<float>(o.iso_value), static_cast<float>(o.step),
