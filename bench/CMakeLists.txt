@@ -43,4 +43,11 @@ if(BCCSPLINE_BUILD_TESTS)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_smoke.cmake)
   set_tests_properties(bench.smoke PROPERTIES TIMEOUT 120 LABELS bench
                        ENVIRONMENT "BCCSPLINE_CACHE_DIR=off")
+  # The VTK peer rows: left out cleanly without VTK, parsed when a peer runs (a stand-in for VTK).
+  add_test(NAME bench.peer
+    COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:bccspline_bench>
+            -DJSON=${CMAKE_CURRENT_BINARY_DIR}/peer.json -DFAKE=${CMAKE_CURRENT_SOURCE_DIR}/fake_vtk_peer.sh
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_peer.cmake)
+  set_tests_properties(bench.peer PROPERTIES TIMEOUT 120 LABELS bench
+                       ENVIRONMENT "BCCSPLINE_CACHE_DIR=off")
 endif()

@@ -175,7 +175,7 @@ PeerRows peer_rows(Run& run, const Volume& cc, const Camera& camera, int side, d
   command += " " + shell_quoted(brain_path) + " --origin=" + csv(Vec3{cc.origin[0], cc.origin[1], cc.origin[2]}) +
              " --position=" + csv(camera.position) + " --focal=" + csv(camera.look_at) + " --up=" + csv(up) +
              numbers + " --transfer " + shell_quoted(tf) + " 2>&1";
-  std::fprintf(stderr, "bccspline-bench: peer/vtk-fixedpoint/dvr, peer/vtk-flyingedges/iso\n");
+  std::fprintf(stderr, "bccspline-bench: peer/vtk-fixedpoint/dvr, peer/vtk-flyingedges/iso: %s\n", command.c_str());
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return left_out("cannot start '" + command + "'"), peer;
   std::string output;

@@ -1,7 +1,18 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages bccspline needs to build and test, and only
 # those that are missing: a no-op (no apt call at all) when everything is there.
+#   --with-vtk  also VTK's Python bindings and a virtual X server (python3-vtk9, xvfb), with
+#               which bccspline-bench measures VTK as a peer of the ray caster (peer/* rows,
+#               docs/benchmarks.md); without them those rows are left out.
 set -euo pipefail
+
+with_vtk=0
+for arg in "$@"; do
+  case "$arg" in
+    --with-vtk) with_vtk=1 ;;
+    *) echo "install-deps.sh: unknown option '$arg' (expected --with-vtk)" >&2; exit 2 ;;
+  esac
+done
 
 packages=(
   build-essential cmake pkg-config
@@ -16,6 +27,7 @@ packages=(
   gnuplot-nox
   python3-venv python3-dev ninja-build
 )
+if [ "$with_vtk" -eq 1 ]; then packages+=(python3-vtk9 xvfb xauth); fi
 
 missing=()
 for p in "${packages[@]}"; do
