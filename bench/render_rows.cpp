@@ -48,7 +48,7 @@ std::string dims_text(const Volume& v) {
 
 const char* method_name(KernelMethod m) { return m == KernelMethod::exact ? "exact" : "table"; }
 
-// render/<filter>/<mode> is the default (automatic) method; render-table/… and render-exact/…
+// render/<filter>/<mode> is the default (automatic, resolve_render_method) method; render-table/… and render-exact/…
 // are the two methods, the latter with the table as baseline (ratio = table time / exact time,
 // above 1: exact is faster), as exact-vs-table/… has it for reconstruction. The automatic row
 // repeats the measurement of the method it resolves to rather than timing it a third time.
@@ -58,7 +58,9 @@ void method_rows(Run& run, const std::string& filter_name, const std::string& mo
   const std::string row = "render/" + tail, table_row = "render-table/" + tail, exact_row = "render-exact/" + tail;
   if (!run.wants(row) && !run.wants(table_row) && !run.wants(exact_row)) return;
   const Filter f = Filter::parse(filter_name);
-  const KernelMethod automatic = resolve_kernel_method(f, KernelMethod::automatic);
+  // The default as the CLI renders: by the mode (resolve_render_method).
+  const KernelMethod automatic =
+      resolve_render_method(f, KernelMethod::automatic, mode == "dvr" ? RenderMode::dvr : RenderMode::isosurface);
   std::optional<double> table_s, exact_s;
   // A method is timed when its own row is asked for, or the default row needs it.
   const bool need_table = run.wants(table_row) || run.wants(exact_row) || (run.wants(row) && automatic == KernelMethod::table);
@@ -246,7 +248,9 @@ void brain_rows(Run& run, const Volume& cc, const std::optional<Volume>& bcc, in
       if (!run.wants(row)) continue;
       const Volume& v = f.lattice() == Lattice::bcc ? *bcc : cc;  // made whenever a BCC row is wanted
       std::fprintf(stderr, "bccspline-bench: %s\n", row.c_str());
-      Renderer renderer(run.context, f, v);  // the default method, as the CLI renders
+      Renderer renderer(run.context, f, v,  // the default method, as the CLI renders
+                        resolve_render_method(f, KernelMethod::automatic,
+                                              std::string(mode) == "dvr" ? RenderMode::dvr : RenderMode::isosurface));
       RenderOptions options;
       options.width = options.height = side;
       options.step = 0.5;

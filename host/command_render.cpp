@@ -49,8 +49,6 @@ int run_render(const std::vector<std::string>& raw_args) {
   }
   Filter filter = Filter::parse(a.get("filter", ""));
   TableOptions table_options{a.get_int("table-size", 256), table_method(a)};
-  const KernelMethod method = resolve_kernel_method(filter, kernel_method(a));
-  if (method == KernelMethod::table) resolve_table_method(filter, table_options);
 
   RenderOptions options;
   options.mode = parse_render_mode(a.get("mode", "iso"));
@@ -73,6 +71,9 @@ int run_render(const std::vector<std::string>& raw_args) {
   if (options.gradient == ShadingGradient::analytic && filter.piecewise_constant())
     throw Error("--gradient analytic: " + filter.name() +
                 " is an indicator, whose gradient is zero wherever it exists: use central differences");
+  // By the mode: DVR's one-pass gradient makes the exact method the faster one more often.
+  const KernelMethod method = resolve_render_method(filter, kernel_method(a), options.mode, options.gradient);
+  if (method == KernelMethod::table) resolve_table_method(filter, table_options);
   if (a.has("transfer")) {
     if (options.mode != RenderMode::dvr) throw Error("--transfer applies to --mode dvr only");
     options.transfer = TransferFunction::read(a.get("transfer", ""));

@@ -62,7 +62,9 @@ def render(context, volume, filter, size=(512, 512), mode="iso", iso=None, camer
       ``gradient`` (``"automatic"``: analytic where it comes with the value, the exact method's
       one pass, central differences otherwise; ``"central"``; ``"analytic"``: by the table
       method from the derivative table), ``method`` (how the kernel is evaluated: ``None`` or
-      ``"automatic"`` the faster, ``"exact"``, ``"table"``), ``prefilter`` (``"none"``,
+      ``"automatic"`` the faster for the mode: exact in DVR wherever a continuous filter has an
+      exact form and the shading takes the one-pass gradient, otherwise the faster for values;
+      ``"exact"``, ``"table"``), ``prefilter`` (``"none"``,
       ``"interp"``, ``"quasi"``), ``table_size``.
 
     The GIL is released while the frame is cast.

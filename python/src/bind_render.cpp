@@ -57,7 +57,8 @@ py::tuple render_frame(SharedContext context, const VolumeHandle& volume, py::ha
   if (options.gradient == ShadingGradient::analytic && filter.piecewise_constant())
     throw InvalidArgument("gradient='analytic': " + filter.name() +
                           " is an indicator, whose gradient is zero wherever it exists: use central differences");
-  const KernelMethod method = resolve_kernel_method(filter, parse_kernel_method(method_name));
+  const KernelMethod method =
+      resolve_render_method(filter, parse_kernel_method(method_name), options.mode, options.gradient);
   if ((transfer || transfer_file) && options.mode != RenderMode::dvr)
     throw InvalidArgument("a transfer function applies to mode='dvr' only");
   if (transfer) {

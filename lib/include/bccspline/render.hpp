@@ -51,6 +51,22 @@ enum class ShadingGradient {
 ShadingGradient parse_shading_gradient(const std::string& name);  // "automatic", "central" or "analytic"
 std::string to_string(ShadingGradient gradient);
 
+// The kernel method to render `filter` with in `mode`: `method` itself unless it is automatic
+// (an exact request for a filter without an exact form is an InvalidArgument, as for
+// resolve_kernel_method). automatic:
+//   DVR shaded by the one-pass gradient (gradient automatic or analytic, a continuous filter
+//     with an exact form): exact. Every composited sample is shaded, and the exact method has
+//     f̃ and ∇f̃ from one pass where the table method makes seven reconstructions; it rendered
+//     the brain 1.6–5.6× faster than the table for each filter measured (bcc1, box-linear,
+//     box-cubic, cc1, cc3: render-exact/<filter>/dvr, docs/benchmarks.md), bcc1 and box-cubic
+//     included, whose lone values the table makes faster.
+//   otherwise: resolve_kernel_method's choice, by the speed of values (an isosurface's march
+//     is values; its one gradient per ray at the hit hardly counts).
+// The Renderer(…, KernelMethod::automatic) constructor cannot know the mode and takes
+// resolve_kernel_method's choice; the CLI and the Python package render with this one.
+KernelMethod resolve_render_method(const Filter& filter, KernelMethod method, RenderMode mode,
+                                   ShadingGradient gradient = ShadingGradient::automatic);
+
 // Blinn–Phong with a headlight (the light sits at the eye, so the half vector is the view
 // direction). Two-sided: the normal is turned towards the viewer.
 struct Shading {

@@ -89,6 +89,14 @@ std::string to_string(ShadingGradient gradient) {
   return "?";
 }
 
+KernelMethod resolve_render_method(const Filter& filter, KernelMethod method, RenderMode mode,
+                                   ShadingGradient gradient) {
+  if (method == KernelMethod::automatic && mode == RenderMode::dvr && gradient != ShadingGradient::central &&
+      filter.has_exact_method() && !filter.piecewise_constant())
+    return KernelMethod::exact;
+  return resolve_kernel_method(filter, method);
+}
+
 RenderMode parse_render_mode(const std::string& name) {
   if (name == "iso" || name == "isosurface") return RenderMode::isosurface;
   if (name == "dvr") return RenderMode::dvr;
