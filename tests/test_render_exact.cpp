@@ -201,3 +201,27 @@ TEST_CASE("exact ray casting refuses what it cannot do", "[render][exact][errors
   CHECK_THROWS_MATCHES(parse_shading_gradient("sobel"), InvalidArgument,
                        testing::Says(Catch::Contains("expected automatic, central or analytic")));
 }
+
+TEST_CASE("resolve_render_method: DVR with the one-pass gradient by the exact method where it measured faster",
+          "[render][exact]") {
+  const auto dvr = RenderMode::dvr, iso = RenderMode::isosurface;
+  for (const char* name : {"bcc1", "box-linear", "box-cubic", "cc1", "cc2", "cc3"}) {
+    const Filter f = Filter::parse(name);
+    CAPTURE(name);
+    CHECK(resolve_render_method(f, KernelMethod::automatic, dvr) == KernelMethod::exact);
+    CHECK(resolve_render_method(f, KernelMethod::automatic, dvr, ShadingGradient::analytic) == KernelMethod::exact);
+    // Central differences make seven value reconstructions either way: the choice by values.
+    CHECK(resolve_render_method(f, KernelMethod::automatic, dvr, ShadingGradient::central) ==
+          resolve_kernel_method(f, KernelMethod::automatic));
+    CHECK(resolve_render_method(f, KernelMethod::automatic, iso) == resolve_kernel_method(f, KernelMethod::automatic));
+    CHECK(resolve_render_method(f, KernelMethod::table, dvr) == KernelMethod::table);
+  }
+  // bcc2 came out even, bcc3 has no exact form, bcc0 and cc0 have no gradient pass to gain.
+  for (const char* name : {"bcc2", "bcc3", "bcc0", "cc0"}) {
+    const Filter f = Filter::parse(name);
+    CAPTURE(name);
+    CHECK(resolve_render_method(f, KernelMethod::automatic, dvr) == resolve_kernel_method(f, KernelMethod::automatic));
+  }
+  CHECK(resolve_render_method(Filter::parse("bcc3"), KernelMethod::automatic, dvr) == KernelMethod::table);
+  CHECK_THROWS_AS(resolve_render_method(Filter::parse("bcc3"), KernelMethod::exact, dvr), InvalidArgument);
+}

@@ -54,12 +54,12 @@ std::string to_string(ShadingGradient gradient);
 // The kernel method to render `filter` with in `mode`: `method` itself unless it is automatic
 // (an exact request for a filter without an exact form is an InvalidArgument, as for
 // resolve_kernel_method). automatic:
-//   DVR shaded by the one-pass gradient (gradient automatic or analytic, a continuous filter
-//     with an exact form): exact. Every composited sample is shaded, and the exact method has
-//     f̃ and ∇f̃ from one pass where the table method makes seven reconstructions; it rendered
-//     the brain 1.6–5.6× faster than the table for each filter measured (bcc1, box-linear,
-//     box-cubic, cc1, cc3: render-exact/<filter>/dvr, docs/benchmarks.md), bcc1 and box-cubic
-//     included, whose lone values the table makes faster.
+//   DVR shaded by the one-pass gradient (gradient automatic or analytic): exact for bcc1,
+//     box-linear, box-cubic, cc1, cc2, cc3. Every composited sample is shaded, and the exact
+//     method has f̃ and ∇f̃ from one pass where the table method makes seven reconstructions; it
+//     rendered the brain 1.6–5.6× faster than the table for these (render-exact/<filter>/dvr,
+//     docs/benchmarks.md), bcc1 and box-cubic included, whose lone values the table makes
+//     faster. bcc2 came out even and keeps the choice by values (the table).
 //   otherwise: resolve_kernel_method's choice, by the speed of values (an isosurface's march
 //     is values; its one gradient per ray at the hit hardly counts).
 // The Renderer(…, KernelMethod::automatic) constructor cannot know the mode and takes

@@ -89,11 +89,23 @@ std::string to_string(ShadingGradient gradient) {
   return "?";
 }
 
+// DVR frame time by the table method over that by the exact method with its one-pass gradient:
+// the bench's render-exact/<filter>/dvr rows (the brain, 512², PoCL's CPU device, 2 cores,
+// 2026-12-16, docs/benchmarks.md), cc2 from two 256² CLI frames of the same brain. bcc2 is not
+// here: it came out even (0.8-1.2 over two pairs of frames), so it keeps the choice by values.
+struct DvrMeasured {
+  const char* filter;
+  double table_over_exact;
+};
+constexpr DvrMeasured kDvrTableOverExact[] = {{"bcc1", 2.03}, {"box-linear", 1.99}, {"box-cubic", 1.58},
+                                              {"cc1", 2.10},  {"cc2", 3.1},         {"cc3", 5.6}};
+
 KernelMethod resolve_render_method(const Filter& filter, KernelMethod method, RenderMode mode,
                                    ShadingGradient gradient) {
   if (method == KernelMethod::automatic && mode == RenderMode::dvr && gradient != ShadingGradient::central &&
       filter.has_exact_method() && !filter.piecewise_constant())
-    return KernelMethod::exact;
+    for (const DvrMeasured& m : kDvrTableOverExact)
+      if (filter.name() == m.filter && m.table_over_exact > 1.0) return KernelMethod::exact;
   return resolve_kernel_method(filter, method);
 }
 
