@@ -212,6 +212,11 @@ add_test(NAME cli.render.exact_dvr_devices_all COMMAND ${cli} render --signal ga
          --size 32 --mode dvr --method exact --devices all --quiet -o ${render_out}/exact_dvr.png)
 set_tests_properties(cli.render.exact_dvr_devices_all PROPERTIES
   PASS_REGULAR_EXPRESSION "32x32 dvr bcc1, gauss 16\\^3x2.*\\(exact method, [0-9]+ devices")
+# DVR by default: the exact method where its one-pass gradient measured faster (bcc1), jittered.
+add_test(NAME cli.render.dvr_default_jitter COMMAND ${cli} render --signal gauss --resolution 16 --filter bcc1
+         --size 32 --mode dvr --jitter 7 --quiet -o ${render_out}/dvr_jitter.png)
+set_tests_properties(cli.render.dvr_default_jitter PROPERTIES
+  PASS_REGULAR_EXPRESSION "32x32 dvr bcc1, gauss 16\\^3x2.*\\(exact method")
 add_test(NAME cli.render.dvr_devices_all COMMAND ${cli} render --signal gauss --resolution 16 --filter bcc1 --size 32
          --mode dvr --transfer ${CMAKE_CURRENT_SOURCE_DIR}/data/golden_dvr.tf --devices all --quiet -o ${render_out}/gauss.exr)
 set_tests_properties(cli.render.dvr_devices_all PROPERTIES PASS_REGULAR_EXPRESSION "32x32 dvr bcc1, gauss 16\\^3x2.*devices")
@@ -254,6 +259,8 @@ foreach(case
     "prefilter|unknown prefilter 'spline'|--signal ml --resolution 16 --filter bcc3 --prefilter spline -o x.png"
     "gradient|unknown gradient 'exact' .expected automatic, central or analytic.|--signal ml --resolution 16 --filter bcc3 --gradient exact -o x.png"
     "gradient_indicator|bcc0 is an indicator, whose gradient is zero|--signal ml --resolution 16 --filter bcc0 --gradient analytic -o x.png"
+    "jitter|--jitter expects a seed, an integer from 0 .no jitter. to 4294967295, got '1.5'|--signal ml --resolution 16 --filter bcc1 --mode dvr --jitter 1.5 -o x.png"
+    "jitter_negative|--jitter expects a seed.*got '-3'|--signal ml --resolution 16 --filter bcc1 --mode dvr --jitter -3 -o x.png"
     "method|unknown kernel method 'fast'|--signal ml --resolution 16 --filter bcc1 --method fast -o x.png"
     "method_bcc3|filter bcc3 has no exact method|--signal ml --resolution 16 --filter bcc3 --method exact -o x.png"
     "volume_iso|--volume in --mode iso needs --iso V|--volume /usr/share/mricron/templates/ch2.nii.gz --filter cc1 -o x.png"
