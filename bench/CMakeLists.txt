@@ -32,6 +32,8 @@ add_executable(bccspline_bench
 set_target_properties(bccspline_bench PROPERTIES OUTPUT_NAME bccspline-bench)
 target_link_libraries(bccspline_bench PRIVATE bccspline_bench_baselines bccspline_bench_kernels)
 target_compile_options(bccspline_bench PRIVATE -Wall -Wextra)
+# Where the bench finds vtk_peer.py, the VTK peer of the render-brain rows (render_rows.cpp).
+target_compile_definitions(bccspline_bench PRIVATE BCCSPLINE_BENCH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 if(BCCSPLINE_BUILD_TESTS)
   # The smoke run: every row family at toy sizes, then the JSON is checked for its keys.
@@ -40,5 +42,12 @@ if(BCCSPLINE_BUILD_TESTS)
             -DJSON=${CMAKE_CURRENT_BINARY_DIR}/smoke.json
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_smoke.cmake)
   set_tests_properties(bench.smoke PROPERTIES TIMEOUT 120 LABELS bench
+                       ENVIRONMENT "BCCSPLINE_CACHE_DIR=off")
+  # The VTK peer rows: left out cleanly without VTK, parsed when a peer runs (a stand-in for VTK).
+  add_test(NAME bench.peer
+    COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:bccspline_bench>
+            -DJSON=${CMAKE_CURRENT_BINARY_DIR}/peer.json -DFAKE=${CMAKE_CURRENT_SOURCE_DIR}/fake_vtk_peer.sh
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_peer.cmake)
+  set_tests_properties(bench.peer PROPERTIES TIMEOUT 120 LABELS bench
                        ENVIRONMENT "BCCSPLINE_CACHE_DIR=off")
 endif()

@@ -1,6 +1,7 @@
 #pragma once
 #include "bccspline/export.hpp"
 #include <array>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -50,6 +51,22 @@ enum class ShadingGradient {
 ShadingGradient parse_shading_gradient(const std::string& name);  // "automatic", "central" or "analytic"
 std::string to_string(ShadingGradient gradient);
 
+// The kernel method to render `filter` with in `mode`: `method` itself unless it is automatic
+// (an exact request for a filter without an exact form is an InvalidArgument, as for
+// resolve_kernel_method). automatic:
+//   DVR shaded by the one-pass gradient (gradient automatic or analytic): exact for bcc1,
+//     box-linear, box-cubic, cc1, cc2, cc3. Every composited sample is shaded, and the exact
+//     method has f̃ and ∇f̃ from one pass where the table method makes seven reconstructions; it
+//     rendered the brain 1.6–5.6× faster than the table for these (render-exact/<filter>/dvr,
+//     docs/benchmarks.md), bcc1 and box-cubic included, whose lone values the table makes
+//     faster. bcc2 came out even and keeps the choice by values (the table).
+//   otherwise: resolve_kernel_method's choice, by the speed of values (an isosurface's march
+//     is values; its one gradient per ray at the hit hardly counts).
+// The Renderer(…, KernelMethod::automatic) constructor cannot know the mode and takes
+// resolve_kernel_method's choice; the CLI and the Python package render with this one.
+KernelMethod resolve_render_method(const Filter& filter, KernelMethod method, RenderMode mode,
+                                   ShadingGradient gradient = ShadingGradient::automatic);
+
 // Blinn–Phong with a headlight (the light sits at the eye, so the half vector is the view
 // direction). Two-sided: the normal is turned towards the viewer.
 struct Shading {
@@ -87,6 +104,13 @@ struct RenderOptions {
   TransferFunction transfer;  // DVR mode
   // DVR: a ray stops once its accumulated opacity exceeds this.
   double termination_opacity = 0.99;
+  // Jittered ray starts: with a seed other than 0, each ray's first sample is moved into the
+  // volume by a fraction in [0, 1) of a step, hashed from the seed and the pixel, so the banding
+  // of a fixed step (DVR's wood grain, an isosurface's terraces) becomes fine noise. The same
+  // seed gives the same image, bit for bit, on the same device (banded, tiled or in one piece;
+  // with or without empty-space skipping). 0, the default, casts every ray from the box's entry,
+  // as before jitter existed, so that images made without a seed stay as they were.
+  std::uint32_t jitter_seed = 0;
   // For a progress display: with it, render() casts the frame in bands of rows (the same pixels
   // as in one piece) and calls it after each band with the fraction of rows done, increasing to
   // 1 at the end; TiledRenderer::render calls it as its devices finish bands, one call at a
