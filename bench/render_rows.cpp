@@ -12,6 +12,7 @@
 #include "bccspline/resample.hpp"
 #include "bccspline/table.hpp"
 #include "bccspline/volume_io.hpp"
+#include "bccspline/study/brain.hpp"
 #include "suites.hpp"
 #include "workloads.hpp"
 
@@ -19,7 +20,7 @@ namespace bccspline::bench {
 namespace {
 
 // The brain that Debian's mricron-data installs: Colin27, 181×217×181 at 1 mm.
-const char* const brain_path = "/usr/share/mricron/templates/ch2.nii.gz";
+const char* const brain_path = kColin27Path;
 
 // Device seconds of one frame. A small frame first builds the programs; the full frame is timed
 // once only, since a DVR frame of the brain takes seconds to tens of seconds on a CPU device and
@@ -116,23 +117,10 @@ std::string csv(const Vec3& v) {
   return text;
 }
 
-// The transfer function of the brain rows (issue: a grey ramp, opacity 0 → 0.3 → 0.8 at values
-// 30, 100, 160), opacity per millimetre as VTK's ScalarOpacityUnitDistance = 1 mm takes it.
-struct BrainPoint {
-  double value, grey, opacity_per_mm;
-};
-const BrainPoint brain_transfer[] = {{30.0, 0.3, 0.0}, {100.0, 0.7, 0.3}, {160.0, 1.0, 0.8}};
-constexpr double brain_iso = 70.0;
-
-// The library's transfer function is per lattice spacing h (transfer_function.hpp): the same
-// absorption per millimetre is 1 − (1 − α_mm)^(h / 1 mm), so the BCC volume (h = 2 mm) and the
-// CC one (h = 1 mm) show the same brain as VTK.
-TransferFunction brain_transfer_function(double h_mm) {
-  TransferFunction tf;
-  for (const BrainPoint& p : brain_transfer)
-    tf.points.push_back({p.value, {p.grey, p.grey, p.grey}, 1.0 - std::pow(1.0 - p.opacity_per_mm, h_mm)});
-  return tf;
-}
+// The brain's DVR transfer function and isovalue are the study library's (study/brain.hpp), the
+// ones of the figures' DVR sheet; colin27_transfer_function(1.0) is per millimetre, as VTK takes it.
+constexpr double brain_iso = kColin27Iso;
+TransferFunction brain_transfer_function(double h_mm) { return colin27_transfer_function(h_mm); }
 
 struct PeerRows {
   std::optional<double> dvr, iso;  // seconds, when measured
@@ -165,9 +153,9 @@ PeerRows peer_rows(Run& run, const Volume& cc, const Camera& camera, int side, d
   const Camera::Frame frame = camera.frame();
   Vec3 up = frame.up;
   std::string tf;
-  for (const BrainPoint& p : brain_transfer) {
+  for (const auto& p : colin27_transfer_function(1.0).points) {
     char text[96];
-    std::snprintf(text, sizeof text, "%s%.9g:%.9g:%.9g", tf.empty() ? "" : ",", p.value, p.grey, p.opacity_per_mm);
+    std::snprintf(text, sizeof text, "%s%.9g:%.9g:%.9g", tf.empty() ? "" : ",", p.value, p.color[0], p.opacity);
     tf += text;
   }
   const int threads = std::max(1u, std::thread::hardware_concurrency());

@@ -13,7 +13,7 @@
 namespace bccspline::cli {
 namespace {
 
-constexpr const char* kBrain = "/usr/share/mricron/templates/ch2.nii.gz";
+constexpr const char* kBrain = kColin27Path;
 
 std::string format(const char* spec, double v) {
   char buf[64];
@@ -121,7 +121,8 @@ class Figures {
       return false;
     }
     progress_.step("figure6: downsampling the Colin27 brain onto BCC");
-    Volume bcc = downsample_to_bcc(context_, read_volume(kBrain), 2);
+    const Volume cc = read_volume(kBrain);
+    Volume bcc = downsample_to_bcc(context_, cc, 2);
     make_folders(dir_ / "figure6", folders_);
     Vec3 centre;
     double radius = 0.0;
@@ -159,7 +160,39 @@ class Figures {
     s.title = "Figure 6: Colin27 T1 MRI on BCC (ideal FCC low-pass, 2 mm), isosurface";
     out_.add_image((dir_ / "figure6.png").string(), contact_sheet(panels, s));
     written_.push_back("figure6.png");
+    brain_dvr(cc, bcc, camera);
     return true;
+  }
+
+  // The brain in DVR as a user renders it (the default method for DVR, resolve_render_method):
+  // cc1 and cc3 on the CC original (1 mm), the four BCC filters on its downsampling (2 mm), the
+  // same view and transfer function (study/brain.hpp), step ½ h, jittered rays (seed 1).
+  void brain_dvr(const Volume& cc, const Volume& bcc, const Camera& camera) {
+    make_folders(dir_ / "figure_brain_dvr", folders_);
+    std::vector<Panel> panels;
+    for (const char* f : {"cc1", "cc3", "bcc1", "box-linear", "bcc3", "box-cubic"}) {
+      progress_.step(std::string("brain DVR: ") + f);
+      const Filter filter = Filter::parse(f);
+      const Volume& v = filter.lattice() == Lattice::cc ? cc : bcc;
+      const KernelMethod method = resolve_render_method(filter, KernelMethod::automatic, RenderMode::dvr);
+      Renderer renderer = method == KernelMethod::exact ? Renderer(context_, filter, v, KernelMethod::exact)
+                                                        : Renderer(context_, table(f), v);
+      RenderOptions o;
+      o.width = o.height = size_;
+      o.mode = RenderMode::dvr;
+      o.transfer = colin27_transfer_function(v.spacing);
+      o.jitter_seed = 1;
+      RenderResult r = renderer.render(camera, o);
+      Image colour = rgb_of(r.color);
+      out_.add_image((dir_ / "figure_brain_dvr" / (std::string(f) + "_dvr.png")).string(), colour);
+      const std::string lattice = filter.lattice() == Lattice::cc ? "CC 1 mm" : "BCC 2 mm";
+      panels.push_back({colour, std::string(f) + "  " + lattice + "  " + to_string(method) + " method"});
+    }
+    SheetOptions s;
+    s.columns = 2;
+    s.title = "Colin27 in DVR: CC original (cc1, cc3) and BCC (bcc1, box-linear, bcc3, box-cubic)";
+    out_.add_image((dir_ / "figure_brain_dvr.png").string(), contact_sheet(panels, s));
+    written_.push_back("figure_brain_dvr.png");
   }
 
   const std::vector<std::string>& written() const { return written_; }
@@ -237,8 +270,8 @@ int run_figures(const std::vector<std::string>& raw_args) {
   auto start = std::chrono::steady_clock::now();
   Context context(a.get("device", ""));
   bool brain = !a.has("no-brain");
-  // 6 + 6 + 6 renders, 18 error measurements, and the brain's downsampling and 4 renders.
-  Progress progress(36 + (brain ? 5 : 0), a.has("quiet"));
+  // 6 + 6 + 6 renders, 18 error measurements, and the brain's downsampling, 4 isosurfaces and 6 DVR frames.
+  Progress progress(36 + (brain ? 11 : 0), a.has("quiet"));
   Figures figures(context, dir, size, table, error, kernel_method(a, KernelMethod::table), progress, out, folders);
   std::vector<int> bcc{32, 64, 96}, cc;
   for (int n : bcc) cc.push_back(equal_sample_count_resolution(n));

@@ -97,8 +97,8 @@ const Command kCommands[] = {
      "       [--method M] [--prefilter none|interp|quasi] [--gradient automatic|central|analytic]\n"
      "       [--no-skipping] [--jitter SEED] [--devices all]",
      "ray-cast an isosurface or a volume rendering (.png/.exr)",
-     "--gradient automatic (default): analytic with the exact method (from the value's pass),\n"
-     "  central differences with a table\n"
+     "--gradient automatic (default): analytic with the exact method (from the value's pass) for\n"
+     "  the filters of order >= 2, central differences for bcc1, box-linear, cc1 and with a table\n"
      "--jitter SEED: each ray starts a hashed fraction of a step in (no banding; the same\n"
      "  image for the same seed); 0, the default, starts every ray at the volume's box\n"
      "camera options: [--projection perspective|orthographic] [--fov DEG] [--view-height H]\n"

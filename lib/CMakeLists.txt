@@ -51,6 +51,7 @@ set(BCCSPLINE_STUDY_SOURCES
   study/angular_error.cpp
   study/contact_sheet.cpp
   study/default_camera.cpp
+  study/brain.cpp
   study/error_figures.cpp
   study/reference.cpp
   study/reference_derivative.cpp

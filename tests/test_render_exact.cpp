@@ -59,6 +59,7 @@ TEST_CASE("exact ray casting: the hits lie on the isosurface and their gradients
     REQUIRE(renderer.method() == KernelMethod::exact);
     RenderOptions o = analytic_options("ml", size);
     o.surface_outputs = true;
+    o.gradient = ShadingGradient::analytic;  // for the C⁰ filters too (automatic: central differences)
     RenderResult frame = renderer.render(default_camera(), o);
     std::vector<Point> hits, rendered;
     for (int py = 0; py < size; ++py)
@@ -198,6 +199,13 @@ TEST_CASE("exact ray casting refuses what it cannot do", "[render][exact][errors
   CHECK_THROWS_MATCHES(indicator.render(default_camera(), o), InvalidArgument, testing::Says(Catch::Contains("piecewise constant")));
   CHECK(parse_shading_gradient("central") == ShadingGradient::central);
   CHECK(to_string(ShadingGradient::analytic) == "analytic");
+  // automatic shades analytically only where the gradient is continuous.
+  CHECK(analytic_shading(Filter::parse("box-cubic"), ShadingGradient::automatic));
+  CHECK(analytic_shading(Filter::parse("cc3"), ShadingGradient::automatic));
+  CHECK_FALSE(analytic_shading(Filter::parse("bcc1"), ShadingGradient::automatic));
+  CHECK_FALSE(analytic_shading(Filter::parse("cc1"), ShadingGradient::automatic));
+  CHECK(analytic_shading(Filter::parse("bcc1"), ShadingGradient::analytic));
+  CHECK_FALSE(analytic_shading(Filter::parse("bcc0"), ShadingGradient::analytic));
   CHECK_THROWS_MATCHES(parse_shading_gradient("sobel"), InvalidArgument,
                        testing::Says(Catch::Contains("expected automatic, central or analytic")));
 }
@@ -208,7 +216,10 @@ TEST_CASE("resolve_render_method: DVR with the one-pass gradient by the exact me
   for (const char* name : {"bcc1", "box-linear", "box-cubic", "cc1", "cc2", "cc3"}) {
     const Filter f = Filter::parse(name);
     CAPTURE(name);
-    CHECK(resolve_render_method(f, KernelMethod::automatic, dvr) == KernelMethod::exact);
+    // automatic shades the C⁰ filters by central differences (analytic_shading): the choice by
+    // values, as for gradient central.
+    CHECK(resolve_render_method(f, KernelMethod::automatic, dvr) ==
+          (f.order() >= 2 ? KernelMethod::exact : resolve_kernel_method(f, KernelMethod::automatic)));
     CHECK(resolve_render_method(f, KernelMethod::automatic, dvr, ShadingGradient::analytic) == KernelMethod::exact);
     // Central differences make seven value reconstructions either way: the choice by values.
     CHECK(resolve_render_method(f, KernelMethod::automatic, dvr, ShadingGradient::central) ==

@@ -60,7 +60,7 @@ def render(context, volume, filter, size=(512, 512), mode="iso", iso=None, camer
       [−1, 1]³ for an analytic signal and the view that frames the volume's box for data.
     - ``step`` (units of h), ``skipping`` (empty-space skipping; the image is the same),
       ``gradient`` (``"automatic"``: analytic where it comes with the value, the exact method's
-      one pass, central differences otherwise; ``"central"``; ``"analytic"``: by the table
+      one pass, for filters of order ≥ 2, central differences otherwise; ``"central"``; ``"analytic"``: by the table
       method from the derivative table), ``method`` (how the kernel is evaluated: ``None`` or
       ``"automatic"`` the faster for the mode: exact in DVR wherever a continuous filter has an
       exact form and the shading takes the one-pass gradient, otherwise the faster for values;

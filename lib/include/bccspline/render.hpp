@@ -41,20 +41,27 @@ Camera framing_camera(const Box& box, double azimuth_deg = 30.0, double elevatio
 
 // The gradient of f̃ that shades a sample (the normal) and RenderResult::gradients holds.
 enum class ShadingGradient {
-  automatic,  // analytic where it comes with the value (the exact method of a continuous filter),
-              //   central differences otherwise
+  automatic,  // analytic where it comes with the value (the exact method) and the filter's gradient
+              //   is continuous (analytic_shading), central differences otherwise
   central,    // central differences of f̃ with offset h/2: six more reconstructions
   analytic    // the exact ∇f̃: by the exact method from the same pass over the lattice points as f̃,
               //   by the table method from the filter's derivative table (derivative_table.hpp).
               //   Not for the piecewise-constant bcc0 and cc0, whose gradient is zero.
 };
 ShadingGradient parse_shading_gradient(const std::string& name);  // "automatic", "central" or "analytic"
+
+// Whether `gradient` shades this filter by its analytic gradient: analytic always; automatic for
+// the filters whose gradient is continuous (order ≥ 2: bcc2 … bcc5, box-cubic, cc2, cc3), but not
+// for the C⁰ ones (bcc1, box-linear, cc1), whose analytic normal jumps across their kinks and
+// shows as a fine cross-hatch on smooth surfaces, where central differences smooth over it.
+bool analytic_shading(const Filter& filter, ShadingGradient gradient);
 std::string to_string(ShadingGradient gradient);
 
 // The kernel method to render `filter` with in `mode`: `method` itself unless it is automatic
 // (an exact request for a filter without an exact form is an InvalidArgument, as for
 // resolve_kernel_method). automatic:
-//   DVR shaded by the one-pass gradient (gradient automatic or analytic): exact for bcc1,
+//   DVR shaded by the one-pass gradient (analytic_shading: gradient analytic, or automatic for a
+//     filter of order ≥ 2): exact for bcc1,
 //     box-linear, box-cubic, cc1, cc2, cc3. Every composited sample is shaded, and the exact
 //     method has f̃ and ∇f̃ from one pass where the table method makes seven reconstructions; it
 //     rendered the brain 1.6–5.6× faster than the table for these (render-exact/<filter>/dvr,

@@ -6,6 +6,7 @@
 // the figures.
 #include "bccspline/bccspline.hpp"
 #include "bccspline/study/angular_error.hpp"
+#include "bccspline/study/brain.hpp"
 #include "bccspline/study/contact_sheet.hpp"
 #include "bccspline/study/error_figures.hpp"
 #include "bccspline/study/figures_camera.hpp"

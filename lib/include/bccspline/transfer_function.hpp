@@ -39,6 +39,11 @@ struct TransferFunction {
   // The default for values spanning [min, max]: the ramp over their upper 70 %, which leaves the
   // background of a scan (air, the low values) transparent.
   static TransferFunction for_range(double min, double max);
+  // The same function with its opacities, given for a slab `from` thick, converted to a slab `to`
+  // thick: α' = 1 − (1 − α)^(to / from). The library's opacities are per lattice spacing h, so a
+  // transfer function specified per millimetre (as VTK's unit distance) becomes, for a volume of
+  // spacing h mm, with_opacity_per(1.0, h).
+  TransferFunction with_opacity_per(double from, double to) const;
 };
 
 }  // namespace bccspline

@@ -100,9 +100,14 @@ struct DvrMeasured {
 constexpr DvrMeasured kDvrTableOverExact[] = {{"bcc1", 2.03}, {"box-linear", 1.99}, {"box-cubic", 1.58},
                                               {"cc1", 2.10},  {"cc2", 3.1},         {"cc3", 5.6}};
 
+bool analytic_shading(const Filter& filter, ShadingGradient gradient) {
+  if (filter.piecewise_constant()) return false;
+  return gradient == ShadingGradient::analytic || (gradient == ShadingGradient::automatic && filter.order() >= 2);
+}
+
 KernelMethod resolve_render_method(const Filter& filter, KernelMethod method, RenderMode mode,
                                    ShadingGradient gradient) {
-  if (method == KernelMethod::automatic && mode == RenderMode::dvr && gradient != ShadingGradient::central &&
+  if (method == KernelMethod::automatic && mode == RenderMode::dvr && analytic_shading(filter, gradient) &&
       filter.has_exact_method() && !filter.piecewise_constant())
     for (const DvrMeasured& m : kDvrTableOverExact)
       if (filter.name() == m.filter && m.table_over_exact > 1.0) return KernelMethod::exact;
@@ -312,8 +317,7 @@ RenderResult Renderer::render_rows(const Camera& camera, const RenderOptions& o,
                           " (piecewise constant): shade it by central differences");
   // The exact method of a continuous filter has the analytic gradient with the value; the table
   // method has it from the derivative table, only when asked for.
-  const bool one_pass = m.method == KernelMethod::exact && !m.filter.piecewise_constant() &&
-                        o.gradient != ShadingGradient::central;
+  const bool one_pass = m.method == KernelMethod::exact && analytic_shading(m.filter, o.gradient);
   const bool derivative_table = o.gradient == ShadingGradient::analytic && m.method == KernelMethod::table;
   if (derivative_table) m.ensure_derivative();
   const std::string options =

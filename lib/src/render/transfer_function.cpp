@@ -1,5 +1,7 @@
 #include "bccspline/transfer_function.hpp"
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -150,6 +152,14 @@ TransferFunction TransferFunction::read(const std::string& path) {
     if (c == 0 || (c < 32 && c != '\n' && c != '\r' && c != '\t'))
       throw FileError("transfer function file '" + path + "' is binary, not text or JSON");
   return parse(content, "'" + path + "'");
+}
+
+TransferFunction TransferFunction::with_opacity_per(double from, double to) const {
+  if (!(from > 0.0) || !(to > 0.0) || !std::isfinite(from) || !std::isfinite(to))
+    throw InvalidArgument("transfer function: slab thicknesses must be positive and finite");
+  TransferFunction t = *this;
+  for (auto& p : t.points) p.opacity = 1.0 - std::pow(1.0 - std::clamp(p.opacity, 0.0, 1.0), to / from);
+  return t;
 }
 
 TransferFunction TransferFunction::for_range(double min, double max) { return ramp(min + 0.3 * (max - min), max); }
