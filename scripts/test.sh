@@ -37,10 +37,10 @@ cmake --build "$root/build-asan" -j"$jobs"
 stage "ctest (build-asan/)"
 # The install tests build consumers without the sanitizer runtime, which an instrumented
 # libbccspline cannot be loaded into; the memory-limit tests run under `ulimit -v`, where ASan's
-# shadow memory cannot be reserved; the generator's check is pure Python: they run in the normal
-# build only.
+# shadow memory cannot be reserved; the generator's check is pure Python; the long ones are
+# whole-command runs whose code the other tests cover: they run in the normal build only.
 (cd "$root/build-asan" && ASAN_OPTIONS="${BCCSPLINE_ASAN_OPTIONS:-detect_leaks=0:new_delete_type_mismatch=0}" \
-  ctest --output-on-failure -j"$jobs" -LE "install|memory-limit|generator")
+  ctest --output-on-failure -j"$jobs" -LE "install|memory-limit|generator|long")
 
 # (b) Fuzzing: only the file readers are compiled for it, so this build is small.
 stage "fuzz build (build-fuzz/, clang, BCCSPLINE_FUZZ=ON)"

@@ -72,19 +72,9 @@ add_test(NAME cli.devices COMMAND ${cli} devices)
 set_tests_properties(cli.devices PROPERTIES PASS_REGULAR_EXPRESSION "Portable Computing Language")
 add_test(NAME cli.version COMMAND ${cli} version)
 set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^bccspline ${PROJECT_VERSION}\n$")
-add_test(NAME cli.filters COMMAND ${cli} filters --table-size 32 --quiet)
-# --table N, the name the filter report was specified with, is the same option.
-add_test(NAME cli.filters.table_alias COMMAND ${cli} filters --table 32 --quiet)
-set_tests_properties(cli.filters.table_alias PROPERTIES PASS_REGULAR_EXPRESSION "\\| bcc3 \\| bcc \\| \\[−2, 2\\]³ \\| 64 \\| [0-9.]+, [0-9]+–[0-9]+ \\| fft \\|")
-set_tests_properties(cli.filters PROPERTIES PASS_REGULAR_EXPRESSION "\\| box-cubic \\| bcc \\| \\[−2, 2\\]³ \\| 32 \\|")
-# The kernel methods side by side: box-linear's exact form is exact in float (its table errs at
-# the kinks), bcc3 has no exact method.
-add_test(NAME cli.filters.methods COMMAND ${cli} filters --table-size 32 --quiet)
-set_tests_properties(cli.filters.methods PROPERTIES PASS_REGULAR_EXPRESSION
-  "\\| box-linear \\| exact \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+e-0[2-4] \\| ([0-9.]+e-(0[7-9]|[1-9][0-9])|0\\.00e\\+00) \\|")
-add_test(NAME cli.filters.methods_bcc3 COMMAND ${cli} filters --table-size 32 --quiet)
-set_tests_properties(cli.filters.methods_bcc3 PROPERTIES PASS_REGULAR_EXPRESSION
-  "\\| bcc3 \\| table \\| [0-9.]+ \\| — \\| — \\| — \\| — \\|")
+# The filter report, run once and checked table by table (tests/cli/filters.sh); --table 32 is
+# --table-size 32.
+add_test(NAME cli.filters COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/filters.sh ${cli})
 
 foreach(case
     "unknown_filter|unknown filter 'bcc-x'|kernel --filter bcc-x 0,0,0"
@@ -386,3 +376,8 @@ if(BUILD_SHARED_LIBS)
            $<TARGET_FILE:bccspline> "bccspline::reference::" "ErrorFigures|contact_sheet" "[Ss]ignal" "angular_error|ErrorStatistics")
   add_test(NAME symbols.study COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.sh $<TARGET_FILE:bccspline_study>)
 endif()
+
+# Label long: the slowest whole-command runs, which the sanitizer stage leaves out (their code
+# paths run under it in the unit tests and the shorter CLI tests).
+set_tests_properties(cli.quiet.downsample cli.outputs.render_failed_output cli.outputs.figures_rename_failure
+                     cli.figures.small PROPERTIES LABELS long)
