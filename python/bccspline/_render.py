@@ -36,10 +36,17 @@ def _size(size):
         raise ValueError(f"size must be W or (W, H), got {size!r}") from None
 
 
+def _jitter_seed(jitter):
+    seed = int(jitter)
+    if seed != jitter or not 0 <= seed < 2 ** 32:
+        raise ValueError(f"jitter must be a whole number from 0 (off) to 2**32 - 1, got {jitter!r}")
+    return seed
+
+
 def render(context, volume, filter, size=(512, 512), mode="iso", iso=None, camera=None, *, projection=None,
            position=None, look_at=None, up=None, azimuth=None, elevation=None, distance=None, fov=None,
            view_height=None, step=0.5, transfer=None, skipping=True, gradient="automatic", method=None, prefilter="none",
-           table_size=256, error_image=False):
+           table_size=256, error_image=False, jitter=0):
     """Casts one frame of ``volume`` reconstructed with ``filter``, as ``bccspline render`` does.
 
     Returns the colour image, an ``(h, w, 4)`` float32 RGBA array (rows top to bottom; alpha 1
@@ -65,7 +72,8 @@ def render(context, volume, filter, size=(512, 512), mode="iso", iso=None, camer
       ``"automatic"`` the faster for the mode: exact in DVR wherever a continuous filter has an
       exact form and the shading takes the one-pass gradient, otherwise the faster for values;
       ``"exact"``, ``"table"``), ``prefilter`` (``"none"``,
-      ``"interp"``, ``"quasi"``), ``table_size``.
+      ``"interp"``, ``"quasi"``), ``table_size``, ``jitter`` (a seed: each ray starts a hashed
+      fraction of a step later, which removes DVR's banding reproducibly; 0, the default, off).
 
     The GIL is released while the frame is cast.
     """
@@ -78,7 +86,7 @@ def render(context, volume, filter, size=(512, 512), mode="iso", iso=None, camer
     rgba, angles = _core.render(handle_of(context), handle, filter, cam, width, height, mode,
                                 None if iso is None else float(iso), float(step), rows, transfer_file,
                                 bool(skipping), gradient, "automatic" if method is None else method, prefilter,
-                                int(table_size), bool(error_image))
+                                int(table_size), bool(error_image), _jitter_seed(jitter))
     return (rgba, angles) if error_image else rgba
 
 

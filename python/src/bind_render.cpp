@@ -41,7 +41,7 @@ py::tuple render_frame(SharedContext context, const VolumeHandle& volume, py::ha
                        std::optional<std::vector<std::array<double, 5>>> transfer,
                        std::optional<std::string> transfer_file, bool skipping, const std::string& gradient,
                        const std::string& method_name, const std::string& prefilter_name, int table_size,
-                       bool error_image) {
+                       bool error_image, std::uint32_t jitter) {
   const Filter filter = filter_from(filter_arg);
   check_lattice(filter, volume.volume);
   const TableOptions table_options = table_options_of(table_size);
@@ -91,6 +91,7 @@ py::tuple render_frame(SharedContext context, const VolumeHandle& volume, py::ha
   if (error_image && options.mode != RenderMode::isosurface)
     throw InvalidArgument("the angular-error image needs mode='iso'");
   options.surface_outputs = error_image;
+  options.jitter_seed = jitter;
   options.validate();
   camera.validate();
 
@@ -169,7 +170,7 @@ void bind_render(py::module_& m) {
   m.def("render", &render_frame, py::arg("context"), py::arg("volume"), py::arg("filter"), py::arg("camera"),
         py::arg("width"), py::arg("height"), py::arg("mode"), py::arg("iso"), py::arg("step"), py::arg("transfer"),
         py::arg("transfer_file"), py::arg("skipping"), py::arg("gradient"), py::arg("method"), py::arg("prefilter"),
-        py::arg("table_size"), py::arg("error_image"));
+        py::arg("table_size"), py::arg("error_image"), py::arg("jitter"));
 
   m.def(
       "error_statistics",

@@ -62,6 +62,14 @@ def test_dvr_of_data_is_the_clis(context, cli, tmp_path):
     iso = bccspline.render(context, volume, "box-cubic", size=16, iso=0.5)
     np.testing.assert_array_equal(iso, cli_render(cli, tmp_path, "--volume", path, "--filter", "box-cubic",
                                                   "--size", 16, "--iso", 0.5)[0])
+    # Jittered rays: the CLI's --jitter, reproducible from the seed, another image than without.
+    jittered = bccspline.render(context, volume, "box-cubic", size=16, mode="dvr", jitter=7)
+    np.testing.assert_array_equal(jittered, cli_render(cli, tmp_path, "--volume", path, "--filter", "box-cubic",
+                                                       "--size", 16, "--mode", "dvr", "--jitter", 7)[0])
+    np.testing.assert_array_equal(jittered, bccspline.render(context, volume, "box-cubic", size=16, mode="dvr", jitter=7))
+    assert not np.array_equal(jittered, bccspline.render(context, volume, "box-cubic", size=16, mode="dvr"))
+    with pytest.raises(ValueError, match="jitter must be a whole number"):
+        bccspline.render(context, volume, "box-cubic", size=16, mode="dvr", jitter=-1)
 
 
 def test_bad_render_input(context, tmp_path):
