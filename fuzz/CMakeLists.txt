@@ -9,6 +9,7 @@ set(_fuzz_flags -fsanitize=address,undefined -fno-sanitize-recover=undefined -fn
 include(${PROJECT_SOURCE_DIR}/cmake/volume_io_deps.cmake)
 add_library(bccspline_fuzz_io STATIC
   ${PROJECT_SOURCE_DIR}/lib/src/io/atomic_file.cpp
+  ${PROJECT_SOURCE_DIR}/lib/src/io/temporary_file.cpp
   ${PROJECT_SOURCE_DIR}/lib/src/core/volume.cpp
   ${PROJECT_SOURCE_DIR}/lib/src/io/volume_io.cpp
   ${PROJECT_SOURCE_DIR}/lib/src/io/volume_io_nifti.cpp
