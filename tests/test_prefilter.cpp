@@ -296,3 +296,37 @@ TEST_CASE("prefiltered error figures carry the prefilter; the plain ones keep th
   CHECK(to_markdown({quasi}).find("| quasi |") != std::string::npos);
   CHECK(quasi.rms < plain.rms);
 }
+
+TEST_CASE("interpolation for the exact method: its reconstruction meets the samples", "[prefilter][exact]") {
+  // prefilter() for a Filter divides by the DTFT of the exact kernel's lattice values (box-cubic
+  // and bcc2 from their exact piecewise polynomials, no table), so the exact method's f̃ equals
+  // the samples at the lattice points, inside the mirror margin, to the float solve's noise.
+  for (const char* name : {"box-cubic", "bcc2"}) {
+    INFO(name);
+    const Filter f = Filter::parse(name);
+    Volume samples = Volume::sample(Lattice::bcc, {20, 20, 20}, 0.1, {-1, -1, -1}, [](double x, double y, double z) {
+      return std::exp(-2.0 * (x * x + y * y + z * z)) + 0.3 * std::sin(3.0 * x + y);
+    });
+    Volume coefficients = prefilter(context(), samples, f, Prefilter::interpolate);
+    std::vector<Point> points;
+    std::vector<float> expected;
+    for (int s = 0; s < 2; ++s)
+      for (int k = 7; k < 13; ++k)
+        for (int j = 7; j < 13; ++j)
+          for (int i = 7; i < 13; ++i) {
+            auto p = samples.position(s, i, j, k);
+            points.push_back({static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])});
+            expected.push_back(samples.samples[samples.index(s, i, j, k)]);
+          }
+    std::vector<float> exact = Reconstructor(context(), f, coefficients, KernelMethod::exact).values(points);
+    std::vector<float> plain = Reconstructor(context(), f, samples, KernelMethod::exact).values(points);
+    double worst = 0.0, worst_plain = 0.0;
+    for (std::size_t n = 0; n < points.size(); ++n) {
+      worst = std::max(worst, std::abs(double(exact[n]) - expected[n]));
+      worst_plain = std::max(worst_plain, std::abs(double(plain[n]) - expected[n]));
+    }
+    INFO("interpolated " << worst << ", plain " << worst_plain);
+    CHECK(worst < 2e-5);
+    CHECK(worst_plain > 1e-3);  // without the prefilter the smoothing shows: the check can fail
+  }
+}
