@@ -93,6 +93,8 @@ int run_error(const std::vector<std::string>& args) {
     if (listed && (!a.has("filter") || !a.has("resolution")))
       throw Error("a series needs both --filter F1,F2,… and --resolution N1,N2,…");
     std::vector<ErrorSeries> series = a.has("table") ? paper_error_series() : list_series(a);
+    // The paper's comparison is made with tables, as figures' table.md: --method changes that.
+    if (a.has("table") && !a.has("method") && !options.precise) options.method = KernelMethod::table;
     if (!options.precise)
       for (const ErrorSeries& s : series) resolve_kernel_method(Filter::parse(s.filter), options.method);
     int total = 0;

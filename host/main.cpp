@@ -120,7 +120,7 @@ const char* const kCommonOptions =
     "  --table-method M  how a table is made: automatic (default), exact or fft\n"
     "                 (kernel, reconstruct, error, render, figures; filters reports every method)\n"
     "  --method M     how the kernel is evaluated (kernel, reconstruct, error, render, figures):\n"
-    "                 automatic (the default; figures: table): the faster of the two, measured\n"
+    "                 automatic (the default; figures, error --table: table): the faster, measured\n"
     "                 per filter; exact: its exact piecewise-polynomial form, no table (bcc0, bcc1,\n"
     "                 bcc2, box-linear, box-cubic, cc0 ... cc3); table: the kernel table\n"
     "\n"

@@ -66,6 +66,10 @@ set_tests_properties(cli.error.analytic PROPERTIES PASS_REGULAR_EXPRESSION "\"gr
 add_test(NAME cli.reconstruct.precise COMMAND ${cli} reconstruct --signal ml --resolution 16 --filter bcc1 --precise 0,0,0)
 set_tests_properties(cli.reconstruct.precise PROPERTIES PASS_REGULAR_EXPRESSION
   "^0 0 0 0\\.(6|6000000000000[0-9]*|5999999999999[0-9]*)\n$")
+# The paper's comparison by tables, as the figures' table.md (no method column), unless --method.
+add_test(NAME cli.error.paper_table COMMAND ${cli} error --table --json --points 1000 --table-size 32 --quiet)
+set_tests_properties(cli.error.paper_table PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"filter\": \"cc3\",[ \n]*\"resolution\": 121" FAIL_REGULAR_EXPRESSION "\"method\"")
 add_test(NAME cli.error.prefilter COMMAND ${cli} error --signal gauss --filter bcc3 --resolution 8 --json --points 2000 --prefilter quasi --table-size 32)
 set_tests_properties(cli.error.prefilter PROPERTIES PASS_REGULAR_EXPRESSION "\"grad_p95_deg\":[0-9.e-]+,\"prefilter\":\"quasi\"}\n$")
 add_test(NAME cli.devices COMMAND ${cli} devices)
