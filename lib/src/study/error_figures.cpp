@@ -69,6 +69,22 @@ std::string format(const char* spec, double v) {
   return buf;
 }
 
+// The six points x ± offset·e_d of each point, in the order (+x, −x, +y, −y, +z, −z), for
+// central differences: the gradient's component d at point i is (w[6i + 2d] − w[6i + 2d + 1]) / (2·offset).
+std::vector<Point> central_difference_points(const std::vector<Point>& points, double offset) {
+  const float s = static_cast<float>(offset);
+  std::vector<Point> shifted;
+  shifted.reserve(6 * points.size());
+  for (const Point& p : points)
+    for (int d = 0; d < 3; ++d)
+      for (float sign : {1.0f, -1.0f}) {
+        Point q = p;
+        q[d] += sign * s;
+        shifted.push_back(q);
+      }
+  return shifted;
+}
+
 // f̃ and ∇f̃ at the points on the device. By the table method ∇f̃ by central differences or,
 // analytic, from the derivative table at the kernel table's resolution; by the exact method the
 // analytic ∇f̃ from the same pass as f̃, or central differences (offset h/2) of the exact f̃.
@@ -84,17 +100,7 @@ void reconstruct_on_device(Context& context, const KernelTable& table, const Vol
       std::tie(v, g) = reconstructor.values_and_gradients(points);
     } else {
       v = reconstructor.values(points);
-      const float s = static_cast<float>(0.5 * volume.spacing);
-      std::vector<Point> shifted;
-      shifted.reserve(6 * points.size());
-      for (const Point& p : points)
-        for (int d = 0; d < 3; ++d)
-          for (float sign : {1.0f, -1.0f}) {
-            Point q = p;
-            q[d] += sign * s;
-            shifted.push_back(q);
-          }
-      std::vector<float> w = reconstructor.values(shifted);
+      std::vector<float> w = reconstructor.values(central_difference_points(points, 0.5 * volume.spacing));
       g.resize(points.size());
       for (std::size_t i = 0; i < points.size(); ++i)
         for (int d = 0; d < 3; ++d)
@@ -133,17 +139,7 @@ std::string reconstruct_precisely(Context& context, const Signal& signal, const 
     }
     values = reconstructor.values(points);
     // Central differences with offset h/2, as PreciseReconstructor::gradients.
-    const float s = static_cast<float>(0.5 * samples.spacing);
-    std::vector<Point> shifted;
-    shifted.reserve(6 * points.size());
-    for (const Point& p : points)
-      for (int d = 0; d < 3; ++d)
-        for (float sign : {1.0f, -1.0f}) {
-          Point q = p;
-          q[d] += sign * s;
-          shifted.push_back(q);
-        }
-    const std::vector<double> w = reconstructor.values(shifted);
+    const std::vector<double> w = reconstructor.values(central_difference_points(points, 0.5 * samples.spacing));
     gradients.resize(points.size());
     for (std::size_t i = 0; i < points.size(); ++i)
       for (int d = 0; d < 3; ++d) gradients[i][d] = (w[6 * i + 2 * d] - w[6 * i + 2 * d + 1]) / samples.spacing;
