@@ -25,10 +25,14 @@ const char* const brain_path = kColin27Path;
 // Device seconds of one frame. A small frame first builds the programs; the full frame is timed
 // once only, since a DVR frame of the brain takes seconds to tens of seconds on a CPU device and
 // the whole run has to stay within minutes.
-double frame_seconds(Renderer& renderer, const Camera& camera, const RenderOptions& options) {
+// With RenderOptions::gradient precomputed, the small frame also makes the gradient volume:
+// *gradient_volume_seconds gets its time.
+double frame_seconds(Renderer& renderer, const Camera& camera, const RenderOptions& options,
+                     double* gradient_volume_seconds = nullptr) {
   RenderOptions small = options;
   small.width = small.height = 16;
-  renderer.render(camera, small);
+  const RenderResult first = renderer.render(camera, small);
+  if (gradient_volume_seconds) *gradient_volume_seconds = first.gradient_volume_seconds;
   return renderer.render(camera, options).seconds;
 }
 
@@ -222,7 +226,10 @@ PeerRows peer_rows(Run& run, const Volume& cc, const Camera& camera, int side, d
   return peer;
 }
 
-// render-brain/<filter>/<dvr|iso>: the brain as a user would render it, against VTK.
+// render-brain/<filter>/<dvr|iso>: the brain as a user would render it, against VTK;
+// render-brain/<filter>/dvr-precomputed: DVR shaded from the precomputed gradient volume
+// (RenderOptions::gradient precomputed, VTK's lever too: it precomputes its normals), the frame
+// after the volume exists, whose time is the row's gradient_volume_seconds.
 void brain_rows(Run& run, const Volume& cc, const std::optional<Volume>& bcc, int side) {
   const bool any = run.wants("render-brain/") || run.wants("peer/");
   if (!any) return;
@@ -231,36 +238,43 @@ void brain_rows(Run& run, const Volume& cc, const std::optional<Volume>& bcc, in
   const PeerRows peer = peer_rows(run, cc, cc_camera, side, 0.5 * cc.spacing, run.wants("peer/"));
   for (const char* name : {"cc1", "cc3", "bcc1", "box-linear", "bcc3", "box-cubic"}) {
     const Filter f = Filter::parse(name);
-    for (const char* mode : {"dvr", "iso"}) {
+    for (const std::string mode : {"dvr", "iso", "dvr-precomputed"}) {
       const std::string row = std::string("render-brain/") + name + "/" + mode;
       if (!run.wants(row)) continue;
       const Volume& v = f.lattice() == Lattice::bcc ? *bcc : cc;  // made whenever a BCC row is wanted
       std::fprintf(stderr, "bccspline-bench: %s\n", row.c_str());
-      Renderer renderer(run.context, f, v,  // the default method, as the CLI renders
-                        resolve_render_method(f, KernelMethod::automatic,
-                                              std::string(mode) == "dvr" ? RenderMode::dvr : RenderMode::isosurface));
+      const bool dvr = mode != "iso", precomputed = mode == "dvr-precomputed";
       RenderOptions options;
       options.width = options.height = side;
       options.step = 0.5;
-      if (std::string(mode) == "dvr") {
+      if (precomputed) options.gradient = ShadingGradient::precomputed;
+      Renderer renderer(run.context, f, v,  // the default method, as the CLI renders
+                        resolve_render_method(f, KernelMethod::automatic, dvr ? RenderMode::dvr : RenderMode::isosurface,
+                                              options.gradient));
+      if (dvr) {
         options.mode = RenderMode::dvr;
         options.transfer = brain_transfer_function(v.spacing);
       } else {
         options.mode = RenderMode::isosurface;
         options.iso_value = brain_iso;
       }
-      const double s = frame_seconds(renderer, framing_camera(volume_box(v)), options);
-      char note[256];
-      std::snprintf(note, sizeof note, "%d^2 frame, brain %s %s, framing camera, step 1/2 h = %.3g mm, %s, %s method, device time",
+      double gradient_volume_s = 0.0;
+      const double s = frame_seconds(renderer, framing_camera(volume_box(v)), options, &gradient_volume_s);
+      char note[320];
+      std::snprintf(note, sizeof note, "%d^2 frame, brain %s %s, framing camera, step 1/2 h = %.3g mm, %s, %s method%s, device time",
                     side, f.lattice() == Lattice::bcc ? "BCC" : "CC", dims_text(v).c_str(), 0.5 * v.spacing,
-                    std::string(mode) == "dvr" ? "DVR grey ramp 30/100/160" : "iso 70", method_name(renderer.method()));
-      const std::optional<double> vtk = std::string(mode) == "dvr" ? peer.dvr : peer.iso;
-      const std::string baseline = std::string(mode) == "dvr" ? "peer/vtk-fixedpoint/dvr" : "peer/vtk-flyingedges/iso";
-      if (vtk)
-        run.report.add({row, run.device, s, "s", baseline, *vtk / s, {{"baseline_value", *vtk}},
-                        std::string(note) + "; ratio VTK time / ours"});
-      else
-        run.report.add({row, run.device, s, "s", std::nullopt, std::nullopt, {}, note});
+                    dvr ? "DVR grey ramp 30/100/160" : "iso 70", method_name(renderer.method()),
+                    precomputed ? ", shaded from the precomputed gradient volume (made before the frame, in gradient_volume_seconds)" : "");
+      std::map<std::string, double> extras;
+      if (precomputed) extras["gradient_volume_seconds"] = gradient_volume_s;
+      const std::optional<double> vtk = dvr ? peer.dvr : peer.iso;
+      const std::string baseline = dvr ? "peer/vtk-fixedpoint/dvr" : "peer/vtk-flyingedges/iso";
+      if (vtk) {
+        extras["baseline_value"] = *vtk;
+        run.report.add({row, run.device, s, "s", baseline, *vtk / s, extras, std::string(note) + "; ratio VTK time / ours"});
+      } else {
+        run.report.add({row, run.device, s, "s", std::nullopt, std::nullopt, extras, note});
+      }
     }
   }
 }

@@ -17,6 +17,7 @@ bccspline_kernel_sources(bccspline_kernels
     reconstruct.cl
     lowpass.cl
     raycast.cl
+    gradient_volume.cl
     prefilter.cl
     gradient.cl
     reconstruct_exact.cl

@@ -15,11 +15,17 @@
 // sample inside the block; the samples are the same t_k as without skipping, so is the image.
 
 // The derivative table (derivative_table.hpp) is read only when the program is built with
-// -DANALYTIC_GRADIENT=1; otherwise the host passes any buffer and zeros. Built with
-// -DEXACT_METHOD=1, the program reconstructs by the exact method (value_at).
+// -DANALYTIC_GRADIENT=1, the gradient volume only with -DGRADIENT_VOLUME=1; otherwise the host
+// passes any buffer and zeros. Built with -DEXACT_METHOD=1, the program reconstructs by the exact
+// method (value_at).
 #define VOLUME_PARAMS __global const float *volume, int4 dims, __global const float *table, float inv_spacing, int half_res, \
-                      __global const float *derivative, float d_inv_spacing, int d_half_res, int d_plane_size
-#define VOLUME_ARGS volume, dims, table, inv_spacing, half_res, derivative, d_inv_spacing, d_half_res, d_plane_size
+                      __global const float *derivative, float d_inv_spacing, int d_half_res, int d_plane_size, \
+                      __global const float *gradient_volume
+#define VOLUME_ARGS volume, dims, table, inv_spacing, half_res, derivative, d_inv_spacing, d_half_res, d_plane_size, \
+                    gradient_volume
+#ifndef GRADIENT_VOLUME
+#define GRADIENT_VOLUME 0
+#endif
 
 // f̃ at u (lattice units): the table's lookups, or with EXACT_METHOD the exact piecewise
 // polynomials of cl/exact/ (the program then holds the filter's exact header and
@@ -53,7 +59,35 @@ inline float3 gradient_at(VOLUME_PARAMS, float3 u) {
 // continuous filter takes f̃ and its analytic ∂f̃/∂u from one pass over the lattice points, so
 // shading costs one evaluation instead of seven.
 
-#if ONE_PASS_GRADIENT
+//
+// GRADIENT_VOLUME (RenderOptions::gradient precomputed): the shading gradient comes from the
+// gradient volume, three planar volumes of ∂f̃/∂u at the samples (lattice_gradients below, once
+// per renderer), reconstructed by the filter at u: G(u) = Σ_p ∂f̃/∂u(p) φ(u − p). The table method
+// takes its weights once for f̃ and the three channels (reconstruct_channels_at); the exact method
+// and the indicators reconstruct the channels as three more values.
+
+#if GRADIENT_VOLUME
+// f̃ and G at u (lattice units).
+inline float value_gradient_at(VOLUME_PARAMS, float3 u, float3 *gradient) {
+  int visited;
+  const int total = SUBLATTICES * dims.x * dims.y * dims.z;
+#if EXACT_METHOD
+  float3 unused;
+  *gradient = (float3)(exact_reconstruct_at(gradient_volume, dims, u, false, &unused, &visited),
+                       exact_reconstruct_at(gradient_volume + total, dims, u, false, &unused, &visited),
+                       exact_reconstruct_at(gradient_volume + 2 * total, dims, u, false, &unused, &visited));
+  return exact_reconstruct_at(volume, dims, u, false, &unused, &visited);
+#elif PIECEWISE_CONSTANT
+  *gradient = (float3)(reconstruct_at(gradient_volume, dims, u, table, inv_spacing, half_res, &visited),
+                       reconstruct_at(gradient_volume + total, dims, u, table, inv_spacing, half_res, &visited),
+                       reconstruct_at(gradient_volume + 2 * total, dims, u, table, inv_spacing, half_res, &visited));
+  return reconstruct_at(volume, dims, u, table, inv_spacing, half_res, &visited);
+#else
+  return reconstruct_channels_at(volume, dims, u, table, inv_spacing, half_res, true, gradient_volume, gradient,
+                                 &visited);
+#endif
+}
+#elif ONE_PASS_GRADIENT
 // f̃ and ∂f̃/∂u at u (lattice units) from one pass.
 inline float value_gradient_at(VOLUME_PARAMS, float3 u, float3 *gradient) {
   int visited;
@@ -61,9 +95,10 @@ inline float value_gradient_at(VOLUME_PARAMS, float3 u, float3 *gradient) {
 }
 #endif
 
-// ∂f̃/∂u for the shading: analytic by the exact method, otherwise gradient_at.
+// ∂f̃/∂u for the shading: analytic by the exact method, G from the gradient volume, otherwise
+// gradient_at.
 inline float3 shading_gradient_at(VOLUME_PARAMS, float3 u) {
-#if ONE_PASS_GRADIENT
+#if ONE_PASS_GRADIENT || GRADIENT_VOLUME
   float3 gradient;
   value_gradient_at(VOLUME_ARGS, u, &gradient);
   return gradient;
@@ -328,7 +363,7 @@ __kernel void raycast_dvr(VOLUME_PARAMS, float4 origin_h, __global const char *b
       if (last > k) k = min(last, n);
       continue;
     }
-#if ONE_PASS_GRADIENT
+#if ONE_PASS_GRADIENT || GRADIENT_VOLUME
     float3 grad;
     float v = value_gradient_at(VOLUME_ARGS, u, &grad);
 #else
@@ -339,7 +374,7 @@ __kernel void raycast_dvr(VOLUME_PARAMS, float4 origin_h, __global const char *b
     float4 c = mix(tf[i], tf[i + 1], x - (float)i);
     float a = 1.0f - pow(1.0f - clamp(c.w, 0.0f, 1.0f), step);
     if (a <= 1e-5f) continue;
-#if !ONE_PASS_GRADIENT
+#if !ONE_PASS_GRADIENT && !GRADIENT_VOLUME
     float3 grad = gradient_at(VOLUME_ARGS, u);  // six more reconstructions, for opaque samples only
 #endif
     float3 lit = length(grad) > 0.0f ? shade(c.xyz, normalize(grad), d, shading) : c.xyz * shading.x;
@@ -351,3 +386,23 @@ __kernel void raycast_dvr(VOLUME_PARAMS, float4 origin_h, __global const char *b
   color[g] = (float4)(sum + (1.0f - alpha_sum) * background.xyz, alpha_sum);
   depth[g] = first;
 }
+
+#if !GRADIENT_VOLUME
+// The gradient volume of RenderOptions::gradient precomputed: at every sample p, the gradient
+// the shading would take there without it (shading_gradient_at: the exact method's one-pass
+// analytic ∂f̃/∂u, or central differences of f̃), in lattice units; written as three planar
+// volumes of the samples' layout, one after another (x, y, z). Sample n of sub-lattice s sits at
+// u = (i, j, k) + s·½.
+__kernel void lattice_gradients(VOLUME_PARAMS, __global float *gradients) {
+  const int sub_size = dims.x * dims.y * dims.z, total = SUBLATTICES * sub_size;
+  const int n = (int)get_global_id(0);
+  if (n >= total) return;
+  const int s = n / sub_size, r = n % sub_size;
+  const float3 u = (float3)((float)(r % dims.x), (float)((r / dims.x) % dims.y), (float)(r / (dims.x * dims.y))) +
+                   (float)s * 0.5f;
+  const float3 g = shading_gradient_at(VOLUME_ARGS, u);
+  gradients[n] = g.x;
+  gradients[total + n] = g.y;
+  gradients[2 * total + n] = g.z;
+}
+#endif

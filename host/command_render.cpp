@@ -114,10 +114,8 @@ int run_render(const std::vector<std::string>& raw_args) {
     if (options.mode == RenderMode::isosurface && !a.has("iso"))
       throw Error("--volume in --mode iso needs --iso V (the isovalue)");
     camera = camera_from(a, options.bounds ? *options.bounds : volume_box(volume));
-    if (options.mode == RenderMode::dvr && !a.has("transfer")) {
-      auto [lo, hi] = std::minmax_element(volume.samples.begin(), volume.samples.end());
-      options.transfer = TransferFunction::for_range(*lo, *hi);
-    }
+    if (options.mode == RenderMode::dvr && !a.has("transfer"))
+      options.transfer = TransferFunction::from_histogram(volume.samples.data(), volume.samples.size());
   }
   options.validate();
 
@@ -180,6 +178,7 @@ int run_render(const std::vector<std::string>& raw_args) {
     ErrorStatistics stats = error_statistics(angles);
     std::printf(", %zu hits, angular error mean %.3f deg, p95 %.3f deg", stats.hits, stats.mean_deg, stats.p95_deg);
   }
+  if (result.gradient_volume_seconds > 0.0) std::printf(" + %.3f s gradient volume", result.gradient_volume_seconds);
   std::printf(" (%s method, %s)\n", to_string(method).c_str(), devices_used.c_str());
   // An image of background only is almost always a camera or an isovalue that misses: say so.
   bool anything = false;

@@ -94,11 +94,14 @@ const Command kCommands[] = {
      "render (--signal S --resolution N | --volume FILE [raw options]) --filter F\n"
      "       [--mode iso|dvr] [--iso V] [--size W[xH]] [--step S] [--transfer FILE]\n"
      "       [camera options] -o IMAGE [--error-image IMAGE] [--depth-image IMAGE.exr]\n"
-     "       [--method M] [--prefilter none|interp|quasi] [--gradient automatic|central|analytic]\n"
+     "       [--method M] [--prefilter none|interp|quasi]\n"
+     "       [--gradient automatic|central|analytic|precomputed]\n"
      "       [--no-skipping] [--jitter SEED] [--devices all]",
      "ray-cast an isosurface or a volume rendering (.png/.exr)",
      "--gradient automatic (default): analytic with the exact method (from the value's pass) for\n"
-     "  the filters of order >= 2, central differences for bcc1, box-linear, cc1 and with a table\n"
+     "  the filters of order >= 2; DVR with a table: precomputed; otherwise central differences\n"
+     "--gradient precomputed: the gradients at the samples, made once and reconstructed by the\n"
+     "  filter with the value (about one reconstruction a shaded sample instead of seven)\n"
      "--jitter SEED: each ray starts a hashed fraction of a step in (no banding; the same\n"
      "  image for the same seed); 0, the default, starts every ray at the volume's box\n"
      "camera options: [--projection perspective|orthographic] [--fov DEG] [--view-height H]\n"

@@ -36,6 +36,7 @@ set(BCCSPLINE_CORE_SOURCES
   reconstruct/resample.cpp
   render/block_range.cpp
   render/camera.cpp
+  render/gradient_volume.cpp
   render/render.cpp
   render/tiled_render.cpp
   render/transfer_function.cpp

@@ -12,6 +12,7 @@ add_executable(bccspline_tests
   test_reconstruct.cpp
   test_render.cpp
   test_render_exact.cpp
+  test_render_gradient_volume.cpp
   test_resample.cpp
   test_signals.cpp
   test_table_cache.cpp
@@ -259,7 +260,7 @@ foreach(case
     "error_image_dvr|--error-image needs --mode iso|--signal ml --resolution 16 --filter bcc1 --mode dvr -o x.png --error-image e.png"
     "devices|--devices expects 'all', got 'gpu'|--signal ml --resolution 16 --filter bcc1 --devices gpu -o x.png"
     "prefilter|unknown prefilter 'spline'|--signal ml --resolution 16 --filter bcc3 --prefilter spline -o x.png"
-    "gradient|unknown gradient 'exact' .expected automatic, central or analytic.|--signal ml --resolution 16 --filter bcc3 --gradient exact -o x.png"
+    "gradient|unknown gradient 'exact' .expected automatic, central, analytic or precomputed.|--signal ml --resolution 16 --filter bcc3 --gradient exact -o x.png"
     "gradient_indicator|bcc0 is an indicator, whose gradient is zero|--signal ml --resolution 16 --filter bcc0 --gradient analytic -o x.png"
     "jitter|--jitter expects a seed, an integer from 0 .no jitter. to 4294967295, got '1.5'|--signal ml --resolution 16 --filter bcc1 --mode dvr --jitter 1.5 -o x.png"
     "jitter_negative|--jitter expects a seed.*got '-3'|--signal ml --resolution 16 --filter bcc1 --mode dvr --jitter -3 -o x.png"

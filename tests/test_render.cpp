@@ -690,3 +690,38 @@ TEST_CASE("a render with a progress callback: the same pixels, in bands, fractio
   CHECK(std::is_sorted(calls.begin(), calls.end()));
   CHECK(calls.back() == 1.0);
 }
+
+TEST_CASE("TransferFunction::from_histogram: transparent background, a faint veil, an opaque structure",
+          "[render][transfer]") {
+  // Three materials with noise: air at 0 (60 % of the samples), a light one near 40 (30 %), a
+  // dense one near 100 (10 %). Otsu's thresholds must fall between them.
+  std::mt19937 rng(5);
+  std::normal_distribution<float> noise(0.0f, 3.0f);
+  std::vector<float> samples;
+  for (int i = 0; i < 60000; ++i) samples.push_back(std::fabs(noise(rng)));
+  for (int i = 0; i < 30000; ++i) samples.push_back(40.0f + noise(rng));
+  for (int i = 0; i < 10000; ++i) samples.push_back(100.0f + noise(rng));
+  const TransferFunction tf = TransferFunction::from_histogram(samples.data(), samples.size());
+  tf.validate();
+  REQUIRE(tf.points.size() == 3);
+  CHECK(tf.points[0].value > 8.0);
+  CHECK(tf.points[0].value < 32.0);
+  CHECK(tf.points[1].value > 48.0);
+  CHECK(tf.points[1].value < 92.0);
+  CHECK(tf.points[2].value > 100.0);  // the 99th percentile of the object: the dense one's tail
+  CHECK(tf.at(0.0)[3] == 0.0);
+  CHECK(tf.at(40.0)[3] < 0.08);
+  CHECK(tf.at(40.0)[3] > 0.0);
+  CHECK(tf.at(tf.points[2].value)[3] == Approx(0.6));
+  // Two levels only: no second class to split, the ramp over the upper 70 %.
+  const std::vector<float> two{0.0f, 0.0f, 10.0f, 10.0f};
+  const TransferFunction fallback = TransferFunction::from_histogram(two.data(), two.size());
+  REQUIRE(fallback.points.size() == 2);
+  CHECK(fallback.points[0].value == Approx(3.0));
+  // Bad input: a clear error.
+  const std::vector<float> constant(10, 4.0f);
+  CHECK_THROWS_AS(TransferFunction::from_histogram(constant.data(), constant.size()), InvalidArgument);
+  CHECK_THROWS_AS(TransferFunction::from_histogram(nullptr, 0), InvalidArgument);
+  const std::vector<float> nan{0.0f, std::nanf("")};
+  CHECK_THROWS_AS(TransferFunction::from_histogram(nan.data(), nan.size()), InvalidArgument);
+}

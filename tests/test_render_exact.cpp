@@ -207,7 +207,7 @@ TEST_CASE("exact ray casting refuses what it cannot do", "[render][exact][errors
   CHECK(analytic_shading(Filter::parse("bcc1"), ShadingGradient::analytic));
   CHECK_FALSE(analytic_shading(Filter::parse("bcc0"), ShadingGradient::analytic));
   CHECK_THROWS_MATCHES(parse_shading_gradient("sobel"), InvalidArgument,
-                       testing::Says(Catch::Contains("expected automatic, central or analytic")));
+                       testing::Says(Catch::Contains("expected automatic, central, analytic or precomputed")));
 }
 
 TEST_CASE("resolve_render_method: DVR with the one-pass gradient by the exact method where it measured faster",

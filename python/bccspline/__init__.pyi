@@ -155,7 +155,7 @@ def render(context: Context, volume: Volume, filter: _FilterName, size: Union[in
            azimuth: Optional[float] = None, elevation: Optional[float] = None, distance: Optional[float] = None,
            fov: Optional[float] = None, view_height: Optional[float] = None, step: float = 0.5,
            transfer: _Transfer = None, skipping: bool = True,
-           gradient: Literal["automatic", "central", "analytic"] = "automatic",
+           gradient: Literal["automatic", "central", "analytic", "precomputed"] = "automatic",
            method: Optional[Literal["automatic", "exact", "table"]] = None,
            prefilter: Literal["none", "interp", "quasi"] = "none", table_size: int = 256,
            error_image: Literal[False] = False, jitter: int = 0) -> npt.NDArray[np.float32]: ...
@@ -167,7 +167,7 @@ def render(context: Context, volume: Volume, filter: _FilterName, size: Union[in
            azimuth: Optional[float] = None, elevation: Optional[float] = None, distance: Optional[float] = None,
            fov: Optional[float] = None, view_height: Optional[float] = None, step: float = 0.5,
            transfer: _Transfer = None, skipping: bool = True,
-           gradient: Literal["automatic", "central", "analytic"] = "automatic",
+           gradient: Literal["automatic", "central", "analytic", "precomputed"] = "automatic",
            method: Optional[Literal["automatic", "exact", "table"]] = None,
            prefilter: Literal["none", "interp", "quasi"] = "none", table_size: int = 256,
            error_image: Literal[True] = ..., jitter: int = 0) -> Tuple[npt.NDArray[np.float32], npt.NDArray[np.float32]]: ...

@@ -60,15 +60,18 @@ def render(context, volume, filter, size=(512, 512), mode="iso", iso=None, camer
     - ``iso``: the isovalue; an analytic signal's is 0.5, a volume of data needs one in mode iso.
     - ``transfer``: DVR control points ``(value, r, g, b, opacity)``, an (n, 5) array, or the
       path of a transfer-function file (text or JSON, as ``--transfer``); for data the default
-      is a grey ramp over the upper 70 % of the values.
+      comes from the histogram (``TransferFunction::from_histogram``: transparent background,
+      a faint veil, a bright structure).
     - The camera: ``camera`` (a Camera), or the keywords of the CLI's options ``projection``
       (``"perspective"``, ``"orthographic"``), ``position``, ``look_at``, ``up``, ``azimuth``,
       ``elevation``, ``distance``, ``fov``, ``view_height``; by default the figures' view of
       [−1, 1]³ for an analytic signal and the view that frames the volume's box for data.
     - ``step`` (units of h), ``skipping`` (empty-space skipping; the image is the same),
       ``gradient`` (``"automatic"``: analytic where it comes with the value, the exact method's
-      one pass, for filters of order ≥ 2, central differences otherwise; ``"central"``; ``"analytic"``: by the table
-      method from the derivative table), ``method`` (how the kernel is evaluated: ``None`` or
+      one pass, for filters of order ≥ 2; in DVR by the table method ``"precomputed"``; central
+      differences otherwise; ``"central"``; ``"analytic"``: by the table method from the
+      derivative table; ``"precomputed"``: the gradients at the samples, made once per render
+      and reconstructed by the filter with the value), ``method`` (how the kernel is evaluated: ``None`` or
       ``"automatic"`` the faster for the mode: exact in DVR wherever a continuous filter has an
       exact form and the shading takes the one-pass gradient, otherwise the faster for values;
       ``"exact"``, ``"table"``), ``prefilter`` (``"none"``,

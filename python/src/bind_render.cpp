@@ -80,9 +80,8 @@ py::tuple render_frame(SharedContext context, const VolumeHandle& volume, py::ha
       throw InvalidArgument("a volume of data in mode='iso' needs iso= (the isovalue)");
     if (iso) options.iso_value = *iso;
     if (options.mode == RenderMode::dvr && !transfer && !transfer_file) {
-      // bccspline render's first look at data.
-      auto [lo, hi] = std::minmax_element(volume.volume.samples.begin(), volume.volume.samples.end());
-      options.transfer = TransferFunction::for_range(*lo, *hi);
+      // bccspline render's default for data: from the histogram.
+      options.transfer = TransferFunction::from_histogram(volume.volume.samples.data(), volume.volume.samples.size());
     }
   }
   if (error_image && !analytic)

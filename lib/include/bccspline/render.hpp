@@ -42,13 +42,21 @@ Camera framing_camera(const Box& box, double azimuth_deg = 30.0, double elevatio
 // The gradient of f̃ that shades a sample (the normal) and RenderResult::gradients holds.
 enum class ShadingGradient {
   automatic,  // analytic where it comes with the value (the exact method) and the filter's gradient
-              //   is continuous (analytic_shading), central differences otherwise
+              //   is continuous (analytic_shading); in DVR by the table method the precomputed
+              //   gradient volume (below); central differences otherwise
   central,    // central differences of f̃ with offset h/2: six more reconstructions
-  analytic    // the exact ∇f̃: by the exact method from the same pass over the lattice points as f̃,
+  analytic,   // the exact ∇f̃: by the exact method from the same pass over the lattice points as f̃,
               //   by the table method from the filter's derivative table (derivative_table.hpp).
               //   Not for the piecewise-constant bcc0 and cc0, whose gradient is zero.
+  precomputed // a gradient volume: the gradient `automatic` shades with, taken once per Renderer at
+              //   every sample p, g(p), and reconstructed by the filter with the value, G(x) =
+              //   Σ_p g(p) φ((x − p)/h): the table method's weights serve f̃ and G together, so a
+              //   shaded DVR sample costs about one reconstruction instead of seven. G is an
+              //   approximation of ∇f̃ (the filter smooths g; docs/rendering.md gives its angular
+              //   error), continuous for every continuous filter, the C⁰ ones included.
 };
-ShadingGradient parse_shading_gradient(const std::string& name);  // "automatic", "central" or "analytic"
+// "automatic", "central", "analytic" or "precomputed"
+ShadingGradient parse_shading_gradient(const std::string& name);
 
 // Whether `gradient` shades this filter by its analytic gradient: analytic always; automatic for
 // the filters whose gradient is continuous (order ≥ 2: bcc2 … bcc5, box-cubic, cc2, cc3), but not
@@ -138,6 +146,9 @@ struct RenderResult {
   Image gradients;  // ∇f̃ there in world units, as the shading has it (not normalised): central
                     //   differences, or analytic (RenderOptions::gradient)
   double seconds = 0.0;  // device time of the frame (programs already built)
+  // With RenderOptions::gradient precomputed: the device time this call spent making the
+  // renderer's gradient volume (on its first such frame; 0 once it exists), not in `seconds`.
+  double gradient_volume_seconds = 0.0;
 };
 
 // Ray casting of a volume on one device, reconstructing by the same code as Reconstructor, by

@@ -1,6 +1,7 @@
 #pragma once
 #include "bccspline/export.hpp"
 #include <array>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,15 @@ struct TransferFunction {
   // The default for values spanning [min, max]: the ramp over their upper 70 %, which leaves the
   // background of a scan (air, the low values) transparent.
   static TransferFunction for_range(double min, double max);
+  // The default for a scanned volume, from the histogram of its samples: Otsu's threshold t0
+  // splits the background (air) from the object, a second Otsu threshold t1 over the values
+  // above t0 splits the object's two main classes of material, and q is the 99th percentile of
+  // the values above t0. Transparent below t0, a faint grey context from t0 to t1 (opacity up to
+  // 0.08 per h), rising to a bright, nearly opaque structure at q (0.6 per h): the denser class
+  // shows as a surface, the lighter one as a veil around it. Falls back to for_range where the
+  // thresholds do not separate (fewer than three distinct levels); a constant volume is an
+  // InvalidArgument, as for ramp.
+  static TransferFunction from_histogram(const float* samples, std::size_t count);
   // The same function with its opacities, given for a slab `from` thick, converted to a slab `to`
   // thick: α' = 1 − (1 − α)^(to / from). The library's opacities are per lattice spacing h, so a
   // transfer function specified per millimetre (as VTK's unit distance) becomes, for a volume of

@@ -13,6 +13,7 @@
 #include "bccspline/context.hpp"
 #include "bccspline/error.hpp"
 #include "render/block_range.hpp"
+#include "render/gradient_volume.hpp"
 #include "device/context_impl.hpp"
 #include "device/device_volume.hpp"
 #include "device/launch.hpp"
@@ -77,7 +78,8 @@ ShadingGradient parse_shading_gradient(const std::string& name) {
   if (name == "automatic" || name == "auto") return ShadingGradient::automatic;
   if (name == "central") return ShadingGradient::central;
   if (name == "analytic") return ShadingGradient::analytic;
-  throw InvalidArgument("unknown gradient '" + name + "' (expected automatic, central or analytic)");
+  if (name == "precomputed") return ShadingGradient::precomputed;
+  throw InvalidArgument("unknown gradient '" + name + "' (expected automatic, central, analytic or precomputed)");
 }
 
 std::string to_string(ShadingGradient gradient) {
@@ -85,6 +87,7 @@ std::string to_string(ShadingGradient gradient) {
     case ShadingGradient::automatic: return "automatic";
     case ShadingGradient::central: return "central";
     case ShadingGradient::analytic: return "analytic";
+    case ShadingGradient::precomputed: return "precomputed";
   }
   return "?";
 }
@@ -160,6 +163,33 @@ struct Renderer::Impl {
     d_inv_spacing = static_cast<float>(1.0 / d.layout.spacing());
     d_half_res = d.layout.resolution() / 2;
     d_plane_size = static_cast<int>(d.layout.plane_size());
+  }
+  // The gradient volume (RenderOptions::gradient precomputed), made on the first frame that asks.
+  std::optional<cl::Buffer> gradient_volume;
+
+  // Makes the gradient volume if there is none (render/gradient_volume.hpp), its stencil from
+  // cl/raycast.cl's lattice_gradients built as a frame of `automatic` would be. Returns the device
+  // time it took (0 when it existed).
+  double ensure_gradient_volume() {
+    if (gradient_volume) return 0.0;
+    const bool one_pass = method == KernelMethod::exact && analytic_shading(filter, ShadingGradient::automatic);
+    const auto start = std::chrono::steady_clock::now();
+    cl::Kernel k = cl->kernel(kernels::raycast_cl,
+                              options + " -DANALYTIC_GRADIENT=0 -DGRADIENT_VOLUME=0" +
+                                  (one_pass ? " -DONE_PASS_GRADIENT=1" : " -DONE_PASS_GRADIENT=0"),
+                              "lattice_gradients", headers);
+    auto lattice_gradients = [&](const Volume& impulse) {
+      const detail::DeviceVolume v(*cl, impulse, filter);
+      std::vector<float> g(3 * impulse.size());
+      cl::Buffer out = cl->buffer(CL_MEM_WRITE_ONLY, g.size() * sizeof(float), "the gradients of an impulse");
+      detail::set_args(k, v.samples, v.dims, table, inv_spacing, half_res, table, 0.0f, cl_int{0}, cl_int{0}, table,
+                       out);
+      detail::run(*cl, k, detail::point_range(impulse.size()), detail::point_group(), "the gradient stencil");
+      detail::read(*cl, out, g, "the gradients of an impulse");
+      return g;
+    };
+    gradient_volume = detail::make_gradient_volume(*cl, filter, samples, volume, options, lattice_gradients);
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   Volume volume;  // the samples are kept for the block ranges; the device holds its own copy
   std::string options;
@@ -261,6 +291,7 @@ RenderResult Renderer::render(const Camera& camera, const RenderOptions& options
       copy_rows(r.gradients, part.gradients);
     }
     r.seconds += part.seconds;
+    r.gradient_volume_seconds += part.gradient_volume_seconds;
     options.progress(static_cast<double>(row1) / options.height);
   }
   return r;
@@ -319,18 +350,28 @@ RenderResult Renderer::render_rows(const Camera& camera, const RenderOptions& o,
   // method has it from the derivative table, only when asked for.
   const bool one_pass = m.method == KernelMethod::exact && analytic_shading(m.filter, o.gradient);
   const bool derivative_table = o.gradient == ShadingGradient::analytic && m.method == KernelMethod::table;
+  // The gradient volume where asked, and by default for DVR by the table method: the table's
+  // central differences cost six reconstructions a composited sample, the volume's G none
+  // (render-brain/<filter>/dvr-precomputed against …/dvr, docs/benchmarks.md).
+  const bool gradient_volume =
+      o.gradient == ShadingGradient::precomputed ||
+      (o.gradient == ShadingGradient::automatic && o.mode == RenderMode::dvr && m.method == KernelMethod::table &&
+       !m.filter.piecewise_constant());
   if (derivative_table) m.ensure_derivative();
+  double gradient_volume_seconds = 0.0;
+  if (gradient_volume) gradient_volume_seconds = m.ensure_gradient_volume();
   const std::string options =
       (derivative_table ? detail::gradient_build_options(m.filter) + " -DEXACT_METHOD=0 -DANALYTIC_GRADIENT=1"
                         : m.options + " -DANALYTIC_GRADIENT=0") +
-      (one_pass ? " -DONE_PASS_GRADIENT=1" : " -DONE_PASS_GRADIENT=0");
+      (one_pass ? " -DONE_PASS_GRADIENT=1" : " -DONE_PASS_GRADIENT=0") +
+      (gradient_volume ? " -DGRADIENT_VOLUME=1" : " -DGRADIENT_VOLUME=0");
   cl::Kernel k = m.cl->kernel(kernels::raycast_cl, options, iso ? "raycast_iso" : "raycast_dvr", m.headers);
   // The arguments of raycast_iso and raycast_dvr (cl/raycast.cl): a shared head, the mode's own
   // block, a shared tail.
   cl_uint a = detail::set_args(
       k, m.samples.samples, m.samples.dims, m.table, m.inv_spacing, m.half_res,
       derivative_table ? *m.derivative : m.table, m.d_inv_spacing, m.d_half_res, m.d_plane_size,
-      m.samples.origin_h, blocks, cl_int4{{m.ranges.blocks[0], m.ranges.blocks[1], m.ranges.blocks[2], m.ranges.size}},
+      gradient_volume ? *m.gradient_volume : m.table, m.samples.origin_h, blocks, cl_int4{{m.ranges.blocks[0], m.ranges.blocks[1], m.ranges.blocks[2], m.ranges.size}},
       static_cast<cl_int>(o.empty_space_skipping ? 1 : 0), f4(box.lo), f4(box.hi), f4(camera.position),
       f4(frame.forward), f4(right), f4(up), static_cast<cl_int>(camera.projection == Projection::perspective ? 1 : 0),
       static_cast<cl_int>(o.width), static_cast<cl_int>(o.height), static_cast<cl_int>(row_begin),
@@ -367,6 +408,7 @@ RenderResult Renderer::render_rows(const Camera& camera, const RenderOptions& o,
   std::size_t tiles = static_cast<std::size_t>((o.width + 7) / 8) * ((rows + 7) / 8);
   detail::run(*m.cl, k, cl::NDRange(tiles * 64), cl::NDRange(64));
   RenderResult r;
+  r.gradient_volume_seconds = gradient_volume_seconds;
   std::vector<cl_float4> rgba(pixels);
   r.depth = Image(o.width, rows, 1);
   detail::read(*m.cl, color, rgba, "the rendered colours");

@@ -162,6 +162,74 @@ TransferFunction TransferFunction::with_opacity_per(double from, double to) cons
   return t;
 }
 
+namespace {
+
+// Otsu's threshold over bins [first, last) of a histogram: the bin boundary that maximises the
+// between-class variance of the two sides (bin index b: the classes [first, b) and [b, last)).
+// Returns first when no split has both sides non-empty.
+std::size_t otsu_split(const std::vector<double>& counts, std::size_t first, std::size_t last) {
+  double total = 0.0, moment = 0.0;
+  for (std::size_t b = first; b < last; ++b) {
+    total += counts[b];
+    moment += counts[b] * static_cast<double>(b);
+  }
+  double below = 0.0, below_moment = 0.0, best = -1.0;
+  std::size_t split = first;
+  for (std::size_t b = first + 1; b < last; ++b) {
+    below += counts[b - 1];
+    below_moment += counts[b - 1] * static_cast<double>(b - 1);
+    const double above = total - below;
+    if (below <= 0.0 || above <= 0.0) continue;
+    const double mean_below = below_moment / below, mean_above = (moment - below_moment) / above;
+    const double between = below * above * (mean_below - mean_above) * (mean_below - mean_above);
+    if (between > best) {
+      best = between;
+      split = b;
+    }
+  }
+  return split;
+}
+
+}  // namespace
+
+TransferFunction TransferFunction::from_histogram(const float* samples, std::size_t count) {
+  if (count == 0) throw InvalidArgument("a default transfer function needs samples, but the volume is empty");
+  double lo = samples[0], hi = samples[0];
+  for (std::size_t i = 0; i < count; ++i) {
+    if (!std::isfinite(samples[i])) throw InvalidArgument("a default transfer function needs finite samples");
+    lo = std::min<double>(lo, samples[i]);
+    hi = std::max<double>(hi, samples[i]);
+  }
+  if (!(lo < hi)) return ramp(lo, hi);  // the constant volume's clear error
+  constexpr std::size_t bins = 256;
+  std::vector<double> counts(bins, 0.0);
+  const double scale = bins / (hi - lo);
+  for (std::size_t i = 0; i < count; ++i)
+    ++counts[std::min(bins - 1, static_cast<std::size_t>((samples[i] - lo) * scale))];
+  auto value_of = [&](std::size_t b) { return lo + static_cast<double>(b) / scale; };  // a bin's lower edge
+  const std::size_t t0 = otsu_split(counts, 0, bins);
+  const std::size_t t1 = t0 > 0 ? otsu_split(counts, t0, bins) : 0;
+  // The 99th percentile of the object's values (bins from t0 on), at its bin's upper edge.
+  std::size_t q = bins;
+  {
+    double object = 0.0, seen = 0.0;
+    for (std::size_t b = t0; b < bins; ++b) object += counts[b];
+    for (std::size_t b = t0; b < bins; ++b) {
+      seen += counts[b];
+      if (seen >= 0.99 * object) {
+        q = b + 1;
+        break;
+      }
+    }
+  }
+  if (!(t0 > 0 && t1 > t0 && q > t1)) return for_range(lo, hi);
+  TransferFunction tf;
+  tf.points.push_back({value_of(t0), {0.25, 0.25, 0.25}, 0.0});
+  tf.points.push_back({value_of(t1), {0.6, 0.6, 0.6}, 0.08});
+  tf.points.push_back({value_of(q), {1.0, 1.0, 1.0}, 0.6});
+  return tf;
+}
+
 TransferFunction TransferFunction::for_range(double min, double max) { return ramp(min + 0.3 * (max - min), max); }
 
 TransferFunction TransferFunction::ramp(double lo, double hi) {

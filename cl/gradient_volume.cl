@@ -1,0 +1,30 @@
+// The gradient volume of RenderOptions::gradient precomputed (lib/src/render/gradient_volume.hpp):
+// the shading gradient at every sample is linear in the samples and the same function of the
+// neighbourhood everywhere, so it is a discrete convolution of the samples with a fixed stencil
+// (taken on the host from the ray caster's own gradient at an impulse). Applying the stencil
+// costs a few hundred multiply-adds a sample, where evaluating the gradient there (six
+// reconstructions for central differences) costs thousands.
+//
+// taps[t] = (di, dj, dk, s'): sample p = (s, i, j, k) reads sample (s', i + di, j + dj, k + dk),
+// each index clamped to the edge of the volume as reconstruct_at clamps it, with the weights
+// weights[t].xyz. The taps of output sub-lattice s are [first[s], first[s + 1]). The output is
+// three planar volumes of the samples' layout, one after another (x, y, z).
+__kernel void stencil_gradients(__global const float* volume, int4 dims, int sublattices,
+                                __global const int4* taps, __global const float4* weights,
+                                __global const int* first, __global float* gradients) {
+  const int sub_size = dims.x * dims.y * dims.z, total = sublattices * sub_size;
+  const int n = (int)get_global_id(0);
+  if (n >= total) return;
+  const int s = n / sub_size, r = n % sub_size;
+  const int i = r % dims.x, j = (r / dims.x) % dims.y, k = r / (dims.x * dims.y);
+  float3 g = (float3)(0.0f);
+  for (int t = first[s]; t < first[s + 1]; ++t) {
+    const int4 tap = taps[t];
+    const int x = clamp(i + tap.x, 0, dims.x - 1), y = clamp(j + tap.y, 0, dims.y - 1),
+              z = clamp(k + tap.z, 0, dims.z - 1);
+    g += weights[t].xyz * volume[tap.w * sub_size + (z * dims.y + y) * dims.x + x];
+  }
+  gradients[n] = g.x;
+  gradients[total + n] = g.y;
+  gradients[2 * total + n] = g.z;
+}
