@@ -62,16 +62,19 @@ inline float3 gradient_at(VOLUME_PARAMS, float3 u) {
 //
 // GRADIENT_VOLUME (RenderOptions::gradient precomputed): the shading gradient comes from the
 // gradient volume, three planar volumes of ∂f̃/∂u at the samples (lattice_gradients below, once
-// per renderer), reconstructed by the filter at u: G(u) = Σ_p ∂f̃/∂u(p) φ(u − p). The table method
-// takes its weights once for f̃ and the three channels (reconstruct_channels_at); the exact method
-// and the indicators reconstruct the channels as three more values.
+// per renderer, quasi-interpolated), reconstructed by the filter at u: G(u) = Σ_p (Q ∗ g)(p) φ(u − p). The table method
+// and the exact method of cc<n> take their weights once for f̃ and the three channels
+// (reconstruct_channels_at, exact_reconstruct_channels_at); the other exact filters and the
+// indicators reconstruct the channels as three more values.
 
 #if GRADIENT_VOLUME
 // f̃ and G at u (lattice units).
 inline float value_gradient_at(VOLUME_PARAMS, float3 u, float3 *gradient) {
   int visited;
   const int total = SUBLATTICES * dims.x * dims.y * dims.z;
-#if EXACT_METHOD
+#if EXACT_METHOD && defined(EXACT_HAS_CHANNELS)
+  return exact_reconstruct_channels_at(volume, dims, u, gradient_volume, gradient);
+#elif EXACT_METHOD
   float3 unused;
   *gradient = (float3)(exact_reconstruct_at(gradient_volume, dims, u, false, &unused, &visited),
                        exact_reconstruct_at(gradient_volume + total, dims, u, false, &unused, &visited),
