@@ -76,7 +76,94 @@ BUDGET = {
     "box-cubic": dict(indep=60, sym_points=1, pou=6, diff=150, c_points=3000, c_indep=150),
     "bcc2": dict(indep=2, sym_points=1, pou=4, diff=60, c_points=1500, c_indep=2, generators_only=True),
 }
-SLOW = {"bcc2"}  # checked from the committed pieces unless --full (its derivation takes ~40 min)
+SLOW = {"bcc2", "bcc3"}  # checked from the committed pieces unless --full (derivations: minutes)
+NO_HEADER = {"bcc3"}  # pieces only
+
+
+def have_flint():
+    try:
+        import flint  # noqa: F401
+        return True
+    except ImportError:
+        return False
+
+
+def bcc3_quick_cells(n):
+    """The bcc3 cells re-derived by --quick: the cell at the origin and three others, fixed."""
+    return sorted({0, n // 3, (2 * n) // 3, n - 1})
+
+
+def check_bcc3(pc, args):
+    """bcc3 (pieces only, from bcc2's committed pieces as bcc2 * χ_V / Ω): cells re-derived and
+    compared exactly; its known values; the partition of unity as an exact polynomial identity
+    on cells; the pieces against the numeric convolution 2 ∫_{x+V} bcc2; ∫ = ½; smoothness."""
+    import conv
+    t0 = time.time()
+    name = "bcc3"
+    n = len(pc.cells)
+    print("%s: %d wedge cells, %d pieces, degree %d" % (name, n, len(pc.polys), pc.spec.degree))
+    sc = Q.bcc2_space_cells()
+    rng = random.Random(33)
+
+    # cells re-derived (all of them with --full, in generate)
+    if not args.full:
+        t1 = time.time()
+        for i in bcc3_quick_cells(n):
+            q, _ = conv.cell_polynomial(sc, pc.cells[i], seed=i)
+            check(q == pc.polys[pc.labels[i]], "bcc3: cell %d re-derived differs from the committed piece" % i)
+        print("  cells %s re-derived from bcc2's pieces: the committed polynomials exactly (%.1f s)"
+              % (bcc3_quick_cells(n), time.time() - t1))
+
+    # known values (check.py's bcc1 section derives both from bcc1's pieces)
+    for x, v in KNOWN_BCC3:
+        check(pc.value(x) == v, "bcc3(%s) = %s, expected %s" % (x, pc.value(x), v))
+    print("  bcc3(0) = 34949/110592, bcc3(1/2,0,0) = 815287/4423680: ok")
+
+    # the pieces against the numeric convolution at random rational points of all of space
+    t1 = time.time()
+    m = 2 if args.quick else 8
+    for _ in range(m):
+        x = rand_point(rng, F(2))
+        check(pc.value(x) == conv.value(sc, x), "bcc3: pieces != 2 ∫_{x+V} bcc2 at %s" % (x,))
+    print("  pieces = 2 ∫_{x+V} bcc2 (numeric clipping) at %d random rational points (%.1f s)" % (m, time.time() - t1))
+
+    # partition of unity, as a polynomial identity in x on a cell
+    t1 = time.time()
+    cells = bcc3_quick_cells(n) if args.quick else range(n)
+    one = conv.to_flint(P.const(1))
+    for i in cells:
+        x0 = Q.random_interior(pc.cells[i], random.Random(i), spread=10 ** 6)
+        acc = conv.CTX.from_dict({})
+        for p in lattice_points_near(x0, F(2)):
+            y = tuple(x0[t] - p[t] for t in range(3))
+            a = [abs(v) for v in y]
+            order = sorted(range(3), key=lambda k: -a[k])
+            c = pc.locate(tuple(a[k] for k in order))
+            if c is None:
+                continue
+            if not pc.cells[c].contains(tuple(a[k] for k in order), strict=True):
+                check(False, "bcc3: partition of unity: a point on a cell's face")
+            # the folded coordinate r is s_r (x[order r] − p[order r]), with s the signs at y
+            lin = [conv.GX[order[r]] * (1 if y[order[r]] > 0 else -1) - conv._fq(F(p[order[r]])) * (1 if y[order[r]] > 0 else -1)
+                   for r in range(3)]
+            acc += conv.to_flint(pc.polys[pc.labels[c]]).compose(*lin)
+        check(acc == one, "bcc3: Σ_p bcc3(x − p) is not 1 on cell %d" % i)
+    print("  partition of unity Σ_p bcc3(x − p) ≡ 1 as a polynomial on %d cells (%.1f s)" % (len(cells), time.time() - t1))
+
+    # integral
+    total = sum(P.integrate_simplex(pc.polys[lab], t) for cell, lab in zip(pc.cells, pc.labels)
+                for t in cell.tetrahedra())
+    check(48 * total == F(1, 2), "%s: integral %s" % (name, 48 * total))
+    vol = sum(cell.volume() for cell in pc.cells) * 48
+    print("  integral = %s (support volume %s)" % (48 * total, vol))
+
+    # smoothness
+    hist, low, planes = Q.smoothness_summary(pc)
+    check(low >= 2, "%s: not C2 across some face" % name)
+    print("  smoothness across the wedge cells' faces: " + "; ".join(
+        "%s: %s" % (kind, ", ".join("%d× %s" % (c, s) for s, c in sorted(h.items()))) for kind, h in hist.items()))
+    print("  => C%d; the C%d faces lie on %s" % (low, low, ", ".join(emit.plane_text(a, b) for a, b in planes)))
+    print("  (%.1f s)" % (time.time() - t0))
 
 
 def indep(spec, x):
@@ -305,6 +392,8 @@ def float_point(rng, r):
 def check_filter(pc, args, tmp):
     spec = pc.spec
     name = spec.name
+    if name == "bcc3":
+        return check_bcc3(pc, args)
     rng = random.Random(sum(map(ord, name)))
     budget = BUDGET.get(name, BUDGET[None])
     B = BOUND[name]
@@ -481,11 +570,16 @@ def main():
                     help="also build and run the headers with the OpenCL implementation (float)")
     ap.add_argument("--fft", metavar="BCCSPLINE", help="also compare with `BCCSPLINE kernel --table-method fft`")
     ap.add_argument("--full", action="store_true", help="re-derive the slow filters too (bcc2: ~40 min)")
+    ap.add_argument("--jobs", type=int, default=1, help="worker processes for bcc3's cells with --full")
     ap.add_argument("filters", nargs="*")
     args = ap.parse_args()
+    Q.BCC3_RUN.update(jobs=args.jobs)
     if not args.filters:
         args.filters = list(generate.DEFAULT) + [n for n in sorted(SLOW)
                                                  if os.path.exists(os.path.join(HERE, "pieces_%s.json" % n))]
+    if "bcc3" in args.filters and not have_flint():
+        check(False, "bcc3 needs python-flint (pip install python-flint; scripts/install-deps.sh installs it)")
+        args.filters.remove("bcc3")
     t_all = time.time()
     tmp = tempfile.mkdtemp(prefix="exact_check_")
     try:
@@ -508,8 +602,10 @@ def main():
             if name not in built:
                 continue
             header = "exact_%s.clh" % Q.SPECS[name].ident
-            for a, b in ((os.path.join(tmp, "pieces_%s.json" % name), os.path.join(HERE, "pieces_%s.json" % name)),
-                         (os.path.join(tmp_headers, header), os.path.join(generate.HEADERS, header))):
+            pairs = [(os.path.join(tmp, "pieces_%s.json" % name), os.path.join(HERE, "pieces_%s.json" % name))]
+            if Q.SPECS[name].header:
+                pairs.append((os.path.join(tmp_headers, header), os.path.join(generate.HEADERS, header)))
+            for a, b in pairs:
                 eq = os.path.exists(b) and filecmp.cmp(a, b, shallow=False)
                 same &= check(eq, "%s differs from a fresh generation (run generate.py)" % os.path.relpath(b))
         print("regenerated into %s: %s (%.1f s)" % (tmp, "identical" if same else "DIFFERENT", time.time() - t0))

@@ -3,8 +3,10 @@
 
 usage: python3 scripts/exact/generate.py [--out DIR] [--headers DIR] [--from-pieces] [filter ...]
 (default DIR: scripts/exact; headers: cl/exact, where the library embeds them; default filters:
- box-linear bcc1 box-cubic, about 4 s; bcc2 only when named, about 7 min. --from-pieces writes
- the files again from the committed pieces_<filter>.json without re-deriving them: seconds)
+ box-linear bcc1 box-cubic, about 4 s; bcc2 only when named, about 7 min; bcc3 only when named,
+ pieces only (no header), from bcc2's committed pieces, needs python-flint: --jobs 2 and
+ --checkpoint FILE recommended. --from-pieces writes the files again from the committed
+ pieces_<filter>.json without re-deriving them: seconds)
 """
 import sys
 
@@ -31,9 +33,12 @@ def header_name(pc):
 def write(pc, out_dir, header_dir):
     """Writes pieces_<filter>.json into out_dir and the OpenCL C header into header_dir."""
     os.makedirs(out_dir, exist_ok=True)
-    os.makedirs(header_dir, exist_ok=True)
-    paths = [os.path.join(out_dir, "pieces_%s.json" % pc.spec.name), os.path.join(header_dir, header_name(pc))]
-    texts = [emit.pieces_json(pc), emit.opencl_header(pc)]
+    paths = [os.path.join(out_dir, "pieces_%s.json" % pc.spec.name)]
+    texts = [emit.pieces_json(pc)]
+    if pc.spec.header:
+        os.makedirs(header_dir, exist_ok=True)
+        paths.append(os.path.join(header_dir, header_name(pc)))
+        texts.append(emit.opencl_header(pc))
     for path, text in zip(paths, texts):
         with open(path, "w", encoding="utf-8", newline="\n") as f:
             f.write(text)
@@ -69,8 +74,11 @@ def main():
     ap.add_argument("--from-pieces", action="store_true",
                     help="write the files from the committed pieces instead of deriving them")
     ap.add_argument("--progress", action="store_true", help="report every cell")
+    ap.add_argument("--jobs", type=int, default=1, help="worker processes for bcc3's cells (default 1)")
+    ap.add_argument("--checkpoint", help="bcc3: a file of finished cells (JSON lines), read and appended to")
     ap.add_argument("filters", nargs="*", default=DEFAULT)
     a = ap.parse_args()
+    Q.BCC3_RUN.update(jobs=a.jobs, checkpoint=a.checkpoint)
     if a.from_pieces:
         rewrite(a.out, a.headers, a.filters)
     else:

@@ -34,6 +34,8 @@ class Spec:
         self.fit = fit                # cell -> polynomial
         self.value = value            # the independent exact evaluator
         self.verify = 4               # random points per cell checked against it
+        self.header = True            # whether an OpenCL C header is generated
+        self.fit_all = None           # cells, verify points, log -> verified polynomials (optional)
 
 
 def _box_planes(B):
@@ -85,6 +87,49 @@ def _bcc2_signature(p):
     x, y, z = p
     return tuple(int(v.__floor__()) for v in (4 * x, 4 * y, 4 * z) + tuple(
         (4 * t + 1) / 2 for t in (x + y + z, x + y - z, x - y + z, -x + y + z)))
+
+
+def _bcc3_planes():
+    # Knot planes of χ^{*4}: spanned by two edge directions of V through sums of four vertices
+    # of V: x_i ∈ ¼Z and s·x ∈ ½Z.
+    planes = []
+    for i in range(3):
+        n = tuple(int(i == j) for j in range(3))
+        for k in range(1, 8):
+            planes.append((n, F(k, 4)))
+    for n in ((1, 1, 1), (1, 1, -1), (1, -1, 1), (-1, 1, 1)):
+        for m in range(-12, 13):
+            planes.append((n, F(m, 2)))
+    return planes
+
+
+def _bcc3_signature(p):
+    x, y, z = p
+    return tuple(int(v.__floor__()) for v in (4 * x, 4 * y, 4 * z, 2 * (x + y + z), 2 * (x + y - z),
+                                              2 * (x - y + z), 2 * (-x + y + z)))
+
+
+_BCC3_CELLS = []
+
+
+def bcc2_space_cells():
+    """bcc2's committed pieces unfolded into the cells of all of space (for bcc3 = bcc2 * χ_V / Ω)."""
+    if not _BCC3_CELLS:
+        import os
+        import conv
+        here = os.path.dirname(os.path.abspath(__file__))
+        _BCC3_CELLS.append(conv.unfold(load("bcc2", os.path.join(here, "pieces_bcc2.json"))))
+    return _BCC3_CELLS[0]
+
+
+def _fit_bcc3(cell):
+    import conv
+    return conv.cell_polynomial(bcc2_space_cells(), cell)[0]
+
+
+def _value_bcc3(x):
+    import conv
+    return conv.value(bcc2_space_cells(), x)
 
 
 _BCC2_TERMS = []
@@ -179,6 +224,19 @@ SPECS.update({
                  _fit_bcc2, lambda x: K.bcc_spline_via_tiles(2, x, K.bcc_spline_terms_cached(2)), "bcc2"),
 })
 SPECS["bcc2"].verify = 1
+SPECS["bcc3"] = Spec("bcc3", 9, [((1, 0, 0), F(2)), ((1, 1, 1), F(3))], _bcc3_planes(), _bcc3_signature,
+                     _fit_bcc3, _value_bcc3, "bcc3")
+SPECS["bcc3"].verify = 1
+SPECS["bcc3"].header = False  # pieces only: its generated header would be many MB
+BCC3_RUN = {"jobs": 1, "checkpoint": None}
+
+
+def _fit_all_bcc3(cells, verify, log):
+    import conv
+    return conv.fit_cells(cells, verify, BCC3_RUN["jobs"], BCC3_RUN["checkpoint"], log)
+
+
+SPECS["bcc3"].fit_all = _fit_all_bcc3
 
 
 def arrangement(spec):
@@ -242,9 +300,13 @@ def build(spec, verify_points=None, seed=1, log=None):
     cells, planes = arrangement(spec)
     rng = random.Random(seed)
     polys, labels, index = [], [], {}
-    for cell in cells:
-        q = spec.fit(cell)
-        done = tries = 0
+    fitted = spec.fit_all(cells, verify_points, log) if getattr(spec, "fit_all", None) else None
+    for ci, cell in enumerate(cells):
+        if fitted is not None:
+            q, done = fitted[ci], verify_points  # verified by fit_all
+        else:
+            q, done = spec.fit(cell), 0
+        tries = 0
         while done < verify_points:
             tries += 1
             if tries > 10 * verify_points + 10:

@@ -105,11 +105,30 @@ def directional(p, n):
     return r
 
 
+try:  # python-flint, when installed, composes the high-degree polynomials (bcc3's) much faster
+    import flint as _flint
+    _CTX = _flint.fmpq_mpoly_ctx.get(("x", "y", "z"), "lex")
+except ImportError:
+    _flint = None
+
+FAST_DEGREE = 7  # compositions of degree ≥ this go through python-flint when it is there
+
+
+def _to_flint(p):
+    return _CTX.from_dict({e: _flint.fmpq(c.numerator, c.denominator) for e, c in p.items()})
+
+
+def _from_flint(q):
+    return {tuple(int(v) for v in e): Fraction(int(c.p), int(c.q)) for e, c in q.to_dict().items() if c != 0}
+
+
 def compose(p, lin):
     """p(L0, L1, L2) for polynomials L0, L1, L2 (usually affine)."""
     d = degree(p)
     if d < 0:
         return {}
+    if _flint is not None and d >= FAST_DEGREE:
+        return _from_flint(_to_flint(p).compose(*[_to_flint({e: Fraction(c) for e, c in L.items()}) for L in lin]))
     pw = [[const(1)] for _ in range(3)]
     for i in range(3):
         for _ in range(d):
