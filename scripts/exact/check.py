@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """Checks the exact piecewise forms and the generated code.
 
-usage: python3 scripts/exact/check.py [--quick] [--no-c] [--opencl] [--fft BCCSPLINE] [--full] [filter ...]
+usage: python3 scripts/exact/check.py [--quick] [--no-c] [--opencl] [--fft BCCSPLINE] [--full] [--jobs N] [filter ...]
 
-(default filters: box-linear bcc1 box-cubic, and bcc2 when pieces_bcc2.json is there)
+(default filters: box-linear bcc1 box-cubic, and bcc2 and bcc3 when their pieces_*.json are there;
+ bcc3 needs python-flint, and has pieces only, no header: its own checks are listed in check_bcc3)
 
  1. regenerates everything into a temporary folder and compares it byte for byte with the
     committed pieces_<filter>.json and cl/exact/exact_<ident>.clh (bcc2, whose derivation takes
@@ -77,7 +78,6 @@ BUDGET = {
     "bcc2": dict(indep=2, sym_points=1, pou=4, diff=60, c_points=1500, c_indep=2, generators_only=True),
 }
 SLOW = {"bcc2", "bcc3"}  # checked from the committed pieces unless --full (derivations: minutes)
-NO_HEADER = {"bcc3"}  # pieces only
 
 
 def have_flint():
@@ -124,6 +124,8 @@ def check_bcc3(pc, args):
     m = 2 if args.quick else 8
     for _ in range(m):
         x = rand_point(rng, F(2))
+        while not (max(abs(v) for v in x) < 2 and sum(abs(v) for v in x) < 3):  # inside the support
+            x = rand_point(rng, F(2))
         check(pc.value(x) == conv.value(sc, x), "bcc3: pieces != 2 ∫_{x+V} bcc2 at %s" % (x,))
     print("  pieces = 2 ∫_{x+V} bcc2 (numeric clipping) at %d random rational points (%.1f s)" % (m, time.time() - t1))
 
@@ -569,7 +571,8 @@ def main():
     ap.add_argument("--opencl", action="store_true",
                     help="also build and run the headers with the OpenCL implementation (float)")
     ap.add_argument("--fft", metavar="BCCSPLINE", help="also compare with `BCCSPLINE kernel --table-method fft`")
-    ap.add_argument("--full", action="store_true", help="re-derive the slow filters too (bcc2: ~40 min)")
+    ap.add_argument("--full", action="store_true",
+                    help="re-derive the slow filters too (bcc2: ~7 min; bcc3: ~25 min with --jobs 2)")
     ap.add_argument("--jobs", type=int, default=1, help="worker processes for bcc3's cells with --full")
     ap.add_argument("filters", nargs="*")
     args = ap.parse_args()
@@ -578,7 +581,7 @@ def main():
         args.filters = list(generate.DEFAULT) + [n for n in sorted(SLOW)
                                                  if os.path.exists(os.path.join(HERE, "pieces_%s.json" % n))]
     if "bcc3" in args.filters and not have_flint():
-        check(False, "bcc3 needs python-flint (pip install python-flint; scripts/install-deps.sh installs it)")
+        check(False, "bcc3 needs python-flint (pip install python-flint; scripts/build.sh installs it into build/exact-venv/)")
         args.filters.remove("bcc3")
     t_all = time.time()
     tmp = tempfile.mkdtemp(prefix="exact_check_")

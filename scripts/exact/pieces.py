@@ -6,7 +6,9 @@ every cell lies on one side of every plane); on each cell the kernel is one poly
    of a tetrahedron inside the cell, then verified at further random rational points;
  - box splines: computed symbolically by the box-spline recurrence at the cell's centroid
    (every branch of the recurrence is constant on the cell), then verified against the
-   numeric recurrence at random rational points.
+   numeric recurrence at random rational points;
+ - bcc3: bcc2's committed pieces convolved with χ_V symbolically at a generic point of the
+   cell (conv.py, python-flint), then verified against the numeric convolution.
 """
 from fractions import Fraction
 from itertools import permutations, product
