@@ -366,6 +366,8 @@ set_tests_properties(cli.help.overview PROPERTIES PASS_REGULAR_EXPRESSION "bccsp
 # scripts/exact: the exact piecewise forms regenerated and compared byte for byte with the
 # committed pieces and cl/exact/ (bcc2 written again from its pieces), then checked exactly
 # (known values, symmetries, partition of unity, integral, continuity, the headers compiled).
+# bcc3's checks need python-flint: scripts/build.sh installs it into build/exact-venv/ and passes
+# that Python as Python3_EXECUTABLE.
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME exact.generator COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/exact/check.py --quick)
