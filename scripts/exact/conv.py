@@ -21,7 +21,6 @@ over the tetrahedra by the exact monomial formula (no quadrature rule, nothing s
 The symbolic polynomials use python-flint (fmpq_mpoly); the geometry uses Fractions.
 """
 from fractions import Fraction
-from itertools import combinations
 from math import factorial
 import os
 import random
