@@ -572,7 +572,7 @@ def main():
                     help="also build and run the headers with the OpenCL implementation (float)")
     ap.add_argument("--fft", metavar="BCCSPLINE", help="also compare with `BCCSPLINE kernel --table-method fft`")
     ap.add_argument("--full", action="store_true",
-                    help="re-derive the slow filters too (bcc2: ~7 min; bcc3: ~25 min with --jobs 2)")
+                    help="re-derive the slow filters too (bcc2: ~7 min; bcc3: ~19 min with --jobs 2)")
     ap.add_argument("--jobs", type=int, default=1, help="worker processes for bcc3's cells with --full")
     ap.add_argument("filters", nargs="*")
     args = ap.parse_args()
