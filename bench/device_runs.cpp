@@ -74,6 +74,7 @@ struct DeviceReconstruction::Impl {
   cl::Kernel kernel;
   // Kept alive while the kernel may run: setting a kernel argument does not retain the buffer.
   cl::Buffer volume, table, points, result;
+  detail::ExactProgram exact;  // the exact method's options, headers and data array
   std::size_t count = 0;
 };
 
@@ -100,13 +101,15 @@ DeviceReconstruction::DeviceReconstruction(Context& context, const KernelTable& 
 }
 
 DeviceReconstruction::DeviceReconstruction(Context& context, const Filter& filter, const Volume& volume,
-                                           const std::vector<Point>& points)
+                                           const std::vector<Point>& points, bool data_form)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.cl = &detail::impl_of(context);
   m.count = points.size();
-  m.kernel = m.cl->kernel(kernels::reconstruct_exact_cl, detail::exact_build_options(filter), "exact_values",
-                          detail::exact_headers(filter));
+  const detail::ExactData* data = data_form ? detail::exact_data_of(filter.name()) : nullptr;
+  if (data_form && !data) throw Error("filter " + filter.name() + " has no data form");
+  m.exact = detail::exact_program(*m.cl, filter, false, data);
+  m.kernel = m.cl->kernel(kernels::reconstruct_exact_cl, m.exact.options, "exact_values", m.exact.headers);
   m.volume = m.cl->buffer(CL_MEM_READ_ONLY, volume.samples.size() * sizeof(float), "the volume",
                           volume.samples.data());
   m.points = m.cl->buffer(CL_MEM_READ_ONLY, points.size() * sizeof(Point), "the points", points.data());
@@ -114,7 +117,7 @@ DeviceReconstruction::DeviceReconstruction(Context& context, const Filter& filte
   detail::set_args(m.kernel, m.volume, cl_int4{{volume.dims[0], volume.dims[1], volume.dims[2], 0}},
                    cl_float4{{static_cast<float>(volume.origin[0]), static_cast<float>(volume.origin[1]),
                               static_cast<float>(volume.origin[2]), static_cast<float>(volume.spacing)}},
-                   m.points, m.result, static_cast<cl_uint>(points.size()));
+                   m.exact.data, m.points, m.result, static_cast<cl_uint>(points.size()));
 }
 
 DeviceReconstruction::~DeviceReconstruction() = default;

@@ -37,8 +37,11 @@ class DeviceReconstruction {
   // candidate and scalar lookups, instead of the library's.
   DeviceReconstruction(Context& context, const KernelTable& table, const Volume& volume,
                        const std::vector<Point>& points, bool box_loop = false);
-  // The exact method's exact_values kernel (cl/reconstruct_exact.cl), as Reconstructor sets it.
-  DeviceReconstruction(Context& context, const Filter& filter, const Volume& volume, const std::vector<Point>& points);
+  // The exact method's exact_values kernel (cl/reconstruct_exact.cl), as Reconstructor sets it;
+  // data_form: from the filter's data form (cl/exact/exact_data.clh) even where its exact method
+  // uses a generated header (bcc2), to compare the two.
+  DeviceReconstruction(Context& context, const Filter& filter, const Volume& volume, const std::vector<Point>& points,
+                       bool data_form = false);
   ~DeviceReconstruction();
   // Median seconds of one pass over all points (the kernel is built and run once before).
   double seconds(int repeats);

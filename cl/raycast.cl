@@ -23,12 +23,13 @@
 
 // f̃ at u (lattice units): the table's lookups, or with EXACT_METHOD the exact piecewise
 // polynomials of cl/exact/ (the program then holds the filter's exact header and
-// exact_reconstruct.clh; its `table` is a stand-in, never read).
+// exact_reconstruct.clh; its `table` is then the data form's array for a data-driven filter,
+// cl/exact/exact_data.clh, and otherwise a stand-in, never read).
 inline float value_at(VOLUME_PARAMS, float3 u) {
   int visited;
 #if EXACT_METHOD
   float3 unused;
-  return exact_reconstruct_at(volume, dims, u, false, &unused, &visited);
+  return exact_reconstruct_at(volume, dims, table, u, false, &unused, &visited);
 #else
   return reconstruct_at(volume, dims, u, table, inv_spacing, half_res, &visited);
 #endif
@@ -57,7 +58,7 @@ inline float3 gradient_at(VOLUME_PARAMS, float3 u) {
 // f̃ and ∂f̃/∂u at u (lattice units) from one pass.
 inline float value_gradient_at(VOLUME_PARAMS, float3 u, float3 *gradient) {
   int visited;
-  return exact_reconstruct_at(volume, dims, u, true, gradient, &visited);
+  return exact_reconstruct_at(volume, dims, table, u, true, gradient, &visited);
 }
 #endif
 

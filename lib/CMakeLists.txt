@@ -23,6 +23,8 @@ set(BCCSPLINE_CORE_SOURCES
   table/table_layout.cpp
   table/tabulate.cpp
   table/tabulate_derivative.cpp
+  reconstruct/exact_data.cpp
+  reconstruct/exact_data_bcc2.cpp
   reconstruct/gradient_reconstruct.cpp
   reconstruct/kernel_method.cpp
   reconstruct/precise.cpp

@@ -5,6 +5,7 @@ add_executable(bccspline_tests
   test_context.cpp
   test_derivatives.cpp
   test_exact.cpp
+  test_exact_data.cpp
   test_filters.cpp
   test_frequency_response.cpp
   test_precise.cpp

@@ -22,7 +22,11 @@ usage: python3 scripts/exact/check.py [--quick] [--no-c] [--opencl] [--fft BCCSP
     value and gradient, bit for bit); the header also compiled
     as OpenCL C by clang (syntax) when clang is there;
  9. optional (--opencl): the headers built and run by the OpenCL implementation (PoCL), float;
-10. optional (--fft): the library's FFT table lookups (bccspline kernel --table-method fft).
+10. optional (--fft): the library's FFT table lookups (bccspline kernel --table-method fft);
+11. the data forms (lib/src/reconstruct/exact_data_<ident>.cpp, emit_data.py: bcc2's, and the
+    data-only filters' such as bcc3, which get no header) regenerated and compared byte for byte,
+    and the device evaluator's walk (grid cube, pruned tree, local Horner) redone in Python on the
+    rounded data, against the committed pieces' exact values and gradients at random points.
 Exits non-zero on any failure.
 """
 import sys
@@ -42,6 +46,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 
 import emit  # noqa: E402
+import emit_data  # noqa: E402
 import generate  # noqa: E402
 import kernels as K  # noqa: E402
 import pieces as Q  # noqa: E402
@@ -473,6 +478,56 @@ def fft_compare(pc, binary, rng):
     print("  library FFT table (default size) vs exact at %d points: max abs difference %.3g" % (len(pts), worst))
 
 
+def check_data(name, quick):
+    """The data form's evaluator (emit_data.evaluate: the device's fold, grid cube, pruned tree
+    and local Horner, on the data rounded to double and to float) against the committed pieces
+    evaluated exactly: the global polynomial of the cell that holds the folded point (found by
+    its half-spaces, not by the tree)."""
+    t0 = time.time()
+    doc = emit_data.load(os.path.join(HERE, "pieces_%s.json" % name))
+    L = emit_data.layout(doc)
+    d = doc["degree"]
+    polys = [P.from_json(p["coefficients"]) for p in doc["pieces"]]
+    cells = [([(tuple(F(a) for a in h["normal"]), F(h["offset"])) for h in c["halfspaces"]], c["piece"])
+             for c in doc["cells"]]
+    support = [(tuple(F(a) for a in h["normal"]), F(h["offset"])) for h in doc["support"]]
+    reach = max(F(v[0]) for c in doc["cells"] for v in c["vertices"])
+    rng = random.Random(sum(map(ord, name)) + 1)
+    n = 150 if quick else 600
+    err = {"vd": 0.0, "gd": 0.0, "vf": 0.0, "gf": 0.0}
+    inside = 0
+    for t in range(n):
+        p = float_point(rng, reach * F(21, 20))
+        if t % 2:  # half of them in the wedge, near the support's boundary or anywhere in it
+            p = tuple(sorted((abs(v) for v in p), reverse=True))
+        a = sorted((abs(v) for v in p), reverse=True)
+        order = sorted(range(3), key=lambda i: (-abs(p[i]), i))
+        exact, grad = F(0), [F(0)] * 3
+        if all(dot(nv, a) < c for nv, c in support):
+            home = [lab for hs, lab in cells if all(dot(nv, a) <= c for nv, c in hs)]
+            if not check(home, "%s: no cell holds %s" % (name, a)):
+                continue
+            q = polys[home[0]]
+            exact = P.evaluate(q, a)
+            g = [P.evaluate(P.deriv(q, i), a) for i in range(3)]
+            for r in range(3):  # unfold: component order[r] of p is the r-th largest
+                i = order[r]
+                grad[i] = (1 if p[i] > 0 else -1 if p[i] < 0 else 0) * g[r]
+            inside += 1
+        for kind in ("d", "f"):
+            v, gv = emit_data.evaluate(L, p, kind)
+            err["v" + kind] = max(err["v" + kind], abs(v - float(exact)))
+            err["g" + kind] = max(err["g" + kind], max(abs(gv[i] - float(grad[i])) for i in range(3)))
+    tol = {"vd": 1e-13, "gd": 1e-12, "vf": 1e-6, "gf": 1e-5}
+    for k in err:
+        check(err[k] < tol[k], "%s: data form error %s = %g" % (name, k, err[k]))
+    print("%s data form: degree %d, %d pieces, %d tree nodes under a %d³ grid, %d numbers + %d codes" %
+          (name, d, L["pieces"], L["nodes"], L["grid"], len(L["values"]), len(L["codes"])))
+    print("  its evaluator (in Python, double arithmetic) at %d points (%d inside), max abs error vs the exact "
+          "pieces: value %.2g (double data), %.2g (float data); gradient %.2g, %.2g (%.1f s)" %
+          (n, inside, err["vd"], err["vf"], err["gd"], err["gf"], time.time() - t0))
+
+
 def main():
     ap = argparse.ArgumentParser(description="checks of scripts/exact")
     ap.add_argument("--quick", action="store_true", help="fewer random points")
@@ -484,27 +539,41 @@ def main():
     ap.add_argument("filters", nargs="*")
     args = ap.parse_args()
     if not args.filters:
-        args.filters = list(generate.DEFAULT) + [n for n in sorted(SLOW)
+        args.filters = list(generate.DEFAULT) + [n for n in sorted(SLOW) + generate.DATA_ONLY
                                                  if os.path.exists(os.path.join(HERE, "pieces_%s.json" % n))]
     t_all = time.time()
     tmp = tempfile.mkdtemp(prefix="exact_check_")
     try:
         t0 = time.time()
-        fresh = [n for n in args.filters if args.full or n not in SLOW]
+        fresh = [n for n in args.filters if (args.full or n not in SLOW) and n not in generate.DATA_ONLY]
         tmp_headers = os.path.join(tmp, "cl_exact")
-        built = generate.generate(tmp, tmp_headers, fresh, log=lambda s: print("  generated " + s)) if fresh else {}
+        tmp_data = os.path.join(tmp, "data")
+        built = generate.generate(tmp, tmp_headers, fresh, log=lambda s: print("  generated " + s),
+                                  data_dir=tmp_data) if fresh else {}
         for name in args.filters:
             if name in built:
+                continue
+            if name in generate.DATA_ONLY:
+                path = os.path.join(HERE, "pieces_%s.json" % name)
+                if check(os.path.exists(path), "%s is missing" % path):
+                    generate.rewrite(tmp, tmp_headers, [name], log=lambda s: None, data_dir=tmp_data)
+                    print("  wrote %s's data form from its committed pieces (a data-only filter)" % name)
                 continue
             path = os.path.join(HERE, "pieces_%s.json" % name)
             if not check(os.path.exists(path), "%s is missing" % path):
                 continue
             # Not re-derived: the committed pieces, written out again (tree, counts, smoothness and
             # header recomputed from them), must give the same files.
-            built.update(generate.rewrite(tmp, tmp_headers, [name], log=lambda s: None))
+            built.update(generate.rewrite(tmp, tmp_headers, [name], log=lambda s: None, data_dir=tmp_data))
             print("  loaded %s from the committed pieces (not re-derived; --full re-derives it)" % name)
         same = True
         for name in args.filters:
+            if name in generate.DATA_FORMS + generate.DATA_ONLY:
+                a, b = (os.path.join(tmp_data, generate.data_name(name)),
+                        os.path.join(generate.DATA, generate.data_name(name)))
+                eq = os.path.exists(a) and os.path.exists(b) and filecmp.cmp(a, b, shallow=False)
+                same &= check(eq, "%s differs from a fresh generation (run generate.py --from-pieces %s)" %
+                              (os.path.relpath(b), name))
             if name not in built:
                 continue
             header = "exact_%s.clh" % Q.SPECS[name].ident
@@ -516,6 +585,8 @@ def main():
         for name in args.filters:
             if name in built:
                 check_filter(built[name], args, tmp)
+            if name in generate.DATA_FORMS + generate.DATA_ONLY:
+                check_data(name, args.quick)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     print("%s (%.1f s)" % ("FAILED: %d" % len(FAILURES) if FAILURES else "all checks passed", time.time() - t_all))

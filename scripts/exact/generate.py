@@ -1,10 +1,13 @@
 #!/usr/bin/env python3
-"""Generates scripts/exact/pieces_<filter>.json and cl/exact/exact_<ident>.clh.
+"""Generates scripts/exact/pieces_<filter>.json, cl/exact/exact_<ident>.clh and, for the filters
+with a data form, lib/src/reconstruct/exact_data_<ident>.cpp.
 
-usage: python3 scripts/exact/generate.py [--out DIR] [--headers DIR] [--from-pieces] [filter ...]
-(default DIR: scripts/exact; headers: cl/exact, where the library embeds them; default filters:
- box-linear bcc1 box-cubic, about 4 s; bcc2 only when named, about 7 min. --from-pieces writes
- the files again from the committed pieces_<filter>.json without re-deriving them: seconds)
+usage: python3 scripts/exact/generate.py [--out DIR] [--headers DIR] [--data DIR] [--from-pieces] [filter ...]
+(default DIR: scripts/exact; headers: cl/exact, where the library embeds them; data:
+ lib/src/reconstruct; default filters: box-linear bcc1 box-cubic, about 4 s; bcc2 only when named,
+ about 7 min. --from-pieces writes the files again from the committed pieces_<filter>.json
+ without re-deriving them: seconds. The data-only filters (DATA_ONLY) are written from their
+ committed pieces only, and get no header)
 """
 import sys
 
@@ -17,11 +20,31 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 # The library's kernel folder: cl/CMakeLists.txt embeds the headers from here.
 HEADERS = os.path.normpath(os.path.join(HERE, "..", "..", "cl", "exact"))
+# The library's sources: lib/CMakeLists.txt compiles the data forms from here.
+DATA = os.path.normpath(os.path.join(HERE, "..", "..", "lib", "src", "reconstruct"))
 
 import emit  # noqa: E402
+import emit_data  # noqa: E402
 import pieces as Q  # noqa: E402
 
 DEFAULT = ["box-linear", "bcc1", "box-cubic"]
+# The filters with a data form (emit_data.py, evaluated by cl/exact/exact_data.clh): bcc2 beside
+# its generated header (the library's default for bcc2; the data form for the tests and the
+# bench), and the data-only filters, which have no generated header.
+DATA_FORMS = ["bcc2"]
+DATA_ONLY = []
+
+
+def data_name(name):
+    return "exact_data_%s.cpp" % emit_data.ident(name)
+
+
+def write_data(name, pieces_path, data_dir):
+    """lib/src/reconstruct/exact_data_<ident>.cpp from pieces_<filter>.json."""
+    os.makedirs(data_dir, exist_ok=True)
+    text = emit_data.cpp_source(emit_data.load(pieces_path))
+    with open(os.path.join(data_dir, data_name(name)), "w", encoding="utf-8", newline="\n") as f:
+        f.write(text)
 
 
 def header_name(pc):
@@ -39,25 +62,35 @@ def write(pc, out_dir, header_dir):
             f.write(text)
 
 
-def generate(out_dir, header_dir, names=DEFAULT, log=print, progress=None):
+def generate(out_dir, header_dir, names=DEFAULT, log=print, progress=None, data_dir=DATA):
     built = {}
     for name in names:
         t0 = time.time()
         pc = Q.build(Q.SPECS[name], log=progress)
         built[name] = pc
         write(pc, out_dir, header_dir)
+        if name in DATA_FORMS:
+            write_data(name, os.path.join(out_dir, "pieces_%s.json" % name), data_dir)
         log("%-10s %3d wedge cells, %3d pieces, %.1f s" % (name, len(pc.cells), len(pc.polys), time.time() - t0))
     return built
 
 
-def rewrite(out_dir, header_dir, names, log=print):
-    """The files again from the committed pieces (tree, counts, smoothness, header recomputed)."""
+def rewrite(out_dir, header_dir, names, log=print, data_dir=DATA):
+    """The files again from the committed pieces (tree, counts, smoothness, header recomputed);
+    for the data-only filters their data form alone."""
     built = {}
     for name in names:
         t0 = time.time()
-        pc = Q.load(name, os.path.join(HERE, "pieces_%s.json" % name))
+        committed = os.path.join(HERE, "pieces_%s.json" % name)
+        if name in DATA_ONLY:
+            write_data(name, committed, data_dir)
+            log("%-10s data form written from its committed pieces, %.1f s" % (name, time.time() - t0))
+            continue
+        pc = Q.load(name, committed)
         built[name] = pc
         write(pc, out_dir, header_dir)
+        if name in DATA_FORMS:
+            write_data(name, committed, data_dir)
         log("%-10s written from its committed pieces, %.1f s" % (name, time.time() - t0))
     return built
 
@@ -66,15 +99,18 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default=HERE, help="folder of pieces_<filter>.json (default: scripts/exact)")
     ap.add_argument("--headers", default=HEADERS, help="folder of exact_<ident>.clh (default: cl/exact)")
+    ap.add_argument("--data", default=DATA,
+                    help="folder of exact_data_<ident>.cpp (default: lib/src/reconstruct)")
     ap.add_argument("--from-pieces", action="store_true",
                     help="write the files from the committed pieces instead of deriving them")
     ap.add_argument("--progress", action="store_true", help="report every cell")
     ap.add_argument("filters", nargs="*", default=DEFAULT)
     a = ap.parse_args()
     if a.from_pieces:
-        rewrite(a.out, a.headers, a.filters)
+        rewrite(a.out, a.headers, a.filters, data_dir=a.data)
     else:
-        generate(a.out, a.headers, a.filters, progress=(lambda s: print("  " + s, flush=True)) if a.progress else None)
+        generate(a.out, a.headers, a.filters, progress=(lambda s: print("  " + s, flush=True)) if a.progress else None,
+                 data_dir=a.data)
 
 
 if __name__ == "__main__":

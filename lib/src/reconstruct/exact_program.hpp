@@ -1,47 +1,78 @@
 #pragma once
-// The programs of the exact method (cl/reconstruct_exact.cl): which headers of cl/exact/ they are
-// built from and with which options.
+// The programs of the exact method (cl/reconstruct_exact.cl, cl/reconstruct_exact_double.cl,
+// cl/raycast.cl with EXACT_METHOD): which headers of cl/exact/ they are built from, with which
+// options, and for a data-driven filter the data array they read (reconstruct/exact_data.hpp).
 #include <string>
 #include <vector>
 
 #include "bccspline/error.hpp"
 #include "bccspline/filter.hpp"
+#include "device/context_impl.hpp"
 #include "device/opencl.hpp"
 #include "filter/filter_program.hpp"
+#include "reconstruct/exact_data.hpp"
 
 namespace bccspline::detail {
 
 // The filter's name in the functions of its exact header (exact_<ident>, exact_<ident>_value_gradient):
-// bcc1, bcc2, box_linear, box_cubic, cc0 … cc3; empty for bcc0, whose indicator common.clh evaluates.
+// bcc1, bcc2, box_linear, box_cubic, cc0 … cc3; empty for bcc0, whose indicator common.clh
+// evaluates, and for the data-driven filters, which have no header of their own.
 inline std::string exact_ident(const Filter& filter) {
   if (!filter.has_exact_method())
     throw InvalidArgument("filter " + filter.name() + " has no exact method");
+  if (exact_data(filter)) return "";
   if (filter.family() == Filter::Family::box_spline) return filter.order() == 1 ? "box_linear" : "box_cubic";
   if (filter.family() == Filter::Family::bcc_spline && filter.order() == 0) return "";
   return filter.name();
 }
 
-// The headers between common.clh and reconstruct_exact.cl: the filter's exact form (the generated
-// cl/exact/exact_<ident>.clh, or the hand-written exact_cc.clh), then exact_reconstruct.clh.
-// Only the filter's own header: bcc2's is about 1 MB.
-inline std::vector<const KernelSource*> exact_headers(const Filter& filter) {
-  const std::string ident = exact_ident(filter);
+// What a program of the exact method needs: its build options (filter_build_options, then
+// EXACT_IDENT, or EXACT_DATA and the layout), the headers between common.clh and the source
+// (the filter's exact form: the generated cl/exact/exact_<ident>.clh, the hand-written
+// exact_cc.clh or the data evaluator exact_data.clh; then exact_reconstruct.clh), and the data
+// array every exact kernel takes (`exact_data`): the data form's floats for a data-driven
+// filter, a one-number stand-in, never read, for the others; `data_double` likewise for the
+// double programs when asked for.
+struct ExactProgram {
+  std::string options;
   std::vector<const KernelSource*> headers;
-  if (ident == "bcc1") headers.push_back(&kernels::exact_bcc1_clh);
-  else if (ident == "bcc2") headers.push_back(&kernels::exact_bcc2_clh);
-  else if (ident == "box_linear") headers.push_back(&kernels::exact_box_linear_clh);
-  else if (ident == "box_cubic") headers.push_back(&kernels::exact_box_cubic_clh);
-  else if (filter.family() == Filter::Family::tensor_bspline) headers.push_back(&kernels::exact_cc_clh);
-  headers.push_back(&kernels::exact_reconstruct_clh);
-  return headers;
-}
+  cl::Buffer data;
+  cl::Buffer data_double;
+};
 
-// filter_build_options plus EXACT_IDENT (cl/exact/exact_reconstruct.clh).
-inline std::string exact_build_options(const Filter& filter) {
-  std::string options = filter_build_options(filter);
-  const std::string ident = exact_ident(filter);
-  if (!ident.empty()) options += " -DEXACT_IDENT=" + ident;
-  return options;
+// The exact program of `filter`, evaluated from `data` (by default the filter's own data form
+// when it is data-driven, exact_data(filter); the tests pass bcc2's to compare the two forms).
+inline ExactProgram exact_program(Context::Impl& cl, const Filter& filter, bool with_double = false,
+                                  const ExactData* data = nullptr) {
+  const std::string ident = exact_ident(filter);  // refuses a filter without an exact method
+  if (!data) data = exact_data(filter);
+  ExactProgram p;
+  p.options = filter_build_options(filter);
+  if (data) {
+    p.options += " " + exact_data_build_options(*data);
+    p.headers.push_back(&kernels::exact_data_clh);
+    const std::vector<unsigned char> bytes = exact_data_bytes(*data, false);
+    p.data = cl.buffer(CL_MEM_READ_ONLY, bytes.size(), "the exact pieces of " + filter.name(), bytes.data());
+    if (with_double) {
+      const std::vector<unsigned char> d = exact_data_bytes(*data, true);
+      p.data_double = cl.buffer(CL_MEM_READ_ONLY, d.size(), "the exact pieces of " + filter.name() + " (double)",
+                                d.data());
+    }
+  } else {
+    if (!ident.empty()) p.options += " -DEXACT_IDENT=" + ident;
+    // Only the filter's own header: bcc2's is about 1 MB.
+    if (ident == "bcc1") p.headers.push_back(&kernels::exact_bcc1_clh);
+    else if (ident == "bcc2") p.headers.push_back(&kernels::exact_bcc2_clh);
+    else if (ident == "box_linear") p.headers.push_back(&kernels::exact_box_linear_clh);
+    else if (ident == "box_cubic") p.headers.push_back(&kernels::exact_box_cubic_clh);
+    else if (filter.family() == Filter::Family::tensor_bspline) p.headers.push_back(&kernels::exact_cc_clh);
+    const double unused = 0.0;
+    p.data = cl.buffer(CL_MEM_READ_ONLY, sizeof(float), "a stand-in for the exact pieces", &unused);
+    if (with_double)
+      p.data_double = cl.buffer(CL_MEM_READ_ONLY, sizeof(double), "a stand-in for the exact pieces", &unused);
+  }
+  p.headers.push_back(&kernels::exact_reconstruct_clh);
+  return p;
 }
 
 }  // namespace bccspline::detail

@@ -18,8 +18,7 @@ bool device_precise_filter(const Context& context, const Filter& filter) {
 
 struct PreciseDeviceReconstructor::Impl {
   Context::Impl* cl = nullptr;
-  std::string options;
-  std::vector<const KernelSource*> headers;
+  detail::ExactProgram exact;
   cl::Buffer samples;
   cl_int4 dims{};
   cl_double4 origin_h{};
@@ -41,8 +40,7 @@ PreciseDeviceReconstructor::PreciseDeviceReconstructor(Context& context, const F
     throw InvalidArgument("precise mode: the volume's sample count does not match its dimensions");
   Impl& m = *impl_;
   m.cl = &detail::impl_of(context);
-  m.options = detail::exact_build_options(filter);
-  m.headers = detail::exact_headers(filter);
+  m.exact = detail::exact_program(*m.cl, filter, true);
   m.samples = m.cl->buffer(CL_MEM_READ_ONLY, volume.samples.size() * sizeof(double), "the volume samples (double)",
                            volume.samples.data());
   m.dims = {{volume.dims[0], volume.dims[1], volume.dims[2], 0}};
@@ -55,17 +53,19 @@ PreciseDeviceReconstructor& PreciseDeviceReconstructor::operator=(PreciseDeviceR
 
 std::vector<double> PreciseDeviceReconstructor::values(const std::vector<Point>& points) {
   Impl& m = *impl_;
-  return detail::run_over_points<double>(*m.cl, {kernels::reconstruct_exact_double_cl, m.options, "exact_values_double",
-                                                 &m.headers},
-                                         points, 1, "the precise values", m.samples, m.dims, m.origin_h);
+  return detail::run_over_points<double>(*m.cl, {kernels::reconstruct_exact_double_cl, m.exact.options, "exact_values_double",
+                                                 &m.exact.headers},
+                                         points, 1, "the precise values", m.samples, m.dims, m.origin_h,
+                                         m.exact.data_double);
 }
 
 std::pair<std::vector<double>, std::vector<std::array<double, 3>>> PreciseDeviceReconstructor::values_and_gradients(
     const std::vector<Point>& points) {
   Impl& m = *impl_;
   std::vector<double> flat = detail::run_over_points<double>(
-      *m.cl, {kernels::reconstruct_exact_double_cl, m.options, "exact_values_gradients_double", &m.headers}, points, 4,
-      "the precise values and gradients", m.samples, m.dims, m.origin_h);
+      *m.cl, {kernels::reconstruct_exact_double_cl, m.exact.options, "exact_values_gradients_double",
+                &m.exact.headers},
+      points, 4, "the precise values and gradients", m.samples, m.dims, m.origin_h, m.exact.data_double);
   std::vector<double> values(points.size());
   std::vector<std::array<double, 3>> gradients(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {

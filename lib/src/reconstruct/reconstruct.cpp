@@ -33,7 +33,7 @@ struct Reconstructor::Impl {
   Filter filter;
   KernelMethod method = KernelMethod::table;
   std::string options;
-  std::vector<const KernelSource*> headers;  // the exact method's (exact_headers)
+  detail::ExactProgram exact;  // the exact method's headers and data (exact_program)
   detail::DeviceVolume volume;
   cl::Buffer table;
   float inv_spacing = 0.0f;
@@ -56,9 +56,9 @@ struct Reconstructor::Impl {
                      int components) {
     const auto n = static_cast<std::size_t>(components);
     if (method == KernelMethod::exact)
-      return detail::run_over_points<T>(*cl, {kernels::reconstruct_exact_cl, options, exact_kernel, &headers}, points,
-                                        count, n, "the reconstruction results", volume.samples, volume.dims,
-                                        volume.origin_h);
+      return detail::run_over_points<T>(*cl, {kernels::reconstruct_exact_cl, exact.options, exact_kernel, &exact.headers},
+                                        points, count, n, "the reconstruction results", volume.samples, volume.dims,
+                                        volume.origin_h, exact.data);
     return detail::run_over_points<T>(*cl, {kernels::reconstruct_cl, options, table_kernel}, points, count, n,
                                       "the reconstruction results", volume.samples, volume.dims, volume.origin_h,
                                       table, inv_spacing, half_res);
@@ -93,8 +93,7 @@ Reconstructor::Reconstructor(Context& context, const Filter& filter, const Volum
     m.use_table(tabulate(context, filter, table_options), Neighbours::table);
   } else {
     m.method = KernelMethod::exact;
-    m.options = detail::exact_build_options(filter);
-    m.headers = detail::exact_headers(filter);
+    m.exact = detail::exact_program(*m.cl, filter);  // the data of a data-driven filter, uploaded once
   }
 }
 
@@ -157,22 +156,22 @@ std::vector<float> evaluate_kernel(Context& context, const Filter& filter, const
     if (points.empty()) return {};
     return lookup_table(context, tabulate(context, filter, table_options), points);
   }
-  const std::string options = detail::exact_build_options(filter);
-  const std::vector<const KernelSource*> headers = detail::exact_headers(filter);
-  return detail::run_over_points<float>(detail::impl_of(context),
-                                        {kernels::reconstruct_exact_cl, options, "exact_kernel_values", &headers},
-                                        points, 1, "the kernel values");
+  if (points.empty()) return {};  // no data upload for no points
+  Context::Impl& cl = detail::impl_of(context);
+  const detail::ExactProgram p = detail::exact_program(cl, filter);
+  return detail::run_over_points<float>(cl, {kernels::reconstruct_exact_cl, p.options, "exact_kernel_values", &p.headers},
+                                        points, 1, "the kernel values", p.data);
 }
 
 std::vector<Point> evaluate_kernel_gradients(Context& context, const Filter& filter, const std::vector<Point>& points) {
   resolve_kernel_method(filter, KernelMethod::exact);
   require_gradient(filter);
-  const std::string options = detail::exact_build_options(filter);
-  const std::vector<const KernelSource*> headers = detail::exact_headers(filter);
-  return to_points(detail::run_over_points<float>(detail::impl_of(context),
-                                                  {kernels::reconstruct_exact_cl, options, "exact_kernel_gradients",
-                                                   &headers},
-                                                  points, 3, "the kernel gradients"),
+  if (points.empty()) return {};
+  Context::Impl& cl = detail::impl_of(context);
+  const detail::ExactProgram p = detail::exact_program(cl, filter);
+  return to_points(detail::run_over_points<float>(cl, {kernels::reconstruct_exact_cl, p.options, "exact_kernel_gradients",
+                                                       &p.headers},
+                                                  points, 3, "the kernel gradients", p.data),
                    3, 0);
 }
 

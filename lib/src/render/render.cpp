@@ -145,7 +145,7 @@ struct Renderer::Impl {
   Context::Impl* cl = nullptr;
   Filter filter;
   KernelMethod method = KernelMethod::table;
-  std::vector<const KernelSource*> headers;  // the exact method's (exact_headers)
+  std::vector<const KernelSource*> headers;  // the exact method's (exact_program)
   int table_resolution = 256;  // of the derivative table, as the kernel table's
   // The derivative table, tabulated on the first frame that asks for analytic gradients.
   std::optional<cl::Buffer> derivative;
@@ -164,7 +164,7 @@ struct Renderer::Impl {
   Volume volume;  // the samples are kept for the block ranges; the device holds its own copy
   std::string options;
   detail::DeviceVolume samples;
-  cl::Buffer table;  // the exact method's programs never read it: one float stands in
+  cl::Buffer table;  // the exact method's data array (exact_program): read only by a data-driven filter
   float inv_spacing = 0.0f;
   int half_res = 0;
   detail::BlockRanges ranges;
@@ -219,10 +219,12 @@ Renderer::Renderer(Context& context, const Filter& filter, const Volume& volume,
   m.samples = detail::DeviceVolume(*m.cl, volume, filter);
   m.volume = volume;
   m.method = KernelMethod::exact;
-  m.options = detail::exact_build_options(filter) + " -DEXACT_METHOD=1";
-  m.headers = detail::exact_headers(filter);
-  const float unused = 0.0f;
-  m.table = m.cl->buffer(CL_MEM_READ_ONLY, sizeof(float), "a stand-in for the kernel table", &unused);
+  // The exact programs never read a table: its argument carries the data array of a data-driven
+  // filter (cl/exact/exact_data.clh), or a one-number stand-in.
+  detail::ExactProgram exact = detail::exact_program(*m.cl, filter);
+  m.options = exact.options + " -DEXACT_METHOD=1";
+  m.headers = exact.headers;
+  m.table = exact.data;
   m.ranges = detail::block_ranges(volume, filter, 2);
 }
 
