@@ -51,6 +51,48 @@ double worst_difference(const std::vector<float>& a, const std::vector<float>& b
   return worst;
 }
 
+// The monomials (i, j, k), i + j + k ≤ d, in the order of the data form (i, j, k descending).
+std::vector<std::array<int, 3>> horner_order(int d) {
+  std::vector<std::array<int, 3>> order;
+  for (int i = d; i >= 0; --i)
+    for (int j = d - i; j >= 0; --j)
+      for (int k = d - i - j; k >= 0; --k) order.push_back({i, j, k});
+  return order;
+}
+
+// A data form re-laid out as a higher degree, the new coefficients zero: the same kernel through
+// the evaluator of another degree (bcc3's 9) and the layout that goes with it.
+struct Relaid {
+  std::vector<float> values;
+  std::vector<double> values_double;
+  detail::ExactData data;
+};
+
+Relaid relay(const detail::ExactData& d, int degree) {
+  Relaid r;
+  r.data = d;
+  r.data.degree = degree;
+  r.data.terms = (degree + 1) * (degree + 2) * (degree + 3) / 6;
+  r.data.stride = (4 + r.data.terms + 3) / 4 * 4;
+  const auto from = horner_order(d.degree), to = horner_order(degree);
+  r.values.assign(d.values, d.values + d.piece_offset);
+  for (int p = 0; p < d.pieces; ++p) {
+    const float* piece = d.values + d.piece_offset + p * d.stride;
+    std::vector<float> row(piece, piece + 4);
+    for (const auto& e : to) {
+      const auto at = std::find(from.begin(), from.end(), e);
+      row.push_back(at == from.end() ? 0.0f : piece[4 + (at - from.begin())]);
+    }
+    row.resize(r.data.stride, 0.0f);
+    r.values.insert(r.values.end(), row.begin(), row.end());
+  }
+  r.values_double.assign(r.values.begin(), r.values.end());
+  r.data.size = static_cast<int>(r.values.size());
+  r.data.values = r.values.data();
+  r.data.values_double = r.values_double.data();
+  return r;
+}
+
 }  // namespace
 
 TEST_CASE("exact data form: bcc2 from data equals bcc2 from its generated header", "[exact][exact-data]") {
@@ -108,4 +150,21 @@ TEST_CASE("exact data form: bcc2 from data equals bcc2 from its generated header
     CHECK(c == counts(generated));
     CHECK(std::all_of(c.begin(), c.end(), [](int n) { return n == 27; }));
   }
+}
+
+TEST_CASE("exact data form: the evaluator of degree 9 (bcc3's), on bcc2's pieces laid out as degree 9", "[exact][exact-data]") {
+  // The degree is a build option of the evaluator (its loops unrolled for it): bcc2's sextics
+  // with zero coefficients up to degree 9 (220 per piece, as bcc3's) must give bcc2 again.
+  Context::Impl& cl = detail::impl_of(context());
+  const Filter f = Filter::parse("bcc2");
+  const Relaid nine = relay(*detail::exact_data_of("bcc2"), 9);
+  REQUIRE(nine.data.terms == 220);
+  const detail::ExactProgram generated = detail::exact_program(cl, f);
+  const detail::ExactProgram as_nine = detail::exact_program(cl, f, false, &nine.data);
+  CHECK(as_nine.options.find("-DEXACT_DATA_DEGREE=9") != std::string::npos);
+  const std::vector<Point> points = bcc2_points(1500, 34);
+  CHECK(worst_difference(run(generated, "exact_kernel_values", points, 1, generated.data),
+                         run(as_nine, "exact_kernel_values", points, 1, as_nine.data)) <= 1e-6);
+  CHECK(worst_difference(run(generated, "exact_kernel_gradients", points, 3, generated.data),
+                         run(as_nine, "exact_kernel_gradients", points, 3, as_nine.data)) <= 1e-6);
 }
