@@ -362,9 +362,10 @@ void exact_rows(Run& run, const std::map<std::string, double>& closed) {
 
 void exact_data_rows(Run& run) {
   // bcc2 has both exact forms: its generated header (1 MB of OpenCL C, the default) and its data
-  // form (cl/exact/exact_data.clh over the pieces as data, the form of bcc3). Build seconds (the
-  // first program of each form in this process; the PoCL kernel cache may shorten both, so run
-  // with POCL_KERNEL_CACHE=0 for cold builds) and rates in alternating passes.
+  // form (cl/exact/exact_data.clh over the pieces as data, the form of bcc3). The program's
+  // build (the first program of each form in this process, and its first pass, in which PoCL
+  // compiles the work-group function; less a pass's time) and the rates in alternating passes.
+  // The PoCL kernel cache shortens a build it has seen: POCL_KERNEL_CACHE=0 for cold builds.
   const Options& o = run.options;
   for (const char* name : {"bcc2"}) {
     const std::string stem = std::string("exact-data/") + name;
@@ -378,26 +379,28 @@ void exact_data_rows(Run& run) {
       const std::vector<Point> points = reconstruction_points(pattern, o.points, o.volume_size);
       auto start = std::chrono::steady_clock::now();
       DeviceReconstruction generated(run.context, f, volume, points);
-      if (build_generated < 0) build_generated = seconds_since(start);
+      generated.seconds_once();
+      const double first_generated = seconds_since(start);
       start = std::chrono::steady_clock::now();
       DeviceReconstruction from_data(run.context, f, volume, points, true);
-      if (build_data < 0) build_data = seconds_since(start);
-      generated.seconds_once();
       from_data.seconds_once();
+      const double first_data = seconds_since(start);
       std::vector<double> gen_t, data_t;
       for (int i = 0; i < o.repeats; ++i) {
         data_t.push_back(from_data.seconds_once());
         gen_t.push_back(generated.seconds_once());
       }
+      if (build_generated < 0) build_generated = std::max(0.0, first_generated - median(gen_t));
+      if (build_data < 0) build_data = std::max(0.0, first_data - median(data_t));
       const double n = static_cast<double>(points.size());
       const double r = n / median(data_t), gen_r = n / median(gen_t);
       const std::vector<float> a = from_data.values(), b = generated.values();
       double worst = 0.0;
       for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, static_cast<double>(std::abs(a[i] - b[i])));
-      char note[200];
+      char note[220];
       std::snprintf(note, sizeof note,
-                    "%s from its data form against its generated header, %s; builds %.2f s (data) and %.2f s "
-                    "(generated); |data - generated| <= %.1e",
+                    "%s from its data form against its generated header, %s; program builds %.2f s (data) and "
+                    "%.2f s (generated); |data - generated| <= %.1e",
                     name, pattern, build_data, build_generated, worst);
       run.report.add({row, run.device, r, "samples/s", std::string("exact/") + name + "/" + pattern + " (generated)",
                       r / gen_r,
