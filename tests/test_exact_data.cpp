@@ -168,3 +168,32 @@ TEST_CASE("exact data form: the evaluator of degree 9 (bcc3's), on bcc2's pieces
   CHECK(worst_difference(run(generated, "exact_kernel_gradients", points, 3, generated.data),
                          run(as_nine, "exact_kernel_gradients", points, 3, as_nine.data)) <= 1e-6);
 }
+
+TEST_CASE("exact data form: the double evaluator (the precise mode) of bcc2's data equals its generated header's",
+          "[exact][exact-data][precise]") {
+  if (!context().device().double_precision) {
+    WARN("the device has no double precision: skipped");
+    return;
+  }
+  Context::Impl& cl = detail::impl_of(context());
+  const Filter f = Filter::parse("bcc2");
+  const detail::ExactProgram generated = detail::exact_program(cl, f, true);
+  const detail::ExactProgram from_data = detail::exact_program(cl, f, true, detail::exact_data_of("bcc2"));
+  std::mt19937 rng(35);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<double> samples(2 * 9 * 8 * 10);
+  for (double& x : samples) x = u(rng);
+  cl::Buffer volume = cl.buffer(CL_MEM_READ_ONLY, samples.size() * sizeof(double), "the samples", samples.data());
+  const cl_int4 dims{{9, 8, 10, 0}};
+  const cl_double4 origin_h{{-1.0, -0.9, -1.1, 0.25}};
+  const std::vector<Point> at = random_points(800, -1.3f, 1.4f, 36);
+  auto run_double = [&](const detail::ExactProgram& p) {
+    return detail::run_over_points<double>(cl, {kernels::reconstruct_exact_double_cl, p.options,
+                                                "exact_values_gradients_double", &p.headers},
+                                           at, 4, "the precise results", volume, dims, origin_h, p.data_double);
+  };
+  const std::vector<double> a = run_double(generated), b = run_double(from_data);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::abs(a[i] - b[i]));
+  CHECK(worst <= 1e-12);
+}
