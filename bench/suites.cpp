@@ -304,7 +304,7 @@ void exact_rows(Run& run, const std::map<std::string, double>& closed) {
   const Options& o = run.options;
   // cc2 besides the six compared with the closed-form loops: KernelMethod::automatic's table
   // (lib/src/reconstruct/kernel_method.cpp) is measured for every continuous filter with an exact form.
-  for (const char* name : {"cc1", "cc3", "box-linear", "bcc1", "box-cubic", "bcc2", "cc2"}) {
+  for (const char* name : {"cc1", "cc3", "box-linear", "bcc1", "box-cubic", "bcc2", "bcc3", "cc2"}) {
     const std::string stem = std::string("exact/") + name, versus = std::string("exact-vs-table/") + name;
     if (!run.wants(stem) && !run.wants(versus)) continue;
     const Filter f = Filter::parse(name);

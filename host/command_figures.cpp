@@ -198,7 +198,7 @@ class Figures {
   const std::vector<std::string>& written() const { return written_; }
 
  private:
-  // --method: table; exact wherever the filter has an exact form (the table for bcc3); automatic
+  // --method: table; exact wherever the filter has an exact form (all of the paper's); automatic
   // as resolve_kernel_method picks it.
   KernelMethod method_for(const Filter& filter) const {
     if (method_ == KernelMethod::exact) return filter.has_exact_method() ? KernelMethod::exact : KernelMethod::table;

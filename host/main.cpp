@@ -107,7 +107,7 @@ const Command kCommands[] = {
      "figures -o DIR [--size N] [--points P] [--prefilter P] [--brain-iso V] [--no-brain]\n"
      "        [--method table|exact|automatic]",
      "the paper's Figures 4-6, the CC sheet, table.md/json",
-     "--method exact: the exact method for every filter that has one (the table for bcc3)\n"},
+     "--method exact: the exact method for every filter that has one (all of the paper's)\n"},
     {"version", run_version, "version", "print the library version", ""},
 };
 

@@ -25,6 +25,7 @@ set(BCCSPLINE_CORE_SOURCES
   table/tabulate_derivative.cpp
   reconstruct/exact_data.cpp
   reconstruct/exact_data_bcc2.cpp
+  reconstruct/exact_data_bcc3.cpp
   reconstruct/gradient_reconstruct.cpp
   reconstruct/kernel_method.cpp
   reconstruct/precise.cpp

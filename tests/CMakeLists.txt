@@ -93,9 +93,8 @@ foreach(case
     "unknown_table_method|unknown table method 'dft'|kernel --filter bcc1 --table-method dft 0,0,0"
     "unknown_method|unknown kernel method 'fast' \\(expected automatic, exact or table\\)|kernel --filter bcc1 --method fast 0,0,0"
     "method_fft|how a table is made is --table-method|kernel --filter bcc1 --method fft 0,0,0"
-    "no_exact_method|bcc3 has no exact method \\(only bcc0, bcc1, bcc2, box-linear, box-cubic, cc0, cc1, cc2 and cc3 do\\)|kernel --filter bcc3 --method exact 0,0,0"
+    "no_exact_method|bcc4 has no exact method \\(only bcc0, bcc1, bcc2, bcc3, box-linear, box-cubic, cc0, cc1, cc2 and cc3 do\\)|kernel --filter bcc4 --method exact 0,0,0"
     "error_no_exact_method|bcc4 has no exact method|error --filter bcc4 --resolution 16 --method exact"
-    "error_table_no_exact_method|bcc3 has no exact method|error --table --method exact"
     "reconstruct_no_exact_method|bcc5 has no exact method|reconstruct --filter bcc5 --resolution 8 --method exact 0,0,0"
     "exact_neighbours|--neighbours applies to the table method|error --filter bcc1 --resolution 16 --method exact --neighbours filter"
     "exact_precise|--method exact applies to the device path|reconstruct --filter bcc1 --resolution 16 --precise --method exact 0,0,0"
@@ -265,7 +264,7 @@ foreach(case
     "jitter|--jitter expects a seed, an integer from 0 .no jitter. to 4294967295, got '1.5'|--signal ml --resolution 16 --filter bcc1 --mode dvr --jitter 1.5 -o x.png"
     "jitter_negative|--jitter expects a seed.*got '-3'|--signal ml --resolution 16 --filter bcc1 --mode dvr --jitter -3 -o x.png"
     "method|unknown kernel method 'fast'|--signal ml --resolution 16 --filter bcc1 --method fast -o x.png"
-    "method_bcc3|filter bcc3 has no exact method|--signal ml --resolution 16 --filter bcc3 --method exact -o x.png"
+    "method_bcc4|filter bcc4 has no exact method|--signal ml --resolution 16 --filter bcc4 --method exact -o x.png"
     "volume_iso|--volume in --mode iso needs --iso V|--volume /usr/share/mricron/templates/ch2.nii.gz --filter cc1 -o x.png"
     "volume_lattice|bccspline downsample puts CC data on a BCC lattice|--volume /usr/share/mricron/templates/ch2.nii.gz --filter bcc1 --iso 50 -o x.png")
   string(REPLACE "|" ";" parts "${case}")

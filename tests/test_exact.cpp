@@ -46,17 +46,18 @@ std::vector<std::pair<std::array<int, 3>, std::array<float, 3>>> signed_permutat
 TEST_CASE("exact method: which filters have one, and the method names", "[exact]") {
   std::vector<std::string> names;
   for (const Filter& f : exact_filters()) names.push_back(f.name());
-  CHECK(names == std::vector<std::string>{"bcc0", "bcc1", "bcc2", "box-linear", "box-cubic", "cc0", "cc1", "cc2", "cc3"});
-  for (const char* name : {"bcc3", "bcc4", "bcc5"}) CHECK_FALSE(Filter::parse(name).has_exact_method());
+  CHECK(names ==
+        std::vector<std::string>{"bcc0", "bcc1", "bcc2", "bcc3", "box-linear", "box-cubic", "cc0", "cc1", "cc2", "cc3"});
+  for (const char* name : {"bcc4", "bcc5"}) CHECK_FALSE(Filter::parse(name).has_exact_method());
 
   for (KernelMethod m : {KernelMethod::automatic, KernelMethod::exact, KernelMethod::table})
     CHECK(parse_kernel_method(to_string(m)) == m);
   CHECK_THROWS_MATCHES(parse_kernel_method("fast"), InvalidArgument,
                        Says(Catch::Contains("unknown kernel method 'fast'") &&
                             Catch::Contains("expected automatic, exact or table")));
-  CHECK_THROWS_MATCHES(resolve_kernel_method(Filter::parse("bcc3"), KernelMethod::exact), InvalidArgument,
-                       Says(Catch::Contains("bcc3 has no exact method") &&
-                            Catch::Contains("bcc0, bcc1, bcc2, box-linear, box-cubic, cc0, cc1, cc2 and cc3")));
+  CHECK_THROWS_MATCHES(resolve_kernel_method(Filter::parse("bcc4"), KernelMethod::exact), InvalidArgument,
+                       Says(Catch::Contains("bcc4 has no exact method") &&
+                            Catch::Contains("bcc0, bcc1, bcc2, bcc3, box-linear, box-cubic, cc0, cc1, cc2 and cc3")));
   for (const Filter& f : Filter::all()) {
     INFO(f.name());
     KernelMethod m = resolve_kernel_method(f, KernelMethod::automatic);
@@ -83,6 +84,8 @@ TEST_CASE("exact method: the known exact rationals", "[exact]") {
       {"bcc1", {0, 0, 0}, 1.0},                          {"box-cubic", {0, 0, 0}, 2.0 / 5},
       {"box-cubic", {0.3f, 0.2f, 0.1f}, 415951.0 / 1500000}, {"box-linear", {0.3f, 0.2f, 0.1f}, 0.5},
       {"box-linear", {0, 0, 0}, 1.0},
+      // bcc3 = 2 (bcc1 * bcc1): at the origin and at (½, 0, 0) exactly (scripts/exact/check.py).
+      {"bcc3", {0, 0, 0}, 34949.0 / 110592},          {"bcc3", {0.5f, 0, 0}, 815287.0 / 4423680},
   };
   for (const Known& k : known) {
     INFO(k.filter << " at " << k.y[0] << "," << k.y[1] << "," << k.y[2]);
@@ -136,7 +139,7 @@ TEST_CASE("exact method: kernel values and gradients equal the host's exact form
 }
 
 TEST_CASE("exact method: kernel values agree with the tables within the tables' own error", "[exact]") {
-  // bcc2 and box-cubic have no host exact form: their FFT tables are the independent value. bcc1
+  // bcc2, bcc3 and box-cubic have no host exact form: their FFT tables are the independent value. bcc1
   // and box-linear against their exact tables, whose trilinear interpolation across the kernels'
   // kinks is off by up to 9.3e-4 and 1.9e-3 (docs/tables.md).
   struct Case {
@@ -144,7 +147,8 @@ TEST_CASE("exact method: kernel values agree with the tables within the tables' 
     TableMethod method;
     double tolerance;
   };
-  for (const Case& c : {Case{"bcc2", TableMethod::fft, 3e-4}, Case{"box-cubic", TableMethod::fft, 3e-4},
+  for (const Case& c : {Case{"bcc2", TableMethod::fft, 3e-4}, Case{"bcc3", TableMethod::fft, 3e-4},
+                        Case{"box-cubic", TableMethod::fft, 3e-4},
                         Case{"bcc1", TableMethod::exact, 1.5e-3}, Case{"box-linear", TableMethod::exact, 2.5e-3}}) {
     INFO(c.filter);
     Filter f = Filter::parse(c.filter);
@@ -305,12 +309,12 @@ TEST_CASE("exact method: reconstruction equals a brute-force sum of the host's e
 }
 
 TEST_CASE("exact method: gradients are the derivatives of the exact values", "[exact]") {
-  // The smooth filters (C¹ and up: box-cubic, bcc2, cc2, cc3): central differences of the
+  // The smooth filters (C¹ and up: box-cubic, bcc2, bcc3, cc2, cc3): central differences of the
   // device's own exact values with step δ (lattice units), where steps δ and 2δ agree. The
   // C⁰ filters' gradients are checked against the host's exact gradients above.
   std::vector<Point> points = random_points(1500, -0.9f, 0.9f, 16);
   const double h = 0.25, delta = 1e-2;
-  for (const char* name : {"box-cubic", "bcc2", "cc2", "cc3"}) {
+  for (const char* name : {"box-cubic", "bcc2", "bcc3", "cc2", "cc3"}) {
     Filter f = Filter::parse(name);
     INFO(f.name());
     Volume v = covering_volume(f.lattice(), h, [](double x, double y, double z) {

@@ -197,3 +197,48 @@ TEST_CASE("exact data form: the double evaluator (the precise mode) of bcc2's da
   for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::abs(a[i] - b[i]));
   CHECK(worst <= 1e-12);
 }
+
+TEST_CASE("exact data form: bcc3, the data-driven filter", "[exact][exact-data]") {
+  const Filter f = Filter::parse("bcc3");
+  REQUIRE(f.has_exact_method());
+  const detail::ExactData* data = detail::exact_data(f);
+  REQUIRE(data != nullptr);  // bcc3's exact method is its data form: it has no generated header
+  CHECK(data->degree == 9);
+  CHECK(data->terms == 220);
+  CHECK(detail::exact_ident(f).empty());
+  // The kernel's gradient against central differences of its exact values, at points where
+  // steps δ and 2δ agree (bcc3 is C², so nearly everywhere).
+  const std::vector<Point> points = random_points(2000, -1.9f, 1.9f, 37);
+  const std::vector<Point> gradients = evaluate_kernel_gradients(context(), f, points);
+  const float delta = 1.0f / 256;
+  std::vector<Point> shifted;
+  for (const Point& p : points)
+    for (int d = 0; d < 3; ++d)
+      for (float s : {-2.0f, -1.0f, 1.0f, 2.0f}) {
+        Point q = p;
+        q[d] += s * delta;
+        shifted.push_back(q);
+      }
+  const std::vector<float> v = evaluate_kernel(context(), f, shifted, KernelMethod::exact);
+  double worst = 0.0;
+  int compared = 0, inside = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    bool smooth = true;
+    std::array<double, 3> central{};
+    for (int d = 0; d < 3; ++d) {
+      const float* w = &v[(3 * i + d) * 4];
+      const double step1 = double(points[i][d] + delta) - double(points[i][d] - delta);
+      const double step2 = double(points[i][d] + 2 * delta) - double(points[i][d] - 2 * delta);
+      const double d1 = (w[2] - w[1]) / step1, d2 = (w[3] - w[0]) / step2;
+      smooth &= std::abs(d1 - d2) <= 1e-3;
+      central[d] = d1;
+    }
+    inside += gradients[i][0] != 0.0f || gradients[i][1] != 0.0f || gradients[i][2] != 0.0f;
+    if (!smooth) continue;
+    ++compared;
+    for (int d = 0; d < 3; ++d) worst = std::max(worst, std::abs(gradients[i][d] - central[d]));
+  }
+  CHECK(inside > 300);
+  CHECK(compared > 1800);
+  CHECK(worst <= 2e-4);
+}

@@ -202,8 +202,9 @@ TEST_CASE("the precise mode on the device: exact piecewise polynomials in double
   CHECK(measure_error(context(), gauss, tabulate(context(), Filter::parse("bcc1"), {32}), 12, options).precise_path ==
         "host exact");
   CHECK_FALSE(device_precise_filter(context(), Filter::parse("bcc1")));  // closed form on the host
-  CHECK_FALSE(device_precise_filter(context(), Filter::parse("bcc3")));  // no exact form
-  CHECK_THROWS_MATCHES(PreciseDeviceReconstructor(context(), Filter::parse("bcc3"), impulse), InvalidArgument,
+  CHECK(device_precise_filter(context(), Filter::parse("bcc3")));  // its exact pieces as data, in double
+  CHECK_FALSE(device_precise_filter(context(), Filter::parse("bcc4")));  // no exact form
+  CHECK_THROWS_MATCHES(PreciseDeviceReconstructor(context(), Filter::parse("bcc4"), impulse), InvalidArgument,
                        testing::Says(Catch::Contains("exact piecewise-polynomial form")));
   CHECK_THROWS_MATCHES(PreciseDeviceReconstructor(context(), Filter::parse("cc3"), impulse), InvalidArgument,
                        testing::Says(Catch::Contains("not cc3")));

@@ -184,11 +184,11 @@ TEST_CASE("exact ray casting: skipping, bands and several devices leave the imag
 }
 
 TEST_CASE("exact ray casting refuses what it cannot do", "[render][exact][errors]") {
-  Volume bcc = signal_volume("ml", "bcc3", 8);
-  CHECK_THROWS_MATCHES(Renderer(context(), Filter::parse("bcc3"), bcc, KernelMethod::exact), InvalidArgument,
-                       testing::Says(Catch::Contains("bcc3 has no exact method")));
-  CHECK_THROWS_MATCHES(TiledRenderer({""}, Filter::parse("bcc3"), {}, KernelMethod::exact), InvalidArgument,
-                       testing::Says(Catch::Contains("bcc3 has no exact method")));
+  Volume bcc = signal_volume("ml", "bcc4", 8);
+  CHECK_THROWS_MATCHES(Renderer(context(), Filter::parse("bcc4"), bcc, KernelMethod::exact), InvalidArgument,
+                       testing::Says(Catch::Contains("bcc4 has no exact method")));
+  CHECK_THROWS_MATCHES(TiledRenderer({""}, Filter::parse("bcc4"), {}, KernelMethod::exact), InvalidArgument,
+                       testing::Says(Catch::Contains("bcc4 has no exact method")));
   // bcc0 renders by the exact method, shaded by central differences of its exact values; an
   // analytic gradient of an indicator is refused by either method.
   Renderer indicator(context(), Filter::parse("bcc0"), signal_volume("ml", "bcc0", 8), KernelMethod::exact);
@@ -227,12 +227,14 @@ TEST_CASE("resolve_render_method: DVR with the one-pass gradient by the exact me
     CHECK(resolve_render_method(f, KernelMethod::automatic, iso) == resolve_kernel_method(f, KernelMethod::automatic));
     CHECK(resolve_render_method(f, KernelMethod::table, dvr) == KernelMethod::table);
   }
-  // bcc2 came out even, bcc3 has no exact form, bcc0 and cc0 have no gradient pass to gain.
+  // bcc2 came out even, bcc3's exact method is far slower than its table, bcc0 and cc0 have no
+  // gradient pass to gain.
   for (const char* name : {"bcc2", "bcc3", "bcc0", "cc0"}) {
     const Filter f = Filter::parse(name);
     CAPTURE(name);
     CHECK(resolve_render_method(f, KernelMethod::automatic, dvr) == resolve_kernel_method(f, KernelMethod::automatic));
   }
   CHECK(resolve_render_method(Filter::parse("bcc3"), KernelMethod::automatic, dvr) == KernelMethod::table);
-  CHECK_THROWS_AS(resolve_render_method(Filter::parse("bcc3"), KernelMethod::exact, dvr), InvalidArgument);
+  CHECK(resolve_render_method(Filter::parse("bcc3"), KernelMethod::exact, dvr) == KernelMethod::exact);
+  CHECK_THROWS_AS(resolve_render_method(Filter::parse("bcc4"), KernelMethod::exact, dvr), InvalidArgument);
 }

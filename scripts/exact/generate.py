@@ -32,7 +32,7 @@ DEFAULT = ["box-linear", "bcc1", "box-cubic"]
 # its generated header (the library's default for bcc2; the data form for the tests and the
 # bench), and the data-only filters, which have no generated header.
 DATA_FORMS = ["bcc2"]
-DATA_ONLY = []
+DATA_ONLY = ["bcc3"]
 
 
 def data_name(name):

@@ -146,7 +146,7 @@ bool Filter::has_exact_spatial_form() const {
 }
 
 bool Filter::has_exact_method() const {
-  return family_ != Family::bcc_spline || order_ <= 2;
+  return family_ != Family::bcc_spline || order_ <= 3;
 }
 
 bool Filter::in_support(const std::array<double, 3>& y) const {

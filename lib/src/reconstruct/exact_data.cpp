@@ -16,6 +16,7 @@ struct Entry {
 
 const Entry kEntries[] = {
     {&exact_data_bcc2, false},
+    {&exact_data_bcc3, true},
 };
 
 }  // namespace
