@@ -146,7 +146,7 @@ TEST_CASE("the precise mode on the device: exact piecewise polynomials in double
   REQUIRE(context().device().double_precision);  // PoCL's CPU device has cl_khr_fp64
   Signal gauss = Signal::parse("gauss");
   std::vector<Point> points = random_points(400, -0.8f, 0.8f, 9);
-  for (const char* name : {"box-cubic", "bcc2"}) {
+  for (const char* name : {"box-cubic", "bcc2", "bcc3"}) {  // bcc3 from its data form, in double
     INFO(name);
     Filter f = Filter::parse(name);
     CHECK(device_precise_filter(context(), f));

@@ -298,10 +298,10 @@ TEST_CASE("prefiltered error figures carry the prefilter; the plain ones keep th
 }
 
 TEST_CASE("interpolation for the exact method: its reconstruction meets the samples", "[prefilter][exact]") {
-  // prefilter() for a Filter divides by the DTFT of the exact kernel's lattice values (box-cubic
-  // and bcc2 from their exact piecewise polynomials, no table), so the exact method's f̃ equals
-  // the samples at the lattice points, inside the mirror margin, to the float solve's noise.
-  for (const char* name : {"box-cubic", "bcc2"}) {
+  // prefilter() for a Filter divides by the DTFT of the exact kernel's lattice values (box-cubic,
+  // bcc2 and bcc3 from their exact piecewise polynomials, no table), so the exact method's f̃
+  // equals the samples at the lattice points, inside the mirror margin, to the float solve's noise.
+  for (const char* name : {"box-cubic", "bcc2", "bcc3"}) {
     INFO(name);
     const Filter f = Filter::parse(name);
     Volume samples = Volume::sample(Lattice::bcc, {20, 20, 20}, 0.1, {-1, -1, -1}, [](double x, double y, double z) {

@@ -45,9 +45,9 @@ class Filter {
   // bcc0, bcc1, box-linear and cc<n> have exact spatial forms, tabulated directly by default.
   bool has_exact_spatial_form() const;
   // Whether the device can evaluate the kernel exactly, without a table (KernelMethod::exact,
-  // kernel_method.hpp): bcc0, bcc1, bcc2, box-linear, box-cubic and cc<n>, from the exact
-  // piecewise-polynomial forms of cl/exact/. bcc3 … bcc5 have none: their pieces (degree 9 and
-  // up) are beyond scripts/exact's generator.
+  // kernel_method.hpp): bcc0, bcc1, bcc2, bcc3, box-linear, box-cubic and cc<n>, from the exact
+  // piecewise-polynomial forms of cl/exact/ (bcc3's as data: docs/exact.md). bcc4 and bcc5 have
+  // none: their pieces (degree 12 and 15) are not derived.
   bool has_exact_method() const;
 
   // True when y (in units of h) lies in the interior of the support (closed support for the

@@ -12,7 +12,7 @@ namespace bccspline BCCSPLINE_EXPORT {
 //              exactly the lattice points of the open support (Filter::neighbours() at a generic
 //              point, no table band), and the analytic gradient ∇f̃ = Σ_p f(p) ∇φ((x − p)/h)/h
 //              from the same pass as f̃. For the filters with Filter::has_exact_method(): bcc0,
-//              bcc1, bcc2, box-linear, box-cubic, cc0 … cc3.
+//              bcc1, bcc2, bcc3, box-linear, box-cubic, cc0 … cc3.
 //   table      trilinear lookups in a tabulated wedge table (table.hpp, docs/tables.md), for every
 //              filter; gradients by central differences.
 //   automatic  exact where the filter has one and it measured faster than the table on PoCL's CPU
@@ -25,7 +25,7 @@ KernelMethod parse_kernel_method(const std::string& name);
 // The filters with an exact method, in the order of Filter::all().
 std::vector<Filter> exact_method_filters();
 // The method `filter` is reconstructed with (never automatic). InvalidArgument for exact on a
-// filter without an exact method (bcc3, bcc4, bcc5), naming the filters that have one.
+// filter without an exact method (bcc4, bcc5), naming the filters that have one.
 KernelMethod resolve_kernel_method(const Filter& filter, KernelMethod method);
 
 }  // namespace bccspline

@@ -100,7 +100,7 @@ class PreciseReconstructor {
 // lattice point of the support box (cl/reconstruct_exact_double.cl), on a device with
 // cl_khr_fp64 (PoCL's CPU device has it). It stands in for PreciseReconstructor's double tables
 // where a filter has an exact piecewise-polynomial form but no closed form on the host:
-// box-cubic and bcc2 (device_precise_filter).
+// box-cubic, bcc2 and bcc3 (device_precise_filter; bcc3's from the double array of its data form).
 class PreciseDeviceReconstructor {
  public:
   // Throws InvalidArgument for a filter without an exact method or a lattice mismatch, and
@@ -121,9 +121,9 @@ class PreciseDeviceReconstructor {
 };
 
 // Whether the precise mode takes PreciseDeviceReconstructor for this filter on this device: a
-// filter with an exact method but no exact spatial form (box-cubic, bcc2) on a device with
+// filter with an exact method but no exact spatial form (box-cubic, bcc2, bcc3) on a device with
 // double precision. The others keep PreciseReconstructor (exact forms on the host, or double
-// tables for bcc3 … bcc5).
+// tables for bcc4 and bcc5).
 bool device_precise_filter(const Context& context, const Filter& filter);
 
 }  // namespace bccspline

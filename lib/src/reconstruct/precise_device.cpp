@@ -29,7 +29,7 @@ PreciseDeviceReconstructor::PreciseDeviceReconstructor(Context& context, const F
     : impl_(std::make_unique<Impl>()) {
   if (!filter.has_exact_method() || filter.piecewise_constant() || filter.family() == Filter::Family::tensor_bspline)
     throw InvalidArgument("the precise mode on the device needs a BCC filter with an exact piecewise-polynomial form "
-                          "(bcc1, bcc2, box-linear, box-cubic), not " + filter.name());
+                          "(bcc1, bcc2, bcc3, box-linear, box-cubic), not " + filter.name());
   if (!context.device().double_precision)
     throw DeviceError("the device '" + context.device().device + "' has no double precision (cl_khr_fp64)",
                       CL_INVALID_DEVICE);
