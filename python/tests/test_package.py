@@ -60,7 +60,7 @@ def test_filters_as_data_agree_with_the_filter_report(cli):
     orders = {f.name: (f.order, f.approximation_order) for f in filters}
     assert orders["bcc3"] == (3, 4) and orders["box-cubic"] == (2, 4) and orders["cc1"] == (1, 2)
     assert bccspline.Filter("bcc1") == filters[1] and {f.name for f in filters if f.has_exact_method} == {
-        "bcc0", "bcc1", "bcc2", "box-linear", "box-cubic", "cc0", "cc1", "cc2", "cc3"}
+        "bcc0", "bcc1", "bcc2", "bcc3", "box-linear", "box-cubic", "cc0", "cc1", "cc2", "cc3"}
     assert bccspline.Filter("bcc1").integral == 0.5 and bccspline.Filter("cc3").integral == 1.0
 
 

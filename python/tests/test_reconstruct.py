@@ -130,8 +130,8 @@ def test_bad_input_raises_clear_errors(context):
         bccspline.Reconstructor(context, "bcc3", cc)
     with pytest.raises(ValueError, match="unknown filter 'bcc-cubic'"):
         bccspline.Reconstructor(context, "bcc-cubic", bcc)
-    with pytest.raises(ValueError, match="bcc3"):
-        bccspline.Reconstructor(context, "bcc3", bcc, method="exact")
+    with pytest.raises(ValueError, match="bcc4"):
+        bccspline.Reconstructor(context, "bcc4", bcc, method="exact")
     with pytest.raises(ValueError, match="unknown kernel method|method"):
         bccspline.Reconstructor(context, "bcc1", bcc, method="fft")
     with pytest.raises(ValueError, match="prefilter|interp"):
