@@ -556,7 +556,7 @@ def main():
             if name in generate.DATA_ONLY:
                 path = os.path.join(HERE, "pieces_%s.json" % name)
                 if check(os.path.exists(path), "%s is missing" % path):
-                    generate.rewrite(tmp, tmp_headers, [name], log=lambda s: None, data_dir=tmp_data)
+                    built.update(generate.rewrite(tmp, tmp_headers, [name], log=lambda s: None, data_dir=tmp_data))
                     print("  wrote %s's data form from its committed pieces (a data-only filter)" % name)
                 continue
             path = os.path.join(HERE, "pieces_%s.json" % name)

@@ -82,14 +82,14 @@ def rewrite(out_dir, header_dir, names, log=print, data_dir=DATA):
     for name in names:
         t0 = time.time()
         committed = os.path.join(HERE, "pieces_%s.json" % name)
-        if name in DATA_ONLY:
+        if name in DATA_ONLY and name not in Q.SPECS:  # no specification here: the data form alone
             write_data(name, committed, data_dir)
             log("%-10s data form written from its committed pieces, %.1f s" % (name, time.time() - t0))
             continue
         pc = Q.load(name, committed)
         built[name] = pc
         write(pc, out_dir, header_dir)
-        if name in DATA_FORMS:
+        if name in DATA_FORMS + DATA_ONLY:
             write_data(name, committed, data_dir)
         log("%-10s written from its committed pieces, %.1f s" % (name, time.time() - t0))
     return built
