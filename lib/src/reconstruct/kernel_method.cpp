@@ -11,14 +11,15 @@ namespace {
 // (docs/bench-exact.json).
 // Exact where it was at least as fast on both access patterns. bcc0 and cc0 run the same
 // indicator loop either way (the exact method only skips the table), so 1 by construction.
-// bcc3 (its data form, 235 pieces of degree 9, 64 points a sample) from the same rows of a later
-// run the same day: 1 M points, on a loaded machine, the ratio from alternating passes.
+// bcc3 (its data form's lane evaluator, 235 pieces of degree 9, 88 candidates for 64 points a
+// sample) from the same rows of a later run the same day: 1 M points, on a loaded machine, the
+// ratio from alternating passes.
 struct Measured {
   const char* filter;
   double random, ray;  // exact / table
 };
 constexpr Measured kExactOverTable[] = {
-    {"bcc0", 1.0, 1.0},        {"bcc1", 0.89, 1.22}, {"bcc2", 0.34, 0.38}, {"bcc3", 0.076, 0.069}, {"box-linear", 1.89, 2.37},
+    {"bcc0", 1.0, 1.0},        {"bcc1", 0.89, 1.22}, {"bcc2", 0.34, 0.38}, {"bcc3", 0.116, 0.117}, {"box-linear", 1.89, 2.37},
     {"box-cubic", 0.91, 1.10}, {"cc0", 1.0, 1.0},    {"cc1", 3.58, 4.47},  {"cc2", 10.33, 10.17},
     {"cc3", 5.47, 5.11},
 };
