@@ -3,7 +3,8 @@
 
 usage: python3 scripts/exact/check.py [--quick] [--no-c] [--opencl] [--fft BCCSPLINE] [--full] [filter ...]
 
-(default filters: box-linear bcc1 box-cubic, and bcc2 when pieces_bcc2.json is there)
+(default filters: box-linear bcc1 box-cubic, and bcc2 and the data-only filters (bcc3) when their
+ pieces_<filter>.json is there)
 
  1. regenerates everything into a temporary folder and compares it byte for byte with the
     committed pieces_<filter>.json and cl/exact/exact_<ident>.clh (bcc2, whose derivation takes

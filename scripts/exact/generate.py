@@ -69,7 +69,7 @@ def generate(out_dir, header_dir, names=DEFAULT, log=print, progress=None, data_
         pc = Q.build(Q.SPECS[name], log=progress)
         built[name] = pc
         write(pc, out_dir, header_dir)
-        if name in DATA_FORMS:
+        if name in DATA_FORMS + DATA_ONLY:
             write_data(name, os.path.join(out_dir, "pieces_%s.json" % name), data_dir)
         log("%-10s %3d wedge cells, %3d pieces, %.1f s" % (name, len(pc.cells), len(pc.polys), time.time() - t0))
     return built
