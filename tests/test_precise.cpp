@@ -146,7 +146,7 @@ TEST_CASE("the precise mode on the device: exact piecewise polynomials in double
   REQUIRE(context().device().double_precision);  // PoCL's CPU device has cl_khr_fp64
   Signal gauss = Signal::parse("gauss");
   std::vector<Point> points = random_points(400, -0.8f, 0.8f, 9);
-  for (const char* name : {"box-cubic", "bcc2"}) {
+  for (const char* name : {"box-cubic", "bcc2", "bcc3"}) {  // bcc3 from its data form, in double
     INFO(name);
     Filter f = Filter::parse(name);
     CHECK(device_precise_filter(context(), f));
@@ -202,8 +202,9 @@ TEST_CASE("the precise mode on the device: exact piecewise polynomials in double
   CHECK(measure_error(context(), gauss, tabulate(context(), Filter::parse("bcc1"), {32}), 12, options).precise_path ==
         "host exact");
   CHECK_FALSE(device_precise_filter(context(), Filter::parse("bcc1")));  // closed form on the host
-  CHECK_FALSE(device_precise_filter(context(), Filter::parse("bcc3")));  // no exact form
-  CHECK_THROWS_MATCHES(PreciseDeviceReconstructor(context(), Filter::parse("bcc3"), impulse), InvalidArgument,
+  CHECK(device_precise_filter(context(), Filter::parse("bcc3")));  // its exact pieces as data, in double
+  CHECK_FALSE(device_precise_filter(context(), Filter::parse("bcc4")));  // no exact form
+  CHECK_THROWS_MATCHES(PreciseDeviceReconstructor(context(), Filter::parse("bcc4"), impulse), InvalidArgument,
                        testing::Says(Catch::Contains("exact piecewise-polynomial form")));
   CHECK_THROWS_MATCHES(PreciseDeviceReconstructor(context(), Filter::parse("cc3"), impulse), InvalidArgument,
                        testing::Says(Catch::Contains("not cc3")));
