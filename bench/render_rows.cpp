@@ -229,7 +229,10 @@ PeerRows peer_rows(Run& run, const Volume& cc, const Camera& camera, int side, d
 // render-brain/<filter>/<dvr|iso>: the brain as a user would render it, against VTK;
 // render-brain/<filter>/dvr-precomputed: DVR shaded from the precomputed gradient volume
 // (RenderOptions::gradient precomputed, VTK's lever too: it precomputes its normals), the frame
-// after the volume exists, whose time is the row's gradient_volume_seconds.
+// after the volume exists, whose time is the row's gradient_volume_seconds; the default of the
+// table method, so for those filters the …/dvr row times the same again.
+// render-brain/<filter>/dvr-central: shaded by central differences of f̃ (six reconstructions
+// more a composited sample), the table method's default before the gradient volume.
 void brain_rows(Run& run, const Volume& cc, const std::optional<Volume>& bcc, int side) {
   const bool any = run.wants("render-brain/") || run.wants("peer/");
   if (!any) return;
@@ -238,7 +241,7 @@ void brain_rows(Run& run, const Volume& cc, const std::optional<Volume>& bcc, in
   const PeerRows peer = peer_rows(run, cc, cc_camera, side, 0.5 * cc.spacing, run.wants("peer/"));
   for (const char* name : {"cc1", "cc3", "bcc1", "box-linear", "bcc3", "box-cubic"}) {
     const Filter f = Filter::parse(name);
-    for (const std::string mode : {"dvr", "iso", "dvr-precomputed"}) {
+    for (const std::string mode : {"dvr", "iso", "dvr-precomputed", "dvr-central"}) {
       const std::string row = std::string("render-brain/") + name + "/" + mode;
       if (!run.wants(row)) continue;
       const Volume& v = f.lattice() == Lattice::bcc ? *bcc : cc;  // made whenever a BCC row is wanted
@@ -248,6 +251,7 @@ void brain_rows(Run& run, const Volume& cc, const std::optional<Volume>& bcc, in
       options.width = options.height = side;
       options.step = 0.5;
       if (precomputed) options.gradient = ShadingGradient::precomputed;
+      if (mode == "dvr-central") options.gradient = ShadingGradient::central;
       Renderer renderer(run.context, f, v,  // the default method, as the CLI renders
                         resolve_render_method(f, KernelMethod::automatic, dvr ? RenderMode::dvr : RenderMode::isosurface,
                                               options.gradient));
@@ -264,7 +268,9 @@ void brain_rows(Run& run, const Volume& cc, const std::optional<Volume>& bcc, in
       std::snprintf(note, sizeof note, "%d^2 frame, brain %s %s, framing camera, step 1/2 h = %.3g mm, %s, %s method%s, device time",
                     side, f.lattice() == Lattice::bcc ? "BCC" : "CC", dims_text(v).c_str(), 0.5 * v.spacing,
                     dvr ? "DVR grey ramp 30/100/160" : "iso 70", method_name(renderer.method()),
-                    precomputed ? ", shaded from the precomputed gradient volume (made before the frame, in gradient_volume_seconds)" : "");
+                    precomputed              ? ", shaded from the precomputed gradient volume (made before the frame, in gradient_volume_seconds)"
+                    : mode == "dvr-central" ? ", shaded by central differences"
+                                            : "");
       std::map<std::string, double> extras;
       if (precomputed) extras["gradient_volume_seconds"] = gradient_volume_s;
       const std::optional<double> vtk = dvr ? peer.dvr : peer.iso;

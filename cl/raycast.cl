@@ -77,10 +77,10 @@ inline float value_gradient_at(VOLUME_PARAMS, float3 u, float3 *gradient) {
   return exact_reconstruct_channels_at(volume, dims, u, gradient_volume, gradient);
 #elif EXACT_METHOD
   float3 unused;
-  *gradient = (float3)(exact_reconstruct_at(gradient_volume, dims, u, false, &unused, &visited),
-                       exact_reconstruct_at(gradient_volume + total, dims, u, false, &unused, &visited),
-                       exact_reconstruct_at(gradient_volume + 2 * total, dims, u, false, &unused, &visited));
-  return exact_reconstruct_at(volume, dims, u, false, &unused, &visited);
+  *gradient = (float3)(exact_reconstruct_at(gradient_volume, dims, table, u, false, &unused, &visited),
+                       exact_reconstruct_at(gradient_volume + total, dims, table, u, false, &unused, &visited),
+                       exact_reconstruct_at(gradient_volume + 2 * total, dims, table, u, false, &unused, &visited));
+  return exact_reconstruct_at(volume, dims, table, u, false, &unused, &visited);
 #elif PIECEWISE_CONSTANT
   *gradient = (float3)(reconstruct_at(gradient_volume, dims, u, table, inv_spacing, half_res, &visited),
                        reconstruct_at(gradient_volume + total, dims, u, table, inv_spacing, half_res, &visited),
