@@ -215,11 +215,16 @@ add_test(NAME cli.render.exact_dvr_devices_all COMMAND ${cli} render --signal ga
          --size 32 --mode dvr --method exact --devices all --quiet -o ${render_out}/exact_dvr.png)
 set_tests_properties(cli.render.exact_dvr_devices_all PROPERTIES
   PASS_REGULAR_EXPRESSION "32x32 dvr bcc1, gauss 16\\^3x2.*\\(exact method, [0-9]+ devices")
-# DVR by default: the exact method where its one-pass gradient measured faster (box-cubic), jittered.
-add_test(NAME cli.render.dvr_default_jitter COMMAND ${cli} render --signal gauss --resolution 16 --filter box-cubic
+# DVR by default: the exact method where its one-pass gradient measured faster (cc3), jittered;
+# elsewhere the table shaded from its gradient volume (box-cubic).
+add_test(NAME cli.render.dvr_default_jitter COMMAND ${cli} render --signal gauss --resolution 16 --filter cc3
          --size 32 --mode dvr --jitter 7 --quiet -o ${render_out}/dvr_jitter.png)
 set_tests_properties(cli.render.dvr_default_jitter PROPERTIES
-  PASS_REGULAR_EXPRESSION "32x32 dvr box-cubic, gauss 16\\^3x2.*\\(exact method")
+  PASS_REGULAR_EXPRESSION "32x32 dvr cc3, gauss 16\\^3.*\\(exact method")
+add_test(NAME cli.render.dvr_default_gradient_volume COMMAND ${cli} render --signal gauss --resolution 16
+         --filter box-cubic --size 32 --mode dvr --quiet -o ${render_out}/dvr_gradient_volume.png)
+set_tests_properties(cli.render.dvr_default_gradient_volume PROPERTIES
+  PASS_REGULAR_EXPRESSION "32x32 dvr box-cubic, gauss 16\\^3x2, [0-9.]+ s \\+ [0-9.]+ s gradient volume \\(table method")
 add_test(NAME cli.render.dvr_devices_all COMMAND ${cli} render --signal gauss --resolution 16 --filter bcc1 --size 32
          --mode dvr --transfer ${CMAKE_CURRENT_SOURCE_DIR}/data/golden_dvr.tf --devices all --quiet -o ${render_out}/gauss.exr)
 set_tests_properties(cli.render.dvr_devices_all PROPERTIES PASS_REGULAR_EXPRESSION "32x32 dvr bcc1, gauss 16\\^3x2.*devices")

@@ -210,16 +210,18 @@ TEST_CASE("exact ray casting refuses what it cannot do", "[render][exact][errors
                        testing::Says(Catch::Contains("expected automatic, central, analytic or precomputed")));
 }
 
-TEST_CASE("resolve_render_method: DVR with the one-pass gradient by the exact method where it measured faster",
+TEST_CASE("resolve_render_method: DVR by the exact method where its one pass measured faster",
           "[render][exact]") {
   const auto dvr = RenderMode::dvr, iso = RenderMode::isosurface;
   for (const char* name : {"bcc1", "box-linear", "box-cubic", "cc1", "cc2", "cc3"}) {
     const Filter f = Filter::parse(name);
     CAPTURE(name);
-    // automatic shades the C⁰ filters by central differences (analytic_shading): the choice by
-    // values, as for gradient central.
+    // automatic: the exact method where its one-pass DVR measured faster than the table's
+    // gradient volume (cc2, cc3); otherwise, the C⁰ filters (central differences by the exact
+    // method) among them, the choice by values.
+    const bool measured_faster = std::string(name) == "cc2" || std::string(name) == "cc3";
     CHECK(resolve_render_method(f, KernelMethod::automatic, dvr) ==
-          (f.order() >= 2 ? KernelMethod::exact : resolve_kernel_method(f, KernelMethod::automatic)));
+          (measured_faster ? KernelMethod::exact : resolve_kernel_method(f, KernelMethod::automatic)));
     CHECK(resolve_render_method(f, KernelMethod::automatic, dvr, ShadingGradient::analytic) == KernelMethod::exact);
     // Central differences make seven value reconstructions either way: the choice by values.
     CHECK(resolve_render_method(f, KernelMethod::automatic, dvr, ShadingGradient::central) ==
@@ -235,6 +237,8 @@ TEST_CASE("resolve_render_method: DVR with the one-pass gradient by the exact me
     CHECK(resolve_render_method(f, KernelMethod::automatic, dvr) == resolve_kernel_method(f, KernelMethod::automatic));
   }
   CHECK(resolve_render_method(Filter::parse("bcc3"), KernelMethod::automatic, dvr) == KernelMethod::table);
+  CHECK(resolve_render_method(Filter::parse("bcc3"), KernelMethod::automatic, dvr, ShadingGradient::analytic) ==
+        KernelMethod::table);
   CHECK(resolve_render_method(Filter::parse("bcc3"), KernelMethod::exact, dvr) == KernelMethod::exact);
   CHECK_THROWS_AS(resolve_render_method(Filter::parse("bcc4"), KernelMethod::exact, dvr), InvalidArgument);
 }

@@ -68,13 +68,12 @@ std::string to_string(ShadingGradient gradient);
 // The kernel method to render `filter` with in `mode`: `method` itself unless it is automatic
 // (an exact request for a filter without an exact form is an InvalidArgument, as for
 // resolve_kernel_method). automatic:
-//   DVR shaded by the one-pass gradient (analytic_shading: gradient analytic, or automatic for a
-//     filter of order ≥ 2): exact for bcc1,
-//     box-linear, box-cubic, cc1, cc2, cc3. Every composited sample is shaded, and the exact
-//     method has f̃ and ∇f̃ from one pass where the table method makes seven reconstructions; it
-//     rendered the brain 1.6–5.6× faster than the table for these (render-exact/<filter>/dvr,
-//     docs/benchmarks.md), bcc1 and box-cubic included, whose lone values the table makes
-//     faster. bcc2 came out even and keeps the choice by values (the table).
+//   DVR with gradient analytic: exact (its one pass against the derivative table's lookups),
+//     except for bcc3, whose exact form (evaluated from data) is far slower than its table.
+//   DVR with gradient automatic: exact for cc2 and cc3, where the one-pass analytic gradient
+//     rendered the brain 2.1–2.3× faster than the table shaded from its gradient volume
+//     (render-table/ and render-exact/<filter>/dvr, docs/benchmarks.md); box-cubic, measured
+//     0.76, and the rest take the choice by values.
 //   otherwise: resolve_kernel_method's choice, by the speed of values (an isosurface's march
 //     is values; its one gradient per ray at the hit hardly counts).
 // The Renderer(…, KernelMethod::automatic) constructor cannot know the mode and takes

@@ -92,16 +92,17 @@ std::string to_string(ShadingGradient gradient) {
   return "?";
 }
 
-// DVR frame time by the table method over that by the exact method with its one-pass gradient:
-// the bench's render-exact/<filter>/dvr rows (the brain, 512², PoCL's CPU device, 2 cores,
-// 2026-12-16, docs/benchmarks.md), cc2 from two 256² CLI frames of the same brain. bcc2 is not
-// here: it came out even (0.8-1.2 over two pairs of frames), so it keeps the choice by values.
+// DVR frame time by the table method over that by the exact method, each shaded as `automatic`
+// shades it (the table from the gradient volume, the exact method by its one-pass analytic
+// gradient), for the filters `automatic` shades analytically: the bench's render-table/ and
+// render-exact/<filter>/dvr rows (the brain, 512², PoCL's CPU device, 2 cores, 2026-12-16,
+// docs/benchmarks.md), cc2 from two pairs of 256² CLI frames of the same brain. bcc2 is not
+// here (no measurement since the gradient volume): it keeps the choice by values, the table.
 struct DvrMeasured {
   const char* filter;
   double table_over_exact;
 };
-constexpr DvrMeasured kDvrTableOverExact[] = {{"bcc1", 2.03}, {"box-linear", 1.99}, {"box-cubic", 1.58},
-                                              {"cc1", 2.10},  {"cc2", 3.1},         {"cc3", 5.6}};
+constexpr DvrMeasured kDvrTableOverExact[] = {{"box-cubic", 0.76}, {"cc2", 2.1}, {"cc3", 2.32}};
 
 bool analytic_shading(const Filter& filter, ShadingGradient gradient) {
   if (filter.piecewise_constant()) return false;
@@ -110,10 +111,16 @@ bool analytic_shading(const Filter& filter, ShadingGradient gradient) {
 
 KernelMethod resolve_render_method(const Filter& filter, KernelMethod method, RenderMode mode,
                                    ShadingGradient gradient) {
-  if (method == KernelMethod::automatic && mode == RenderMode::dvr && analytic_shading(filter, gradient) &&
-      filter.has_exact_method() && !filter.piecewise_constant())
-    for (const DvrMeasured& m : kDvrTableOverExact)
-      if (filter.name() == m.filter && m.table_over_exact > 1.0) return KernelMethod::exact;
+  if (method == KernelMethod::automatic && mode == RenderMode::dvr && filter.has_exact_method() &&
+      !filter.piecewise_constant()) {
+    // An analytic gradient asked for: the exact method's one pass against the table's
+    // derivative-table lookups (three a lattice point), except for bcc3, whose data form
+    // evaluates at about a ninth of its table's rate.
+    if (gradient == ShadingGradient::analytic) return filter.name() == "bcc3" ? KernelMethod::table : KernelMethod::exact;
+    if (analytic_shading(filter, gradient))
+      for (const DvrMeasured& m : kDvrTableOverExact)
+        if (filter.name() == m.filter && m.table_over_exact > 1.0) return KernelMethod::exact;
+  }
   return resolve_kernel_method(filter, method);
 }
 
