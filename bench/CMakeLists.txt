@@ -41,7 +41,8 @@ if(BCCSPLINE_BUILD_TESTS)
     COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:bccspline_bench>
             -DJSON=${CMAKE_CURRENT_BINARY_DIR}/smoke.json
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_smoke.cmake)
-  set_tests_properties(bench.smoke PROPERTIES TIMEOUT 120 LABELS bench
+  # COST: started early by ctest -j, beside the short tests (it takes about 30 s).
+  set_tests_properties(bench.smoke PROPERTIES TIMEOUT 120 COST 100 LABELS bench
                        ENVIRONMENT "BCCSPLINE_CACHE_DIR=off")
   # The VTK peer rows: left out cleanly without VTK, parsed when a peer runs (a stand-in for VTK).
   add_test(NAME bench.peer

@@ -377,9 +377,11 @@ set_tests_properties(cli.help.overview PROPERTIES PASS_REGULAR_EXPRESSION "bccsp
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME exact.generator COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/exact/check.py --quick)
-  # Label generator: pure Python, which the sanitizer stage has nothing to instrument in.
+  # Label generator: pure Python, which the sanitizer stage has nothing to instrument in. The
+  # longest test of the suite (about 2 min, bcc3's re-derived cells): a high COST makes ctest -j
+  # start it first, beside the others, instead of last and alone.
   set_tests_properties(exact.generator PROPERTIES TIMEOUT 900 PASS_REGULAR_EXPRESSION "all checks passed"
-                       LABELS generator)
+                       LABELS generator COST 1000)
 endif()
 
 # The shared libraries export their public API only (symbols are hidden by default).
