@@ -31,15 +31,18 @@
 // polynomials of cl/exact/ (the program then holds the filter's exact header and
 // exact_reconstruct.clh; its `table` is then the data form's array for a data-driven filter,
 // cl/exact/exact_data.clh, and otherwise a stand-in, never read).
-inline float value_at(VOLUME_PARAMS, float3 u) {
+// reconstruct_samples_at reconstructs any samples of the volume's layout so (value_at: the
+// volume's own; the gradient volume's channels).
+inline float reconstruct_samples_at(__global const float *samples, VOLUME_PARAMS, float3 u) {
   int visited;
 #if EXACT_METHOD
   float3 unused;
-  return exact_reconstruct_at(volume, dims, table, u, false, &unused, &visited);
+  return exact_reconstruct_at(samples, dims, table, u, false, &unused, &visited);
 #else
-  return reconstruct_at(volume, dims, u, table, inv_spacing, half_res, &visited);
+  return reconstruct_at(samples, dims, u, table, inv_spacing, half_res, &visited);
 #endif
 }
+inline float value_at(VOLUME_PARAMS, float3 u) { return reconstruct_samples_at(volume, VOLUME_ARGS, u); }
 
 // ∂f̃/∂u by central differences with offset ½ in lattice units (h/2, docs/mathematics.md); the world
 // gradient is this divided by h (the quotient's denominator 2·(h/2)). With ANALYTIC_GRADIENT,
@@ -59,7 +62,6 @@ inline float3 gradient_at(VOLUME_PARAMS, float3 u) {
 // ONE_PASS_GRADIENT (the host's choice, RenderOptions::gradient): the exact method of a
 // continuous filter takes f̃ and its analytic ∂f̃/∂u from one pass over the lattice points, so
 // shading costs one evaluation instead of seven.
-
 //
 // GRADIENT_VOLUME (RenderOptions::gradient precomputed): the shading gradient comes from the
 // gradient volume, three planar volumes of ∂f̃/∂u at the samples (lattice_gradients below, once
@@ -71,22 +73,16 @@ inline float3 gradient_at(VOLUME_PARAMS, float3 u) {
 #if GRADIENT_VOLUME
 // f̃ and G at u (lattice units).
 inline float value_gradient_at(VOLUME_PARAMS, float3 u, float3 *gradient) {
-  int visited;
-  const int total = SUBLATTICES * dims.x * dims.y * dims.z;
 #if EXACT_METHOD && defined(EXACT_HAS_CHANNELS)
   return exact_reconstruct_channels_at(volume, dims, u, gradient_volume, gradient);
-#elif EXACT_METHOD
-  float3 unused;
-  *gradient = (float3)(exact_reconstruct_at(gradient_volume, dims, table, u, false, &unused, &visited),
-                       exact_reconstruct_at(gradient_volume + total, dims, table, u, false, &unused, &visited),
-                       exact_reconstruct_at(gradient_volume + 2 * total, dims, table, u, false, &unused, &visited));
-  return exact_reconstruct_at(volume, dims, table, u, false, &unused, &visited);
-#elif PIECEWISE_CONSTANT
-  *gradient = (float3)(reconstruct_at(gradient_volume, dims, u, table, inv_spacing, half_res, &visited),
-                       reconstruct_at(gradient_volume + total, dims, u, table, inv_spacing, half_res, &visited),
-                       reconstruct_at(gradient_volume + 2 * total, dims, u, table, inv_spacing, half_res, &visited));
-  return reconstruct_at(volume, dims, u, table, inv_spacing, half_res, &visited);
+#elif EXACT_METHOD || PIECEWISE_CONSTANT
+  const int total = SUBLATTICES * dims.x * dims.y * dims.z;
+  *gradient = (float3)(reconstruct_samples_at(gradient_volume, VOLUME_ARGS, u),
+                       reconstruct_samples_at(gradient_volume + total, VOLUME_ARGS, u),
+                       reconstruct_samples_at(gradient_volume + 2 * total, VOLUME_ARGS, u));
+  return value_at(VOLUME_ARGS, u);
 #else
+  int visited;
   return reconstruct_channels_at(volume, dims, u, table, inv_spacing, half_res, true, gradient_volume, gradient,
                                  &visited);
 #endif

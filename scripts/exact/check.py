@@ -98,6 +98,22 @@ def bcc3_quick_cells(n):
     return sorted({0, n // 3, (2 * n) // 3, n - 1})
 
 
+def check_integral_and_smoothness(name, pc, least, failure):
+    """∫ = ½ exactly over the 48 images of the wedge cells, and smoothness across every face of
+    at least C^least (`failure` says what it means when not)."""
+    total = sum(P.integrate_simplex(pc.polys[lab], t) for cell, lab in zip(pc.cells, pc.labels)
+                for t in cell.tetrahedra())
+    check(48 * total == F(1, 2), "%s: integral %s" % (name, 48 * total))
+    vol = sum(cell.volume() for cell in pc.cells) * 48
+    print("  integral = %s (support volume %s)" % (48 * total, vol))
+
+    hist, low, planes = Q.smoothness_summary(pc)
+    check(low >= least, "%s: %s" % (name, failure))
+    print("  smoothness across the wedge cells' faces: " + "; ".join(
+        "%s: %s" % (kind, ", ".join("%d× %s" % (c, s) for s, c in sorted(h.items()))) for kind, h in hist.items()))
+    print("  => C%d; the C%d faces lie on %s" % (low, low, ", ".join(emit.plane_text(a, b) for a, b in planes)))
+
+
 def check_bcc3(pc, args):
     """bcc3 (pieces only, from bcc2's committed pieces as bcc2 * χ_V / Ω): cells re-derived and
     compared exactly; its known values; the partition of unity as an exact polynomial identity
@@ -157,19 +173,7 @@ def check_bcc3(pc, args):
         check(acc == one, "bcc3: Σ_p bcc3(x − p) is not 1 on cell %d" % i)
     print("  partition of unity Σ_p bcc3(x − p) ≡ 1 as a polynomial on %d cells (%.1f s)" % (len(cells), time.time() - t1))
 
-    # integral
-    total = sum(P.integrate_simplex(pc.polys[lab], t) for cell, lab in zip(pc.cells, pc.labels)
-                for t in cell.tetrahedra())
-    check(48 * total == F(1, 2), "%s: integral %s" % (name, 48 * total))
-    vol = sum(cell.volume() for cell in pc.cells) * 48
-    print("  integral = %s (support volume %s)" % (48 * total, vol))
-
-    # smoothness
-    hist, low, planes = Q.smoothness_summary(pc)
-    check(low >= 2, "%s: not C2 across some face" % name)
-    print("  smoothness across the wedge cells' faces: " + "; ".join(
-        "%s: %s" % (kind, ", ".join("%d× %s" % (c, s) for s, c in sorted(h.items()))) for kind, h in hist.items()))
-    print("  => C%d; the C%d faces lie on %s" % (low, low, ", ".join(emit.plane_text(a, b) for a, b in planes)))
+    check_integral_and_smoothness(name, pc, 2, "not C2 across some face")
     print("  (%.1f s)" % (time.time() - t0))
 
 
@@ -470,19 +474,7 @@ def check_filter(pc, args, tmp):
         check(gs == [0, 0, 0], "%s: gradients sum to %s at %s" % (name, gs, x))
     print("  partition of unity (values and gradients) at %d points" % m)
 
-    # integral
-    total = sum(P.integrate_simplex(pc.polys[lab], t) for cell, lab in zip(pc.cells, pc.labels)
-                for t in cell.tetrahedra())
-    check(48 * total == F(1, 2), "%s: integral %s" % (name, 48 * total))
-    vol = sum(cell.volume() for cell in pc.cells) * 48
-    print("  integral = %s (support volume %s)" % (48 * total, vol))
-
-    # smoothness
-    hist, low, planes = Q.smoothness_summary(pc)
-    check(low >= 0, "%s: discontinuous across some face" % name)
-    print("  smoothness across the wedge cells' faces: " + "; ".join(
-        "%s: %s" % (kind, ", ".join("%d× %s" % (c, s) for s, c in sorted(h.items()))) for kind, h in hist.items()))
-    print("  => C%d; the C%d faces lie on %s" % (low, low, ", ".join(emit.plane_text(a, b) for a, b in planes)))
+    check_integral_and_smoothness(name, pc, 0, "discontinuous across some face")
 
     # gradient unfolding vs exact central differences
     h = F(1, 2 ** 30)
