@@ -7,6 +7,7 @@
 #include "device/launch.hpp"
 #include "filter/filter_program.hpp"
 #include "reconstruct/exact_program.hpp"
+#include "reconstruct/resident_reconstruction.hpp"
 #include "bench_kernel_sources.hpp"
 #include "timing.hpp"
 
@@ -15,9 +16,7 @@ namespace bccspline::bench {
 namespace {
 
 constexpr int lookups_per_item = 8;  // LOOKUPS in lookup_raw.cl
-constexpr std::size_t group = 64;
 
-cl::NDRange padded(std::size_t n) { return cl::NDRange((n + group - 1) / group * group); }
 
 double run_seconds(Context::Impl& cl, cl::Kernel& k, cl::NDRange global, int repeats, const char* what,
                    bool warm_up = true) {
@@ -71,70 +70,40 @@ double RawLookups::lookups_per_pass() const { return static_cast<double>(impl_->
 
 struct DeviceReconstruction::Impl {
   Context::Impl* cl = nullptr;
-  cl::Kernel kernel;
-  // Kept alive while the kernel may run: setting a kernel argument does not retain the buffer.
-  cl::Buffer volume, table, points, result;
-  detail::ExactProgram exact;  // the exact method's options, headers and data array
-  std::size_t count = 0;
+  std::unique_ptr<detail::ResidentReconstruction> pass;
 };
 
 DeviceReconstruction::DeviceReconstruction(Context& context, const KernelTable& table, const Volume& volume,
                                            const std::vector<Point>& points, bool box_loop)
     : impl_(std::make_unique<Impl>()) {
-  Impl& m = *impl_;
-  m.cl = &detail::impl_of(context);
-  m.count = points.size();
-  // The arguments of reconstruct_values in cl/reconstruct.cl, as Reconstructor sets them.
-  const std::string options = detail::filter_build_options(table.filter);
-  m.kernel = box_loop ? m.cl->kernel(bench_kernels::box_loop_cl, options, "reconstruct_values_box_loop")
-                      : m.cl->kernel(kernels::reconstruct_cl, options, "reconstruct_values");
-  m.volume = m.cl->buffer(CL_MEM_READ_ONLY, volume.samples.size() * sizeof(float), "the volume",
-                              volume.samples.data());
-  m.table = m.cl->buffer(CL_MEM_READ_ONLY, table.bytes(), "the kernel table", table.values.data());
-  m.points = m.cl->buffer(CL_MEM_READ_ONLY, points.size() * sizeof(Point), "the points", points.data());
-  m.result = m.cl->buffer(CL_MEM_WRITE_ONLY, points.size() * sizeof(float), "the values");
-  detail::set_args(m.kernel, m.volume, cl_int4{{volume.dims[0], volume.dims[1], volume.dims[2], 0}},
-                   cl_float4{{static_cast<float>(volume.origin[0]), static_cast<float>(volume.origin[1]),
-                              static_cast<float>(volume.origin[2]), static_cast<float>(volume.spacing)}},
-                   m.table, static_cast<float>(1.0 / table.layout.spacing()), table.layout.resolution() / 2, m.points,
-                   m.result, static_cast<cl_uint>(points.size()));
+  impl_->cl = &detail::impl_of(context);
+  impl_->pass = box_loop ? std::make_unique<detail::ResidentReconstruction>(*impl_->cl, table, volume, points,
+                                                                            &bench_kernels::box_loop_cl,
+                                                                            "reconstruct_values_box_loop")
+                         : std::make_unique<detail::ResidentReconstruction>(*impl_->cl, table, volume, points);
 }
 
 DeviceReconstruction::DeviceReconstruction(Context& context, const Filter& filter, const Volume& volume,
                                            const std::vector<Point>& points, bool data_form)
     : impl_(std::make_unique<Impl>()) {
-  Impl& m = *impl_;
-  m.cl = &detail::impl_of(context);
-  m.count = points.size();
+  impl_->cl = &detail::impl_of(context);
   const detail::ExactData* data = data_form ? detail::exact_data_of(filter.name()) : nullptr;
   if (data_form && !data) throw Error("filter " + filter.name() + " has no data form");
-  m.exact = detail::exact_program(*m.cl, filter, false, data);
-  m.kernel = m.cl->kernel(kernels::reconstruct_exact_cl, m.exact.options, "exact_values", m.exact.headers);
-  m.volume = m.cl->buffer(CL_MEM_READ_ONLY, volume.samples.size() * sizeof(float), "the volume",
-                          volume.samples.data());
-  m.points = m.cl->buffer(CL_MEM_READ_ONLY, points.size() * sizeof(Point), "the points", points.data());
-  m.result = m.cl->buffer(CL_MEM_WRITE_ONLY, points.size() * sizeof(float), "the values");
-  detail::set_args(m.kernel, m.volume, cl_int4{{volume.dims[0], volume.dims[1], volume.dims[2], 0}},
-                   cl_float4{{static_cast<float>(volume.origin[0]), static_cast<float>(volume.origin[1]),
-                              static_cast<float>(volume.origin[2]), static_cast<float>(volume.spacing)}},
-                   m.exact.data, m.points, m.result, static_cast<cl_uint>(points.size()));
+  impl_->pass = std::make_unique<detail::ResidentReconstruction>(*impl_->cl, filter, volume, points, data);
 }
 
 DeviceReconstruction::~DeviceReconstruction() = default;
 
 double DeviceReconstruction::seconds(int repeats) {
-  return run_seconds(*impl_->cl, impl_->kernel, padded(impl_->count), repeats, "reconstruct_values");
+  seconds_once();
+  std::vector<double> t;
+  for (int i = 0; i < repeats; ++i) t.push_back(seconds_once());
+  return median(t);
 }
 
-double DeviceReconstruction::seconds_once() {
-  return run_seconds(*impl_->cl, impl_->kernel, padded(impl_->count), 1, "reconstruct_values", false);
-}
+double DeviceReconstruction::seconds_once() { return impl_->pass->seconds_once(); }
 
-std::vector<float> DeviceReconstruction::values() {
-  std::vector<float> v(impl_->count);
-  detail::read(*impl_->cl, impl_->result, v, "the values");
-  return v;
-}
+std::vector<float> DeviceReconstruction::values() { return impl_->pass->values(); }
 
 double clfft_backward_seconds(Context& context, int n, int repeats) {
   Context::Impl& cl = detail::impl_of(context);

@@ -65,7 +65,7 @@ void method_rows(Run& run, const std::string& filter_name, const std::string& mo
   const Filter f = Filter::parse(filter_name);
   // The default as the CLI renders: by the mode (resolve_render_method).
   const KernelMethod automatic =
-      resolve_render_method(f, KernelMethod::automatic, mode == "dvr" ? RenderMode::dvr : RenderMode::isosurface);
+      resolve_render_method(run.context, f, KernelMethod::automatic, mode == "dvr" ? RenderMode::dvr : RenderMode::isosurface);
   std::optional<double> table_s, exact_s;
   // A method is timed when its own row is asked for, or the default row needs it.
   const bool need_table = run.wants(table_row) || run.wants(exact_row) || (run.wants(row) && automatic == KernelMethod::table);
@@ -253,7 +253,7 @@ void brain_rows(Run& run, const Volume& cc, const std::optional<Volume>& bcc, in
       if (precomputed) options.gradient = ShadingGradient::precomputed;
       if (mode == "dvr-central") options.gradient = ShadingGradient::central;
       Renderer renderer(run.context, f, v,  // the default method, as the CLI renders
-                        resolve_render_method(f, KernelMethod::automatic, dvr ? RenderMode::dvr : RenderMode::isosurface,
+                        resolve_render_method(run.context, f, KernelMethod::automatic, dvr ? RenderMode::dvr : RenderMode::isosurface,
                                               options.gradient));
       if (dvr) {
         options.mode = RenderMode::dvr;

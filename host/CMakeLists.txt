@@ -3,6 +3,7 @@ add_executable(bccspline_cli
   arguments.cpp
   progress.cpp
   command_devices.cpp
+  command_calibrate.cpp
   command_filters.cpp
   command_kernel.cpp
   command_info.cpp

@@ -156,4 +156,13 @@ KernelMethod kernel_method(const Arguments& arguments, KernelMethod fallback) {
 
 TableMethod table_method(const Arguments& arguments) { return parse_table_method(arguments.get("table-method", "automatic")); }
 
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> items;
+  std::size_t start = 0;
+  for (std::size_t comma; (comma = text.find(',', start)) != std::string::npos; start = comma + 1)
+    items.push_back(text.substr(start, comma - start));
+  items.push_back(text.substr(start));
+  return items;
+}
+
 }  // namespace bccspline::cli

@@ -28,6 +28,9 @@ class Arguments {
   std::vector<std::string> positional_;
 };
 
+// "a,b,c" → {"a", "b", "c"} (a list option's value).
+std::vector<std::string> split_list(const std::string& text);
+
 // The kernel table resolution of --table-size N (default 256). The commands whose --table is
 // not a flag (filters, kernel) also take --table N for it; giving both is an error.
 int table_size(const Arguments& arguments);

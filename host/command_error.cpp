@@ -44,16 +44,6 @@ ErrorOptions error_options(const Arguments& a) {
   return o;
 }
 
-// "a,b,c" → {"a", "b", "c"}.
-std::vector<std::string> split_list(const std::string& text) {
-  std::vector<std::string> items;
-  std::size_t start = 0;
-  for (std::size_t comma; (comma = text.find(',', start)) != std::string::npos; start = comma + 1)
-    items.push_back(text.substr(start, comma - start));
-  items.push_back(text.substr(start));
-  return items;
-}
-
 // --filter F1,F2,… and/or --resolution N1,N2,…: every filter at every resolution, orders between
 // successive ones. The resolutions are BCC N; CC filters are measured at M = round(2^{1/3} N),
 // the equal sample count.
@@ -201,10 +191,10 @@ int run_reconstruct(const std::vector<std::string>& args) {
       std::printf("%.9g %.9g %.9g %.17g\n", given[i][0], given[i][1], given[i][2], values[i]);
     return 0;
   }
-  const KernelMethod method = resolve_kernel_method(filter, requested);
-  if (method == KernelMethod::exact && a.has("neighbours"))
+  if (resolve_kernel_method(filter, requested) == KernelMethod::exact && a.has("neighbours"))
     throw Error("--neighbours applies to the table method; --method exact visits exactly the support's lattice points");
   Context context(a.get("device", ""));
+  const KernelMethod method = resolve_kernel_method(context, filter, requested);  // automatic: on this device
   if (!scanned) volume = sample_signal(context, *signal, signal_grid(filter, resolution));
   std::vector<float> values;
   if (method == KernelMethod::exact) {

@@ -174,7 +174,7 @@ class Figures {
       progress_.step(std::string("brain DVR: ") + f);
       const Filter filter = Filter::parse(f);
       const Volume& v = filter.lattice() == Lattice::cc ? cc : bcc;
-      const KernelMethod method = resolve_render_method(filter, KernelMethod::automatic, RenderMode::dvr);
+      const KernelMethod method = resolve_render_method(context_, filter, KernelMethod::automatic, RenderMode::dvr);
       Renderer renderer = method == KernelMethod::exact ? Renderer(context_, filter, v, KernelMethod::exact)
                                                         : Renderer(context_, table(f), v);
       RenderOptions o;
@@ -202,7 +202,7 @@ class Figures {
   // as resolve_kernel_method picks it.
   KernelMethod method_for(const Filter& filter) const {
     if (method_ == KernelMethod::exact) return filter.has_exact_method() ? KernelMethod::exact : KernelMethod::table;
-    return resolve_kernel_method(filter, method_);
+    return resolve_kernel_method(context_, filter, method_);
   }
 
   const KernelTable& table(const std::string& name) {

@@ -14,7 +14,8 @@ int run_kernel(const std::vector<std::string>& args) {
   Filter filter = Filter::parse(a.get("filter", ""));
   TableOptions options{table_size(a), table_method(a)};
   // Reject bad options before any OpenCL work.
-  const KernelMethod method = resolve_kernel_method(filter, kernel_method(a));
+  const KernelMethod method = kernel_method(a);  // automatic is chosen on the device
+  resolve_kernel_method(filter, method);
   resolve_table_method(filter, options);
   // φ is 0 beyond its support: points far out are folded to just beyond it in double before they
   // become floats (which could round them back inside).

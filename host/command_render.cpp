@@ -72,7 +72,9 @@ int run_render(const std::vector<std::string>& raw_args) {
     throw Error("--gradient analytic: " + filter.name() +
                 " is an indicator, whose gradient is zero wherever it exists: use central differences");
   // By the mode: DVR's one-pass gradient makes the exact method the faster one more often.
-  const KernelMethod method = resolve_render_method(filter, kernel_method(a), options.mode, options.gradient);
+  // Checked here by the reference figures, before any device work; chosen on the device below.
+  const KernelMethod requested = kernel_method(a);
+  KernelMethod method = resolve_render_method(filter, requested, options.mode, options.gradient);
   if (method == KernelMethod::table) resolve_table_method(filter, table_options);
   if (a.has("transfer")) {
     if (options.mode != RenderMode::dvr) throw Error("--transfer applies to --mode dvr only");
@@ -129,7 +131,9 @@ int run_render(const std::vector<std::string>& raw_args) {
   std::string devices_used;
   if (a.has("devices")) {
     progress.step("opening every OpenCL device");
-    TiledRenderer tiled = TiledRenderer::all_devices(filter, table_options, method);
+    // One method for every tile: the first device's choice by the speed of values (TiledRenderer).
+    TiledRenderer tiled = TiledRenderer::all_devices(filter, table_options, requested);
+    method = tiled.method();
     progress.step("sampling and uploading the volume");
     if (analytic) load_signal(tiled, *signal, resolution, prefilter_kind);
     else tiled.load_volume(volume, prefilter_kind);
@@ -140,6 +144,8 @@ int run_render(const std::vector<std::string>& raw_args) {
     devices_used = std::to_string(tiled.devices()) + " devices";
   } else {
     Context context(a.get("device", ""));
+    method = resolve_render_method(context, filter, requested, options.mode, options.gradient);
+    if (method == KernelMethod::table) resolve_table_method(filter, table_options);
     std::optional<KernelTable> table;
     if (method == KernelMethod::table) {
       progress.step("tabulating " + filter.name());

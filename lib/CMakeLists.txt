@@ -9,9 +9,11 @@
 #   bccspline_internal  a static library of both, internals reachable, for the tests and the
 #                    bench only; never installed.
 set(BCCSPLINE_CORE_SOURCES
+  core/cache_directory.cpp
   core/version.cpp
   core/volume.cpp
   device/context.cpp
+  device/device_measurements.cpp
   device/fft_plan.cpp
   filter/filter.cpp
   filter/frequency_response.cpp
@@ -28,6 +30,7 @@ set(BCCSPLINE_CORE_SOURCES
   reconstruct/exact_data_bcc3.cpp
   reconstruct/gradient_reconstruct.cpp
   reconstruct/kernel_method.cpp
+  reconstruct/method_measurement.cpp
   reconstruct/precise.cpp
   reconstruct/precise_device.cpp
   reconstruct/prefilter.cpp
@@ -37,9 +40,11 @@ set(BCCSPLINE_CORE_SOURCES
   reconstruct/prefilter_taps.cpp
   reconstruct/reconstruct.cpp
   reconstruct/resample.cpp
+  reconstruct/resident_reconstruction.cpp
   render/block_range.cpp
   render/camera.cpp
   render/gradient_volume.cpp
+  render/dvr_method_measurement.cpp
   render/render.cpp
   render/tiled_render.cpp
   render/transfer_function.cpp

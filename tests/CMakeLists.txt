@@ -16,6 +16,7 @@ add_executable(bccspline_tests
   test_render_gradient_volume.cpp
   test_resample.cpp
   test_signals.cpp
+  test_method_choice.cpp
   test_table_cache.cpp
   test_tables.cpp
   test_truncated_octahedron.cpp
@@ -61,6 +62,13 @@ set_tests_properties(cli.reconstruct.exact PROPERTIES PASS_REGULAR_EXPRESSION "^
 add_test(NAME cli.error.exact COMMAND ${cli} error --signal gauss --filter bcc2 --resolution 16 --method exact
          --gradient analytic --points 2000 --json)
 set_tests_properties(cli.error.exact PROPERTIES PASS_REGULAR_EXPRESSION "\"gradient\":\"analytic\",\"method\":\"exact\"}\n$")
+# bccspline calibrate (docs/exact.md, "Choosing the method"): both figures for cc2 on this device,
+# and with the cache off (as ctest runs) the notice that they held for this run only.
+add_test(NAME cli.calibrate COMMAND ${cli} calibrate --filter cc2 --quiet)
+set_tests_properties(cli.calibrate PROPERTIES PASS_REGULAR_EXPRESSION
+  "\\| cc2 \\| [0-9.]+ \\| [0-9.]+ \\| (exact|table) \\| [0-9.]+ \\| (exact|table) \\|.*held for this run only")
+add_test(NAME cli.fails.method_choice_unknown COMMAND ${fails} "BCCSPLINE_METHOD_CHOICE='fast' is not one of"
+         env BCCSPLINE_METHOD_CHOICE=fast ${cli} kernel --filter cc2 0,0,0)
 # Analytic gradients and the precise mode (tests/test_derivatives.cpp, tests/test_precise.cpp).
 add_test(NAME cli.error.analytic COMMAND ${cli} error --signal gauss --filter bcc3 --resolution 16 --gradient analytic
          --table-size 64 --points 2000 --json)
@@ -101,6 +109,9 @@ foreach(case
     "exact_precise|--method exact applies to the device path|reconstruct --filter bcc1 --resolution 16 --precise --method exact 0,0,0"
     "exact_gradient_indicator|piecewise constant|error --filter cc0 --resolution 16 --method exact --gradient analytic --points 100"
     "unknown_device|no OpenCL device matches 'nosuch'|kernel --device nosuch --filter bcc1 0,0,0"
+    "calibrate_no_exact|bcc4: it has no exact method|calibrate --filter bcc4"
+    "calibrate_unknown_filter|unknown filter 'bcc-x'|calibrate --filter cc2,bcc-x"
+    "calibrate_positional|calibrate takes no positional arguments|calibrate cc2"
     "unknown_option|unknown option --colour|filters --colour"
     "unknown_signal|unknown signal 'ml2'|error --signal ml2 --filter bcc1 --resolution 16"
     "lattice_mismatch|filter bcc1 reconstructs bcc data|error --filter bcc1 --lattice cc --resolution 16"

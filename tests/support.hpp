@@ -2,7 +2,9 @@
 #include <catch2/catch.hpp>
 
 #include <array>
+#include <cstdlib>
 #include <exception>
+#include <filesystem>
 #include <string>
 #include <random>
 #include <vector>
@@ -16,6 +18,35 @@ inline Context& context() {
   static Context c;
   return c;
 }
+
+// Points BCCSPLINE_CACHE_DIR at a fresh folder for the life of the object, then restores the
+// variable and removes the folder (ctest runs the suite with the cache off).
+class TemporaryCacheFolder {
+ public:
+  TemporaryCacheFolder() {
+    if (const char* old = std::getenv("BCCSPLINE_CACHE_DIR")) saved_ = old;
+    std::random_device entropy;
+    dir_ = std::filesystem::temp_directory_path() / ("bccspline-cache-test-" + std::to_string(entropy()));
+    std::filesystem::create_directories(dir_);
+    setenv("BCCSPLINE_CACHE_DIR", dir_.c_str(), 1);
+  }
+  ~TemporaryCacheFolder() {
+    if (saved_.empty())
+      unsetenv("BCCSPLINE_CACHE_DIR");
+    else
+      setenv("BCCSPLINE_CACHE_DIR", saved_.c_str(), 1);
+    std::error_code ec;
+    std::filesystem::remove_all(dir_, ec);
+  }
+  const std::filesystem::path& dir() const { return dir_; }
+  std::size_t files() const {
+    return static_cast<std::size_t>(std::distance(std::filesystem::directory_iterator(dir_), std::filesystem::directory_iterator()));
+  }
+
+ private:
+  std::string saved_;
+  std::filesystem::path dir_;
+};
 
 // Matches an exception whose message satisfies a string matcher, for
 //   CHECK_THROWS_MATCHES(expr, bccspline::FileError, testing::Says(Catch::Contains("...")))

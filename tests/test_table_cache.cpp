@@ -6,6 +6,7 @@
 #include <random>
 
 #include "support.hpp"
+#include "core/cache_directory.hpp"
 #include "table/table_cache.hpp"
 
 using namespace bccspline;
@@ -14,36 +15,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Points BCCSPLINE_CACHE_DIR at a fresh folder for the life of the object, then restores the
-// variable and removes the folder (ctest runs the suite with the cache off).
-class TemporaryCache {
+// The cache folder of these tests, with the table file of a filter in it.
+class TemporaryCache : public bccspline::testing::TemporaryCacheFolder {
  public:
-  TemporaryCache() {
-    if (const char* old = std::getenv("BCCSPLINE_CACHE_DIR")) saved_ = old;
-    std::random_device entropy;
-    dir_ = fs::temp_directory_path() / ("bccspline-cache-test-" + std::to_string(entropy()));
-    fs::create_directories(dir_);
-    setenv("BCCSPLINE_CACHE_DIR", dir_.c_str(), 1);
-  }
-  ~TemporaryCache() {
-    if (saved_.empty())
-      unsetenv("BCCSPLINE_CACHE_DIR");
-    else
-      setenv("BCCSPLINE_CACHE_DIR", saved_.c_str(), 1);
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-  const fs::path& dir() const { return dir_; }
   fs::path file(const std::string& filter, TableMethod method, int resolution) const {
-    return detail::table_cache_file(dir_, Filter::parse(filter), method, resolution, version());
+    return detail::table_cache_file(dir(), Filter::parse(filter), method, resolution, version());
   }
-  std::size_t files() const {
-    return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()));
-  }
-
- private:
-  std::string saved_;
-  fs::path dir_;
 };
 
 bool same_bits(const KernelTable& a, const KernelTable& b) {
@@ -157,7 +134,7 @@ TEST_CASE("the table cache can be bypassed or switched off", "[cache]") {
   CHECK_FALSE(tabulate(context(), f, {32, TableMethod::automatic, false}).from_cache);
   CHECK(cache.files() == 0);
   setenv("BCCSPLINE_CACHE_DIR", "off", 1);
-  CHECK_FALSE(detail::table_cache_directory());
+  CHECK_FALSE(detail::cache_directory());
   tabulate(context(), f, {32, TableMethod::automatic});
   CHECK_FALSE(tabulate(context(), f, {32, TableMethod::automatic}).from_cache);
   CHECK(cache.files() == 0);
@@ -165,13 +142,13 @@ TEST_CASE("the table cache can be bypassed or switched off", "[cache]") {
 
 TEST_CASE("the table cache folder follows the environment", "[cache]") {
   TemporaryCache cache;
-  CHECK(detail::table_cache_directory() == cache.dir());
+  CHECK(detail::cache_directory() == cache.dir());
   unsetenv("BCCSPLINE_CACHE_DIR");
   std::string saved_xdg = std::getenv("XDG_CACHE_HOME") ? std::getenv("XDG_CACHE_HOME") : "";
   setenv("XDG_CACHE_HOME", "/some/where", 1);
-  CHECK(detail::table_cache_directory() == fs::path("/some/where/bccspline"));
+  CHECK(detail::cache_directory() == fs::path("/some/where/bccspline"));
   unsetenv("XDG_CACHE_HOME");
   if (const char* home = std::getenv("HOME"))
-    CHECK(detail::table_cache_directory() == fs::path(home) / ".cache" / "bccspline");
+    CHECK(detail::cache_directory() == fs::path(home) / ".cache" / "bccspline");
   if (!saved_xdg.empty()) setenv("XDG_CACHE_HOME", saved_xdg.c_str(), 1);
 }

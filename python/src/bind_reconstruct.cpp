@@ -43,7 +43,7 @@ std::shared_ptr<ReconstructorHandle> make_reconstructor(SharedContext context, p
     // The coefficients from the table the reconstruction will use, so that interpolation meets
     // f̃(q) = f(q) to rounding for the table method too (prefilter.hpp).
     // The exact method's coefficients divide by its own lattice values (no table is made).
-    if (resolve_kernel_method(filter, method) == KernelMethod::table) {
+    if (resolve_kernel_method(c, filter, method) == KernelMethod::table) {
       KernelTable table = tabulate(c, filter, table_options);
       handle->reconstructor.emplace(c, table, prefilter(c, volume.volume, table, prefilter_kind));
     } else {

@@ -57,8 +57,8 @@ py::tuple render_frame(SharedContext context, const VolumeHandle& volume, py::ha
   if (options.gradient == ShadingGradient::analytic && filter.piecewise_constant())
     throw InvalidArgument("gradient='analytic': " + filter.name() +
                           " is an indicator, whose gradient is zero wherever it exists: use central differences");
-  const KernelMethod method =
-      resolve_render_method(filter, parse_kernel_method(method_name), options.mode, options.gradient);
+  const KernelMethod requested = parse_kernel_method(method_name);
+  resolve_render_method(filter, requested, options.mode, options.gradient);  // bad input before device work
   if ((transfer || transfer_file) && options.mode != RenderMode::dvr)
     throw InvalidArgument("a transfer function applies to mode='dvr' only");
   if (transfer) {
@@ -99,6 +99,7 @@ py::tuple render_frame(SharedContext context, const VolumeHandle& volume, py::ha
   {
     DeviceWork work(*context);
     Context& c = context->context;
+    const KernelMethod method = resolve_render_method(c, filter, requested, options.mode, options.gradient);
     std::optional<KernelTable> table;
     if (method == KernelMethod::table) table.emplace(tabulate(c, filter, table_options));
     // The samples are prefiltered as they are given (bccspline render --signal widens an analytic

@@ -16,6 +16,8 @@ struct DeviceInfo {
   std::string platform;
   std::string device;
   std::string opencl_version;    // the device's CL_DEVICE_VERSION
+  std::string driver_version;    // CL_DRIVER_VERSION
+  bool cpu = false;              // CL_DEVICE_TYPE_CPU
   unsigned compute_units = 0;
   unsigned long long global_memory = 0;  // bytes
   unsigned long long max_allocation = 0; // bytes

@@ -46,12 +46,14 @@ DeviceInfo describe(const cl::Platform& platform, const cl::Device& device, std:
   info.platform = platform.getInfo<CL_PLATFORM_NAME>();
   info.device = device.getInfo<CL_DEVICE_NAME>();
   info.opencl_version = device.getInfo<CL_DEVICE_VERSION>();
+  info.driver_version = device.getInfo<CL_DRIVER_VERSION>();
+  info.cpu = (device.getInfo<CL_DEVICE_TYPE>() & CL_DEVICE_TYPE_CPU) != 0;
   info.compute_units = device.getInfo<CL_DEVICE_MAX_COMPUTE_UNITS>();
   info.global_memory = device.getInfo<CL_DEVICE_GLOBAL_MEM_SIZE>();
   info.max_allocation = device.getInfo<CL_DEVICE_MAX_MEM_ALLOC_SIZE>();
   info.double_precision = device.getInfo<CL_DEVICE_DOUBLE_FP_CONFIG>() != 0;
   // OpenCL strings may carry a trailing NUL.
-  for (std::string* s : {&info.platform, &info.device, &info.opencl_version})
+  for (std::string* s : {&info.platform, &info.device, &info.opencl_version, &info.driver_version})
     while (!s->empty() && (s->back() == '\0' || s->back() == ' ')) s->pop_back();
   return info;
 }

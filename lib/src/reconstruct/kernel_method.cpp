@@ -1,11 +1,19 @@
 #include "bccspline/kernel_method.hpp"
 
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
+
+#include "bccspline/context.hpp"
 #include "bccspline/error.hpp"
+#include "device/device_measurements.hpp"
+#include "reconstruct/method_choice.hpp"
+#include "reconstruct/method_measurement.hpp"
 
 namespace bccspline {
 namespace {
 
-// What `automatic` picks, from the benchmark's exact-vs-table/<filter>/<pattern> rows: the exact
+// The reference figures (KernelMethodTimings::reference), from the benchmark's exact-vs-table/<filter>/<pattern> rows: the exact
 // method's samples/s over the table path's (R = 256), ML 64³×2 or 81³, 4 M resident points, in
 // alternating passes, on PoCL's CPU device (2 cores), 2026-12-16, the run of docs/exact.md, "Speed"
 // (docs/bench-exact.json).
@@ -24,10 +32,8 @@ constexpr Measured kExactOverTable[] = {
     {"cc3", 5.47, 5.11},
 };
 
-bool exact_is_faster(const Filter& filter) {
-  for (const Measured& m : kExactOverTable)
-    if (filter.name() == m.filter) return m.random >= 1.0 && m.ray >= 1.0;
-  return false;
+std::string key(const Filter& filter, const char* pattern) {
+  return "exact-over-table/" + filter.name() + "/" + pattern;
 }
 
 std::string names(const std::vector<Filter>& filters) {
@@ -38,6 +44,26 @@ std::string names(const std::vector<Filter>& filters) {
 }
 
 }  // namespace
+
+namespace detail {
+
+bool is_reference_device(const DeviceInfo& device) {
+  std::string platform = device.platform;
+  std::transform(platform.begin(), platform.end(), platform.begin(), [](unsigned char c) { return std::tolower(c); });
+  return device.cpu && platform.find("portable computing language") != std::string::npos;
+}
+
+FigureSource figure_source(const DeviceInfo& device) {
+  const char* value = std::getenv("BCCSPLINE_METHOD_CHOICE");
+  const std::string choice = value ? value : "";
+  if (choice == "reference") return FigureSource::reference_only;
+  if (choice == "measure") return FigureSource::recorded_else_measure;
+  if (!choice.empty() && choice != "automatic")
+    throw InvalidArgument("BCCSPLINE_METHOD_CHOICE='" + choice + "' is not one of automatic, reference or measure");
+  return is_reference_device(device) ? FigureSource::recorded_else_reference : FigureSource::recorded_else_measure;
+}
+
+}  // namespace detail
 
 std::string to_string(KernelMethod method) {
   switch (method) {
@@ -62,10 +88,53 @@ std::vector<Filter> exact_method_filters() {
   return filters;
 }
 
+KernelMethodTimings KernelMethodTimings::reference(const Filter& filter) {
+  if (filter.has_exact_method())
+    for (const Measured& m : kExactOverTable)
+      if (filter.name() == m.filter) return {m.random, m.ray, Source::reference};
+  throw InvalidArgument("filter " + filter.name() + " has no exact method, so no figures to choose it by");
+}
+
+std::string to_string(KernelMethodTimings::Source source) {
+  switch (source) {
+    case KernelMethodTimings::Source::reference: return "reference";
+    case KernelMethodTimings::Source::recorded: return "recorded";
+    case KernelMethodTimings::Source::measured: return "measured";
+  }
+  return "?";
+}
+
+KernelMethodTimings measure_kernel_methods(Context& context, const Filter& filter) {
+  if (filter.piecewise_constant()) return KernelMethodTimings::reference(filter);  // 1 by construction
+  const detail::MethodRatio r = detail::measure_exact_over_table(context, filter);
+  detail::record_measurement(context.device(), key(filter, "random"), r.random);
+  detail::record_measurement(context.device(), key(filter, "ray"), r.ray);
+  return {r.random, r.ray, KernelMethodTimings::Source::measured};
+}
+
+std::string recorded_figures_file(const Context& context) { return detail::measurement_file(context.device()); }
+
+KernelMethodTimings kernel_method_timings(Context& context, const Filter& filter) {
+  const KernelMethodTimings reference = KernelMethodTimings::reference(filter);  // refuses bcc4, bcc5
+  const detail::FigureSource source = detail::figure_source(context.device());
+  if (source == detail::FigureSource::reference_only || filter.piecewise_constant()) return reference;
+  const auto random = detail::recalled_measurement(context.device(), key(filter, "random"));
+  const auto ray = detail::recalled_measurement(context.device(), key(filter, "ray"));
+  if (random && ray) return {*random, *ray, KernelMethodTimings::Source::recorded};
+  if (source == detail::FigureSource::recorded_else_reference) return reference;
+  return measure_kernel_methods(context, filter);
+}
+
+KernelMethod resolve_kernel_method(Context& context, const Filter& filter, KernelMethod method) {
+  if (method != KernelMethod::automatic || !filter.has_exact_method()) return resolve_kernel_method(filter, method);
+  return kernel_method_timings(context, filter).exact_is_faster() ? KernelMethod::exact : KernelMethod::table;
+}
+
 KernelMethod resolve_kernel_method(const Filter& filter, KernelMethod method) {
   switch (method) {
     case KernelMethod::automatic:
-      return filter.has_exact_method() && exact_is_faster(filter) ? KernelMethod::exact : KernelMethod::table;
+      return filter.has_exact_method() && KernelMethodTimings::reference(filter).exact_is_faster() ? KernelMethod::exact
+                                                                                                  : KernelMethod::table;
     case KernelMethod::exact:
       if (!filter.has_exact_method())
         throw InvalidArgument("filter " + filter.name() + " has no exact method (only " + names(exact_method_filters()) +

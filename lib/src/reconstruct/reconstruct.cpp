@@ -86,7 +86,7 @@ Reconstructor::Reconstructor(Context& context, const Filter& filter, const Volum
     : impl_(std::make_unique<Impl>(filter)) {
   Impl& m = *impl_;
   m.cl = &detail::impl_of(context);
-  const KernelMethod resolved = resolve_kernel_method(filter, method);  // bad input before any device work
+  const KernelMethod resolved = resolve_kernel_method(context, filter, method);  // bad input before any device work
   if (resolved == KernelMethod::table) resolve_table_method(filter, table_options);
   m.volume = detail::DeviceVolume(*m.cl, volume, filter);
   if (resolved == KernelMethod::table) {
@@ -151,7 +151,7 @@ std::vector<float> lookup_table(Context& context, const KernelTable& table, cons
 
 std::vector<float> evaluate_kernel(Context& context, const Filter& filter, const std::vector<Point>& points,
                                    KernelMethod method, const TableOptions& table_options) {
-  if (resolve_kernel_method(filter, method) == KernelMethod::table) {
+  if (resolve_kernel_method(context, filter, method) == KernelMethod::table) {
     resolve_table_method(filter, table_options);
     if (points.empty()) return {};
     return lookup_table(context, tabulate(context, filter, table_options), points);

@@ -12,7 +12,10 @@
 
 #include "bccspline/context.hpp"
 #include "bccspline/error.hpp"
+#include "device/device_measurements.hpp"
+#include "reconstruct/method_choice.hpp"
 #include "render/block_range.hpp"
+#include "render/dvr_method_measurement.hpp"
 #include "render/gradient_volume.hpp"
 #include "device/context_impl.hpp"
 #include "device/device_volume.hpp"
@@ -92,36 +95,97 @@ std::string to_string(ShadingGradient gradient) {
   return "?";
 }
 
-// DVR frame time by the table method over that by the exact method, each shaded as `automatic`
-// shades it (the table from the gradient volume, the exact method by its one-pass analytic
-// gradient), for the filters `automatic` shades analytically: the bench's render-table/ and
+namespace {
+
+// The reference figures of dvr_method_timings: DVR frame time by the table method over that by
+// the exact method, each shaded as `automatic` shades it (the table from the gradient volume, the
+// exact method by its one-pass analytic gradient): the bench's render-table/ and
 // render-exact/<filter>/dvr rows (the brain, 512², PoCL's CPU device, 2 cores, 2026-12-16,
-// docs/benchmarks.md), cc2 from two pairs of 256² CLI frames of the same brain. bcc2 is not
-// here (no measurement since the gradient volume): it keeps the choice by values, the table.
+// docs/benchmarks.md), cc2 from two pairs of 256² CLI frames of the same brain. bcc2 and bcc3
+// have none (not measured since the gradient volume): they keep the choice by values, the table.
 struct DvrMeasured {
   const char* filter;
   double table_over_exact;
 };
 constexpr DvrMeasured kDvrTableOverExact[] = {{"box-cubic", 0.76}, {"cc2", 2.1}, {"cc3", 2.32}};
 
+// The exact method's one pass against the table's derivative-table lookups for an analytic
+// gradient asked for: the table then reads three derivative tables besides the value's, about
+// four table passes a sample, so the exact method wins where its values run at ≥ ¼ of the table's.
+constexpr double kAnalyticExactOverTable = 0.25;
+
+std::string dvr_key(const Filter& filter) { return "dvr-table-over-exact/" + filter.name(); }
+
+bool shades_dvr_analytically(const Filter& filter) {
+  return filter.has_exact_method() && analytic_shading(filter, ShadingGradient::automatic);
+}
+
+}  // namespace
+
 bool analytic_shading(const Filter& filter, ShadingGradient gradient) {
   if (filter.piecewise_constant()) return false;
   return gradient == ShadingGradient::analytic || (gradient == ShadingGradient::automatic && filter.order() >= 2);
 }
 
-KernelMethod resolve_render_method(const Filter& filter, KernelMethod method, RenderMode mode,
-                                   ShadingGradient gradient) {
+DvrMethodTimings DvrMethodTimings::reference(const Filter& filter) {
+  if (!shades_dvr_analytically(filter))
+    throw InvalidArgument("filter " + filter.name() + " is not shaded analytically in DVR by an exact method: no DVR figures");
+  for (const DvrMeasured& m : kDvrTableOverExact)
+    if (filter.name() == m.filter) return {m.table_over_exact, KernelMethodTimings::Source::reference};
+  return {std::nullopt, KernelMethodTimings::Source::reference};
+}
+
+DvrMethodTimings measure_dvr_methods(Context& context, const Filter& filter) {
+  DvrMethodTimings::reference(filter);  // refuses the filters without these figures
+  const double ratio = detail::measure_dvr_table_over_exact(context, filter);
+  detail::record_measurement(context.device(), dvr_key(filter), ratio);
+  return {ratio, KernelMethodTimings::Source::measured};
+}
+
+DvrMethodTimings dvr_method_timings(Context& context, const Filter& filter) {
+  const DvrMethodTimings reference = DvrMethodTimings::reference(filter);
+  const detail::FigureSource source = detail::figure_source(context.device());
+  if (source == detail::FigureSource::reference_only) return reference;
+  if (auto recorded = detail::recalled_measurement(context.device(), dvr_key(filter)))
+    return {*recorded, KernelMethodTimings::Source::recorded};
+  if (source == detail::FigureSource::recorded_else_reference) return reference;
+  return measure_dvr_methods(context, filter);
+}
+
+namespace {
+
+// resolve_render_method's rule, from the figures of one device.
+template <class ExactOverTable, class DvrTableOverExact>
+KernelMethod render_method(const Filter& filter, KernelMethod method, RenderMode mode, ShadingGradient gradient,
+                           ExactOverTable&& exact_over_table, DvrTableOverExact&& dvr_table_over_exact) {
   if (method == KernelMethod::automatic && mode == RenderMode::dvr && filter.has_exact_method() &&
       !filter.piecewise_constant()) {
-    // An analytic gradient asked for: the exact method's one pass against the table's
-    // derivative-table lookups (three a lattice point), except for bcc3, whose data form
-    // evaluates at about a ninth of its table's rate.
-    if (gradient == ShadingGradient::analytic) return filter.name() == "bcc3" ? KernelMethod::table : KernelMethod::exact;
-    if (analytic_shading(filter, gradient))
-      for (const DvrMeasured& m : kDvrTableOverExact)
-        if (filter.name() == m.filter && m.table_over_exact > 1.0) return KernelMethod::exact;
+    if (gradient == ShadingGradient::analytic)
+      return exact_over_table().random >= kAnalyticExactOverTable ? KernelMethod::exact : KernelMethod::table;
+    if (analytic_shading(filter, gradient)) {
+      const std::optional<double> ratio = dvr_table_over_exact().table_over_exact;
+      if (ratio) return *ratio > 1.0 ? KernelMethod::exact : KernelMethod::table;
+    }
   }
-  return resolve_kernel_method(filter, method);
+  return KernelMethod::automatic;  // the choice by values
+}
+
+}  // namespace
+
+KernelMethod resolve_render_method(const Filter& filter, KernelMethod method, RenderMode mode,
+                                   ShadingGradient gradient) {
+  const KernelMethod chosen =
+      render_method(filter, method, mode, gradient, [&] { return KernelMethodTimings::reference(filter); },
+                    [&] { return DvrMethodTimings::reference(filter); });
+  return chosen == KernelMethod::automatic ? resolve_kernel_method(filter, method) : chosen;
+}
+
+KernelMethod resolve_render_method(Context& context, const Filter& filter, KernelMethod method, RenderMode mode,
+                                   ShadingGradient gradient) {
+  const KernelMethod chosen =
+      render_method(filter, method, mode, gradient, [&] { return kernel_method_timings(context, filter); },
+                    [&] { return dvr_method_timings(context, filter); });
+  return chosen == KernelMethod::automatic ? resolve_kernel_method(context, filter, method) : chosen;
 }
 
 RenderMode parse_render_mode(const std::string& name) {
@@ -242,7 +306,7 @@ Renderer::Renderer(Context& context, const KernelTable& table, const Volume& vol
 
 Renderer::Renderer(Context& context, const Filter& filter, const Volume& volume, KernelMethod method,
                    const TableOptions& table_options) {
-  const KernelMethod resolved = resolve_kernel_method(filter, method);  // bad input before any device work
+  const KernelMethod resolved = resolve_kernel_method(context, filter, method);  // bad input before any device work
   if (resolved == KernelMethod::table) {
     resolve_table_method(filter, table_options);
     *this = Renderer(context, tabulate(context, filter, table_options), volume);

@@ -30,17 +30,19 @@ TiledRenderer::TiledRenderer(const std::vector<std::string>& selectors, const Fi
                              const TableOptions& table_options, KernelMethod method)
     : impl_(std::make_unique<Impl>(filter)) {
   if (selectors.empty()) throw InvalidArgument("a tiled render needs at least one device");
-  impl_->method = resolve_kernel_method(filter, method);
-  const bool table = impl_->method == KernelMethod::table;
-  if (table) {
+  // Bad input before any device work.
+  if (resolve_kernel_method(filter, method) == KernelMethod::table || method == KernelMethod::automatic)
     validate(table_options);
-    resolve_table_method(filter, table_options);
-  }
   for (const std::string& s : selectors) {
     Impl::Device d;
     d.context = std::make_unique<Context>(s);
-    if (table) d.table.emplace(tabulate(*d.context, filter, table_options));
     impl_->devices.push_back(std::move(d));
+  }
+  // One method for every tile, so that the seams do not show: the first device's choice.
+  impl_->method = resolve_kernel_method(*impl_->devices.front().context, filter, method);
+  if (impl_->method == KernelMethod::table) {
+    resolve_table_method(filter, table_options);
+    for (Impl::Device& d : impl_->devices) d.table.emplace(tabulate(*d.context, filter, table_options));
   }
 }
 

@@ -171,7 +171,7 @@ ErrorFigures measure_error(Context& context, const Signal& signal, const KernelT
   if (options.points == 0) throw InvalidArgument("the error figures need at least one point");
   // The precise path evaluates exact forms or double tables on the host whatever the method.
   const KernelMethod method =
-      options.precise ? KernelMethod::table : resolve_kernel_method(table.filter, options.method);
+      options.precise ? KernelMethod::table : resolve_kernel_method(context, table.filter, options.method);
   SignalGrid grid = signal_grid(table.filter, resolution);
   // Prefiltering mirrors the volume about its faces; the wider margin keeps the extension's
   // effect on the coefficients below single precision inside the cube.

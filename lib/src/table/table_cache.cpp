@@ -90,22 +90,7 @@ void write_header(Writer& w, const Filter& filter, TableMethod method, const Tab
   w.put(static_cast<std::uint64_t>(layout.size()));
 }
 
-bool disabled(std::string value) {
-  std::transform(value.begin(), value.end(), value.begin(), [](unsigned char c) { return std::tolower(c); });
-  return value == "off" || value == "none" || value == "0";
-}
-
 }  // namespace
-
-std::optional<fs::path> table_cache_directory() {
-  if (const char* dir = std::getenv("BCCSPLINE_CACHE_DIR"); dir && *dir) {
-    if (disabled(dir)) return std::nullopt;
-    return fs::path(dir);
-  }
-  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return fs::path(xdg) / "bccspline";
-  if (const char* home = std::getenv("HOME"); home && *home) return fs::path(home) / ".cache" / "bccspline";
-  return std::nullopt;
-}
 
 fs::path table_cache_file(const fs::path& directory, const Filter& filter, TableMethod method, int resolution,
                           const std::string& version) {

@@ -7,8 +7,7 @@
 
 // The on-disk cache of kernel tables, so that a second process does not tabulate again.
 //
-// Where: $BCCSPLINE_CACHE_DIR, else $XDG_CACHE_HOME/bccspline, else $HOME/.cache/bccspline.
-// BCCSPLINE_CACHE_DIR=off (also "none" or "0") disables it.
+// Where: detail::cache_directory() (core/cache_directory.hpp), off when that is disabled.
 //
 // One file per (filter, method, resolution, library version), named after them. Each file
 // repeats its key in a header, together with a fingerprint of the OpenCL sources that produce
@@ -20,9 +19,6 @@
 // The cache is best effort: a folder that cannot be created or written only costs the
 // tabulation, never an error.
 namespace bccspline::detail {
-
-// The cache folder from the environment, or nothing when the cache is disabled.
-std::optional<std::filesystem::path> table_cache_directory();
 
 // The file that holds (filter, method, resolution) for library version `version`.
 std::filesystem::path table_cache_file(const std::filesystem::path& directory, const Filter& filter,

@@ -8,6 +8,7 @@
 #include "bccspline/truncated_octahedron.hpp"
 #include "bccspline/version.hpp"
 #include "device/context_impl.hpp"
+#include "core/cache_directory.hpp"
 #include "filter/filter_program.hpp"
 #include "table/exact_tabulation.hpp"
 #include "table/fft_tabulation.hpp"
@@ -99,7 +100,7 @@ KernelTable tabulate(Context& context, const Filter& filter, const TableOptions&
   // skips the compilation too.
   std::optional<std::filesystem::path> file;
   if (options.use_cache) {
-    if (auto directory = detail::table_cache_directory())
+    if (auto directory = detail::cache_directory())
       file = detail::table_cache_file(*directory, filter, method, options.resolution, version());
   }
   if (file) {

@@ -1,0 +1,78 @@
+// bccspline calibrate: measures on one device what `automatic` chooses the kernel method by, and
+// records it in the cache folder, where every later process on this device reads it
+// (kernel_method_timings, dvr_method_timings).
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "arguments.hpp"
+#include "bccspline/study.hpp"
+#include "commands.hpp"
+#include "progress.hpp"
+
+namespace bccspline::cli {
+namespace {
+
+std::string ratio_text(const std::optional<double>& r) {
+  if (!r) return "—";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f", *r);
+  return text;
+}
+
+}  // namespace
+
+// Usage: kCommands in host/main.cpp.
+int run_calibrate(const std::vector<std::string>& args) {
+  Arguments a(args, {"filter", "device"}, {"quiet"});
+  if (!a.positional().empty()) throw Error("calibrate takes no positional arguments");
+  std::vector<Filter> filters;
+  if (a.has("filter")) {
+    for (const std::string& name : split_list(a.get("filter", ""))) {
+      Filter f = Filter::parse(name);
+      if (!f.has_exact_method())
+        throw Error("--filter " + name + ": it has no exact method, so the table is its only method (nothing to measure)");
+      filters.push_back(f);
+    }
+  } else {
+    filters = exact_method_filters();
+  }
+  Context context(a.get("device", ""));
+  Progress progress(2 * static_cast<int>(filters.size()), a.has("quiet"));
+  struct Row {
+    Filter filter;
+    KernelMethodTimings values;
+    std::optional<DvrMethodTimings> dvr;
+  };
+  std::vector<Row> rows;
+  for (const Filter& f : filters) {
+    progress.step("timing the kernel methods of " + f.name());
+    Row row{f, measure_kernel_methods(context, f), std::nullopt};
+    progress.step("timing DVR frames of " + f.name());
+    if (f.has_exact_method() && analytic_shading(f, ShadingGradient::automatic)) row.dvr = measure_dvr_methods(context, f);
+    rows.push_back(row);
+  }
+
+  const DeviceInfo& d = context.device();
+  std::printf("Kernel methods on %s (%s): the exact method's samples/s over the table's (R = 256, resident "
+              "points, alternating passes), and DVR frame seconds by the table (shaded from its gradient volume) "
+              "over those by the exact method\n\n",
+              d.device.c_str(), d.platform.c_str());
+  std::printf("| filter | exact / table, random | exact / table, ray | automatic picks | DVR table / exact | "
+              "automatic picks in DVR |\n|---|---|---|---|---|---|\n");
+  for (const Row& r : rows) {
+    std::string dvr_pick = "as for values";
+    if (r.dvr && r.dvr->table_over_exact) dvr_pick = *r.dvr->table_over_exact > 1.0 ? "exact" : "table";
+    std::printf("| %s | %.3f | %.3f | %s | %s | %s |\n", r.filter.name().c_str(), r.values.random, r.values.ray,
+                to_string(resolve_kernel_method(context, r.filter, KernelMethod::automatic)).c_str(),
+                ratio_text(r.dvr ? r.dvr->table_over_exact : std::nullopt).c_str(), dvr_pick.c_str());
+  }
+  const std::string file = recorded_figures_file(context);
+  if (file.empty())
+    std::printf("\nThe cache is disabled (BCCSPLINE_CACHE_DIR=off): these figures held for this run only.\n");
+  else
+    std::printf("\nRecorded in %s: `automatic` on this device chooses by them from now on.\n", file.c_str());
+  return 0;
+}
+
+}  // namespace bccspline::cli
