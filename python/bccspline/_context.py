@@ -49,6 +49,18 @@ class Context:
         """Seconds spent building programs and FFT plans so far."""
         return self._handle.build_seconds
 
+    def method_timings(self, filter, measure=False):
+        """What method="automatic" chooses by for ``filter`` (a name or a Filter with an exact
+        method) on this device, as a dict: ``exact_over_table_random`` and
+        ``exact_over_table_ray`` (the exact method's samples/s over the table's; automatic takes
+        exact where both are >= 1), ``source`` ("reference": built into the library, measured on
+        PoCL's CPU device; "recorded": measured on this device before; "measured": just now),
+        and for the filters DVR shades analytically ``dvr_table_over_exact`` (DVR frame seconds
+        by the table over those by the exact method; None where none is known) with
+        ``dvr_source``. ``measure=True`` measures now and records the figures in the cache
+        folder, as ``bccspline calibrate`` does, so that later processes choose by them."""
+        return _core.method_timings(self._handle, filter, bool(measure))
+
     def __repr__(self):
         d = self.device
         return f"Context(device='{d.name}', platform='{d.platform}')"

@@ -12,6 +12,8 @@ void bind_devices(py::module_& m) {
       .def_readonly("platform_index", &DeviceInfo::platform_index)
       .def_readonly("device_index", &DeviceInfo::device_index, "The index within its platform.")
       .def_readonly("opencl_version", &DeviceInfo::opencl_version, "CL_DEVICE_VERSION.")
+      .def_readonly("driver_version", &DeviceInfo::driver_version, "CL_DRIVER_VERSION.")
+      .def_readonly("cpu", &DeviceInfo::cpu, "Whether the device is a CPU (CL_DEVICE_TYPE_CPU).")
       .def_readonly("compute_units", &DeviceInfo::compute_units)
       .def_readonly("global_memory", &DeviceInfo::global_memory, "Bytes.")
       .def_readonly("max_allocation", &DeviceInfo::max_allocation, "Bytes.")

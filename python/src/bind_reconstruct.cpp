@@ -82,9 +82,34 @@ py::array_t<int> neighbour_counts(ReconstructorHandle& h, const py::array_t<floa
   return py::array_t<int>(static_cast<py::ssize_t>(counts.size()), counts.data());
 }
 
+// What `automatic` chooses the kernel method by on the context's device (kernel_method.hpp),
+// measured now and recorded when `measure` is set: a dict of the exact method's speed over the
+// table's (random, ray), the source of the figures and, for the filters DVR shades analytically,
+// DVR frame seconds by the table over the exact method's (None where no figure is known).
+py::dict method_timings(SharedContext context, py::handle filter_arg, bool measure) {
+  const Filter filter = filter_from(filter_arg);
+  KernelMethodTimings values;
+  std::optional<DvrMethodTimings> dvr;
+  {
+    DeviceWork work(*context);
+    Context& c = context->context;
+    values = measure ? measure_kernel_methods(c, filter) : kernel_method_timings(c, filter);
+    if (analytic_shading(filter, ShadingGradient::automatic))
+      dvr = measure ? measure_dvr_methods(c, filter) : dvr_method_timings(c, filter);
+  }
+  py::dict d;
+  d["exact_over_table_random"] = values.random;
+  d["exact_over_table_ray"] = values.ray;
+  d["source"] = to_string(values.source);
+  d["dvr_table_over_exact"] = dvr && dvr->table_over_exact ? py::object(py::float_(*dvr->table_over_exact)) : py::none();
+  d["dvr_source"] = dvr ? py::object(py::str(to_string(dvr->source))) : py::none();
+  return d;
+}
+
 }  // namespace
 
 void bind_reconstruct(py::module_& m) {
+  m.def("method_timings", &method_timings, py::arg("context"), py::arg("filter"), py::arg("measure"));
   py::class_<ReconstructorHandle, std::shared_ptr<ReconstructorHandle>>(m, "Reconstructor")
       .def(py::init(&make_reconstructor), py::arg("context"), py::arg("filter"), py::arg("volume"),
            py::arg("method"), py::arg("prefilter"), py::arg("table_size"))

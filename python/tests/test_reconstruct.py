@@ -181,3 +181,25 @@ def test_gil_is_released_during_device_work():
     assert len(ticks) > 10 and gaps.max() < 0.5 * elapsed, (len(ticks), gaps.max(), elapsed)
     # The two reconstructions ran at the same time: each began before the other ended.
     assert max(s[0] for s in spans) < min(s[1] for s in spans), spans
+
+
+def test_method_timings_say_what_automatic_chooses_by(context, tmp_path, monkeypatch):
+    monkeypatch.setenv("BCCSPLINE_CACHE_DIR", str(tmp_path))
+    cc3 = context.method_timings("cc3")
+    assert cc3["source"] in ("reference", "recorded", "measured")
+    assert cc3["exact_over_table_random"] > 0 and cc3["exact_over_table_ray"] > 0
+    chosen = bccspline.Reconstructor(context, "cc3", bccspline.sample_signal("ml", "cc", 8, context=context)).method
+    faster = cc3["exact_over_table_random"] >= 1 and cc3["exact_over_table_ray"] >= 1
+    assert chosen == ("exact" if faster else "table")
+    assert "dvr_table_over_exact" in cc3  # cc3 is shaded analytically in DVR
+    assert context.method_timings("bcc1")["dvr_source"] is None  # C0: DVR shades it by values
+    # Measured now (cc2: fast by both methods), recorded in the cache folder, then recalled.
+    measured = context.method_timings(bccspline.Filter("cc2"), measure=True)
+    assert measured["source"] == "measured" and measured["dvr_source"] == "measured"
+    assert measured["dvr_table_over_exact"] > 0
+    assert [p.name.startswith("measurements-") for p in tmp_path.iterdir()].count(True) == 1
+    again = context.method_timings("cc2")
+    assert again["source"] == "recorded"
+    assert again["exact_over_table_random"] == measured["exact_over_table_random"]
+    with pytest.raises(bccspline.InvalidArgument, match="bcc4 has no exact method"):
+        context.method_timings("bcc4")
