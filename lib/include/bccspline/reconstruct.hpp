@@ -31,9 +31,10 @@ class Reconstructor {
   // The table method with this table.
   Reconstructor(Context& context, const KernelTable& table, const Volume& volume,
                 Neighbours neighbours = Neighbours::table);
-  // By `method`, resolved for the filter (resolve_kernel_method: automatic picks exact where it
-  // is faster; exact for a filter without an exact method is an InvalidArgument). The table
-  // method tabulates with `table_options` (the on-disk cache applies) and visits Neighbours::table.
+  // By `method`, resolved for the filter on the context's device (resolve_kernel_method(context,
+  // filter, method): automatic picks exact where it is the faster there; exact for a filter
+  // without an exact method is an InvalidArgument). The table method tabulates with
+  // `table_options` (the on-disk cache applies) and visits Neighbours::table.
   Reconstructor(Context& context, const Filter& filter, const Volume& volume,
                 KernelMethod method = KernelMethod::automatic, const TableOptions& table_options = {});
   ~Reconstructor();

@@ -185,9 +185,9 @@ class Renderer {
  public:
   // The table method with this table.
   Renderer(Context& context, const KernelTable& table, const Volume& volume);
-  // By `method`, resolved for the filter (resolve_kernel_method: automatic picks exact where it
-  // is faster; exact for a filter without an exact form is an InvalidArgument); the table method
-  // tabulates with `table_options`.
+  // By `method`, resolved for the filter on the context's device (resolve_kernel_method(context,
+  // filter, method): automatic picks exact where it is the faster there; exact for a filter
+  // without an exact form is an InvalidArgument); the table method tabulates with `table_options`.
   Renderer(Context& context, const Filter& filter, const Volume& volume, KernelMethod method = KernelMethod::automatic,
            const TableOptions& table_options = {});
   ~Renderer();

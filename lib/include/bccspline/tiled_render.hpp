@@ -18,7 +18,8 @@ namespace bccspline BCCSPLINE_EXPORT {
 class TiledRenderer {
  public:
   // One device per selector (Context's syntax); the same selector twice opens the device twice.
-  // `method` as Renderer's (resolved for the filter); the table method tabulates with `table`.
+  // `method` as Renderer's, resolved once for every tile on the first device (automatic: its
+  // choice by the speed of values); the table method tabulates with `table`.
   TiledRenderer(const std::vector<std::string>& selectors, const Filter& filter, const TableOptions& table = {},
                 KernelMethod method = KernelMethod::table);
   // Every OpenCL device present. Throws Error when there is none.
