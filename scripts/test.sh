@@ -30,9 +30,11 @@ fi
 # the wrong size (FFTRepo::deletePlan), which is clFFT's bug, not ours.
 export LSAN_OPTIONS="suppressions=$root/fuzz/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-stage "sanitizer build (build-asan/, -fsanitize=address,undefined)"
-cmake -S "$root" -B "$root/build-asan" -DCMAKE_BUILD_TYPE=Release -DBCCSPLINE_SANITIZE=ON \
-  -DBCCSPLINE_BUILD_BENCH=OFF >/dev/null
+# -O1, as AddressSanitizer's documentation suggests: on 2 cores it halves the build of -O3
+# (145 s against 296 s) and slows the stage's tests by about an eighth (265 s against 232 s).
+stage "sanitizer build (build-asan/, -fsanitize=address,undefined, -O1)"
+cmake -S "$root" -B "$root/build-asan" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" \
+  -DBCCSPLINE_SANITIZE=ON -DBCCSPLINE_BUILD_BENCH=OFF >/dev/null
 cmake --build "$root/build-asan" -j"$jobs"
 stage "ctest (build-asan/)"
 # The install tests build consumers without the sanitizer runtime, which an instrumented

@@ -404,5 +404,6 @@ endif()
 
 # Label long: the slowest whole-command runs, which the sanitizer stage leaves out (their code
 # paths run under it in the unit tests and the shorter CLI tests).
+# cli.calibrate times what the Catch2 case "measuring the methods on this device …" times.
 set_tests_properties(cli.quiet.downsample cli.outputs.render_failed_output cli.outputs.figures_rename_failure
-                     cli.figures.small PROPERTIES LABELS long)
+                     cli.figures.small cli.calibrate PROPERTIES LABELS long)
