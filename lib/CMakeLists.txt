@@ -58,6 +58,7 @@ set(BCCSPLINE_CORE_SOURCES
 list(TRANSFORM BCCSPLINE_CORE_SOURCES PREPEND src/)
 set(BCCSPLINE_STUDY_SOURCES
   study/angular_error.cpp
+  study/camera_placement.cpp
   study/contact_sheet.cpp
   study/default_camera.cpp
   study/brain.cpp

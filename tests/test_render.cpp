@@ -725,3 +725,61 @@ TEST_CASE("TransferFunction::from_histogram: transparent background, a faint vei
   const std::vector<float> nan{0.0f, std::nanf("")};
   CHECK_THROWS_AS(TransferFunction::from_histogram(nan.data(), nan.size()), InvalidArgument);
 }
+
+TEST_CASE("place_camera: the rules of render's camera options, for the CLI and Python alike", "[render][camera]") {
+  auto same = [](const Camera& a, const Camera& b) {
+    for (int i = 0; i < 3; ++i) {
+      CHECK(a.position[i] == Approx(b.position[i]).margin(1e-12));
+      CHECK(a.look_at[i] == Approx(b.look_at[i]).margin(1e-12));
+      CHECK(a.up[i] == Approx(b.up[i]).margin(1e-12));
+    }
+    CHECK(a.fov_deg == b.fov_deg);
+    CHECK(a.projection == b.projection);
+  };
+  // Nothing given: the figures' view.
+  same(place_camera({}), default_camera());
+  // An orbit around look_at.
+  CameraPlacement orbit;
+  orbit.azimuth = 60.0;
+  orbit.distance = 3.0;
+  orbit.look_at = Vec3{0.5, 0.0, 0.0};
+  same(place_camera(orbit), Camera::orbit(60.0, 35.0, 3.0, {0.5, 0.0, 0.0}));
+  // A box frames itself unless a distance or a position is given; look_at moves the framed view.
+  const Box box{{0.0, 0.0, 0.0}, {180.0, 216.0, 180.0}};
+  same(place_camera({}, box), framing_camera(box));
+  CameraPlacement centred;
+  centred.look_at = Vec3{10.0, 20.0, 30.0};
+  const Camera framed = framing_camera(box), moved = place_camera(centred, box);
+  for (int i = 0; i < 3; ++i)
+    CHECK(moved.position[i] - moved.look_at[i] == Approx(framed.position[i] - framed.look_at[i]));
+  CHECK(moved.look_at == Vec3{10.0, 20.0, 30.0});
+  // An explicit camera, orthographic.
+  CameraPlacement fixed;
+  fixed.position = Vec3{3.0, 1.0, 2.0};
+  fixed.projection = "ortho";
+  fixed.view_height = 2.5;
+  const Camera c = place_camera(fixed, box);
+  CHECK(c.position == Vec3{3.0, 1.0, 2.0});
+  CHECK(c.look_at == Vec3{0.0, 0.0, 0.0});
+  CHECK(c.up == Vec3{0.0, 0.0, 1.0});
+  CHECK(c.projection == Projection::orthographic);
+  CHECK(c.view_height == 2.5);
+  // Contradictions and bad values, named with the caller's prefix.
+  CameraPlacement both = fixed;
+  both.elevation = 10.0;
+  CHECK_THROWS_MATCHES(place_camera(both, std::nullopt, "--"), InvalidArgument,
+                       testing::Says(Catch::StartsWith("--position and --azimuth/--elevation/--distance both place the camera")));
+  CHECK_THROWS_MATCHES(place_camera(both), InvalidArgument,
+                       testing::Says(Catch::StartsWith("position and azimuth/elevation/distance both place the camera")));
+  CameraPlacement up_alone;
+  up_alone.up = Vec3{0.0, 1.0, 0.0};
+  CHECK_THROWS_MATCHES(place_camera(up_alone, std::nullopt, "--"), InvalidArgument,
+                       testing::Says(Catch::Equals("--up needs --position (orbit cameras keep z up)")));
+  CameraPlacement fisheye;
+  fisheye.projection = "fisheye";
+  CHECK_THROWS_MATCHES(place_camera(fisheye), InvalidArgument,
+                       testing::Says(Catch::Equals("projection expects perspective or orthographic, got 'fisheye'")));
+  CameraPlacement wide;
+  wide.fov = 200.0;
+  CHECK_THROWS_AS(place_camera(wide, box), Error);  // validate() names the field of view
+}

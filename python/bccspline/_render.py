@@ -72,8 +72,8 @@ def render(context, volume, filter, size=(512, 512), mode="iso", iso=None, camer
       differences otherwise; ``"central"``; ``"analytic"``: by the table method from the
       derivative table; ``"precomputed"``: the gradients at the samples, made once per render
       and reconstructed by the filter with the value), ``method`` (how the kernel is evaluated: ``None`` or
-      ``"automatic"`` the faster for the mode: exact in DVR wherever a continuous filter has an
-      exact form and the shading takes the one-pass gradient, otherwise the faster for values;
+      ``"automatic"`` the faster for the mode on the context's device, as bccspline render
+      chooses (``Context.method_timings`` says by what);
       ``"exact"``, ``"table"``), ``prefilter`` (``"none"``,
       ``"interp"``, ``"quasi"``), ``table_size``, ``jitter`` (a seed: each ray starts a hashed
       fraction of a step later, which removes DVR's banding reproducibly; 0, the default, off).

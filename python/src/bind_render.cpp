@@ -159,13 +159,18 @@ void bind_render(py::module_& m) {
                ", look_at=" + v(c.look_at) + ", up=" + v(c.up) + ", fov=" + std::to_string(c.fov_deg) +
                ", view_height=" + std::to_string(c.view_height) + ")";
       });
-  m.def("default_camera", &default_camera);
+  // bccspline render's camera options, by the same rules (study/camera_placement.hpp).
   m.def(
-      "framing_camera",
-      [](Vec3 lo, Vec3 hi, double azimuth, double elevation, double fov) {
-        return framing_camera(Box{lo, hi}, azimuth, elevation, fov);
+      "place_camera",
+      [](std::optional<std::string> projection, std::optional<Vec3> position, std::optional<Vec3> look_at,
+         std::optional<Vec3> up, std::optional<double> azimuth, std::optional<double> elevation,
+         std::optional<double> distance, std::optional<double> fov, std::optional<double> view_height,
+         std::optional<std::pair<Vec3, Vec3>> frame) {
+        const CameraPlacement p{projection, position, look_at, up, azimuth, elevation, distance, fov, view_height};
+        return place_camera(p, frame ? std::optional<Box>(Box{frame->first, frame->second}) : std::nullopt);
       },
-      py::arg("lo"), py::arg("hi"), py::arg("azimuth"), py::arg("elevation"), py::arg("fov"));
+      py::arg("projection"), py::arg("position"), py::arg("look_at"), py::arg("up"), py::arg("azimuth"),
+      py::arg("elevation"), py::arg("distance"), py::arg("fov"), py::arg("view_height"), py::arg("frame"));
 
   m.def("render", &render_frame, py::arg("context"), py::arg("volume"), py::arg("filter"), py::arg("camera"),
         py::arg("width"), py::arg("height"), py::arg("mode"), py::arg("iso"), py::arg("step"), py::arg("transfer"),

@@ -9,6 +9,7 @@
 #include "bccspline/study/brain.hpp"
 #include "bccspline/study/contact_sheet.hpp"
 #include "bccspline/study/error_figures.hpp"
+#include "bccspline/study/camera_placement.hpp"
 #include "bccspline/study/figures_camera.hpp"
 #include "bccspline/study/reference.hpp"
 #include "bccspline/study/signal.hpp"
