@@ -96,12 +96,7 @@ int run_render(const std::vector<std::string>& raw_args) {
     resolution = a.get_int("resolution", 0);
     if (resolution < 2 || resolution > 1024)
       throw Error("--resolution " + std::to_string(resolution) + " is out of range (2 … 1024)");
-    if (!a.has("iso")) options.iso_value = signal->iso_value();
-    options.bounds = Box{};  // analytic signals are rendered on [−1, 1]³ only
-    if (options.mode == RenderMode::dvr && !a.has("transfer")) {
-      const auto [lo, hi] = signal->range();
-      options.transfer = TransferFunction::for_range(lo, hi);
-    }
+    apply_render_defaults(options, &*signal, nullptr, a.has("iso"), a.has("transfer"), "--iso V");
   }
   // The angular error against the signal's exact gradient, from the hits and the gradients there.
   const bool measured = analytic && options.mode == RenderMode::isosurface;
@@ -113,11 +108,8 @@ int run_render(const std::vector<std::string>& raw_args) {
       throw Error("--filter " + filter.name() + " reconstructs " + to_string(filter.lattice()) + " data, but '" +
                   a.get("volume", "") + "' is " + to_string(volume.lattice) +
                   (volume.lattice == Lattice::cc ? " (bccspline downsample puts CC data on a BCC lattice)" : ""));
-    if (options.mode == RenderMode::isosurface && !a.has("iso"))
-      throw Error("--volume in --mode iso needs --iso V (the isovalue)");
+    apply_render_defaults(options, nullptr, &volume, a.has("iso"), a.has("transfer"), "--iso V");
     camera = camera_from(a, options.bounds ? *options.bounds : volume_box(volume));
-    if (options.mode == RenderMode::dvr && !a.has("transfer"))
-      options.transfer = TransferFunction::from_histogram(volume.samples.data(), volume.samples.size());
   }
   options.validate();
 

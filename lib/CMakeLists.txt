@@ -63,6 +63,7 @@ set(BCCSPLINE_STUDY_SOURCES
   study/default_camera.cpp
   study/brain.cpp
   study/error_figures.cpp
+  study/render_defaults.cpp
   study/reference.cpp
   study/reference_derivative.cpp
   study/signal.cpp

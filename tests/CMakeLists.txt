@@ -282,7 +282,7 @@ foreach(case
     "jitter_negative|--jitter expects a seed.*got '-3'|--signal ml --resolution 16 --filter bcc1 --mode dvr --jitter -3 -o x.png"
     "method|unknown kernel method 'fast'|--signal ml --resolution 16 --filter bcc1 --method fast -o x.png"
     "method_bcc4|filter bcc4 has no exact method|--signal ml --resolution 16 --filter bcc4 --method exact -o x.png"
-    "volume_iso|--volume in --mode iso needs --iso V|--volume /usr/share/mricron/templates/ch2.nii.gz --filter cc1 -o x.png"
+    "volume_iso|a volume of data in isosurface mode needs --iso V|--volume /usr/share/mricron/templates/ch2.nii.gz --filter cc1 -o x.png"
     "volume_lattice|bccspline downsample puts CC data on a BCC lattice|--volume /usr/share/mricron/templates/ch2.nii.gz --filter bcc1 --iso 50 -o x.png")
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)

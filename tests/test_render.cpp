@@ -783,3 +783,37 @@ TEST_CASE("place_camera: the rules of render's camera options, for the CLI and P
   wide.fov = 200.0;
   CHECK_THROWS_AS(place_camera(wide, box), Error);  // validate() names the field of view
 }
+
+TEST_CASE("apply_render_defaults: the CLI's and Python's defaults for a signal and for data", "[render]") {
+  const Signal ml = Signal::parse("ml");
+  RenderOptions options;
+  options.mode = RenderMode::dvr;
+  apply_render_defaults(options, &ml, nullptr, false, false, "--iso V");
+  CHECK(options.iso_value == ml.iso_value());
+  REQUIRE(options.bounds);
+  CHECK(options.bounds->lo == Vec3{-1.0, -1.0, -1.0});
+  CHECK(options.bounds->hi == Vec3{1.0, 1.0, 1.0});
+  const auto [lo, hi] = ml.range();
+  CHECK(options.transfer.points.size() == TransferFunction::for_range(lo, hi).points.size());
+  CHECK(options.transfer.points.back().value == TransferFunction::for_range(lo, hi).points.back().value);
+  // What the user gave stays.
+  RenderOptions given;
+  given.iso_value = 0.25;
+  given.transfer = TransferFunction::ramp(0.0, 0.5);
+  given.mode = RenderMode::dvr;
+  apply_render_defaults(given, &ml, nullptr, true, true, "--iso V");
+  CHECK(given.iso_value == 0.25);
+  CHECK(given.transfer.points.back().value == 0.5);
+  // Data: DVR from the histogram; an isosurface needs the isovalue.
+  const Volume v = Volume::sample(Lattice::cc, {8, 8, 8}, 0.25, {-1, -1, -1},
+                                  [](double x, double, double) { return x < 0 ? 0.0 : (x < 0.5 ? 1.0 : 2.0); });
+  RenderOptions data;
+  data.mode = RenderMode::dvr;
+  apply_render_defaults(data, nullptr, &v, false, false, "--iso V");
+  CHECK_FALSE(data.bounds);
+  CHECK(data.transfer.points.back().value ==
+        TransferFunction::from_histogram(v.samples.data(), v.samples.size()).points.back().value);
+  RenderOptions iso;
+  CHECK_THROWS_MATCHES(apply_render_defaults(iso, nullptr, &v, false, false, "iso="), InvalidArgument,
+                       testing::Says(Catch::Contains("needs iso= (the isovalue)")));
+}

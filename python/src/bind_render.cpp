@@ -67,23 +67,11 @@ py::tuple render_frame(SharedContext context, const VolumeHandle& volume, py::ha
     options.transfer = TransferFunction::read(*transfer_file);
   }
   std::optional<Signal> signal;
-  if (analytic) {
-    signal = Signal::parse(volume.signal);
-    options.iso_value = iso ? *iso : signal->iso_value();
-    options.bounds = Box{};  // an analytic signal is defined on [−1, 1]³
-    if (options.mode == RenderMode::dvr && !transfer && !transfer_file) {
-      const auto [lo, hi] = signal->range();
-      options.transfer = TransferFunction::for_range(lo, hi);
-    }
-  } else {
-    if (options.mode == RenderMode::isosurface && !iso)
-      throw InvalidArgument("a volume of data in mode='iso' needs iso= (the isovalue)");
-    if (iso) options.iso_value = *iso;
-    if (options.mode == RenderMode::dvr && !transfer && !transfer_file) {
-      // bccspline render's default for data: from the histogram.
-      options.transfer = TransferFunction::from_histogram(volume.volume.samples.data(), volume.volume.samples.size());
-    }
-  }
+  if (iso) options.iso_value = *iso;
+  if (analytic) signal = Signal::parse(volume.signal);
+  // bccspline render's defaults (study/render_defaults.hpp).
+  apply_render_defaults(options, signal ? &*signal : nullptr, analytic ? nullptr : &volume.volume, iso.has_value(),
+                        transfer || transfer_file, "iso=");
   if (error_image && !analytic)
     throw InvalidArgument("the angular-error image needs a volume of an analytic signal (sample_signal): "
                           "it compares with the signal's exact gradient");

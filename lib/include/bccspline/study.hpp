@@ -11,6 +11,7 @@
 #include "bccspline/study/error_figures.hpp"
 #include "bccspline/study/camera_placement.hpp"
 #include "bccspline/study/figures_camera.hpp"
+#include "bccspline/study/render_defaults.hpp"
 #include "bccspline/study/reference.hpp"
 #include "bccspline/study/signal.hpp"
 #include "bccspline/study/spectrum_table.hpp"
