@@ -249,3 +249,32 @@ TEST_CASE("precomputed gradients: DVR unchanged by empty-space skipping, and rep
   CHECK(to_string(ShadingGradient::precomputed) == "precomputed");
   CHECK_THROWS_AS(parse_shading_gradient("precomputd"), InvalidArgument);
 }
+
+TEST_CASE("precomputed gradients: made once by prepare(), and apart from the frame when tiled",
+          "[render][gradient-volume]") {
+  const Filter bcc1 = Filter::parse("bcc1");
+  const Volume v = signal_volume("ml", "bcc1", 12);
+  RenderOptions o = iso_options("ml", 32);
+  o.mode = RenderMode::dvr;
+  o.surface_outputs = false;
+  o.transfer = TransferFunction::for_range(0.0, 1.0);
+  const KernelTable table = tabulate(context(), bcc1, {64, TableMethod::automatic});
+  // A single Renderer: prepare() makes the volume (DVR by the table, gradient automatic), once.
+  Renderer renderer(context(), table, v);
+  CHECK(renderer.prepare(o) > 0.0);
+  CHECK(renderer.prepare(o) == 0.0);
+  const RenderResult single = renderer.render(default_camera(), o);
+  CHECK(single.gradient_volume_seconds == 0.0);
+  RenderOptions central = o;
+  central.gradient = ShadingGradient::central;
+  CHECK(Renderer(context(), table, v).prepare(central) == 0.0);  // nothing to make
+  // Tiled over the device opened twice: each device's volume made before the frame's clock, the
+  // first frame reporting it, the image the single Renderer's.
+  TiledRenderer tiled({"", ""}, bcc1, {64, TableMethod::automatic});
+  tiled.load_volume(v);
+  const RenderResult first = tiled.render(default_camera(), o);
+  CHECK(first.gradient_volume_seconds > 0.0);
+  CHECK(first.color.pixels == single.color.pixels);
+  CHECK(tiled.render(default_camera(), o).gradient_volume_seconds == 0.0);
+  CHECK_THROWS_AS(renderer.prepare(RenderOptions{0}), InvalidArgument);  // validated like a frame
+}

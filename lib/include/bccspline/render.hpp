@@ -195,6 +195,10 @@ class Renderer {
   Renderer& operator=(Renderer&&) noexcept;
 
   RenderResult render(const Camera& camera, const RenderOptions& options);
+  // Makes now what frames of these options need once per Renderer (the gradient volume, the
+  // derivative table), so that no frame pays for it; returns the gradient volume's seconds (0
+  // when it exists or is not needed). render() calls it itself.
+  double prepare(const RenderOptions& options);
   // Rows [row_begin, row_end) of the frame only, as images of that many rows; a frame is split
   // this way over several devices.
   RenderResult render_rows(const Camera& camera, const RenderOptions& options, int row_begin, int row_end);

@@ -34,7 +34,9 @@ class TiledRenderer {
   // `prefilter` is none.
   void load_volume(const Volume& volume, Prefilter prefilter = Prefilter::none);
 
-  // Renders the whole frame; `seconds` is the wall time of the frame.
+  // Renders the whole frame; `seconds` is the wall time of the frame. What the frame needs once per
+  // device (Renderer::prepare: the gradient volume) is made first, side by side, and its wall time
+  // reported apart in `gradient_volume_seconds` (0 once made).
   RenderResult render(const Camera& camera, const RenderOptions& options);
 
   int devices() const;

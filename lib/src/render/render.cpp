@@ -262,6 +262,20 @@ struct Renderer::Impl {
     gradient_volume = detail::make_gradient_volume(*cl, filter, samples, volume, options, lattice_gradients);
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
+  // The gradient volume where asked, and by default for DVR by the table method: the table's
+  // central differences cost six reconstructions a composited sample, the volume's G none
+  // (render-brain/<filter>/dvr-precomputed against …/dvr, docs/benchmarks.md).
+  bool uses_gradient_volume(const RenderOptions& o) const {
+    return o.gradient == ShadingGradient::precomputed ||
+           (o.gradient == ShadingGradient::automatic && o.mode == RenderMode::dvr && method == KernelMethod::table &&
+            !filter.piecewise_constant());
+  }
+  // Renderer::prepare: the derivative table (an analytic gradient by the table method) and the
+  // gradient volume that frames of `o` need, made once; the seconds of the gradient volume.
+  double prepare(const RenderOptions& o) {
+    if (o.gradient == ShadingGradient::analytic && method == KernelMethod::table) ensure_derivative();
+    return uses_gradient_volume(o) ? ensure_gradient_volume() : 0.0;
+  }
   Volume volume;  // the samples are kept for the block ranges; the device holds its own copy
   std::string options;
   detail::DeviceVolume samples;
@@ -332,6 +346,11 @@ Renderer::Renderer(Context& context, const Filter& filter, const Volume& volume,
 Renderer::~Renderer() = default;
 Renderer::Renderer(Renderer&&) noexcept = default;
 Renderer& Renderer::operator=(Renderer&&) noexcept = default;
+
+double Renderer::prepare(const RenderOptions& options) {
+  options.validate();
+  return impl_->prepare(options);
+}
 
 const Volume& Renderer::volume() const { return impl_->volume; }
 KernelMethod Renderer::method() const { return impl_->method; }
@@ -423,16 +442,8 @@ RenderResult Renderer::render_rows(const Camera& camera, const RenderOptions& o,
   // method has it from the derivative table, only when asked for.
   const bool one_pass = m.method == KernelMethod::exact && analytic_shading(m.filter, o.gradient);
   const bool derivative_table = o.gradient == ShadingGradient::analytic && m.method == KernelMethod::table;
-  // The gradient volume where asked, and by default for DVR by the table method: the table's
-  // central differences cost six reconstructions a composited sample, the volume's G none
-  // (render-brain/<filter>/dvr-precomputed against …/dvr, docs/benchmarks.md).
-  const bool gradient_volume =
-      o.gradient == ShadingGradient::precomputed ||
-      (o.gradient == ShadingGradient::automatic && o.mode == RenderMode::dvr && m.method == KernelMethod::table &&
-       !m.filter.piecewise_constant());
-  if (derivative_table) m.ensure_derivative();
-  double gradient_volume_seconds = 0.0;
-  if (gradient_volume) gradient_volume_seconds = m.ensure_gradient_volume();
+  const bool gradient_volume = m.uses_gradient_volume(o);
+  const double gradient_volume_seconds = m.prepare(o);
   const std::string options =
       (derivative_table ? detail::gradient_build_options(m.filter) + " -DEXACT_METHOD=0 -DANALYTIC_GRADIENT=1"
                         : m.options + " -DANALYTIC_GRADIENT=0") +

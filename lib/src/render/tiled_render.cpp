@@ -103,8 +103,29 @@ RenderResult TiledRenderer::render(const Camera& camera, const RenderOptions& op
   Impl& m = *impl_;
   for (auto& d : m.devices)
     if (!d.renderer) throw InvalidArgument("a tiled render needs load_volume() first");
-  auto start = std::chrono::steady_clock::now();
   const int n = static_cast<int>(m.devices.size());
+  // What the frame needs once per device (the gradient volume), made side by side before the
+  // frame's clock starts and reported apart, as Renderer::render reports it.
+  auto prepared = std::chrono::steady_clock::now();
+  std::vector<double> made(n, 0.0);  // each device's gradient-volume seconds (0: none made)
+  {
+    std::vector<std::thread> preparing;
+    std::mutex failure_lock;
+    std::exception_ptr failure;
+    for (int i = 0; i < n; ++i)
+      preparing.emplace_back([&, i] {
+        try {
+          made[i] = m.devices[i].renderer->prepare(options);
+        } catch (...) {
+          std::lock_guard<std::mutex> lock(failure_lock);
+          if (!failure) failure = std::current_exception();
+        }
+      });
+    for (auto& t : preparing) t.join();
+    if (failure) std::rethrow_exception(failure);
+  }
+  const double prepare_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - prepared).count();
+  auto start = std::chrono::steady_clock::now();
   // Bands small enough that the last ones even out the devices' finishing times, large enough
   // that a launch's overhead stays small.
   const int band = std::max(4, options.height / (8 * n));
@@ -156,6 +177,8 @@ RenderResult TiledRenderer::render(const Camera& camera, const RenderOptions& op
   for (auto& t : threads) t.join();
   if (failure) std::rethrow_exception(failure);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // The wall time of making them side by side (0 once they exist), as a single Renderer reports it.
+  if (std::any_of(made.begin(), made.end(), [](double t) { return t > 0.0; })) r.gradient_volume_seconds = prepare_seconds;
   return r;
 }
 
