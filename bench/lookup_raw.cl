@@ -40,21 +40,11 @@ __kernel void lookup_coherent_scalar(__global const float* table, float inv_spac
   out[g] = sum;
 }
 
-// An integer mix (the finaliser of a multiplicative hash): consecutive inputs give unrelated
-// outputs, so every lookup lands in an unrelated table cell.
-inline uint mix_bits(uint x) {
-  x ^= x >> 16;
-  x *= 0x85ebca6bu;
-  x ^= x >> 13;
-  x *= 0xc2b2ae35u;
-  x ^= x >> 16;
-  return x;
-}
-
 // Random: each lookup at an independent uniform point of the box (10 bits per coordinate:
-// 1024 positions per axis, finer than the table's cells).
+// 1024 positions per axis, finer than the table's cells), from mix32 (common.clh): consecutive
+// inputs give unrelated outputs, so every lookup lands in an unrelated table cell.
 inline float3 random_point(uint g, int k, float box) {
-  uint h = mix_bits(g * LOOKUPS + (uint)k);
+  uint h = mix32(g * LOOKUPS + (uint)k);
   float3 y = (float3)((float)(h & 1023u), (float)((h >> 10) & 1023u), (float)((h >> 20) & 1023u));
   return (y + 0.5f) * (2.0f * box / 1024.0f) - box;
 }

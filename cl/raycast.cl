@@ -152,15 +152,7 @@ inline bool clip_ray(float3 o, float3 d, float3 lo, float3 hi, float *t0, float 
 // Jittered ray starts (RenderOptions::jitter_seed): a fraction in [0, 1) of a step per pixel,
 // from an integer hash of the seed and the pixel's position in the whole image (not in the band
 // of rows), so that a frame cast in bands or over several devices is the same frame. Integer
-// arithmetic and 24 bits to the float: the same offsets on every device.
-inline uint mix32(uint h) {  // MurmurHash3's finaliser: every input bit moves every output bit
-  h ^= h >> 16;
-  h *= 0x85ebca6bu;
-  h ^= h >> 13;
-  h *= 0xc2b2ae35u;
-  h ^= h >> 16;
-  return h;
-}
+// arithmetic (mix32, common.clh) and 24 bits to the float: the same offsets on every device.
 inline float jitter_fraction(uint seed, int px, int py) {
   uint h = mix32(seed + mix32((uint)px + mix32((uint)py)));
   return (float)(h >> 8) * (1.0f / 16777216.0f);
