@@ -91,6 +91,37 @@ def write_png(w, path):
     out.Write()
 
 
+def shade(prop, shading):
+    """The library's Blinn-Phong weights (ambient, diffuse, specular, shininess) on a VTK property."""
+    ambient, diffuse, specular, shininess = shading
+    prop.SetAmbient(ambient)
+    prop.SetDiffuse(diffuse)
+    prop.SetSpecular(specular)
+    prop.SetSpecularPower(shininess)
+
+
+def scene(a, vtkRenderer, add):
+    """A black renderer holding one prop (add(renderer) adds it), in its window, with the
+    bench's camera."""
+    ren = vtkRenderer()
+    ren.SetBackground(0.0, 0.0, 0.0)
+    add(ren)
+    w = window(a.size, ren)
+    set_camera(ren, a)
+    return w
+
+
+def two_frames(w):
+    """Seconds of two successive frames: the first does the once-only work (VTK's normals and
+    buffers, a mesh's upload), the second is a frame as a user sees it again."""
+    times = []
+    for _ in range(2):
+        start = time.perf_counter()
+        w.Render()
+        times.append(time.perf_counter() - start)
+    return times
+
+
 def main():
     a = parse_args()
     try:
@@ -120,7 +151,7 @@ def main():
     place.SetOutputSpacing(a.spacing, a.spacing, a.spacing)
     place.Update()
     image = place.GetOutput()
-    ambient, diffuse, specular, shininess = [float(x) for x in a.shading.split(",")]
+    shading = [float(x) for x in a.shading.split(",")]
     result = {"vtk_version": vtkVersion.GetVTKVersion(), "dims": list(image.GetDimensions())}
     modes = a.modes.split(",")
 
@@ -137,10 +168,7 @@ def main():
         prop.SetScalarOpacityUnitDistance(1.0)  # opacity per unit world distance, as given
         prop.SetInterpolationTypeToLinear()
         prop.ShadeOn()
-        prop.SetAmbient(ambient)
-        prop.SetDiffuse(diffuse)
-        prop.SetSpecular(specular)
-        prop.SetSpecularPower(shininess)
+        shade(prop, shading)
         mapper = vtkFixedPointVolumeRayCastMapper()
         mapper.SetInputData(image)
         mapper.SetNumberOfThreads(a.threads)
@@ -151,17 +179,9 @@ def main():
         volume = vtkVolume()
         volume.SetMapper(mapper)
         volume.SetProperty(prop)
-        ren = vtkRenderer()
-        ren.SetBackground(0.0, 0.0, 0.0)
-        ren.AddVolume(volume)
-        w = window(a.size, ren)
-        set_camera(ren, a)
-        start = time.perf_counter()
-        w.Render()  # the warm-up frame: normals computed and quantised, buffers allocated
-        first = time.perf_counter() - start
-        start = time.perf_counter()
-        w.Render()
-        seconds = time.perf_counter() - start
+        w = scene(a, vtkRenderer, lambda ren: ren.AddVolume(volume))
+        # The first frame computes and quantises the normals and allocates its buffers.
+        first, seconds = two_frames(w)
         result["dvr"] = {"seconds": seconds, "first_frame_seconds": first, "time_to_draw": mapper.GetTimeToDraw()}
         if a.dvr_image:
             write_png(w, a.dvr_image)
@@ -183,23 +203,11 @@ def main():
         pmapper.ScalarVisibilityOff()
         actor = vtkActor()
         actor.SetMapper(pmapper)
-        p = actor.GetProperty()
-        p.SetColor(*triple(a.color))
-        p.SetAmbient(ambient)
-        p.SetDiffuse(diffuse)
-        p.SetSpecular(specular)
-        p.SetSpecularPower(shininess)
-        ren = vtkRenderer()
-        ren.SetBackground(0.0, 0.0, 0.0)
-        ren.AddActor(actor)
-        w = window(a.size, ren)
-        set_camera(ren, a)
-        start = time.perf_counter()
-        w.Render()  # the frame that shows the mesh: its upload and its rasterisation
-        frame = time.perf_counter() - start
-        start = time.perf_counter()
-        w.Render()
-        second = time.perf_counter() - start
+        actor.GetProperty().SetColor(*triple(a.color))
+        shade(actor.GetProperty(), shading)
+        w = scene(a, vtkRenderer, lambda ren: ren.AddActor(actor))
+        # The first frame that shows the mesh: its upload and its rasterisation.
+        frame, second = two_frames(w)
         result["iso"] = {"seconds": extract + frame, "extract_seconds": extract, "frame_seconds": frame,
                          "second_frame_seconds": second, "triangles": mesh.GetNumberOfCells()}
         if a.iso_image:
