@@ -47,7 +47,7 @@ const Command kCommands[] = {
      "measure on the device which kernel method is faster for each filter (and in DVR), and\n"
      "record it in the cache folder: --method automatic then chooses by it on this device",
      "  without it, PoCL's CPU device chooses by the figures built into the library and any other\n"
-     "  device measures a filter the first time automatic needs it (about a second on a GPU);\n"
+     "  device measures a filter the first time automatic needs it (and records it);\n"
      "  BCCSPLINE_METHOD_CHOICE=reference uses the built-in figures everywhere (docs/exact.md)\n"},
     {"kernel", bccspline::cli::run_kernel,
      "kernel --filter F [--method table|exact|automatic] [--table-size N] [--table-method M]\n"

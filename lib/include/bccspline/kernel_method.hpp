@@ -55,7 +55,7 @@ std::string to_string(KernelMethodTimings::Source source);
 // The figures automatic chooses by on `context`'s device, for a filter with an exact method:
 //   the figures recorded for this device, if any (see measure_kernel_methods);
 //   else, on PoCL's CPU device, the reference figures;
-//   else measured now (about a second on a GPU: measure_kernel_methods) and recorded.
+//   else measured now (measure_kernel_methods: passes of at least 20 ms each) and recorded.
 // BCCSPLINE_METHOD_CHOICE=reference takes the reference figures on every device; =measure
 // measures where nothing is recorded on every device, PoCL's CPU device too. bcc0 and cc0 run
 // the same indicator loop by either method (the exact method only skips the table): their
