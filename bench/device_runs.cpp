@@ -95,10 +95,7 @@ DeviceReconstruction::DeviceReconstruction(Context& context, const Filter& filte
 DeviceReconstruction::~DeviceReconstruction() = default;
 
 double DeviceReconstruction::seconds(int repeats) {
-  seconds_once();
-  std::vector<double> t;
-  for (int i = 0; i < repeats; ++i) t.push_back(seconds_once());
-  return median(t);
+  return median_seconds(repeats, [&] { impl_->pass->seconds_once(); });
 }
 
 double DeviceReconstruction::seconds_once() { return impl_->pass->seconds_once(); }

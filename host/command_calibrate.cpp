@@ -49,7 +49,7 @@ int run_calibrate(const std::vector<std::string>& args) {
     progress.step("timing the kernel methods of " + f.name());
     Row row{f, measure_kernel_methods(context, f), std::nullopt};
     progress.step("timing DVR frames of " + f.name());
-    if (f.has_exact_method() && analytic_shading(f, ShadingGradient::automatic)) row.dvr = measure_dvr_methods(context, f);
+    if (analytic_shading(f, ShadingGradient::automatic)) row.dvr = measure_dvr_methods(context, f);  // exact: checked above
     rows.push_back(row);
   }
 

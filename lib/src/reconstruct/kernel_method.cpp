@@ -62,6 +62,14 @@ FigureSource figure_source(const DeviceInfo& device) {
   return is_reference_device(device) ? FigureSource::recorded_else_reference : FigureSource::recorded_else_measure;
 }
 
+KernelMethodTimings::Source figures_to_use(const DeviceInfo& device, bool recorded) {
+  const FigureSource source = figure_source(device);
+  if (source == FigureSource::reference_only) return KernelMethodTimings::Source::reference;
+  if (recorded) return KernelMethodTimings::Source::recorded;
+  return source == FigureSource::recorded_else_reference ? KernelMethodTimings::Source::reference
+                                                         : KernelMethodTimings::Source::measured;
+}
+
 }  // namespace detail
 
 std::string to_string(KernelMethod method) {
@@ -115,12 +123,14 @@ std::string recorded_figures_file(const Context& context) { return detail::measu
 
 KernelMethodTimings kernel_method_timings(Context& context, const Filter& filter) {
   const KernelMethodTimings reference = KernelMethodTimings::reference(filter);  // refuses bcc4, bcc5
-  const detail::FigureSource source = detail::figure_source(context.device());
-  if (source == detail::FigureSource::reference_only || filter.piecewise_constant()) return reference;
+  if (filter.piecewise_constant()) return reference;
   const auto random = detail::recalled_measurement(context.device(), key(filter, "random"));
   const auto ray = detail::recalled_measurement(context.device(), key(filter, "ray"));
-  if (random && ray) return {*random, *ray, KernelMethodTimings::Source::recorded};
-  if (source == detail::FigureSource::recorded_else_reference) return reference;
+  switch (detail::figures_to_use(context.device(), random && ray)) {
+    case KernelMethodTimings::Source::reference: return reference;
+    case KernelMethodTimings::Source::recorded: return {*random, *ray, KernelMethodTimings::Source::recorded};
+    case KernelMethodTimings::Source::measured: break;
+  }
   return measure_kernel_methods(context, filter);
 }
 

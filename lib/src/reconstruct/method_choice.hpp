@@ -3,6 +3,7 @@
 // kernel methods' (kernel_method_timings) and the DVR ones (dvr_method_timings, render.hpp)
 // follow the same rule.
 #include "bccspline/context.hpp"
+#include "bccspline/kernel_method.hpp"
 
 namespace bccspline::detail {
 
@@ -16,5 +17,8 @@ enum class FigureSource {
 };
 // From BCCSPLINE_METHOD_CHOICE and the device; InvalidArgument for an unknown value of it.
 FigureSource figure_source(const DeviceInfo& device);
+// The figures a choice on `device` takes, given whether any are `recorded` for it: reference,
+// recorded, or measured (measure them now), by figure_source.
+KernelMethodTimings::Source figures_to_use(const DeviceInfo& device, bool recorded);
 
 }  // namespace bccspline::detail

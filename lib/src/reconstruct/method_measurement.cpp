@@ -7,6 +7,7 @@
 #include "bccspline/error.hpp"
 #include "bccspline/table.hpp"
 #include "device/context_impl.hpp"
+#include "core/median.hpp"
 #include "reconstruct/resident_reconstruction.hpp"
 
 namespace bccspline::detail {
@@ -15,11 +16,6 @@ namespace {
 constexpr std::size_t kFirstCount = 1 << 14, kLastCount = 1 << 22;
 constexpr double kLongEnough = 0.02;  // seconds of the faster pass
 constexpr int kPasses = 5;
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
 
 }  // namespace
 

@@ -6,6 +6,7 @@
 
 #include "bccspline/error.hpp"
 #include "bccspline/render.hpp"
+#include "core/median.hpp"
 
 namespace bccspline::detail {
 namespace {
@@ -13,11 +14,6 @@ namespace {
 constexpr int kFirstSide = 64, kLastSide = 512;
 constexpr double kLongEnough = 0.05;  // seconds of the faster frame
 constexpr int kFrames = 3;
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
 
 // A blob with ripples over [−1, 1]³, so that the rays meet empty space, a veil and a core.
 Volume smooth_volume(const Filter& filter) {

@@ -144,11 +144,12 @@ DvrMethodTimings measure_dvr_methods(Context& context, const Filter& filter) {
 
 DvrMethodTimings dvr_method_timings(Context& context, const Filter& filter) {
   const DvrMethodTimings reference = DvrMethodTimings::reference(filter);
-  const detail::FigureSource source = detail::figure_source(context.device());
-  if (source == detail::FigureSource::reference_only) return reference;
-  if (auto recorded = detail::recalled_measurement(context.device(), dvr_key(filter)))
-    return {*recorded, KernelMethodTimings::Source::recorded};
-  if (source == detail::FigureSource::recorded_else_reference) return reference;
+  const std::optional<double> recorded = detail::recalled_measurement(context.device(), dvr_key(filter));
+  switch (detail::figures_to_use(context.device(), recorded.has_value())) {
+    case KernelMethodTimings::Source::reference: return reference;
+    case KernelMethodTimings::Source::recorded: return {*recorded, KernelMethodTimings::Source::recorded};
+    case KernelMethodTimings::Source::measured: break;
+  }
   return measure_dvr_methods(context, filter);
 }
 
