@@ -7,6 +7,7 @@
 
 #include "bccspline/error.hpp"
 #include "bccspline/study/reference.hpp"
+#include "core/mirror_index.hpp"
 #include "filter/filter_program.hpp"
 
 namespace bccspline::bench {
@@ -80,7 +81,7 @@ void run(const KernelTable& table, const Volume& volume, const std::vector<Point
           const int mr = F == Filter::Family::tensor_bspline ? k : (near ? 1 - k : k);
           d[r][axis] = std::abs(t - static_cast<float>(mr));
           c[r][axis] = static_cast<int>(d[r][axis] * inv);
-          m[r][axis] = std::clamp(b + mr, 0, dims[axis] - 1);
+          m[r][axis] = bccspline::detail::mirror_index(b + mr, s, dims[axis], Sublattices == 2 ? Lattice::bcc : Lattice::cc);
         }
       }
       const float* base = samples + s * sub;

@@ -6,7 +6,7 @@
 // reconstructions for central differences) costs thousands.
 //
 // taps[t] = (di, dj, dk, s'): sample p = (s, i, j, k) reads sample (s', i + di, j + dj, k + dk),
-// each index clamped to the edge of the volume as reconstruct_at clamps it, with the weights
+// each index read through the mirror extension as reconstruct_at reads it, with the weights
 // weights[t].xyz. The taps of output sub-lattice s are [first[s], first[s + 1]). The output is
 // three planar volumes of the samples' layout, one after another (x, y, z).
 __kernel void stencil_gradients(__global const float* volume, int4 dims, int sublattices,
@@ -16,12 +16,15 @@ __kernel void stencil_gradients(__global const float* volume, int4 dims, int sub
   const int n = (int)get_global_id(0);
   if (n >= total) return;
   const int s = n / sub_size, r = n % sub_size;
+  // The mirror planes (common.clh, mirror_index_top) of the volume's lattice.
+  const int3 tops = sublattices == 2 ? 2 * dims.xyz - 1 : 2 * dims.xyz - 2;
   const int i = r % dims.x, j = (r / dims.x) % dims.y, k = r / (dims.x * dims.y);
   float3 g = (float3)(0.0f);
   for (int t = first[s]; t < first[s + 1]; ++t) {
     const int4 tap = taps[t];
-    const int x = clamp(i + tap.x, 0, dims.x - 1), y = clamp(j + tap.y, 0, dims.y - 1),
-              z = clamp(k + tap.z, 0, dims.z - 1);
+    const int x = mirror_index_top(i + tap.x, tap.w, dims.x, tops.x),
+              y = mirror_index_top(j + tap.y, tap.w, dims.y, tops.y),
+              z = mirror_index_top(k + tap.z, tap.w, dims.z, tops.z);
     g += weights[t].xyz * volume[tap.w * sub_size + (z * dims.y + y) * dims.x + x];
   }
   gradients[n] = g.x;

@@ -1,19 +1,13 @@
-// Prefilters (lib/src/prefilter*.cpp): the mirror extension of a lattice volume, the
+// Prefilters (lib/src/reconstruct/prefilter*.cpp): the mirror extension of a lattice volume, the
 // quasi-interpolation FIR, and the frequency-domain division of generalized interpolation.
 //
-// Positions along an axis are counted in half spacings: sample i of sub-lattice s sits at
-// q = 2i + s. The volume is extended by mirroring about its outermost lattice planes, q = 0 and
-// q = top (CC: top = 2(X − 1), the last sample; BCC: top = 2X − 1, sub-lattice 1's last sample).
-// Both reflections map the lattice onto itself and keep each sample on its sub-lattice (q keeps
-// its parity), so the extension is a lattice volume again: symmetric, continuous, with period
-// top (in spacings), 2X − 2 for CC and 2X − 1 for BCC.
+// The volume is extended beyond its faces by the one boundary rule of common.clh
+// (mirror_index_top): positions along an axis in half spacings q = 2i + s, mirrored about q = 0
+// and q = top, period top in spacings, 2X − 2 for CC and 2X − 1 for BCC. Reconstruction reads
+// the coefficients through the same rule, so the interpolation holds on the faces too.
 
-// The sample index a half position q (one reflection away from the volume at most) reads.
-inline int folded_index(int q, int top, int length) {
-  if (q < 0) q = -q;
-  if (q > top) q = 2 * top - q;
-  return clamp(q >> 1, 0, length - 1);
-}
+// The sample index a half position q reads: the mirror extension of common.clh, any q.
+inline int folded_index(int q, int top, int length) { return mirror_index_top((q - (q & 1)) / 2, q & 1, length, top); }
 
 // Sample index for index e of sub-lattice s in a periodic grid of `period` ≥ top/2 + 1 samples:
 // e < X is the volume itself; beyond it, the mirror image about the nearer end (the top plane,

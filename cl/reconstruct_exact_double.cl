@@ -3,7 +3,7 @@
 // double form of the filter's exact header (exact_<ident>_value_gradient_double, cl/exact/), for
 // devices with cl_khr_fp64. Every lattice point in the kernel's support box is visited, one at a
 // time: the precise mode wants the exact sum, not the ranked lanes of the float path. Samples
-// outside the volume are clamped to the edge, as everywhere. Built with the exact method's options
+// outside the volume read the mirror extension, as everywhere (common.clh). Built with the exact method's options
 // and headers (exact_program), like reconstruct_exact.cl.
 #pragma OPENCL EXTENSION cl_khr_fp64 : enable
 
@@ -37,7 +37,7 @@ inline double exact_sum_double(__global const double* volume, int4 dims, double4
           double3 gi;
           const double w = exact_double_value_gradient(exact_data, y, &gi);
           if (w == 0.0 && gi.x == 0.0 && gi.y == 0.0 && gi.z == 0.0) continue;
-          const int3 m = clamp((int3)(i, j, k), (int3)(0), dims.xyz - 1);
+          const int3 m = mirror_index3((int3)(i, j, k), s, dims);
           const double f = volume[s * sub_size + (m.z * dims.y + m.y) * dims.x + m.x];
           sum += f * w;
           g += f * gi;

@@ -103,6 +103,37 @@ QueryPoints query_points(const std::vector<std::string>& texts, const std::array
   return q;
 }
 
+QueryPoints mirrored_query_points(const std::vector<std::string>& texts, const std::array<double, 3>& lo,
+                                  const std::array<double, 3>& hi) {
+  QueryPoints q;
+  for (const std::string& text : texts) {
+    q.given.push_back(parse_point_double(text));
+    check_single_precision(text, q.given.back());
+    q.folded.push_back(to_float(mirror_into(q.given.back(), lo, hi)));
+  }
+  return q;
+}
+
+std::array<double, 3> mirror_into(const std::array<double, 3>& p, const std::array<double, 3>& lo,
+                                  const std::array<double, 3>& hi) {
+  std::array<double, 3> q = p;
+  for (int i = 0; i < 3; ++i) {
+    if (q[i] >= lo[i] && q[i] <= hi[i]) continue;
+    const double period = 2.0 * (hi[i] - lo[i]);
+    if (!(period > 0.0)) {  // one sample plane: the extension is constant along the axis
+      q[i] = lo[i];
+      continue;
+    }
+    // r = q − lo modulo the period, in [0, period); fmod is exact, so r keeps q's place even
+    // where q − lo itself would round away (|q| near 1e30).
+    double r = std::fmod(q[i], period) - std::fmod(lo[i], period);
+    r -= period * std::floor(r / period);
+    if (r > 0.5 * period) r = period - r;
+    q[i] = std::min(hi[i], lo[i] + r);
+  }
+  return q;
+}
+
 std::array<double, 3> fold_towards(const std::array<double, 3>& p, const std::array<double, 3>& lo,
                                    const std::array<double, 3>& hi, double margin, double period) {
   // The point congruent to q modulo `period` in [edge, edge + period). fmod is exact, so this

@@ -48,9 +48,8 @@ std::array<float, 3> parse_point(const std::string& text);
 // (fold_into_volume), so that a coordinate far outside keeps its meaning.
 std::array<double, 3> parse_point_double(const std::string& text);
 // Moves each coordinate of `p` that lies farther than `margin` outside [lo, hi] by a whole number
-// of `period`s towards the interval: reconstruction clamps to the edge there and the lattice is
-// invariant under translations by `period` (h along each axis, for BCC and CC), so the value
-// stays the same while the float coordinate keeps its position within a cell.
+// of `period`s towards the interval, for a function that is zero there (a kernel beyond its
+// support), so the value stays the same while the float coordinate cannot round back inside.
 std::array<double, 3> fold_towards(const std::array<double, 3>& p, const std::array<double, 3>& lo,
                                    const std::array<double, 3>& hi, double margin, double period);
 
@@ -63,6 +62,15 @@ struct QueryPoints {
 };
 QueryPoints query_points(const std::vector<std::string>& texts, const std::array<double, 3>& lo,
                          const std::array<double, 3>& hi, double margin, double period);
+// Reflects each coordinate of `p` into [lo, hi] about the interval's ends, in double: with lo and
+// hi the volume's outermost lattice planes, f̃ is symmetric about both (the mirror extension of
+// docs/mathematics.md, "Beyond the faces"), so the value stays the same while the float
+// coordinate keeps its place within a cell, however far outside the point was given.
+std::array<double, 3> mirror_into(const std::array<double, 3>& p, const std::array<double, 3>& lo,
+                                  const std::array<double, 3>& hi);
+// The query points of a reconstruction: as query_points, folded by mirror_into.
+QueryPoints mirrored_query_points(const std::vector<std::string>& texts, const std::array<double, 3>& lo,
+                                  const std::array<double, 3>& hi);
 // Parses a whole integer; throws Error naming the option.
 int parse_int(const std::string& text, const std::string& what);
 

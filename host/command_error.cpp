@@ -119,7 +119,7 @@ int run_error(const std::vector<std::string>& args) {
 // Usage: kCommands in host/main.cpp.
 int run_reconstruct(const std::vector<std::string>& args) {
   std::set<std::string> values_options{"signal", "filter", "resolution", "lattice", "table-size", "method",
-                                       "table-method", "device", "neighbours", "volume"};
+                                       "table-method", "device", "neighbours", "volume", "prefilter"};
   for (const std::string& o : volume_value_options()) values_options.insert(o);
   Arguments a(args, values_options, {"quiet", "precise"});
   if (!a.has("filter")) throw Error("reconstruct needs --filter F");
@@ -132,7 +132,9 @@ int run_reconstruct(const std::vector<std::string>& args) {
   check_lattice(a, filter);
   TableOptions table_options{a.get_int("table-size", 256), table_method(a)};
   resolve_table_method(filter, table_options);
+  const Prefilter prefilter_kind = parse_prefilter(a.get("prefilter", "none"));
   std::optional<Signal> signal;
+  SignalGrid grid;
   int resolution = 0;
   Volume volume;  // the samples of a --volume; an analytic signal is sampled below
   // Where the samples lie: sub-lattice 0 from the origin, the BCC sub-lattice 1 half a spacing on.
@@ -152,7 +154,10 @@ int run_reconstruct(const std::vector<std::string>& args) {
     resolution = a.get_int("resolution", 0);
     if (resolution < 2 || resolution > 1024)
       throw Error("--resolution " + std::to_string(resolution) + " is out of range (2 … 1024)");
-    const SignalGrid grid = signal_grid(filter, resolution);
+    grid = signal_grid(filter, resolution);
+    // The wider margin of prefiltered sampling (sample_coefficients), so that the faces' mirror
+    // extension does not reach the sampled cube.
+    grid.margin += prefilter_margin(filter, prefilter_kind);
     h = grid.spacing();
     origin = {grid.origin(), grid.origin(), grid.origin()};
     counts = {grid.points_per_axis(), grid.points_per_axis(), grid.points_per_axis()};
@@ -162,9 +167,9 @@ int run_reconstruct(const std::vector<std::string>& args) {
     lo[i] = origin[i];
     hi[i] = origin[i] + h * (counts[i] - 1) + (filter.lattice() == Lattice::bcc ? 0.5 * h : 0.0);
   }
-  // Points far outside the samples are folded towards them in double (clamp-to-edge keeps their
-  // value) before they become floats, which would lose their place within a cell.
-  const QueryPoints query = query_points(a.positional(), lo, hi, (filter.half_width() + 1.0) * h, h);
+  // Points outside the samples are reflected into them in double (the mirror extension keeps
+  // their value) before they become floats, which far out would lose their place within a cell.
+  const QueryPoints query = mirrored_query_points(a.positional(), lo, hi);
   const std::vector<Point>& points = query.folded;
   const auto& given = query.given;  // printed as the user wrote them
   Neighbours neighbours = parse_neighbours(a.get("neighbours", "table"));
@@ -179,10 +184,12 @@ int run_reconstruct(const std::vector<std::string>& args) {
       throw Error("--method exact applies to the device path; --precise evaluates the kernel in double on the host");
     // Double precision (precise.hpp): 17 significant digits; on the device from the exact
     // piecewise polynomials where it has them (box-cubic, bcc2), on the host otherwise.
-    PreciseVolume samples = scanned ? PreciseVolume::from(volume) : sample_signal_precise(*signal, signal_grid(filter, resolution));
+    PreciseVolume samples = scanned ? PreciseVolume::from(volume) : sample_signal_precise(*signal, grid);
     std::vector<double> values;
     std::optional<Context> context;
-    if (filter.has_exact_method() && !filter.has_exact_spatial_form()) context.emplace(a.get("device", ""));
+    if ((filter.has_exact_method() && !filter.has_exact_spatial_form()) || prefilter_kind != Prefilter::none)
+      context.emplace(a.get("device", ""));
+    if (prefilter_kind != Prefilter::none) samples = prefilter(*context, samples, PreciseKernel(filter), prefilter_kind);
     if (context && device_precise_filter(*context, filter))
       values = PreciseDeviceReconstructor(*context, filter, samples).values(points);
     else
@@ -195,12 +202,15 @@ int run_reconstruct(const std::vector<std::string>& args) {
     throw Error("--neighbours applies to the table method; --method exact visits exactly the support's lattice points");
   Context context(a.get("device", ""));
   const KernelMethod method = resolve_kernel_method(context, filter, requested);  // automatic: on this device
-  if (!scanned) volume = sample_signal(context, *signal, signal_grid(filter, resolution));
+  if (!scanned) volume = sample_signal(context, *signal, grid);
   std::vector<float> values;
   if (method == KernelMethod::exact) {
+    if (prefilter_kind != Prefilter::none) volume = prefilter(context, volume, filter, prefilter_kind);
     values = Reconstructor(context, filter, volume, KernelMethod::exact).values(points);
   } else {
-    values = Reconstructor(context, tabulate(context, filter, table_options), volume, neighbours).values(points);
+    KernelTable table = tabulate(context, filter, table_options);
+    if (prefilter_kind != Prefilter::none) volume = prefilter(context, volume, table, prefilter_kind);
+    values = Reconstructor(context, table, volume, neighbours).values(points);
   }
   for (std::size_t i = 0; i < points.size(); ++i)
     std::printf("%.9g %.9g %.9g %.9g\n", given[i][0], given[i][1], given[i][2], values[i]);

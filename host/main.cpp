@@ -82,9 +82,9 @@ const Command kCommands[] = {
     {"reconstruct", bccspline::cli::run_reconstruct,
      "reconstruct (--signal S --resolution N | --volume FILE [raw options]) --filter F\n"
      "            [--lattice bcc|cc] [--precise] [--method M] [--neighbours table|filter]\n"
-     "            x,y,z [x,y,z ...]",
+     "            [--prefilter none|interp|quasi] x,y,z [x,y,z ...]",
      "f̃ at each point, from an analytic signal's samples or a volume file: x y z value\n"
-     "(points far outside keep clamp-to-edge)",
+     "(beyond the faces the volume is mirrored about its outermost lattice planes)",
      kVolumeOptions},
     {"info", bccspline::cli::run_info, "info FILE [raw options]",
      "lattice, dims, spacing, origin, sample count, min, max, mean", kVolumeOptions},

@@ -72,4 +72,15 @@ inline std::vector<Point> random_points(std::size_t n, float lo, float hi, unsig
 
 inline std::array<double, 3> to_double(const Point& p) { return {p[0], p[1], p[2]}; }
 
+// The sample index that index i of sub-lattice s reads beyond the faces of an axis of n samples:
+// the mirror extension (docs/mathematics.md, "Beyond the faces"), written independently of the
+// library's as repeated reflections of the half position q = 2i + s about 0 and the top plane.
+inline int mirrored(int i, int s, int n, Lattice lattice) {
+  const int top = lattice == Lattice::bcc ? 2 * n - 1 : 2 * n - 2;
+  if (top == 0) return 0;
+  int q = 2 * i + s;
+  while (q < 0 || q > top) q = q < 0 ? -q : 2 * top - q;
+  return (q - s) / 2;
+}
+
 }  // namespace bccspline::testing

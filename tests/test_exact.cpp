@@ -8,6 +8,7 @@
 
 using namespace bccspline;
 using bccspline::testing::context;
+using bccspline::testing::mirrored;
 using bccspline::testing::random_points;
 using bccspline::testing::Says;
 using bccspline::testing::to_double;
@@ -250,8 +251,8 @@ TEST_CASE("exact method: the linear signal is reproduced exactly, values and gra
 }
 
 TEST_CASE("exact method: reconstruction equals a brute-force sum of the host's exact forms", "[exact]") {
-  // Σ_p f(p) φ(u − p) and Σ_p f(p) ∇φ(u − p)/h over every lattice point near u, clamped to the
-  // edge, with Filter::exact_value and exact_gradient in double precision: the device's choice of
+  // Σ_p f(p) φ(u − p) and Σ_p f(p) ∇φ(u − p)/h over every lattice point near u, mirrored beyond
+  // the faces, with Filter::exact_value and exact_gradient in double precision: the device's choice of
   // points, its sub-lattice addressing and its gradient, independently. Gradients away from the
   // kinks only (where the host's mean of the one-sided values and the device's side differ).
   std::vector<Point> points = random_points(1500, -1.4f, 1.8f, 16);
@@ -274,9 +275,9 @@ TEST_CASE("exact method: reconstruction equals a brute-force sum of the host's e
             for (int i = bx - reach; i <= bx + reach; ++i) {
               std::array<double, 3> y{u[0] - i, u[1] - j, u[2] - k};
               if (!f.in_support(y)) continue;
-              const double sample = volume.samples[volume.index(s, std::clamp(i, 0, volume.dims[0] - 1),
-                                                                std::clamp(j, 0, volume.dims[1] - 1),
-                                                                std::clamp(k, 0, volume.dims[2] - 1))];
+              const double sample = volume.samples[volume.index(s, mirrored(i, s, volume.dims[0], volume.lattice),
+                                                                mirrored(j, s, volume.dims[1], volume.lattice),
+                                                                mirrored(k, s, volume.dims[2], volume.lattice))];
               sum += sample * f.exact_value(y);
               auto g = f.exact_gradient(y);
               for (int d = 0; d < 3; ++d) gradient[d] += sample * g[d] / volume.spacing;
@@ -389,9 +390,9 @@ TEST_CASE("exact method: the impulse response is the kernel", "[exact]") {
   }
 }
 
-TEST_CASE("exact method: reconstruction agrees with the table path, clamp to edge included", "[exact]") {
-  // Points inside the volume and beyond its edges: both methods clamp the sample index to the
-  // edge, so away from the table's interpolation error they agree everywhere.
+TEST_CASE("exact method: reconstruction agrees with the table path, beyond the faces included", "[exact]") {
+  // Points inside the volume and beyond its faces: both methods read the mirror extension there,
+  // so away from the table's interpolation error they agree everywhere.
   std::vector<Point> points = random_points(3000, -1.7f, 2.1f, 17);
   for (const Filter& f : exact_filters()) {
     INFO(f.name());
@@ -411,8 +412,8 @@ TEST_CASE("exact method: reconstruction agrees with the table path, clamp to edg
     // The table's own error (up to 1.9e-3 for box-linear at its kinks) times the sum of |f| ≤ 1 weights.
     CHECK(worst <= 3e-3);
 
-    // Clamp to edge, independently: the same volume padded by replicating its edge samples gives
-    // the same values at points that stay inside the padded volume.
+    // The mirror extension, independently: the same volume padded by its mirror images gives the
+    // same values at points that stay inside the padded volume.
     const int pad = 6;
     Volume padded = volume;
     for (int d = 0; d < 3; ++d) {
@@ -425,13 +426,13 @@ TEST_CASE("exact method: reconstruction agrees with the table path, clamp to edg
         for (int j = 0; j < padded.dims[1]; ++j)
           for (int i = 0; i < padded.dims[0]; ++i)
             padded.samples[padded.index(s, i, j, k)] =
-                volume.samples[volume.index(s, std::clamp(i - pad, 0, volume.dims[0] - 1),
-                                            std::clamp(j - pad, 0, volume.dims[1] - 1),
-                                            std::clamp(k - pad, 0, volume.dims[2] - 1))];
+                volume.samples[volume.index(s, mirrored(i - pad, s, volume.dims[0], volume.lattice),
+                                            mirrored(j - pad, s, volume.dims[1], volume.lattice),
+                                            mirrored(k - pad, s, volume.dims[2], volume.lattice))];
     std::vector<float> from_padded = Reconstructor(context(), f, padded, KernelMethod::exact).values(points);
-    double worst_clamp = 0.0;
+    double worst_mirror = 0.0;
     for (std::size_t i = 0; i < points.size(); ++i)
-      worst_clamp = std::max(worst_clamp, std::abs(double(exact[i]) - from_padded[i]));
-    CHECK(worst_clamp <= 1e-5);  // the positions in the two volumes' units round differently
+      worst_mirror = std::max(worst_mirror, std::abs(double(exact[i]) - from_padded[i]));
+    CHECK(worst_mirror <= 1e-5);  // the positions in the two volumes' units round differently
   }
 }

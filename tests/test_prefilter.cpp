@@ -330,3 +330,121 @@ TEST_CASE("interpolation for the exact method: its reconstruction meets the samp
     CHECK(worst_plain > 1e-3);  // without the prefilter the smoothing shows: the check can fail
   }
 }
+
+namespace {
+
+// Every sample position of v, as points, with the samples themselves.
+void every_sample(const Volume& v, std::vector<Point>& points, std::vector<double>& expected) {
+  for (int s = 0; s < v.sublattices(); ++s)
+    for (int k = 0; k < v.dims[2]; ++k)
+      for (int j = 0; j < v.dims[1]; ++j)
+        for (int i = 0; i < v.dims[0]; ++i) {
+          auto p = v.position(s, i, j, k);
+          points.push_back({static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])});
+          expected.push_back(v.samples[v.index(s, i, j, k)]);
+        }
+}
+
+double worst_miss(const std::vector<float>& values, const std::vector<double>& expected) {
+  double worst = 0.0;
+  for (std::size_t n = 0; n < values.size(); ++n) worst = std::max(worst, std::abs(values[n] - expected[n]));
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("interpolation meets every sample, faces, edges and corners included", "[prefilter][boundary]") {
+  // Small random volumes whose mirror periods clFFT does and does not transform (BCC 12: 23,
+  // 9×11×7: 17, 21, 13; CC 20: 38, 7×10×13: 12, 18, 24), by the table and by the exact method:
+  // the prefilter and the reconstruction extend the volume beyond its faces by the same rule,
+  // so f̃ equals the data at every sample.
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const std::array<int, 3> bcc_sizes[] = {{12, 12, 12}, {9, 11, 7}};
+  const std::array<int, 3> cc_sizes[] = {{20, 20, 20}, {7, 10, 13}};
+  for (const char* name : {"bcc2", "bcc3", "box-cubic", "cc2", "cc3"}) {
+    const Filter f = Filter::parse(name);
+    const KernelTable table = tabulate(context(), f, {128});
+    for (const auto& dims : f.lattice() == Lattice::bcc ? bcc_sizes : cc_sizes) {
+      INFO(name << " " << dims[0] << "×" << dims[1] << "×" << dims[2]);
+      const Volume samples =
+          Volume::sample(f.lattice(), dims, 0.1, {-0.3, 0.2, -0.1}, [&](double, double, double) { return u(rng); });
+      std::vector<Point> points;
+      std::vector<double> expected;
+      every_sample(samples, points, expected);
+      const Volume c = prefilter(context(), samples, table, Prefilter::interpolate);
+      const double by_table = worst_miss(Reconstructor(context(), table, c).values(points), expected);
+      const double plain = worst_miss(Reconstructor(context(), table, samples).values(points), expected);
+      INFO("table " << by_table << ", plain " << plain);
+      CHECK(by_table <= 1e-5);
+      CHECK(plain > 1e-2);  // the check can fail
+      if (f.has_exact_method()) {
+        const Volume ce = prefilter(context(), samples, f, Prefilter::interpolate);
+        const double by_exact =
+            worst_miss(Reconstructor(context(), f, ce, KernelMethod::exact).values(points), expected);
+        INFO("exact " << by_exact);
+        CHECK(by_exact <= 1e-5);
+      }
+    }
+  }
+}
+
+TEST_CASE("the precise interpolation meets every sample, faces included", "[prefilter][boundary][precise]") {
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (const char* name : {"bcc3", "cc3"}) {
+    INFO(name);
+    const Filter f = Filter::parse(name);
+    const Volume samples =
+        Volume::sample(f.lattice(), {9, 11, 7}, 0.125, {0.0, 0.0, 0.0}, [&](double, double, double) { return u(rng); });
+    std::vector<Point> points;  // exact in float: multiples of 1/16
+    std::vector<double> expected;
+    every_sample(samples, points, expected);
+    const PreciseKernel kernel(f);
+    const PreciseVolume c = prefilter(context(), PreciseVolume::from(samples), kernel, Prefilter::interpolate);
+    const std::vector<double> values = PreciseReconstructor(kernel, c).values(points);
+    double worst = 0.0;
+    for (std::size_t n = 0; n < values.size(); ++n) worst = std::max(worst, std::abs(values[n] - expected[n]));
+    CHECK(worst <= 1e-9);
+  }
+}
+
+TEST_CASE("beyond the faces f̃ is the mirror image of f̃ inside", "[reconstruct][boundary]") {
+  // The extension mirrors about the outermost lattice planes (CC: the first and last samples;
+  // BCC: sub-lattice 0's first and sub-lattice 1's last), so f̃ at a point outside equals f̃ at
+  // its reflection, by both methods, plain and prefiltered, however far out.
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (const char* name : {"bcc1", "bcc3", "box-cubic", "cc1", "cc3"}) {
+    INFO(name);
+    const Filter f = Filter::parse(name);
+    const Volume v = Volume::sample(f.lattice(), {8, 9, 10}, 0.5, {1.0, -2.0, 0.5}, [&](double, double, double) { return u(rng); });
+    std::array<double, 3> lo = v.origin, hi{};
+    for (int d = 0; d < 3; ++d) hi[d] = v.origin[d] + v.spacing * (v.dims[d] - 1 + (f.lattice() == Lattice::bcc ? 0.5 : 0.0));
+    std::vector<Point> outside, reflected;
+    std::uniform_real_distribution<double> t(0.0, 1.0);
+    for (int n = 0; n < 400; ++n) {
+      Point a{}, b{};
+      for (int d = 0; d < 3; ++d) {
+        const double inside = lo[d] + t(rng) * (hi[d] - lo[d]);
+        const double w = hi[d] - lo[d];
+        // Once or twice reflected: below lo, above hi, or a period and more away.
+        const int kind = (n + d) % 4;
+        const double x = kind == 0 ? 2 * lo[d] - inside : kind == 1 ? 2 * hi[d] - inside : kind == 2 ? inside + 2 * w : inside;
+        a[d] = static_cast<float>(x);
+        b[d] = static_cast<float>(inside);
+      }
+      outside.push_back(a);
+      reflected.push_back(b);
+    }
+    const KernelTable table = tabulate(context(), f, {128});
+    Reconstructor by_table(context(), table, v);
+    const std::vector<float> r = by_table.values(reflected);
+    CHECK(worst_miss(by_table.values(outside), std::vector<double>(r.begin(), r.end())) <= 2e-5);
+    if (f.has_exact_method()) {
+      Reconstructor exact(context(), f, v, KernelMethod::exact);
+      const std::vector<float> re = exact.values(reflected);
+      CHECK(worst_miss(exact.values(outside), std::vector<double>(re.begin(), re.end())) <= 2e-5);
+    }
+  }
+}

@@ -21,7 +21,7 @@ Volume random_volume(Lattice lattice, unsigned seed) {
 }  // namespace
 
 TEST_CASE("OpenCL reconstruction matches the plain C++ reference", "[reconstruct][reference]") {
-  // Points inside the volume and beyond its edges (clamp to edge).
+  // Points inside the volume and beyond its faces (the mirror extension).
   std::vector<Point> points = random_points(1500, -1.6f, 2.0f, 21);
   for (const char* name : {"bcc0", "bcc1", "bcc2", "bcc3", "box-linear", "box-cubic", "cc0", "cc1", "cc3"}) {
     INFO(name);

@@ -15,7 +15,8 @@ class Reconstructor:
     piecewise-polynomial kernel, analytic gradients; bcc0 … bcc2, the box splines, cc0 … cc3) or
     ``"automatic"`` (exact where it is faster); None is ``"automatic"``, as in the C++ API (the
     CLI's default is ``"table"``). ``prefilter``: ``"none"`` (c = f, the paper's), ``"interp"`` or
-    ``"quasi"`` (docs/prefilters.md). Samples outside the volume are clamped to the edge.
+    ``"quasi"`` (docs/prefilters.md). Beyond its faces the volume is mirrored about its
+    outermost lattice planes, as the prefilters extend it (docs/mathematics.md).
 
     The volume is uploaded when the Reconstructor is made; changing the volume's array later does
     not change it.

@@ -137,7 +137,7 @@ def sample_signal(name, lattice="bcc", resolution=None, *, filter=None, context=
     """An analytic test signal (``"ml"`` Marschner–Lobb, ``"gauss"``, ``"sphere"``,
     ``"linear"``) sampled on the device at resolution N: BCC N³×2 or CC N³ over [−1, 1]³,
     spacing h = 2/N, extended by a margin of whole spacings beyond the cube so that
-    reconstruction inside it never reaches the clamped edge.
+    reconstruction inside it never reaches the faces' extension.
 
     The margin is that of ``filter`` when given (exactly the grid ``bccspline reconstruct
     --signal NAME --resolution N --filter F`` samples), else the widest any filter of the

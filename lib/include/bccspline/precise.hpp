@@ -76,7 +76,7 @@ struct PreciseVolume {
 };
 
 // f̃(x) = Σ_p f(p) φ((x − p)/h) and its gradients, over the lattice points in the support
-// (clamped to the edge as Reconstructor), in double precision on the host.
+// (mirrored beyond the faces as Reconstructor), in double precision on the host.
 class PreciseReconstructor {
  public:
   PreciseReconstructor(PreciseKernel kernel, PreciseVolume volume);

@@ -81,8 +81,10 @@ int prefilter_margin(const Filter& filter, Prefilter prefilter);
 // axis (CC: the planes of samples 0 and X − 1; BCC: the plane of sub-lattice 0's first sample
 // and that of sub-lattice 1's last one, X − ½, both reflections of the BCC lattice onto
 // itself), which gives a symmetric, continuous extension of period 2X − 2 (CC) or 2X − 1 (BCC).
-// Interpolation is exact at every sample of the volume; near the faces f̃ between the samples
-// still sees the Reconstructor's clamp-to-edge coefficients outside the volume.
+// The Reconstructor reads coefficients beyond the faces through the same extension
+// (docs/mathematics.md, "Beyond the faces"), and the solve is refined against it where clFFT
+// cannot transform the mirror period, so interpolation is exact at every sample of the volume,
+// faces, edges and corners included.
 //
 // Throws Error for a filter/volume lattice mismatch, fewer than 2 samples along an axis, or an
 // interpolation whose DTFT has a zero (|A| ≤ kMinimumLatticeDtft).

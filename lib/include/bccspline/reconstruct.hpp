@@ -25,7 +25,8 @@ using Point = std::array<float, 3>;
 //   exact  the exact piecewise-polynomial kernel (docs/exact.md), exactly the lattice points of
 //          the open support (Filter::neighbours() at a generic point); gradients() is the
 //          analytic ∇f̃ = Σ_p f(p) ∇φ((x − p)/h)/h, from the same pass over the points as f̃.
-// Samples outside the volume are clamped to the edge, by either method.
+// Beyond the faces the volume is mirrored about its outermost lattice planes, by either method
+// (docs/mathematics.md, "Beyond the faces"), as the prefilters extend it.
 class Reconstructor {
  public:
   // The table method with this table.

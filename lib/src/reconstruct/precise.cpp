@@ -6,6 +6,7 @@
 #include "bccspline/error.hpp"
 #include "filter/lattice_check.hpp"
 #include "bccspline/table_layout.hpp"
+#include "core/mirror_index.hpp"
 #include "core/parallel_for.hpp"
 
 namespace bccspline {
@@ -246,14 +247,14 @@ void for_each_neighbour(const PreciseKernel& kernel, const PreciseVolume& volume
       t[d] = u - b[d];
     }
     for (int mz = lo; mz <= hi; ++mz) {
-      const int k = std::clamp(b[2] + mz, 0, n[2] - 1);
+      const int k = detail::mirror_index(b[2] + mz, s, n[2], volume.lattice);
       for (int my = lo; my <= hi; ++my) {
-        const int j = std::clamp(b[1] + my, 0, n[1] - 1);
+        const int j = detail::mirror_index(b[1] + my, s, n[1], volume.lattice);
         const double* row = &volume.samples[((static_cast<std::size_t>(s) * n[2] + k) * n[1] + j) * n[0]];
         for (int mx = lo; mx <= hi; ++mx) {
           const Vec3 y{t[0] - mx, t[1] - my, t[2] - mz};
           const bool near = exact ? filter.in_support(y) : near_support(filter, y, band);
-          if (near) visit(row[std::clamp(b[0] + mx, 0, n[0] - 1)], y);
+          if (near) visit(row[detail::mirror_index(b[0] + mx, s, n[0], volume.lattice)], y);
         }
       }
     }

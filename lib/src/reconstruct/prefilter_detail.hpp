@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "bccspline/prefilter.hpp"
+#include "core/mirror_index.hpp"
 
 namespace bccspline::detail {
 
@@ -17,9 +18,6 @@ std::vector<LatticeTap> exact_lattice_samples(const Filter& filter);
 // the lattice samples' convolution) falls below 1e-7 of its peak.
 int interpolation_decay_length(const Filter& filter);
 
-// The upper mirror plane of an axis of `length` samples, in half spacings (cl/prefilter.cl):
-// CC 2(X − 1), the last sample; BCC 2X − 1, sub-lattice 1's last sample.
-inline int mirror_top(Lattice lattice, int length) { return lattice == Lattice::bcc ? 2 * length - 1 : 2 * (length - 1); }
 
 // The two device paths of prefilter(); the volume is validated and matches the filter's lattice.
 Volume quasi_interpolate(Context& context, const Volume& samples, const Filter& filter);

@@ -20,6 +20,7 @@
 #include "bccspline/error.hpp"
 #include "device/context_impl.hpp"
 #include "device/launch.hpp"
+#include "reconstruct/lattice_convolution.hpp"
 #include "reconstruct/prefilter_detail.hpp"
 
 namespace bccspline::detail {
@@ -29,10 +30,12 @@ std::string size_text(const std::array<int, 3>& d) {
   return std::to_string(d[0]) + "×" + std::to_string(d[1]) + "×" + std::to_string(d[2]);
 }
 
-}  // namespace
-
-Volume interpolate(Context& context, const Volume& samples, const Filter& filter,
-                   const std::vector<LatticeTap>& lattice_values) {
+// One solve in the frequency domain. Where the mirror period is a length clFFT transforms, it is
+// the interpolation of the mirror extension up to rounding; elsewhere the longer period leaves a
+// seam in the extension, whose effect reaches the faces and is removed by interpolate()'s
+// refinement.
+Volume solve_in_frequency_domain(Context& context, const Volume& samples, const Filter& filter,
+                                 const std::vector<LatticeTap>& lattice_values) {
   const bool bcc = samples.lattice == Lattice::bcc;
   const auto& d = samples.dims;
   std::array<int, 3> period{}, tops{};
@@ -116,6 +119,38 @@ Volume interpolate(Context& context, const Volume& samples, const Filter& filter
   run(cl, unpack, cl::NDRange(d[0], d[1], d[2]), "taking the coefficients");
   read(cl, result, out.samples, "the interpolation coefficients");
   return out;
+}
+
+}  // namespace
+
+// The frequency-domain solve, then iterative refinement against the mirror extension that
+// reconstruction reads (core/mirror_index.hpp): the residual r = f − Σ_p c(p) φ(q − p) at every
+// sample q, taken in double on the host, is solved again and added, until it is at the float
+// rounding of the coefficients. So f̃ meets every sample, on the faces, edges and corners too,
+// whatever period the FFT used. With the mirror period itself the first residual is already at
+// rounding and nothing more is solved.
+Volume interpolate(Context& context, const Volume& samples, const Filter& filter,
+                   const std::vector<LatticeTap>& lattice_values) {
+  Volume c = solve_in_frequency_domain(context, samples, filter, lattice_values);
+  double data_scale = 0.0;
+  for (float f : samples.samples) data_scale = std::max(data_scale, std::fabs(static_cast<double>(f)));
+  constexpr int kMaxRefinements = 4;
+  for (int step = 0; step < kMaxRefinements; ++step) {
+    const std::vector<double> fitted = convolve_lattice(samples.lattice, samples.dims, c.samples, lattice_values);
+    double scale = data_scale, worst = 0.0;
+    for (float v : c.samples) scale = std::max(scale, std::fabs(static_cast<double>(v)));
+    Volume residual = samples;
+    for (std::size_t n = 0; n < fitted.size(); ++n) {
+      const double r = static_cast<double>(samples.samples[n]) - fitted[n];
+      residual.samples[n] = static_cast<float>(r);
+      worst = std::max(worst, std::fabs(r));
+    }
+    // About ten float roundings of the largest coefficient: below it a step gains nothing.
+    if (worst <= 1e-6 * scale) break;
+    const Volume correction = solve_in_frequency_domain(context, residual, filter, lattice_values);
+    for (std::size_t n = 0; n < c.samples.size(); ++n) c.samples[n] += correction.samples[n];
+  }
+  return c;
 }
 
 }  // namespace bccspline::detail

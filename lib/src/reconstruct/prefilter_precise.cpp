@@ -12,44 +12,14 @@
 #include "bccspline/error.hpp"
 #include "filter/lattice_check.hpp"
 #include "bccspline/prefilter.hpp"
+#include "reconstruct/lattice_convolution.hpp"
 #include "reconstruct/prefilter_detail.hpp"
 
 namespace bccspline {
 namespace {
 
-// The sample index a half position q reads (cl/prefilter.cl, folded_index).
-int folded(int q, int top, int length) {
-  if (q < 0) q = -q;
-  if (q > top) q = 2 * top - q;
-  return std::clamp(q >> 1, 0, length - 1);
-}
-
-// out(p) = Σ_t w_t v(p + o_t) over the mirror-extended volume, in double.
 std::vector<double> apply_taps(const PreciseVolume& v, const std::vector<LatticeTap>& taps) {
-  std::vector<std::array<int, 3>> offsets;
-  for (const LatticeTap& t : taps)
-    offsets.push_back({static_cast<int>(std::lround(2 * t.offset[0])), static_cast<int>(std::lround(2 * t.offset[1])),
-                       static_cast<int>(std::lround(2 * t.offset[2]))});
-  const auto& d = v.dims;
-  const std::size_t sub = static_cast<std::size_t>(d[0]) * d[1] * d[2];
-  std::array<int, 3> top{detail::mirror_top(v.lattice, d[0]), detail::mirror_top(v.lattice, d[1]),
-                         detail::mirror_top(v.lattice, d[2])};
-  std::vector<double> out(v.samples.size());
-  for (int s = 0; s < v.sublattices(); ++s)
-    for (int k = 0; k < d[2]; ++k)
-      for (int j = 0; j < d[1]; ++j)
-        for (int i = 0; i < d[0]; ++i) {
-          double sum = 0.0;
-          for (std::size_t t = 0; t < taps.size(); ++t) {
-            int qx = 2 * i + s + offsets[t][0], qy = 2 * j + s + offsets[t][1], qz = 2 * k + s + offsets[t][2];
-            int target = qx & 1;
-            std::size_t at = target * sub + (static_cast<std::size_t>(folded(qz, top[2], d[2])) * d[1] +
-                                             folded(qy, top[1], d[1])) * d[0] + folded(qx, top[0], d[0]);
-            sum += taps[t].weight * v.samples[at];
-          }
-          out[s * sub + (static_cast<std::size_t>(k) * d[1] + j) * d[0] + i] = sum;
-        }
-  return out;
+  return detail::convolve_lattice(v.lattice, v.dims, v.samples, taps);
 }
 
 Volume to_float(const PreciseVolume& v, const std::vector<double>& values) {
@@ -75,10 +45,23 @@ PreciseVolume prefilter(Context& context, const PreciseVolume& samples, const Pr
     out.samples = apply_taps(samples, quasi_taps(filter));
     return out;
   }
+  // Every lattice point where the kernel that reconstructs is non-zero: a tabulated precise
+  // kernel (bcc3 and the others without a closed form) reaches a little past the support, and
+  // leaving those values out would leave their share (about 1e-8) in f̃ − f at the samples.
   std::vector<LatticeTap> values;
-  for (const auto& p : detail::lattice_points_in_support(filter)) {
-    double v = filter.piecewise_constant() ? (p == std::array<double, 3>{0.0, 0.0, 0.0} ? 1.0 : 0.0) : kernel.value(p);
-    if (v != 0.0) values.push_back({p, v});
+  if (filter.piecewise_constant()) {
+    values.push_back({{0.0, 0.0, 0.0}, 1.0});
+  } else {
+    const double reach = kernel.reach();
+    const int n = static_cast<int>(std::ceil(reach));
+    for (int s = 0; s < samples.sublattices(); ++s)
+      for (int k = -n; k <= n; ++k)
+        for (int j = -n; j <= n; ++j)
+          for (int i = -n; i <= n; ++i) {
+            const std::array<double, 3> p{i + 0.5 * s, j + 0.5 * s, k + 0.5 * s};
+            const double v = kernel.value(p);
+            if (v != 0.0) values.push_back({p, v});
+          }
   }
   DtftRange range = lattice_dtft_range(values, filter.lattice());
   if (range.min <= kMinimumLatticeDtft)

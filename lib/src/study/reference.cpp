@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "bccspline/error.hpp"
+#include "core/mirror_index.hpp"
 #include "core/parallel_for.hpp"
 #include "table/node_loops.hpp"
 #include "table/support_mask.hpp"
@@ -145,9 +146,10 @@ void for_each_neighbour(const Table& table, Neighbours neighbours, const Volume&
         for (int mx = lo; mx <= hi; ++mx) {
           Vec3 y{t[0] - mx, t[1] - my, t[2] - mz};
           if (!visits(table, y, neighbours)) continue;
-          int i = std::clamp(b[0] + mx, 0, volume.dims[0] - 1);
-          int j = std::clamp(b[1] + my, 0, volume.dims[1] - 1);
-          int k = std::clamp(b[2] + mz, 0, volume.dims[2] - 1);
+          // Beyond the faces, the mirror extension (core/mirror_index.hpp).
+          int i = detail::mirror_index(b[0] + mx, s, volume.dims[0], volume.lattice);
+          int j = detail::mirror_index(b[1] + my, s, volume.dims[1], volume.lattice);
+          int k = detail::mirror_index(b[2] + mz, s, volume.dims[2], volume.lattice);
           visit(static_cast<double>(volume.samples[volume.index(s, i, j, k)]), y);
         }
   }

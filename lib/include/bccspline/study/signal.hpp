@@ -47,7 +47,7 @@ class Signal {
 // Where an analytic signal is sampled for a measurement at resolution N (BCC N³×2 or CC M³ over
 // [−1, 1]³, h = 2/N). The lattice is treated as infinite (docs/mathematics.md): the volume extends
 // `margin` spacings beyond the cube on every side, so that reconstruction anywhere in the cube,
-// and at the h/2 offsets of its central-difference gradient, never reaches the clamped edge.
+// and at the h/2 offsets of its central-difference gradient, never reaches the faces' extension.
 struct SignalGrid {
   Lattice lattice = Lattice::bcc;
   int resolution = 0;
