@@ -369,6 +369,8 @@ set_tests_properties(cli.render.table_method PROPERTIES PASS_REGULAR_EXPRESSION 
 
 # Points far outside the volume (and outside the kernel's support) keep their meaning.
 add_test(NAME cli.far_points COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/far_points.sh ${cli})
+add_test(NAME cli.reconstruct.prefilter_faces COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/prefilter_faces.sh ${cli}
+         ${CMAKE_CURRENT_BINARY_DIR}/prefilter_faces)
 
 # "--" ends the options; what follows are operands.
 add_test(NAME cli.kernel.double_dash COMMAND ${cli} kernel --filter bcc1 -- 0,0,0 -0.5,0.5,0.5)
