@@ -192,8 +192,14 @@ TEST_CASE("the mirror extension keeps the faces' effect within the documented ma
         c.assign(q.samples.begin(), q.samples.end());
       } else {
         PreciseKernel kernel(f, {64});
+        // A(0) over every lattice point the precise kernel reaches: its tabulated form is not
+        // zero just past the support, and the precise prefilter counts those values too.
         double a0 = 0.0;
-        for (const auto& point : detail::lattice_points_in_support(f)) a0 += kernel.value(point);
+        const int n = static_cast<int>(std::ceil(kernel.reach()));
+        for (int s = 0; s < samples.sublattices(); ++s)
+          for (int k = -n; k <= n; ++k)
+            for (int j = -n; j <= n; ++j)
+              for (int i = -n; i <= n; ++i) a0 += kernel.value({i + 0.5 * s, j + 0.5 * s, k + 0.5 * s});
         scale = 1.0 / a0;
         c = prefilter(context(), exact, kernel, p).samples;
       }

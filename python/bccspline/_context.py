@@ -1,5 +1,6 @@
 """OpenCL devices and contexts."""
 
+import os
 import threading
 
 from . import _core
@@ -7,10 +8,37 @@ from . import _core
 DeviceInfo = _core.DeviceInfo
 
 
+# The process whose OpenCL state the package holds: set by the first call that reaches OpenCL.
+# An OpenCL platform does not survive fork (PoCL's worker threads stay behind in the parent), so
+# a forked child's calls would hang; check_process() refuses them with a message instead.
+_opencl_pid = None
+
+
+def _note_opencl_use():
+    global _opencl_pid
+    if _opencl_pid is None:
+        _opencl_pid = os.getpid()
+
+
+def check_process():
+    """Raises DeviceError in a process forked from one that had used OpenCL."""
+    if _opencl_pid is not None and _opencl_pid != os.getpid():
+        error = _core.DeviceError(
+            f"this process was forked from process {_opencl_pid} after that one had used OpenCL, whose state does "
+            "not survive fork (its calls would hang): start worker processes with the 'spawn' or 'forkserver' "
+            "method (multiprocessing.get_context(\"spawn\"), concurrent.futures.ProcessPoolExecutor(mp_context=...)), "
+            "or start them before the first bccspline call that uses a device")
+        error.status = 0
+        error.build_log = ""
+        raise error
+
+
 def devices():
     """Every OpenCL device of every platform present, as a list of DeviceInfo (name, platform,
     device_index, opencl_version, compute_units, global_memory, max_allocation,
     double_precision, selector). Raises DeviceError when there is no OpenCL platform."""
+    check_process()
+    _note_opencl_use()
     return _core.list_devices()
 
 
@@ -37,7 +65,14 @@ class Context:
             selector = device
         else:
             raise TypeError(f"device must be None, a selector string or a DeviceInfo, got {type(device).__name__}")
+        check_process()
+        _note_opencl_use()
         self._handle = _core.Context(selector)
+
+    def __reduce__(self):
+        # Re-created on the other side on the same device, by its selector: programs and tables
+        # are built again there (or read from the cache folder).
+        return (Context, (self.device.selector,))
 
     @property
     def device(self):
@@ -59,6 +94,7 @@ class Context:
         by the table over those by the exact method; None where none is known) with
         ``dvr_source``. ``measure=True`` measures now and records the figures in the cache
         folder, as ``bccspline calibrate`` does, so that later processes choose by them."""
+        check_process()
         return _core.method_timings(self._handle, filter, bool(measure))
 
     def __repr__(self):
@@ -85,4 +121,5 @@ def handle_of(context):
         context = default_context()
     if not isinstance(context, Context):
         raise TypeError(f"context must be a bccspline.Context, got {type(context).__name__}")
+    check_process()
     return context._handle

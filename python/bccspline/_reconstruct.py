@@ -1,9 +1,48 @@
 """Reconstruction at arbitrary points."""
 
+import time
+
+import numpy as np
+
 from . import _core
-from ._arrays import as_points
-from ._context import handle_of
-from ._volume import check_volume
+from ._arrays import as_float32, as_points
+from ._context import check_process, handle_of
+from ._volume import check_volume, mirror_planes
+
+_MODES = ("mirror", "nearest", "constant")
+
+
+def in_pieces(evaluate, points, first=32768, seconds=0.25):
+    """evaluate(points) in pieces of about ``seconds`` each, so that Ctrl-C (SIGINT) raises
+    KeyboardInterrupt between two pieces, within a second, instead of at the end of a long
+    call: the interpreter runs signal handlers only between the compiled calls. The piece
+    size starts at ``first`` points and follows the measured rate."""
+    n = len(points)
+    if n <= first:
+        return evaluate(points)
+    pieces = []
+    start, size = 0, first
+    while start < n:
+        began = time.perf_counter()
+        pieces.append(evaluate(points[start:start + size]))
+        start += size
+        took = time.perf_counter() - began
+        size = int(min(max(size * seconds / max(took, 1e-6), 1024), 4 * size, 1 << 22))
+    return np.concatenate(pieces)
+
+
+def reflect_points(points, lo, hi):
+    """Points reflected into [lo, hi] about its ends, in float64: f̃ is symmetric about the
+    volume's outermost lattice planes, so the value is the same, and a point given far outside
+    keeps its place within a cell where float32 would lose it."""
+    p = np.array(points, dtype=np.float64)
+    period = 2.0 * (hi - lo)
+    flat = period <= 0.0  # a CC axis of one sample: the extension is constant along it
+    safe = np.where(flat, 1.0, period)
+    r = np.mod(np.fmod(p, safe) - np.fmod(lo, safe), safe)
+    r = np.where(r > 0.5 * safe, safe - r, r)
+    inside = (p >= lo) & (p <= hi)
+    return np.where(inside, p, np.where(flat, lo, np.minimum(lo + r, hi)))
 
 
 class Reconstructor:
@@ -12,7 +51,7 @@ class Reconstructor:
     ``filter``: a name (``"bcc0"`` … ``"bcc5"``, ``"box-linear"``, ``"box-cubic"``, ``"cc0"`` …
     ``"cc3"``) or a Filter of the volume's lattice. ``method``: ``"table"`` (trilinear lookups in a
     kernel table of ``table_size``³, central-difference gradients), ``"exact"`` (the exact
-    piecewise-polynomial kernel, analytic gradients; bcc0 … bcc2, the box splines, cc0 … cc3) or
+    piecewise-polynomial kernel, analytic gradients; bcc0 … bcc3, box-linear, box-cubic, cc0 … cc3) or
     ``"automatic"`` (exact where it is faster); None is ``"automatic"``, as in the C++ API (the
     CLI's default is ``"table"``). ``prefilter``: ``"none"`` (c = f, the paper's), ``"interp"`` or
     ``"quasi"`` (docs/prefilters.md). Beyond its faces the volume is mirrored about its
@@ -22,11 +61,16 @@ class Reconstructor:
     not change it.
     """
 
-    __slots__ = ("_handle",)
+    __slots__ = ("_handle", "_lo", "_hi")
 
     def __init__(self, context, filter, volume, method=None, prefilter="none", *, table_size=256):
         self._handle = _core.Reconstructor(handle_of(context), filter, check_volume(volume),
                                            "automatic" if method is None else method, prefilter, int(table_size))
+        self._lo, self._hi = mirror_planes(volume)
+
+    def __reduce__(self):
+        raise TypeError("a Reconstructor holds its volume and kernel in an OpenCL context, which cannot travel to "
+                        "another process: pickle the Volume (and the filter's name) and make a Reconstructor there")
 
     @property
     def method(self):
@@ -41,19 +85,88 @@ class Reconstructor:
     def prefilter(self):
         return self._handle.prefilter
 
-    def values(self, points):
+    def values(self, points, *, mode="mirror", cval=0.0):
         """f̃ at ``points`` (an ``(n, 3)`` array of x, y, z in world coordinates), as an ``(n,)``
-        float32 array."""
-        return self._handle.values(as_points(points))
+        float32 array.
+
+        ``mode`` says what points outside the volume (beyond its outermost lattice planes) get,
+        as in ``scipy.ndimage.map_coordinates``: ``"mirror"`` (the default) f̃ of the mirrored
+        volume, which the reconstruction reads beyond the faces anyway; ``"nearest"`` f̃ at the
+        nearest point of the volume's box; ``"constant"`` ``cval`` (NaN marks them, say).
+        Long calls run in pieces, so Ctrl-C stops them within a second."""
+        if mode not in _MODES:
+            raise ValueError(f"mode must be one of {', '.join(repr(m) for m in _MODES)}, got {mode!r}")
+        check_process()
+        given = as_float32(points, "points")
+        if given.ndim != 2 or given.shape[1] != 3:
+            raise ValueError(f"points must be an array of shape (n, 3), got shape {given.shape}")
+        if not np.isfinite(given).all():
+            raise ValueError("points must be finite (NaN, infinite, or beyond float32's range found)")
+        source = np.asarray(points, dtype=np.float64) if np.asarray(points).dtype == np.float64 else given
+        if mode == "nearest":
+            inside = np.clip(source, self._lo, self._hi)
+        else:
+            inside = reflect_points(source, self._lo, self._hi)
+        values = in_pieces(self._handle.values, as_points(inside))
+        if mode == "constant":
+            outside = ((source < self._lo) | (source > self._hi)).any(axis=1)
+            values[outside] = cval
+        return values
 
     def gradients(self, points):
         """∇f̃ at ``points``, an ``(n, 3)`` float32 array: analytic by the exact method (not for
         the piecewise-constant bcc0 and cc0), central differences with offset h/2 by the table."""
-        return self._handle.gradients(as_points(points))
+        check_process()
+        return in_pieces(self._handle.gradients, as_points(points))
 
     def neighbour_counts(self, points):
         """How many lattice points were weighted at each point, an ``(n,)`` int32 array."""
-        return self._handle.neighbour_counts(as_points(points))
+        check_process()
+        return in_pieces(self._handle.neighbour_counts, as_points(points))
 
     def __repr__(self):
         return f"Reconstructor(filter='{self.filter.name}', method='{self.method}', prefilter='{self.prefilter}')"
+
+
+def resample(volume, filter, shape=None, *, spacing=None, origin=None, method=None, prefilter="none",
+             table_size=256, mode="mirror", cval=0.0, context=None):
+    """f̃ of ``volume`` reconstructed with ``filter`` on a cubic grid, as a ``(Z, Y, X)`` float32
+    array: ``out[k, j, i] = f̃(origin + spacing·(i, j, k))``, the layout of a CC Volume's array
+    (``Volume.from_array(out, "cc", spacing, origin)`` makes it one).
+
+    ``spacing`` defaults to the volume's, ``origin`` to its origin, and ``shape`` ``(Z, Y, X)``
+    to the grid that covers the volume's box at that spacing (for a CC volume, its own grid).
+    ``method``, ``prefilter`` and ``table_size`` are the Reconstructor's, ``mode`` and ``cval``
+    those of Reconstructor.values (for grid points beyond the volume). The grid is reconstructed
+    slab by slab, so memory stays bounded and Ctrl-C stops it between slabs."""
+    check_volume(volume)
+    h = float(volume.spacing if spacing is None else spacing)
+    if not h > 0.0 or not np.isfinite(h):
+        raise ValueError(f"spacing must be a positive number, got {spacing!r}")
+    o = np.asarray(volume.origin if origin is None else origin, dtype=np.float64)
+    if o.shape != (3,) or not np.isfinite(o).all():
+        raise ValueError(f"origin must be three finite numbers (x, y, z), got {origin!r}")
+    if shape is None:
+        _, hi = volume.box
+        counts = np.floor((np.asarray(hi) - o) / h + 1e-9).astype(np.int64) + 1
+        if (counts < 1).any():
+            raise ValueError(f"the volume's box lies below origin={tuple(o)}: give shape=(Z, Y, X)")
+        shape = (int(counts[2]), int(counts[1]), int(counts[0]))
+    try:
+        shape = tuple(int(n) for n in shape)
+    except TypeError:
+        raise ValueError(f"shape must be three whole numbers (Z, Y, X), got {shape!r}") from None
+    if len(shape) != 3 or min(shape) < 1:
+        raise ValueError(f"shape must be three whole numbers ≥ 1 (Z, Y, X), got {shape!r}")
+    nz, ny, nx = shape
+    r = Reconstructor(context, filter, volume, method, prefilter, table_size=table_size)
+    out = np.empty(shape, dtype=np.float32)
+    x = o[0] + h * np.arange(nx)
+    y = o[1] + h * np.arange(ny)
+    slab = max(1, (1 << 20) // (nx * ny))  # about a million points a call
+    for k0 in range(0, nz, slab):
+        z = o[2] + h * np.arange(k0, min(nz, k0 + slab))
+        zz, yy, xx = np.meshgrid(z, y, x, indexing="ij")
+        points = np.stack([xx.ravel(), yy.ravel(), zz.ravel()], axis=1)
+        out[k0:k0 + len(z)] = r.values(points, mode=mode, cval=cval).reshape(len(z), ny, nx)
+    return out

@@ -49,7 +49,7 @@ def render(context, volume, filter, size=(512, 512), mode="iso", iso=None, camer
            table_size=256, error_image=False, jitter=0):
     """Casts one frame of ``volume`` reconstructed with ``filter``, as ``bccspline render`` does.
 
-    Returns the colour image, an ``(h, w, 4)`` float32 RGBA array (rows top to bottom; alpha 1
+    Returns the colour image, an ``(h, w, 4)`` float32 RGBA array in [0, 1] (rows top to bottom; alpha 1
     where a ray hit the isosurface, the accumulated opacity in DVR); with ``error_image=True``
     the pair ``(rgba, angles)``, angles an ``(h, w)`` float32 array of the angle in degrees
     between ∇f̃ and the exact gradient at each hit, NaN where the ray missed (volumes from
@@ -90,6 +90,9 @@ def render(context, volume, filter, size=(512, 512), mode="iso", iso=None, camer
                                 None if iso is None else float(iso), float(step), rows, transfer_file,
                                 bool(skipping), gradient, "automatic" if method is None else method, prefilter,
                                 int(table_size), bool(error_image), _jitter_seed(jitter))
+    # Specular highlights add up past 1; an image is a colour in [0, 1] (as the PNG writer
+    # clamps), so matplotlib's imshow shows it as it is.
+    np.clip(rgba, 0.0, 1.0, out=rgba)
     return (rgba, angles) if error_image else rgba
 
 

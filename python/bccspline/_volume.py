@@ -101,11 +101,30 @@ class Volume:
             cell = np.stack([cell, cell + 0.5])
         return np.asarray(self.origin) + self.spacing * cell
 
+    def __reduce__(self):
+        # By value: the samples (copied), lattice, spacing, origin and signal. pickle, copy and
+        # copy.deepcopy go through it, so a copy never shares the original's samples.
+        return (_restore_volume, (self.lattice, np.array(self.array), self.spacing, self.origin, self.signal))
+
     def __repr__(self):
         x, y, z = self.dims
         size = f"{x}x{y}x{z}" + ("x2" if self.lattice == "bcc" else "")
         what = f", signal='{self.signal}'" if self.signal else ""
         return f"Volume({self.lattice} {size}, spacing={self.spacing:g}, origin={self.origin}{what})"
+
+
+def _restore_volume(lattice, array, spacing, origin, signal):
+    samples = as_float32(array, "the volume's array")
+    return Volume._wrap(_core.Volume._from_samples(lattice, samples, float(spacing), tuple(origin), signal or ""))
+
+
+def mirror_planes(volume):
+    """The volume's outermost lattice planes per axis, ``(lo, hi)`` as float64 arrays: the
+    planes reconstruction mirrors the volume about (docs/mathematics.md, "Beyond the faces");
+    for BCC hi is sub-lattice 1's last sample, half a spacing past the box."""
+    lo = np.asarray(volume.origin, dtype=np.float64)
+    last = np.asarray(volume.dims, dtype=np.float64) - 1.0 + (0.5 if volume.lattice == "bcc" else 0.0)
+    return lo, lo + volume.spacing * last
 
 
 def check_volume(volume):

@@ -26,6 +26,41 @@ TableOptions table_options_of(int table_size) {
   return options;
 }
 
+namespace {
+
+// Filter.value: one point or an (n, 3) array of them. The filters without a closed form are
+// evaluated on the device, which Filter knows nothing of: the message says where to go.
+py::object filter_value(const Filter& f, const py::object& y) {
+  if (!f.has_exact_spatial_form())
+    throw InvalidArgument("Filter('" + f.name() + "').value: " + f.name() +
+                          " has no closed form on the host (bcc0, bcc1, box-linear and cc0 … cc3 have one); " +
+                          (f.has_exact_method() ? "Reconstructor(..., method=\"exact\") evaluates its exact pieces"
+                                                : "Reconstructor(..., method=\"table\") reconstructs with its table") +
+                          " on the device");
+  const auto points = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(y);
+  if (!points) throw py::type_error("Filter.value takes a point (x, y, z) or an (n, 3) array of points");
+  if (points.ndim() == 1 && points.shape(0) == 3) {
+    const double* p = points.data();
+    return py::float_(f.exact_value({p[0], p[1], p[2]}));
+  }
+  if (points.ndim() != 2 || points.shape(1) != 3)
+    throw InvalidArgument("Filter.value takes a point (x, y, z) or an (n, 3) array of points; got an array of shape (" +
+                          [&] {
+                            std::string text;
+                            for (py::ssize_t a = 0; a < points.ndim(); ++a)
+                              text += (a ? ", " : "") + std::to_string(points.shape(a));
+                            return text + (points.ndim() == 1 ? ",)" : ")");
+                          }());
+  const py::ssize_t n = points.shape(0);
+  py::array_t<double> out(n);
+  const double* p = points.data();
+  double* v = out.mutable_data();
+  for (py::ssize_t i = 0; i < n; ++i) v[i] = f.exact_value({p[3 * i], p[3 * i + 1], p[3 * i + 2]});
+  return std::move(out);
+}
+
+}  // namespace
+
 void bind_filters(py::module_& m) {
   py::class_<Filter>(m, "Filter", "A reconstruction filter (docs/mathematics.md), defined for spacing h = 1.")
       .def(py::init([](const std::string& name) { return Filter::parse(name); }), py::arg("name"))
@@ -52,11 +87,18 @@ void bind_filters(py::module_& m) {
       .def_property_readonly("piecewise_constant", &Filter::piecewise_constant)
       .def_property_readonly("has_exact_method", &Filter::has_exact_method,
                              "Whether method='exact' (no table) reconstructs with it.")
-      .def("value", [](const Filter& f, std::array<double, 3> y) { return f.exact_value(y); }, py::arg("y"),
-           "The exact φ(y) (bcc0, bcc1, box-linear, cc<n> only), in double precision on the host.")
+      .def("value", &filter_value, py::arg("y"),
+           "The exact φ(y) in double precision on the host, for the filters with a closed form (bcc0, bcc1, "
+           "box-linear, cc0 … cc3): y a point (x, y, z) gives a float, an (n, 3) array of points an (n,) array.")
       .def("spectrum", [](const Filter& f, std::array<double, 3> w) { return f.spectrum(w); }, py::arg("omega"),
            "The Fourier transform φ̂(ω), exact, in double precision.")
       .def("__eq__", [](const Filter& a, const Filter& b) { return a == b; })
+      // By name: the other side parses it again (pickle, copy.deepcopy, process pools).
+      .def(py::pickle([](const Filter& f) { return py::make_tuple(f.name()); },
+                      [](const py::tuple& t) {
+                        if (t.size() != 1) throw InvalidArgument("a pickled Filter holds its name only");
+                        return Filter::parse(t[0].cast<std::string>());
+                      }))
       .def("__hash__", [](const Filter& f) { return std::hash<std::string>()(f.name()); })
       .def("__repr__", [](const Filter& f) { return "Filter('" + f.name() + "')"; })
       .def_static("all", &Filter::all, "Every filter the library knows, in a fixed order.");

@@ -139,6 +139,22 @@ void bind_render(py::module_& m) {
                   "A perspective camera on a sphere around target: azimuth in the xy plane from +x towards +y, "
                   "elevation towards +z (z is up), in degrees.")
       .def("validate", &Camera::validate)
+      // By its fields: pickle, copy.deepcopy, process pools.
+      .def(py::pickle(
+          [](const Camera& c) {
+            return py::make_tuple(projection_name(c.projection), c.position, c.look_at, c.up, c.fov_deg, c.view_height);
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 6) throw InvalidArgument("a pickled Camera holds six fields");
+            Camera c;
+            c.projection = parse_projection(t[0].cast<std::string>());
+            c.position = t[1].cast<Vec3>();
+            c.look_at = t[2].cast<Vec3>();
+            c.up = t[3].cast<Vec3>();
+            c.fov_deg = t[4].cast<double>();
+            c.view_height = t[5].cast<double>();
+            return c;
+          }))
       .def("__repr__", [](const Camera& c) {
         auto v = [](const Vec3& p) {
           return "(" + std::to_string(p[0]) + ", " + std::to_string(p[1]) + ", " + std::to_string(p[2]) + ")";

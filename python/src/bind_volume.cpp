@@ -20,8 +20,9 @@ std::vector<py::ssize_t> array_shape(const Volume& v) {
 
 // A Volume from samples in that shape. One copy: the library's Volume owns its samples.
 SharedVolume from_samples(const std::string& lattice_name, const py::array_t<float, py::array::c_style>& samples,
-                          double spacing, std::array<double, 3> origin) {
+                          double spacing, std::array<double, 3> origin, const std::string& signal) {
   auto handle = std::make_shared<VolumeHandle>();
+  if (!signal.empty()) handle->signal = Signal::parse(signal).name();  // checked: render() measures against it
   Volume& v = handle->volume;
   v.lattice = parse_lattice(lattice_name);
   const py::ssize_t axes = v.lattice == Lattice::bcc ? 4 : 3;
@@ -60,7 +61,7 @@ SharedVolume wrap(Volume&& v, std::string signal = {}) {
 void bind_volume(py::module_& m) {
   py::class_<VolumeHandle, SharedVolume>(m, "Volume")
       .def_static("_from_samples", &from_samples, py::arg("lattice"), py::arg("samples").noconvert(),
-                  py::arg("spacing"), py::arg("origin"))
+                  py::arg("spacing"), py::arg("origin"), py::arg("signal") = std::string())
       .def_property_readonly("lattice", [](const VolumeHandle& h) { return to_string(h.volume.lattice); })
       .def_property_readonly("dims", [](const VolumeHandle& h) { return h.volume.dims; })
       .def_property_readonly("spacing", [](const VolumeHandle& h) { return h.volume.spacing; })

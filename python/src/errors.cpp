@@ -3,10 +3,15 @@
 // `except bccspline.Error` catch an InvalidArgument:
 //   bccspline::InvalidArgument → bccspline.InvalidArgument(bccspline.Error, ValueError)
 //   bccspline::FileError       → bccspline.FileError(bccspline.Error, OSError)
+//   bccspline::OutOfMemory     → bccspline.OutOfMemory(bccspline.Error, MemoryError)
 //   bccspline::DeviceError     → bccspline.DeviceError(bccspline.Error), with .status, .build_log
 //   bccspline::Error (other)   → bccspline.Error(RuntimeError)
-// The message is the library's, unchanged.
+// The message is the library's, its advice in Python's words (python_words).
 #include "bindings.hpp"
+
+#include <cstring>
+#include <string>
+#include <utility>
 
 namespace bccspline::python {
 namespace {
@@ -17,6 +22,20 @@ PyObject* new_exception(py::module_& m, const char* name, py::tuple bases, const
   if (!type) throw py::error_already_set();
   m.add_object(name, py::handle(type));  // the module keeps the reference
   return type;
+}
+
+// The library's messages name its options as the command line spells them; a Python caller
+// gives them as keyword arguments, so the advice is put in those words.
+std::string python_words(std::string message) {
+  static const std::pair<const char*, const char*> words[] = {
+      {"--method table", "method=\"table\""},
+      {"--method exact", "method=\"exact\""},
+      {"--prefilter quasi or none", "prefilter=\"quasi\" or \"none\""},
+  };
+  for (const auto& [cli, python] : words)
+    for (std::size_t at = message.find(cli); at != std::string::npos; at = message.find(cli, at + std::strlen(python)))
+      message.replace(at, std::strlen(cli), python);
+  return message;
 }
 
 }  // namespace
@@ -30,6 +49,9 @@ void register_errors(py::module_& m) {
   static PyObject* file =
       new_exception(m, "FileError", py::make_tuple(py::handle(error), py::handle(PyExc_OSError)),
                     "A file that cannot be read or written, or whose contents are not what its format promises.");
+  static PyObject* memory =
+      new_exception(m, "OutOfMemory", py::make_tuple(py::handle(error), py::handle(PyExc_MemoryError)),
+                    "Host or device memory ran out; the message says how much was needed and for what.");
   static PyObject* device = new_exception(
       m, "DeviceError", py::make_tuple(py::handle(error)),
       "An OpenCL or clFFT failure. status: the OpenCL status code (0 if none); build_log: a kernel build's log.");
@@ -44,9 +66,11 @@ void register_errors(py::module_& m) {
       instance.attr("build_log") = e.build_log();
       PyErr_SetObject(device, instance.ptr());
     } catch (const InvalidArgument& e) {
-      PyErr_SetString(invalid, e.what());
+      PyErr_SetString(invalid, python_words(e.what()).c_str());
     } catch (const FileError& e) {
       PyErr_SetString(file, e.what());
+    } catch (const OutOfMemory& e) {
+      PyErr_SetString(memory, e.what());
     } catch (const Error& e) {
       PyErr_SetString(error, e.what());
     }
