@@ -10,6 +10,8 @@
 #   onto_input        convert and downsample refuse an output that is their input (the same
 #                     path, another spelling of it, a symbolic or a hard link), leaving it intact
 #   output_name       an output not named .nrrd is refused before anything is read or written
+#   fifo_inputs       a FIFO without a writer, given as a volume or as render's --transfer, is
+#                     refused at once (opening it would wait for a writer forever)
 set -u
 case_name=$1
 cli=$2
@@ -79,14 +81,30 @@ $b"
     # 64×64×2 uint8 = 8 KiB of input, 32 KiB of float output; the file size limit is 4 KiB.
     head -c 8192 /dev/zero >"$dir/big.raw"
     echo "old content" >"$dir/out.nrrd"
-    # SIGXFSZ ignored: the write fails with EFBIG instead of killing the program.
-    if (trap '' XFSZ; ulimit -f 4; exec "$cli" convert "$dir/big.raw" --dims 64,64,2 --type uint8 -o "$dir/out.nrrd") 2>"$dir/err"; then
+    # The program ignores SIGXFSZ itself: the write fails with EFBIG instead of killing it.
+    if (ulimit -f 4; exec "$cli" convert "$dir/big.raw" --dims 64,64,2 --type uint8 -o "$dir/out.nrrd") 2>"$dir/err"; then
       fail "convert succeeded despite the file size limit"
     fi
     grep -q "cannot write" "$dir/err" || fail "stderr: $(cat "$dir/err")"
     rm "$dir/err"
     [ "$(cat "$dir/out.nrrd")" = "old content" ] || fail "the old target was changed"
     [ "$(entries)" = "$(printf 'big.raw\nout.nrrd')" ] || fail "files left: $(entries)"
+    ;;
+  fifo_inputs)
+    mkfifo "$dir/pipe"
+    # timeout: before the check, opening the FIFO waited for a writer until killed.
+    timeout 60 "$cli" info "$dir/pipe" --dims 2,2,2 --type uint8 2>"$dir/err"
+    status=$?
+    [ "$status" -eq 1 ] || fail "info on a FIFO: exit status $status ($(cat "$dir/err"))"
+    grep -q "not a regular file" "$dir/err" || fail "info stderr: $(cat "$dir/err")"
+    timeout 60 "$cli" render --signal gauss --resolution 8 --filter bcc1 --mode dvr --transfer "$dir/pipe" --size 8 \
+      --quiet -o "$dir/x.png" 2>"$dir/err"
+    status=$?
+    [ "$status" -eq 1 ] || fail "render --transfer FIFO: exit status $status ($(cat "$dir/err"))"
+    grep -q "cannot read transfer function file '$dir/pipe': not a regular file" "$dir/err" ||
+      fail "render stderr: $(cat "$dir/err")"
+    rm "$dir/err"
+    [ "$(entries)" = "pipe" ] || fail "files left: $(entries)"
     ;;
   onto_input)
     write_raw "$dir/v.raw"

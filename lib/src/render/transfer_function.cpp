@@ -139,8 +139,13 @@ TransferFunction TransferFunction::parse(const std::string& text, const std::str
 
 TransferFunction TransferFunction::read(const std::string& path) {
   std::error_code error;
-  if (std::filesystem::is_directory(path, error))
+  const std::filesystem::file_status status = std::filesystem::status(path, error);
+  if (std::filesystem::is_directory(status))
     throw FileError("cannot read transfer function file '" + path + "': it is a directory");
+  // As volume files: a FIFO, a terminal or a device is refused before it is opened, since
+  // opening a FIFO without a writer waits for one forever.
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    throw FileError("cannot read transfer function file '" + path + "': not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw FileError("cannot open transfer function file '" + path + "'");
   std::ostringstream text;
