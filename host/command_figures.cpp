@@ -29,38 +29,19 @@ Image rgb_of(const Image& rgba) {
   return rgb;
 }
 
-// Creates `dir` and the folders above it that are missing, recording each one it made in
-// `created` (outermost first), so that a failed run can remove them again.
-void make_folders(const std::filesystem::path& dir, std::vector<std::filesystem::path>& created) {
-  std::vector<std::filesystem::path> missing;
-  std::error_code ec;
-  for (std::filesystem::path p = dir; !p.empty() && !std::filesystem::exists(p, ec); p = p.parent_path()) {
-    missing.push_back(p);
-    if (p == p.parent_path()) break;
-  }
-  for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
-    if (!std::filesystem::create_directory(*it, ec) && ec)
-      throw Error("cannot create the output folder '" + it->string() + "': " + ec.message());
-    created.push_back(*it);
-  }
-  if (!std::filesystem::is_directory(dir, ec)) throw Error("cannot create the output folder '" + dir.string() + "': not a folder");
-}
-
 class Figures {
  public:
-  // Every file goes into `out`, under a temporary name until the caller commits it; the folders
-  // made on the way are added to `folders`.
+  // Every file and folder goes into `out`, under a temporary name until the caller commits it.
   Figures(Context& context, const std::filesystem::path& dir, int size, const TableOptions& table,
-          const ErrorOptions& error, KernelMethod method, Progress& progress, OutputFiles& out,
-          std::vector<std::filesystem::path>& folders)
+          const ErrorOptions& error, KernelMethod method, Progress& progress, OutputFiles& out)
       : context_(context), dir_(dir), size_(size), table_options_(table), error_options_(error), method_(method),
-        progress_(progress), out_(out), folders_(folders) {}
+        progress_(progress), out_(out) {}
 
   // A comparison sheet of Marschner–Lobb: one row of shaded isosurfaces per filter, then one
   // row of angular-error images per filter, one column per resolution (the paper's layout).
   void ml_sheet(const std::string& name, const std::string& title, const std::vector<std::string>& filters,
                 const std::vector<int>& resolutions) {
-    make_folders(dir_ / name, folders_);
+    out_.make_folders((dir_ / name).string());
     std::vector<Panel> shaded, errors;
     for (const std::string& f : filters)
       for (int n : resolutions) {
@@ -123,7 +104,7 @@ class Figures {
     progress_.step("figure6: downsampling the Colin27 brain onto BCC");
     const Volume cc = read_volume(kBrain);
     Volume bcc = downsample_to_bcc(context_, cc, 2);
-    make_folders(dir_ / "figure6", folders_);
+    out_.make_folders((dir_ / "figure6").string());
     Vec3 centre;
     double radius = 0.0;
     for (int a = 0; a < 3; ++a) {
@@ -168,7 +149,7 @@ class Figures {
   // cc1 and cc3 on the CC original (1 mm), the four BCC filters on its downsampling (2 mm), the
   // same view and transfer function (study/brain.hpp), step ½ h, jittered rays (seed 1).
   void brain_dvr(const Volume& cc, const Volume& bcc, const Camera& camera) {
-    make_folders(dir_ / "figure_brain_dvr", folders_);
+    out_.make_folders((dir_ / "figure_brain_dvr").string());
     std::vector<Panel> panels;
     for (const char* f : {"cc1", "cc3", "bcc1", "box-linear", "bcc3", "box-cubic"}) {
       progress_.step(std::string("brain DVR: ") + f);
@@ -219,7 +200,6 @@ class Figures {
   KernelMethod method_;
   Progress& progress_;
   OutputFiles& out_;
-  std::vector<std::filesystem::path>& folders_;
   std::map<std::string, KernelTable> tables_;
   std::vector<std::string> written_;
 };
@@ -253,26 +233,17 @@ int run_figures(const std::vector<std::string>& raw_args) {
       throw Error("--brain-iso expects a finite number, got '" + text + "'");
   }
   std::filesystem::path dir = a.get("output", "");
-  // All the files or none: until the end they are temporary files (removed on failure, by an
-  // exception or a signal), and the folders this run made are removed again on failure.
-  std::vector<std::filesystem::path> folders;
-  struct RemoveFolders {
-    std::vector<std::filesystem::path>& folders;
-    bool keep = false;
-    ~RemoveFolders() {
-      std::error_code ec;  // remove() takes empty folders only: nothing of the user's goes
-      for (auto it = folders.rbegin(); !keep && it != folders.rend(); ++it) std::filesystem::remove(*it, ec);
-    }
-  } remove_folders{folders};
-  OutputFiles out;  // after remove_folders: destroyed first, it empties the folders before they go
-  make_folders(dir, folders);
+  // All the files or none: until the end they are temporary files, and the folders this run
+  // makes are removed again on failure (by an exception or a signal).
+  OutputFiles out;
+  out.make_folders(dir.string());
 
   auto start = std::chrono::steady_clock::now();
   Context context(a.get("device", ""));
   bool brain = !a.has("no-brain");
   // 6 + 6 + 6 renders, 18 error measurements, and the brain's downsampling, 4 isosurfaces and 6 DVR frames.
   Progress progress(36 + (brain ? 11 : 0), a.has("quiet"));
-  Figures figures(context, dir, size, table, error, kernel_method(a, KernelMethod::table), progress, out, folders);
+  Figures figures(context, dir, size, table, error, kernel_method(a, KernelMethod::table), progress, out);
   std::vector<int> bcc{32, 64, 96}, cc;
   for (int n : bcc) cc.push_back(equal_sample_count_resolution(n));
   figures.ml_sheet("figure4", "Figure 4: Marschner-Lobb, bcc1 and box-linear (shaded isosurface, angular error 0-30 deg)",
@@ -284,7 +255,6 @@ int run_figures(const std::vector<std::string>& raw_args) {
   figures.table_files();
   if (brain) figures.brain(brain_iso);
   out.commit();
-  remove_folders.keep = true;
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::string list;
   for (const std::string& f : figures.written()) list += (list.empty() ? "" : ", ") + f;

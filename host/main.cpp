@@ -102,7 +102,7 @@ const Command kCommands[] = {
      "       [camera options] -o IMAGE [--error-image IMAGE] [--depth-image IMAGE.exr]\n"
      "       [--method M] [--prefilter none|interp|quasi]\n"
      "       [--gradient automatic|central|analytic|precomputed]\n"
-     "       [--no-skipping] [--jitter SEED] [--devices all]",
+     "       [--no-skipping] [--jitter SEED] [--devices all] [--band-rows N]",
      "ray-cast an isosurface or a volume rendering (.png/.exr)",
      "--gradient automatic (default): analytic with the exact method (from the value's pass) for\n"
      "  the filters of order >= 2; DVR with a table: precomputed; otherwise central differences\n"
@@ -110,6 +110,8 @@ const Command kCommands[] = {
      "  filter with the value (about one reconstruction a shaded sample instead of seven)\n"
      "--jitter SEED: each ray starts a hashed fraction of a step in (no banding; the same\n"
      "  image for the same seed); 0, the default, starts every ray at the volume's box\n"
+     "--band-rows N: rows rendered and written at a time (default: about a million pixels' worth);\n"
+     "  memory grows with N times the width, not with the image; the pixels do not depend on N\n"
      "camera options: [--projection perspective|orthographic] [--fov DEG] [--view-height H]\n"
      "  --position X,Y,Z [--look-at X,Y,Z] [--up X,Y,Z] | --azimuth A --elevation E --distance D\n"},
     {"figures", bccspline::cli::run_figures,
@@ -183,9 +185,12 @@ void print_usage(std::FILE* out, const Command& c) {
 
 bool is_help(const std::string& s) { return s == "--help" || s == "-h"; }
 
-// Ctrl-C, kill, a closed terminal: the temporary files of outputs being written are removed,
-// then the signal takes its default course, so the exit status still says which signal ended
-// the program (a shell sees 128 + the signal number).
+constexpr int kTerminationSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT};
+
+// Ctrl-C, kill, a closed terminal: the temporary files of outputs being written and the folders
+// made for them are removed, then the signal takes its default course, so the exit status still
+// says which signal ended the program (a shell sees 128 + the signal number). The signal raised
+// again stays pending (blocked while the handler runs) until the handler returns.
 extern "C" void on_termination_signal(int sig) {
   bccspline::remove_temporary_files();
   ::signal(sig, SIG_DFL);
@@ -193,17 +198,25 @@ extern "C" void on_termination_signal(int sig) {
 }
 
 void remove_temporary_files_on_signals() {
-  for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) {
+  for (int sig : kTerminationSignals) {
     struct sigaction old {};
     // A signal the caller ignores (nohup, a background job's SIGINT) stays ignored.
     if (::sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
     struct sigaction action {};
     action.sa_handler = on_termination_signal;
+    // Every termination signal waits while the handler runs in this thread, and the handler
+    // stays in place: a second Ctrl-C (timeout -s INT sends two) would otherwise kill the
+    // program by default in the middle of removing the files. One that reaches another thread
+    // meanwhile runs the handler there too, which removes the same files and ends the same way.
     sigemptyset(&action.sa_mask);
-    // SA_RESETHAND: a second signal while the first is handled kills at once.
-    action.sa_flags = SA_RESETHAND;
+    for (int other : kTerminationSignals) sigaddset(&action.sa_mask, other);
+    action.sa_flags = 0;
     ::sigaction(sig, &action, nullptr);
   }
+  // A file-size limit (ulimit -f) would kill the program by SIGXFSZ in the middle of a write,
+  // leaving its temporary file; ignored, the write fails with EFBIG instead, which every writer
+  // reports (naming the file) after removing what it wrote.
+  ::signal(SIGXFSZ, SIG_IGN);
 }
 
 }  // namespace

@@ -13,6 +13,13 @@
 #                         it had already replaced and removes what it had added
 #   interrupted           SIGINT and SIGTERM during a large convert's write: the temporary file
 #                         is removed and the exit status is the signal's
+#   figures_interrupted   SIGINT during figures (after its three sheets, during the error table),
+#                         once and twice in a row, into a new folder and into an old one: no
+#                         temporary file and no folder of its own is left, the old files unchanged
+#   killed                a convert killed by SIGKILL leaves its temporary file; the next write of
+#                         the same target removes it, but not the temporary file of a live run
+#   file_size_limit       render and convert under a file-size limit (ulimit -f, whose SIGXFSZ
+#                         would kill them mid-write) fail with a message and leave nothing
 set -u
 case_name=$1
 cli=$2
@@ -119,6 +126,96 @@ case $case_name in
       rm err
       [ "$(ls -A)" = "big.raw" ] || fail "SIG$sig left: $(ls -A)"
     done
+    ;;
+  figures_interrupted)
+    cd "$dir" || exit 1
+    mkdir old
+    echo "old sheet" >old/figure4.png
+    mkdir old/figure5
+    echo "old panel" >old/figure5/bcc3_32_iso.png
+    set -m  # background jobs of a script ignore SIGINT otherwise
+    # Each run: the output folder, how many SIGINTs in a row.
+    for run in "new/fig 1" "new/fig 2" "old 1" "old 2"; do
+      set -- $run
+      out=$1 count=$2
+      before=$(snapshot)
+      "$cli" figures -o "$out" --size 24 --table-size 64 --points 1000 --no-brain --quiet 2>err &
+      pid=$!
+      seen=0
+      # The three sheets are written (as temporary files), then the error table is measured.
+      for _ in $(seq 3000); do
+        if [ -n "$(find . -name '.figure_cc.png.tmp-*' 2>/dev/null)" ]; then seen=1; break; fi
+        kill -0 "$pid" 2>/dev/null || break
+        sleep 0.01
+      done
+      [ "$seen" = 1 ] || fail "figures -o $out: no sheet was written ($(cat err))"
+      for _ in $(seq "$count"); do kill -s INT "$pid"; done
+      wait "$pid"
+      status=$?
+      [ "$status" -eq 130 ] || fail "figures -o $out, $count SIGINT: exit status $status ($(cat err))"
+      rm err
+      [ "$(snapshot)" = "$before" ] || fail "figures -o $out, $count SIGINT left or changed files"
+    done
+    ;;
+  killed)
+    cd "$dir" || exit 1
+    truncate -s 64000000 big.raw
+    head -c 64 /dev/zero >small.raw
+    temporaries() { ls -A | grep '^\.big\.nrrd\.tmp-'; }
+    # Starts a large convert and waits until its temporary file exists; sets pid.
+    start_convert() {
+      "$cli" convert big.raw --dims 400,400,400 --type uint8 -o big.nrrd 2>/dev/null &
+      pid=$!
+      for _ in $(seq 2000); do
+        [ -n "$(temporaries)" ] && return 0
+        kill -0 "$pid" 2>/dev/null || break
+        sleep 0.005
+      done
+      fail "no temporary file of the convert appeared"
+    }
+    start_convert
+    kill -s KILL "$pid"
+    wait "$pid" 2>/dev/null
+    stale=$(temporaries)
+    [ -n "$stale" ] || fail "SIGKILL left no temporary file (nothing to test)"
+    # Another run writing the same target: the dead run's file goes, and the target is written.
+    "$cli" convert small.raw --dims 4,4,4 --type uint8 -o big.nrrd 2>err || fail "convert: $(cat err)"
+    [ -z "$(temporaries)" ] || fail "the stale temporary file was kept: $(temporaries)"
+    [ -s big.nrrd ] || fail "no big.nrrd"
+    # A run that is alive keeps its temporary file while another writes the same target.
+    start_convert
+    live=$(temporaries)
+    "$cli" convert small.raw --dims 4,4,4 --type uint8 -o big.nrrd 2>err || fail "convert: $(cat err)"
+    if kill -0 "$pid" 2>/dev/null; then
+      [ -e "$live" ] || fail "the temporary file of a live run was removed"
+    fi
+    kill -s TERM "$pid" 2>/dev/null
+    wait "$pid" 2>/dev/null
+    rm -f err
+    [ "$(ls -A | sort)" = "$(printf 'big.nrrd\nbig.raw\nsmall.raw')" ] || fail "files: $(ls -A)"
+    ;;
+  file_size_limit)
+    cd "$dir" || exit 1
+    echo "old image" >old.exr
+    head -c 8192 /dev/zero >v.raw
+    before=$(snapshot)
+    # A 1000 KiB limit: OpenCL's compiler writes smaller files of its own each run; the 800²
+    # float image (about 1.9 MB) and the 32 KiB volume (with a 4 KiB limit) are larger. No
+    # trap here: the program itself must not die of SIGXFSZ.
+    for out in new.exr old.exr; do
+      (ulimit -f 1000; exec "$cli" render --signal ml --resolution 8 --filter bcc1 --size 800 --quiet -o "$out") 2>err
+      status=$?
+      [ "$status" -eq 1 ] || fail "render -o $out: exit status $status, expected 1 ($(cat err))"
+      grep -q "cannot write image '$out'.*[Ff]ile too large" err || fail "render stderr: $(cat err)"
+      rm err
+      [ "$(snapshot)" = "$before" ] || fail "render -o $out left or changed files"
+    done
+    (ulimit -f 4; exec "$cli" convert v.raw --dims 64,64,2 --type uint8 -o v.nrrd) 2>err
+    status=$?
+    [ "$status" -eq 1 ] || fail "convert: exit status $status, expected 1 ($(cat err))"
+    grep -q "v.nrrd.*[Ff]ile too large" err || fail "convert stderr: $(cat err)"
+    rm err
+    [ "$(snapshot)" = "$before" ] || fail "convert left or changed files"
     ;;
   *)
     echo "unknown case $case_name"; exit 2 ;;
