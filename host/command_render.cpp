@@ -1,7 +1,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <functional>
 #include <memory>
+#include <new>
 
 #include "arguments.hpp"
 #include "bccspline/study.hpp"
@@ -12,6 +15,24 @@
 #include "volume_options.hpp"
 
 namespace bccspline::cli {
+namespace {
+
+// A frame is rendered, measured and written a band of rows at a time, so that what a render
+// holds grows with the image's width, not its area: bands of about this many pixels (whole
+// 8-row tiles, at least one row of them) keep a 16384² frame within about 150 MiB of buffers,
+// and are large enough that a launch's overhead stays small.
+constexpr long long kBandPixels = 1 << 20;
+
+int default_band_rows(int width, int height, bool progress) {
+  long long rows = std::max(8LL, kBandPixels / width / 8 * 8);
+  // A progress display moves in steps of about 5 %, as Renderer::render's does.
+  if (progress) rows = std::min(rows, std::max(8LL, (height + 20LL * 8 - 1) / (20 * 8) * 8));
+  return static_cast<int>(std::min<long long>(rows, height));
+}
+
+std::string mib(unsigned long long bytes) { return std::to_string((bytes + (1ull << 20) - 1) >> 20) + " MiB"; }
+
+}  // namespace
 
 // Usage: kCommands in host/main.cpp.
 int run_render(const std::vector<std::string>& raw_args) {
@@ -20,7 +41,7 @@ int run_render(const std::vector<std::string>& raw_args) {
   for (const std::string& t : raw_args) args.push_back(t == "-o" ? "--output" : t);
   std::set<std::string> values{"signal", "resolution", "volume", "filter", "mode", "iso", "size", "step",
                                "transfer", "output", "error-image", "depth-image", "table-size", "table-method", "method", "device",
-                               "devices", "prefilter", "gradient", "jitter"};
+                               "devices", "prefilter", "gradient", "jitter", "band-rows"};
   for (const std::string& o : camera_value_options()) values.insert(o);
   for (const std::string& o : volume_value_options()) values.insert(o);
   Arguments a(args, values, {"quiet", "no-skipping"});
@@ -115,55 +136,111 @@ int run_render(const std::vector<std::string>& raw_args) {
 
   bool quiet = a.has("quiet");
   Progress progress(a.has("devices") ? 4 : 3, quiet);
-  // A large frame takes minutes: its progress, where progress is shown (a band of rows at a time).
-  if (progress.enabled()) options.progress = [&progress](double done) { progress.fraction(done); };
-  RenderResult result;
-  Image angles;
-  double frame_seconds = 0.0;
+  int band_rows = default_band_rows(options.width, options.height, progress.enabled());
+  if (a.has("band-rows")) {
+    band_rows = a.get_int("band-rows", 0);
+    if (band_rows < 1 || band_rows > 16384)
+      throw Error("--band-rows " + a.get("band-rows", "") + " is out of range (1 … 16384)");
+    band_rows = std::min(band_rows, options.height);
+  }
+  {
+    // What the frame holds at once, in bytes a pixel of a band: the ray caster's colour and
+    // depth on the device (20) and on the host (36), the rows as written (an RGB view and its
+    // 8-bit form, 15); for the angular error the hits and gradients (48), the angles (32) and
+    // the error view (15); with several devices, the band put together from their parts.
+    const bool several = a.has("devices");
+    unsigned long long per_pixel = 20 + 36 + 15;
+    if (measured) per_pixel += 48 + 32 + 15;
+    if (several) per_pixel += 36 + (measured ? 24 : 0);
+    const unsigned long long band = per_pixel * static_cast<unsigned long long>(options.width) * band_rows;
+    // The angular error's p95 needs every hit's angle: up to 4 bytes a pixel of the frame.
+    const unsigned long long statistics =
+        measured ? 4ull * static_cast<unsigned long long>(options.width) * options.height : 0;
+    // A CPU device's buffers are the host's memory; asked for at once (address space only, no
+    // page touched), a memory limit refuses the render here, with the figures, instead of
+    // killing it mid-frame.
+    void* probe = std::malloc(band + statistics);
+    if (!probe)
+      throw Error("a " + std::to_string(options.width) + "x" + std::to_string(options.height) + " render needs about " +
+                  mib(band + statistics) + " (" + mib(band) + " for a band of " + std::to_string(band_rows) + " rows" +
+                  (measured ? ", " + mib(statistics) + " for the angular errors" : "") +
+                  "), more than can be allocated: out of memory" +
+                  (band_rows > 8 ? " (--band-rows N with a smaller N needs less)" : ""));
+    std::free(probe);
+  }
+  // Each band as a frame of its own rows (the same pixels as in one piece); progress is shown
+  // here, band by band.
+  RenderOptions band_options = options;
+  band_options.progress = nullptr;
+  std::function<RenderResult(int, int)> render_band;
+  std::function<Image(const RenderResult&)> angles_of;
+  std::optional<TiledRenderer> tiled;
+  std::optional<Context> context;
+  std::optional<KernelTable> table;
+  std::optional<Renderer> renderer;
   std::string devices_used;
   if (a.has("devices")) {
     progress.step("opening every OpenCL device");
     // One method for every tile: the first device's choice by the speed of values (TiledRenderer).
-    TiledRenderer tiled = TiledRenderer::all_devices(filter, table_options, requested);
-    method = tiled.method();
+    tiled.emplace(TiledRenderer::all_devices(filter, table_options, requested));
+    method = tiled->method();
     progress.step("sampling and uploading the volume");
-    if (analytic) load_signal(tiled, *signal, resolution, prefilter_kind);
-    else tiled.load_volume(volume, prefilter_kind);
-    progress.step("rendering on " + std::to_string(tiled.devices()) + " devices");
-    result = tiled.render(camera, options);
-    frame_seconds = result.seconds;
-    if (measured) angles = angular_error_image(tiled.context(0), result, *signal);
-    devices_used = std::to_string(tiled.devices()) + " devices";
+    if (analytic) load_signal(*tiled, *signal, resolution, prefilter_kind);
+    else tiled->load_volume(volume, prefilter_kind);
+    progress.step("rendering on " + std::to_string(tiled->devices()) + " devices");
+    render_band = [&](int row0, int row1) { return tiled->render_rows(camera, band_options, row0, row1); };
+    angles_of = [&](const RenderResult& band) { return angular_error_image(tiled->context(0), band, *signal); };
+    devices_used = std::to_string(tiled->devices()) + " devices";
   } else {
-    Context context(a.get("device", ""));
-    method = resolve_render_method(context, filter, requested, options.mode, options.gradient);
+    context.emplace(a.get("device", ""));
+    method = resolve_render_method(*context, filter, requested, options.mode, options.gradient);
     if (method == KernelMethod::table) resolve_table_method(filter, table_options);
-    std::optional<KernelTable> table;
     if (method == KernelMethod::table) {
       progress.step("tabulating " + filter.name());
-      table.emplace(tabulate(context, filter, table_options));
+      table.emplace(tabulate(*context, filter, table_options));
     } else {
       progress.step("sampling the volume");
     }
     if (analytic) {
-      volume = table ? sample_coefficients(context, *signal, *table, resolution, prefilter_kind)
-                     : sample_coefficients(context, *signal, filter, resolution, prefilter_kind);
+      volume = table ? sample_coefficients(*context, *signal, *table, resolution, prefilter_kind)
+                     : sample_coefficients(*context, *signal, filter, resolution, prefilter_kind);
     } else if (prefilter_kind != Prefilter::none) {
-      volume = table ? prefilter(context, volume, *table, prefilter_kind) : prefilter(context, volume, filter, prefilter_kind);
+      volume = table ? prefilter(*context, volume, *table, prefilter_kind) : prefilter(*context, volume, filter, prefilter_kind);
     }
     progress.step("building the ray caster");
-    Renderer renderer = table ? Renderer(context, *table, volume) : Renderer(context, filter, volume, KernelMethod::exact);
+    if (table) renderer.emplace(*context, *table, volume);
+    else renderer.emplace(*context, filter, volume, KernelMethod::exact);
     progress.step("rendering");
-    result = renderer.render(camera, options);
-    frame_seconds = result.seconds;
-    if (measured) angles = angular_error_image(context, result, *signal);
-    devices_used = context.device().device;
+    render_band = [&](int row0, int row1) { return renderer->render_rows(camera, band_options, row0, row1); };
+    angles_of = [&](const RenderResult& band) { return angular_error_image(*context, band, *signal); };
+    devices_used = context->device().device;
   }
-  // All the images or none: a failed one (a missing folder, a full disk) leaves no other.
+  // All the images or none: a failed one (a missing folder, a full disk) leaves no other. Each
+  // band is written as it comes; the files take their names only once the last band is in.
   OutputFiles out;
-  write_color(out, a.get("output", ""), result.color);
-  if (a.has("error-image")) write_error(out, a.get("error-image", ""), angles);
-  if (a.has("depth-image")) write_depth(out, a.get("depth-image", ""), result.depth);
+  RenderImages images(out, options.width, options.height, a.get("output", ""), a.get("error-image", ""),
+                      a.get("depth-image", ""));
+  double frame_seconds = 0.0, gradient_volume_seconds = 0.0;
+  ErrorStatisticsAccumulator statistics;
+  bool anything = false;  // any pixel not the background
+  for (int row0 = 0; row0 < options.height; row0 += band_rows) {
+    const int row1 = std::min(options.height, row0 + band_rows);
+    RenderResult band;
+    Image angles;
+    try {
+      band = render_band(row0, row1);
+      if (measured) angles = angles_of(band);
+      images.add(band, measured ? &angles : nullptr);
+    } catch (const std::bad_alloc&) {
+      throw Error("out of memory in a band of " + std::to_string(row1 - row0) + " rows of " +
+                  std::to_string(options.width) + " pixels (--band-rows N with a smaller N needs less)");
+    }
+    frame_seconds += band.seconds;
+    gradient_volume_seconds += band.gradient_volume_seconds;
+    if (measured) statistics.add(angles);
+    for (std::size_t i = 3; i < band.color.pixels.size() && !anything; i += 4) anything = band.color.pixels[i] > 0.0f;
+    if (progress.enabled()) progress.fraction(static_cast<double>(row1) / options.height);
+  }
   out.commit();
 
   std::string what = analytic ? signal->name() + " " + std::to_string(resolution) +
@@ -173,15 +250,12 @@ int run_render(const std::vector<std::string>& raw_args) {
               options.mode == RenderMode::isosurface ? "isosurface" : "dvr", filter.name().c_str(), what.c_str(),
               frame_seconds);
   if (measured) {
-    ErrorStatistics stats = error_statistics(angles);
+    ErrorStatistics stats = statistics.statistics();
     std::printf(", %zu hits, angular error mean %.3f deg, p95 %.3f deg", stats.hits, stats.mean_deg, stats.p95_deg);
   }
-  if (result.gradient_volume_seconds > 0.0) std::printf(" + %.3f s gradient volume", result.gradient_volume_seconds);
+  if (gradient_volume_seconds > 0.0) std::printf(" + %.3f s gradient volume", gradient_volume_seconds);
   std::printf(" (%s method, %s)\n", to_string(method).c_str(), devices_used.c_str());
   // An image of background only is almost always a camera or an isovalue that misses: say so.
-  bool anything = false;
-  for (int y = 0; y < result.color.height && !anything; ++y)
-    for (int x = 0; x < result.color.width && !anything; ++x) anything = result.color.at(x, y, 3) > 0.0f;
   if (!anything)
     std::fprintf(stderr, "bccspline render: warning: no ray met %s; the image holds the background only "
                          "(check the camera and %s)\n",

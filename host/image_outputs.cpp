@@ -48,19 +48,35 @@ void refuse_same_output(const std::string& a, const std::string& option_a, const
     throw Error(option_a + " '" + a + "' and " + option_b + " '" + b + "' name the same file: give each output its own name");
 }
 
-void write_color(OutputFiles& out, const std::string& path, const Image& rgba) {
-  if (is_exr(path)) return out.add_image(path, rgba);
-  // The kernels already composited misses over the background: drop alpha for the view.
-  Image rgb(rgba.width, rgba.height, 3);
-  for (std::size_t i = 0, n = static_cast<std::size_t>(rgba.width) * rgba.height; i < n; ++i)
-    for (int c = 0; c < 3; ++c) rgb.pixels[3 * i + c] = rgba.pixels[4 * i + c];
-  out.add_image(path, rgb);
+RenderImages::RenderImages(OutputFiles& out, int width, int height, const std::string& color, const std::string& error,
+                           const std::string& depth)
+    : out_(out), color_(color), error_(error), depth_(depth) {
+  //   colour: .png the shaded view (RGB over the background), .exr RGBA float
+  //   error:  .png the 0°…30° black-to-white view with misses in blue, .exr the angles in degrees
+  //   depth:  .exr only, the ray distance (NaN for misses)
+  if (!color_.empty()) color_index_ = out_.begin_image(color_, width, height, is_exr(color_) ? 4 : 3);
+  if (!error_.empty()) error_index_ = out_.begin_image(error_, width, height, is_exr(error_) ? 1 : 3);
+  if (!depth_.empty()) depth_index_ = out_.begin_image(depth_, width, height, 1);
 }
 
-void write_error(OutputFiles& out, const std::string& path, const Image& angles) {
-  out.add_image(path, is_exr(path) ? angles : angular_error_view(angles));
+void RenderImages::add(const RenderResult& band, const Image* angles) {
+  if (!color_.empty()) {
+    if (is_exr(color_)) {
+      out_.add_rows(color_index_, band.color);
+    } else {
+      // The kernels already composited misses over the background: drop alpha for the view.
+      const Image& rgba = band.color;
+      Image rgb(rgba.width, rgba.height, 3);
+      for (std::size_t i = 0, n = static_cast<std::size_t>(rgba.width) * rgba.height; i < n; ++i)
+        for (int c = 0; c < 3; ++c) rgb.pixels[3 * i + c] = rgba.pixels[4 * i + c];
+      out_.add_rows(color_index_, rgb);
+    }
+  }
+  if (!error_.empty()) {
+    if (!angles) throw Error("an error image needs the angular errors of every band");
+    out_.add_rows(error_index_, is_exr(error_) ? *angles : angular_error_view(*angles));
+  }
+  if (!depth_.empty()) out_.add_rows(depth_index_, band.depth);
 }
-
-void write_depth(OutputFiles& out, const std::string& path, const Image& depth) { out.add_image(path, depth); }
 
 }  // namespace bccspline::cli

@@ -3,6 +3,7 @@
 
 #include "bccspline/image.hpp"
 #include "bccspline/output_files.hpp"
+#include "bccspline/render.hpp"
 
 namespace bccspline::cli {
 
@@ -19,10 +20,22 @@ bool is_exr(const std::string& path);
 void refuse_same_output(const std::string& a, const std::string& option_a, const std::string& b,
                         const std::string& option_b);
 
-// Each writes its image into `out` (under a temporary name); out.commit() puts them in place
-// together, so a failed write leaves none of a command's images.
-void write_color(OutputFiles& out, const std::string& path, const Image& rgba);
-void write_error(OutputFiles& out, const std::string& path, const Image& angles);
-void write_depth(OutputFiles& out, const std::string& path, const Image& depth);
+// The images of one render, written into `out` (under temporary names) a band of rows at a time
+// as the bands are rendered, so that no image is ever held whole; out.commit() then puts them in
+// place together, so a failed write leaves none of a command's images. An empty path: that
+// image is not written.
+class RenderImages {
+ public:
+  RenderImages(OutputFiles& out, int width, int height, const std::string& color, const std::string& error,
+               const std::string& depth);
+  // The next rows: the band's colour and depth, and its angular errors (when an error image is
+  // written).
+  void add(const RenderResult& band, const Image* angles);
+
+ private:
+  OutputFiles& out_;
+  std::string color_, error_, depth_;
+  std::size_t color_index_ = 0, error_index_ = 0, depth_index_ = 0;
+};
 
 }  // namespace bccspline::cli

@@ -175,7 +175,8 @@ set_tests_properties(cli.spectrum.profile PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME cli.info.colin27 COMMAND ${cli} info /usr/share/mricron/templates/ch2.nii.gz)
 set_tests_properties(cli.info.colin27 PROPERTIES PASS_REGULAR_EXPRESSION
   "lattice: cc\ndims: 181 217 181\nspacing: 1\norigin: 0 0 0\nsamples: 7109137\nmin: 0\nmax: 254\nmean: 44.61177[0-9]*\n$")
-foreach(case info_raw convert_roundtrip no_partial_input no_partial_rename no_partial_write onto_input output_name)
+foreach(case info_raw convert_roundtrip no_partial_input no_partial_rename no_partial_write onto_input output_name
+        fifo_inputs)
   add_test(NAME cli.volume.${case} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/volume_files.sh ${case} ${cli})
 endforeach()
 
@@ -292,6 +293,13 @@ foreach(case
   add_test(NAME cli.render.fails.${name} COMMAND ${fails} "${pattern}" ${cli} render ${arguments})
 endforeach()
 
+# A render in bands of rows (--band-rows) writes the same files, byte for byte, as in one piece.
+foreach(case iso dvr_jitter devices_all)
+  add_test(NAME cli.render.bands.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bands.sh ${case} ${cli})
+endforeach()
+add_test(NAME cli.render.fails.band_rows COMMAND ${fails} "--band-rows 0 is out of range" ${cli} render
+         --signal ml --resolution 16 --filter bcc1 --band-rows 0 -o x.png)
+
 # bccspline figures, small: every sheet and the table, without the brain.
 add_test(NAME cli.figures.small COMMAND ${cli} figures -o ${render_out}/figures --size 24 --table-size 64
          --points 1000 --no-brain --quiet)
@@ -301,16 +309,18 @@ add_test(NAME cli.render.fails.figures_no_output COMMAND ${fails} "figures needs
 add_test(NAME cli.render.fails.figures_size COMMAND ${fails} "--size 8 is out of range" ${cli} figures -o x --size 8)
 add_test(NAME cli.render.fails.figures_prefilter COMMAND ${fails} "unknown prefilter 'best'" ${cli} figures -o x --prefilter best)
 
-# All outputs or none, no temporary file left (a failure, a signal), a long name's temporary
-# name within NAME_MAX, two outputs never one file.
-foreach(case render_failed_output render_same_output long_name figures_write_failure figures_rename_failure interrupted)
+# All outputs or none, no temporary file left (a failure, a signal, a file-size limit; one a
+# killed run left is removed by the next), a long name's temporary name within NAME_MAX, two
+# outputs never one file.
+foreach(case render_failed_output render_same_output long_name figures_write_failure figures_rename_failure interrupted
+        figures_interrupted killed file_size_limit)
   add_test(NAME cli.outputs.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/outputs.sh ${case} ${cli})
 endforeach()
 
 # info reads piece by piece (a 2 GiB file under a 600 MB limit); out of memory says how much.
 # Label memory-limit: under AddressSanitizer, whose shadow memory needs terabytes of address
 # space, a `ulimit -v` run cannot start, so the sanitizer stage leaves them out.
-foreach(case info_raw_sparse info_nrrd_sparse out_of_memory)
+foreach(case info_raw_sparse info_nrrd_sparse out_of_memory render_bands)
   add_test(NAME cli.memory.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/memory.sh ${case} ${cli})
   set_tests_properties(cli.memory.${case} PROPERTIES LABELS memory-limit)
 endforeach()

@@ -6,6 +6,9 @@
 #   info_nrrd_sparse  the same for a 2 GiB NRRD file (header, then sparse zeros)
 #   out_of_memory     reconstruct at resolution 512 under an 800 MB limit fails with one line
 #                     naming the size and what it was for, not std::bad_alloc
+#   render_bands      a 4096² render in one band of 4096 rows does not fit a 1.5 GB limit: it is
+#                     refused before any work with one line saying how much it needs (and
+#                     writes nothing); in bands of 64 rows the same frame's memory fits
 set -u
 case_name=$1
 cli=$2
@@ -57,6 +60,26 @@ $out"
       fail "stderr: $(cat "$dir/err")"
     [ "$(wc -l <"$dir/err")" -eq 1 ] || fail "more than one line: $(cat "$dir/err")"
     [ -s "$dir/out" ] && fail "stdout: $(cat "$dir/out")"
+    ;;
+  render_bands)
+    cd "$dir" || exit 1
+    render=(render --signal ml --resolution 8 --filter bcc1 --size 4096 --quiet -o x.png --error-image e.png)
+    # A small render takes about 1.2 GB of address space (OpenCL's threads and compiler).
+    if (ulimit -v 1500000; exec "$cli" "${render[@]}" --band-rows 4096) >out 2>err; then
+      fail "a render in one 4096-row band succeeded under the limit"
+    fi
+    grep -q -E "^bccspline render: error: a 4096x4096 render needs about [0-9]+ MiB \([0-9]+ MiB for a band of 4096 rows, 64 MiB for the angular errors\), more than can be allocated" err ||
+      fail "stderr: $(cat err)"
+    [ "$(wc -l <err)" -eq 1 ] || fail "more than one line: $(cat err)"
+    [ -s out ] && fail "stdout: $(cat out)"
+    rm out err
+    [ -z "$(ls -A)" ] || fail "files left: $(ls -A)"
+    # Bands of 64 rows need about 42 MiB: the check passes (the frame itself, minutes on a CPU,
+    # is not rendered here: --step 1e-6 is refused by the ray caster, after the check).
+    if (ulimit -v 1500000; exec "$cli" "${render[@]}" --band-rows 64 --step 1e-6) >out 2>err; then
+      fail "the render with --step 1e-6 succeeded"
+    fi
+    grep -q "samples per ray" err || fail "bands of 64 rows: stderr: $(cat err)"
     ;;
   *)
     echo "unknown case $case_name"; exit 2 ;;

@@ -38,6 +38,10 @@ class TiledRenderer {
   // device (Renderer::prepare: the gradient volume) is made first, side by side, and its wall time
   // reported apart in `gradient_volume_seconds` (0 once made).
   RenderResult render(const Camera& camera, const RenderOptions& options);
+  // Rows [row_begin, row_end) of the frame only, as images of that many rows, split over the
+  // devices as render() splits the frame (the same pixels); the progress callback counts the
+  // fraction of these rows. A frame too large to hold whole is rendered this way, in bands.
+  RenderResult render_rows(const Camera& camera, const RenderOptions& options, int row_begin, int row_end);
 
   int devices() const;
   const Filter& filter() const;
@@ -47,7 +51,7 @@ class TiledRenderer {
   // devices. Throws InvalidArgument for another i, and table() for the exact method, which has none.
   Context& context(int device);
   const KernelTable& table(int device) const;
-  // Rows each device rendered in the last frame, in device order.
+  // Rows each device rendered in the last frame (or band of rows), in device order.
   const std::vector<int>& rows_rendered() const;
 
  private:

@@ -98,8 +98,17 @@ void TiledRenderer::load_volume(const Volume& volume, Prefilter prefilter_kind) 
 }
 
 RenderResult TiledRenderer::render(const Camera& camera, const RenderOptions& options) {
+  return render_rows(camera, options, 0, options.height);
+}
+
+RenderResult TiledRenderer::render_rows(const Camera& camera, const RenderOptions& options, int row_begin,
+                                        int row_end) {
   options.validate();
   camera.validate();
+  if (row_begin < 0 || row_end > options.height || row_begin >= row_end)
+    throw InvalidArgument("row range [" + std::to_string(row_begin) + ", " + std::to_string(row_end) +
+                          ") is empty or outside the image's " + std::to_string(options.height) + " rows");
+  const int rows = row_end - row_begin;
   Impl& m = *impl_;
   for (auto& d : m.devices)
     if (!d.renderer) throw InvalidArgument("a tiled render needs load_volume() first");
@@ -128,16 +137,16 @@ RenderResult TiledRenderer::render(const Camera& camera, const RenderOptions& op
   auto start = std::chrono::steady_clock::now();
   // Bands small enough that the last ones even out the devices' finishing times, large enough
   // that a launch's overhead stays small.
-  const int band = std::max(4, options.height / (8 * n));
+  const int band = std::max(4, rows / (8 * n));
   RenderResult r;
-  r.color = Image(options.width, options.height, 4);
-  r.depth = Image(options.width, options.height, 1);
+  r.color = Image(options.width, rows, 4);
+  r.depth = Image(options.width, rows, 1);
   if (options.surface_outputs) {
-    r.hits = Image(options.width, options.height, 3);
-    r.gradients = Image(options.width, options.height, 3);
+    r.hits = Image(options.width, rows, 3);
+    r.gradients = Image(options.width, rows, 3);
   }
   m.rows.assign(n, 0);
-  std::atomic<int> next{0};
+  std::atomic<int> next{row_begin};
   std::mutex failure_lock, progress_lock;
   std::exception_ptr failure;
   int rows_done = 0;  // under progress_lock
@@ -149,26 +158,26 @@ RenderResult TiledRenderer::render(const Camera& camera, const RenderOptions& op
     try {
       for (;;) {
         int row0 = next.fetch_add(band);
-        if (row0 >= options.height) return;
-        int row1 = std::min(options.height, row0 + band);
+        if (row0 >= row_end) return;
+        int row1 = std::min(row_end, row0 + band);
         RenderResult part = m.devices[device].renderer->render_rows(camera, options, row0, row1);
-        copy_rows(r.color, part.color, row0);  // disjoint rows: no lock needed
-        copy_rows(r.depth, part.depth, row0);
+        copy_rows(r.color, part.color, row0 - row_begin);  // disjoint rows: no lock needed
+        copy_rows(r.depth, part.depth, row0 - row_begin);
         if (options.surface_outputs) {
-          copy_rows(r.hits, part.hits, row0);
-          copy_rows(r.gradients, part.gradients, row0);
+          copy_rows(r.hits, part.hits, row0 - row_begin);
+          copy_rows(r.gradients, part.gradients, row0 - row_begin);
         }
         m.rows[device] += row1 - row0;
         if (options.progress) {
           std::lock_guard<std::mutex> lock(progress_lock);
           rows_done += row1 - row0;
-          options.progress(static_cast<double>(rows_done) / options.height);
+          options.progress(static_cast<double>(rows_done) / rows);
         }
       }
     } catch (...) {
       std::lock_guard<std::mutex> lock(failure_lock);
       if (!failure) failure = std::current_exception();
-      next = options.height;  // stop the others early
+      next = row_end;  // stop the others early
     }
   };
   std::vector<std::thread> threads;

@@ -35,20 +35,29 @@ Image angular_error_image(Context& context, const RenderResult& frame, const Sig
 }
 
 ErrorStatistics error_statistics(const Image& angles) {
-  std::vector<double> v;
-  v.reserve(angles.pixels.size());
+  ErrorStatisticsAccumulator all;
+  all.add(angles);
+  return all.statistics();
+}
+
+void ErrorStatisticsAccumulator::add(const Image& angles) {
   for (float a : angles.pixels)
-    if (std::isfinite(a)) v.push_back(a);
+    if (std::isfinite(a)) {
+      angles_.push_back(a);
+      total_ += a;
+    }
+}
+
+ErrorStatistics ErrorStatisticsAccumulator::statistics() {
   ErrorStatistics s;
-  s.hits = v.size();
-  if (v.empty()) return s;
-  double total = 0.0;
-  for (double a : v) total += a;
-  s.mean_deg = total / static_cast<double>(v.size());
-  std::size_t rank = static_cast<std::size_t>(std::ceil(0.95 * static_cast<double>(v.size())));
-  std::size_t k = std::min(v.size() - 1, rank == 0 ? 0 : rank - 1);
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-  s.p95_deg = v[k];
+  s.hits = angles_.size();
+  if (angles_.empty()) return s;
+  s.mean_deg = total_ / static_cast<double>(angles_.size());
+  std::size_t rank = static_cast<std::size_t>(std::ceil(0.95 * static_cast<double>(angles_.size())));
+  std::size_t k = std::min(angles_.size() - 1, rank == 0 ? 0 : rank - 1);
+  // Floats order as the doubles they convert to: the k-th is the same value either way.
+  std::nth_element(angles_.begin(), angles_.begin() + static_cast<std::ptrdiff_t>(k), angles_.end());
+  s.p95_deg = angles_[k];
   return s;
 }
 

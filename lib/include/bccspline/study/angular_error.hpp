@@ -2,6 +2,7 @@
 #include "bccspline/study/export.hpp"
 #include <array>
 #include <cstddef>
+#include <vector>
 
 #include "bccspline/image.hpp"
 #include "bccspline/render.hpp"
@@ -27,6 +28,20 @@ struct ErrorStatistics {
 };
 // Statistics of the finite pixels of an angle image.
 ErrorStatistics error_statistics(const Image& angles);
+
+// The same statistics gathered a band of rows at a time, for a frame rendered and written in
+// bands: add() each band's angle image, top to bottom; statistics() is then error_statistics
+// of the whole image, exactly. Holds the finite angles only (4 bytes a hit), not the image.
+class ErrorStatisticsAccumulator {
+ public:
+  void add(const Image& angles);
+  // May reorder the angles held (a selection for the p95); add() may follow.
+  ErrorStatistics statistics();
+
+ private:
+  std::vector<float> angles_;
+  double total_ = 0.0;  // summed in the order added, as error_statistics sums
+};
 
 // The view of an angular-error image: 0° black, `white_deg` and above white, pixels without a
 // value in `background` (a blue, distinct from every grey).
