@@ -19,9 +19,9 @@ namespace {
 
 // A frame is rendered, measured and written a band of rows at a time, so that what a render
 // holds grows with the image's width, not its area: bands of about this many pixels (whole
-// 8-row tiles, at least one row of them) keep a 16384² frame within about 150 MiB of buffers,
+// 8-row tiles, at least one row of them) keep a 16384² frame within about 85 MiB of buffers,
 // and are large enough that a launch's overhead stays small.
-constexpr long long kBandPixels = 1 << 20;
+constexpr long long kBandPixels = 1 << 19;
 
 int default_band_rows(int width, int height, bool progress) {
   long long rows = std::max(8LL, kBandPixels / width / 8 * 8);

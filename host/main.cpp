@@ -110,7 +110,7 @@ const Command kCommands[] = {
      "  filter with the value (about one reconstruction a shaded sample instead of seven)\n"
      "--jitter SEED: each ray starts a hashed fraction of a step in (no banding; the same\n"
      "  image for the same seed); 0, the default, starts every ray at the volume's box\n"
-     "--band-rows N: rows rendered and written at a time (default: about a million pixels' worth);\n"
+     "--band-rows N: rows rendered and written at a time (default: about 2^19 pixels' worth);\n"
      "  memory grows with N times the width, not with the image; the pixels do not depend on N\n"
      "camera options: [--projection perspective|orthographic] [--fov DEG] [--view-height H]\n"
      "  --position X,Y,Z [--look-at X,Y,Z] [--up X,Y,Z] | --azimuth A --elevation E --distance D\n"},

@@ -166,17 +166,21 @@ case $case_name in
     start_convert() {
       "$cli" convert big.raw --dims 400,400,400 --type uint8 -o big.nrrd 2>/dev/null &
       pid=$!
-      for _ in $(seq 2000); do
+      for _ in $(seq 6000); do
         [ -n "$(temporaries)" ] && return 0
         kill -0 "$pid" 2>/dev/null || break
         sleep 0.005
       done
       fail "no temporary file of the convert appeared"
     }
-    start_convert
-    kill -s KILL "$pid"
-    wait "$pid" 2>/dev/null
-    stale=$(temporaries)
+    for attempt in 1 2 3; do
+      start_convert
+      kill -s KILL "$pid"
+      wait "$pid" 2>/dev/null
+      stale=$(temporaries)
+      [ -n "$stale" ] && break
+      rm -f big.nrrd  # the write finished before the signal: try again
+    done
     [ -n "$stale" ] || fail "SIGKILL left no temporary file (nothing to test)"
     # Another run writing the same target: the dead run's file goes, and the target is written.
     "$cli" convert small.raw --dims 4,4,4 --type uint8 -o big.nrrd 2>err || fail "convert: $(cat err)"

@@ -92,12 +92,12 @@ $b"
     ;;
   fifo_inputs)
     mkfifo "$dir/pipe"
-    # timeout: before the check, opening the FIFO waited for a writer until killed.
-    timeout 60 "$cli" info "$dir/pipe" --dims 2,2,2 --type uint8 2>"$dir/err"
+    # timeout: without the check, opening the FIFO waits for a writer until killed.
+    timeout 20 "$cli" info "$dir/pipe" --dims 2,2,2 --type uint8 2>"$dir/err"
     status=$?
     [ "$status" -eq 1 ] || fail "info on a FIFO: exit status $status ($(cat "$dir/err"))"
     grep -q "not a regular file" "$dir/err" || fail "info stderr: $(cat "$dir/err")"
-    timeout 60 "$cli" render --signal gauss --resolution 8 --filter bcc1 --mode dvr --transfer "$dir/pipe" --size 8 \
+    timeout 20 "$cli" render --signal gauss --resolution 8 --filter bcc1 --mode dvr --transfer "$dir/pipe" --size 8 \
       --quiet -o "$dir/x.png" 2>"$dir/err"
     status=$?
     [ "$status" -eq 1 ] || fail "render --transfer FIFO: exit status $status ($(cat "$dir/err"))"
