@@ -131,11 +131,35 @@ TEST_CASE("device measurements are recorded per device and read back by a later 
     CHECK_FALSE(detail::recalled_measurement(a, "exact-over-table/cc2/random"));
     CHECK_FALSE(detail::recalled_measurement(a, "exact-over-table/cc1/random"));
     CHECK_FALSE(detail::recalled_measurement(a, "exact-over-table/cc0/random"));
+    // Implausible ratios of speeds are damaged lines too: choosing by them would pin a method.
+    rewrite(text + "exact-over-table/cc2/random 1e308\nexact-over-table/cc1/random -2\n"
+                   "exact-over-table/cc0/random 0\nexact-over-table/bcc1/random 1e-300\n");
+    CHECK(detail::recalled_measurement(a, "exact-over-table/cc3/random") == 4.5);
+    CHECK_FALSE(detail::recalled_measurement(a, "exact-over-table/cc2/random"));
+    CHECK_FALSE(detail::recalled_measurement(a, "exact-over-table/cc1/random"));
+    CHECK_FALSE(detail::recalled_measurement(a, "exact-over-table/cc0/random"));
+    CHECK_FALSE(detail::recalled_measurement(a, "exact-over-table/bcc1/random"));
+  }
+  SECTION("a folder under the file's name reads as no file, and the failed write is reported") {
+    CHECK(detail::measurement_write_failure(a).empty());
+    std::filesystem::remove(file_a);
+    std::filesystem::create_directories(std::filesystem::path(file_a) / "x");
+    detail::forget_measurements_in_memory();
+    CHECK_FALSE(detail::recalled_measurement(a, "exact-over-table/cc3/random"));
+    detail::record_measurement(a, "exact-over-table/cc3/random", 2.0);
+    CHECK(detail::recalled_measurement(a, "exact-over-table/cc3/random") == 2.0);  // in memory
+    CHECK_THAT(detail::measurement_write_failure(a), Catch::Contains(file_a));
+    CHECK(detail::measurement_write_failure(b).empty());
+    std::filesystem::remove_all(file_a);
+    detail::record_measurement(a, "exact-over-table/cc3/random", 2.0);
+    CHECK(detail::measurement_write_failure(a).empty());  // the last write counts
   }
   SECTION("bad keys and values are refused") {
     CHECK_THROWS_AS(detail::record_measurement(a, "two words", 1.0), InvalidArgument);
     CHECK_THROWS_AS(detail::record_measurement(a, "", 1.0), InvalidArgument);
     CHECK_THROWS_AS(detail::record_measurement(a, "x", std::nan("")), InvalidArgument);
+    CHECK_THROWS_AS(detail::record_measurement(a, "x", -1.0), InvalidArgument);
+    CHECK_THROWS_AS(detail::record_measurement(a, "x", 1e308), InvalidArgument);
   }
 }
 

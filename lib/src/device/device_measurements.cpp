@@ -25,10 +25,17 @@ constexpr const char* kHeader = "bccspline device measurements 1";
 
 using Figures = std::map<std::string, double>;
 
+// Every figure is a ratio of two speeds: one beyond these bounds (or not positive) comes from a
+// damaged file, not from a measurement, and choosing by it would pin a method for good.
+constexpr double kLeastPlausible = 1e-6, kMostPlausible = 1e6;
+
+bool plausible(double value) { return value >= kLeastPlausible && value <= kMostPlausible; }
+
 struct Store {
   std::mutex mutex;
-  std::map<std::string, Figures> figures;  // by device identity
-  std::set<std::string> loaded;            // identities whose file has been read
+  std::map<std::string, Figures> figures;      // by device identity
+  std::set<std::string> loaded;                // identities whose file has been read
+  std::map<std::string, std::string> failure;  // by identity: why its last write failed
 };
 
 Store& store() {
@@ -52,6 +59,9 @@ std::optional<fs::path> file_of(const std::string& identity) {
 
 // The figures of a file written for this identity and library version; nothing otherwise.
 Figures read_file(const fs::path& file, const std::string& identity) {
+  // Something else under the name (a folder) reads as no file: best effort, as a missing one.
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) return {};
   std::ifstream in(file);
   std::string line;
   if (!std::getline(in, line) || line != kHeader) return {};
@@ -62,12 +72,13 @@ Figures read_file(const fs::path& file, const std::string& identity) {
     std::istringstream fields(line);
     std::string key, rest;
     double value = 0.0;
-    if (fields >> key >> value && !(fields >> rest) && std::isfinite(value)) figures[key] = value;
+    if (fields >> key >> value && !(fields >> rest) && plausible(value)) figures[key] = value;
   }
   return figures;
 }
 
-void write_file(const fs::path& file, const std::string& identity, const Figures& figures) {
+// Writes the file; the reason when that failed, else empty.
+std::string write_file(const fs::path& file, const std::string& identity, const Figures& figures) {
   try {
     std::error_code ignored;
     fs::create_directories(file.parent_path(), ignored);
@@ -75,8 +86,11 @@ void write_file(const fs::path& file, const std::string& identity, const Figures
     std::fprintf(out.stream(), "%s\nlibrary %s\ndevice %s\n", kHeader, version().c_str(), identity.c_str());
     for (const auto& [key, value] : figures) std::fprintf(out.stream(), "%s %.17g\n", key.c_str(), value);
     out.commit();
-  } catch (const Error&) {
-    // Best effort (see the header): the figure stays in memory for this process.
+    return {};
+  } catch (const Error& e) {
+    // Best effort (see the header): the figure stays in memory for this process, and the
+    // reason is kept for a caller that asked for the recording (measurement_write_failure).
+    return e.what();
   }
 }
 
@@ -108,7 +122,8 @@ std::optional<double> recalled_measurement(const DeviceInfo& device, const std::
 void record_measurement(const DeviceInfo& device, const std::string& key, double value) {
   if (key.empty() || key.find_first_of(" \t\r\n") != std::string::npos)
     throw InvalidArgument("measurement key '" + key + "' is empty or holds white space");
-  if (!std::isfinite(value)) throw InvalidArgument("measurement " + key + " is not a finite number");
+  if (!plausible(value))
+    throw InvalidArgument("measurement " + key + " = " + std::to_string(value) + " is not a plausible ratio of speeds");
   Store& s = store();
   std::lock_guard<std::mutex> lock(s.mutex);
   const std::string identity = device_identity(device);
@@ -118,8 +133,15 @@ void record_measurement(const DeviceInfo& device, const std::string& key, double
     // Whatever another process recorded since this one read the file, then this process's figures.
     Figures merged = read_file(*file, identity);
     for (const auto& [k, v] : figures) merged[k] = v;
-    write_file(*file, identity, merged);
+    s.failure[identity] = write_file(*file, identity, merged);
   }
+}
+
+std::string measurement_write_failure(const DeviceInfo& device) {
+  Store& s = store();
+  std::lock_guard<std::mutex> lock(s.mutex);
+  auto it = s.failure.find(device_identity(device));
+  return it == s.failure.end() ? std::string() : it->second;
 }
 
 std::string measurement_file(const DeviceInfo& device) {
@@ -132,6 +154,7 @@ void forget_measurements_in_memory() {
   std::lock_guard<std::mutex> lock(s.mutex);
   s.figures.clear();
   s.loaded.clear();
+  s.failure.clear();
 }
 
 }  // namespace bccspline::detail
