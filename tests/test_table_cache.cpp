@@ -95,6 +95,19 @@ TEST_CASE("a corrupt cache file is rejected and rewritten", "[cache]") {
   CHECK(same_bits(warm, cold));
 }
 
+TEST_CASE("a folder where a cached table should be is ignored", "[cache]") {
+  TemporaryCache cache;
+  Filter f = Filter::parse("bcc1");
+  const fs::path file = cache.file("bcc1", TableMethod::exact, 32);
+  fs::create_directories(file);
+  CHECK_FALSE(detail::read_cached_table(file, f, TableMethod::exact, TableLayout(32, f.half_width()), version()));
+  // The table is made as without a cache; the folder stays (a rename cannot replace it).
+  KernelTable table = tabulate(context(), f, {32, TableMethod::exact});
+  CHECK_FALSE(table.from_cache);
+  CHECK(table.values.size() == table.layout.size());
+  CHECK(fs::is_directory(file));
+}
+
 TEST_CASE("a cache file of another key or version is ignored", "[cache]") {
   TemporaryCache cache;
   Filter bcc2 = Filter::parse("bcc2"), bcc3 = Filter::parse("bcc3");

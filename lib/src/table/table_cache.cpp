@@ -99,9 +99,18 @@ fs::path table_cache_file(const fs::path& directory, const Filter& filter, Table
 
 std::optional<KernelTable> read_cached_table(const fs::path& file, const Filter& filter, TableMethod method,
                                              const TableLayout& layout, const std::string& version) {
+  // A folder (or a device) under the table's name is no table: ignored, as a corrupt file is.
+  // Opening a folder succeeds; reading it throws from inside the stream buffer.
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) return std::nullopt;
   std::ifstream in(file, std::ios::binary);
   if (!in) return std::nullopt;
-  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<char> bytes;
+  try {
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  } catch (const std::ios_base::failure&) {
+    return std::nullopt;
+  }
   if (bytes.size() < sizeof(std::uint64_t)) return std::nullopt;
 
   // The checksum covers everything before it; compare first, then trust the fields.
