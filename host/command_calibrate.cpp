@@ -1,7 +1,12 @@
 // bccspline calibrate: measures on one device what `automatic` chooses the kernel method by, and
 // records it in the cache folder, where every later process on this device reads it
 // (kernel_method_timings, dvr_method_timings).
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -18,6 +23,24 @@ std::string ratio_text(const std::optional<double>& r) {
   char text[32];
   std::snprintf(text, sizeof text, "%.3f", *r);
   return text;
+}
+
+// Throws unless the figures can be recorded in `file`: checked before a minute of measuring,
+// since the library's recording is best effort and would only keep them for this run.
+void check_recordable(const std::string& file) {
+  namespace fs = std::filesystem;
+  const fs::path path(file), folder = path.parent_path();
+  const std::string fallback = " (BCCSPLINE_CACHE_DIR=off measures for this run only)";
+  std::error_code ec;
+  fs::create_directories(folder, ec);
+  if (!fs::is_directory(folder))
+    throw Error("cannot record the figures in " + file + ": the cache folder " + folder.string() +
+                (fs::exists(folder) ? " is not a folder" : " cannot be created: " + ec.message()) + fallback);
+  if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
+    throw Error("cannot record the figures in " + file + ": something other than a file has that name" + fallback);
+  if (::access(folder.c_str(), W_OK) != 0)
+    throw Error("cannot record the figures in " + file + ": the cache folder is not writable: " +
+                std::strerror(errno) + fallback);
 }
 
 }  // namespace
@@ -38,6 +61,8 @@ int run_calibrate(const std::vector<std::string>& args) {
     filters = exact_method_filters();
   }
   Context context(a.get("device", ""));
+  const std::string file = recorded_figures_file(context);
+  if (!file.empty()) check_recordable(file);
   Progress progress(2 * static_cast<int>(filters.size()), a.has("quiet"));
   struct Row {
     Filter filter;
@@ -67,11 +92,26 @@ int run_calibrate(const std::vector<std::string>& args) {
                 to_string(resolve_kernel_method(context, r.filter, KernelMethod::automatic)).c_str(),
                 ratio_text(r.dvr ? r.dvr->table_over_exact : std::nullopt).c_str(), dvr_pick.c_str());
   }
-  const std::string file = recorded_figures_file(context);
-  if (file.empty())
+  // bcc0 and cc0 run one loop by either method: their 1 is never measured, so never recorded.
+  std::string constant, measured;
+  for (const Row& r : rows) (r.filter.piecewise_constant() ? constant : measured) += (", " + r.filter.name());
+  if (!constant.empty())
+    std::printf("\n%s: the same indicator loop by either method (1 by construction), so nothing was measured "
+                "or recorded for %s.\n",
+                constant.substr(2).c_str(), constant.find(',', 2) == std::string::npos ? "it" : "them");
+  if (measured.empty()) return 0;
+  if (file.empty()) {
     std::printf("\nThe cache is disabled (BCCSPLINE_CACHE_DIR=off): these figures held for this run only.\n");
-  else
-    std::printf("\nRecorded in %s: `automatic` on this device chooses by them from now on.\n", file.c_str());
+    return 0;
+  }
+  if (const std::string failure = figure_recording_failure(context); !failure.empty()) {
+    std::fflush(stdout);
+    std::fprintf(stderr, "bccspline calibrate: error: the figures of %s were not recorded (%s); they held for "
+                 "this run only\n", measured.substr(2).c_str(), failure.c_str());
+    return 1;
+  }
+  std::printf("\nRecorded in %s: `automatic` on this device chooses by the figures of %s from now on.\n",
+              file.c_str(), measured.substr(2).c_str());
   return 0;
 }
 

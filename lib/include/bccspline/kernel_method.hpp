@@ -69,6 +69,15 @@ KernelMethodTimings measure_kernel_methods(Context& context, const Filter& filte
 // The file of the cache folder the figures of `context`'s device are recorded in; empty when the
 // cache is disabled (BCCSPLINE_CACHE_DIR=off), where they last as long as the process.
 std::string recorded_figures_file(const Context& context);
+// Why the figures measured on `context`'s device in this process did not reach
+// recorded_figures_file (the message of the last write's failure: a folder that cannot be
+// written, a folder under the file's name); empty when the last write succeeded, none was made or
+// the cache is disabled. Recording is best effort: the figures hold for this process either way.
+std::string figure_recording_failure(const Context& context);
+// Throws InvalidArgument unless BCCSPLINE_METHOD_CHOICE is unset, empty, automatic, reference or
+// measure: what kernel_method_timings would throw at its first choice, for a program that checks
+// its environment before any work.
+void check_method_choice_setting();
 // resolve_kernel_method for `context`'s device: automatic by kernel_method_timings.
 KernelMethod resolve_kernel_method(Context& context, const Filter& filter, KernelMethod method);
 

@@ -52,13 +52,23 @@ bool is_reference_device(const DeviceInfo& device) {
   return device.cpu && platform.find("portable computing language") != std::string::npos;
 }
 
-FigureSource figure_source(const DeviceInfo& device) {
+namespace {
+
+// BCCSPLINE_METHOD_CHOICE, checked: "" (unset), automatic, reference or measure.
+std::string method_choice_setting() {
   const char* value = std::getenv("BCCSPLINE_METHOD_CHOICE");
   const std::string choice = value ? value : "";
+  if (!choice.empty() && choice != "automatic" && choice != "reference" && choice != "measure")
+    throw InvalidArgument("BCCSPLINE_METHOD_CHOICE='" + choice + "' is not one of automatic, reference or measure");
+  return choice;
+}
+
+}  // namespace
+
+FigureSource figure_source(const DeviceInfo& device) {
+  const std::string choice = method_choice_setting();
   if (choice == "reference") return FigureSource::reference_only;
   if (choice == "measure") return FigureSource::recorded_else_measure;
-  if (!choice.empty() && choice != "automatic")
-    throw InvalidArgument("BCCSPLINE_METHOD_CHOICE='" + choice + "' is not one of automatic, reference or measure");
   return is_reference_device(device) ? FigureSource::recorded_else_reference : FigureSource::recorded_else_measure;
 }
 
@@ -120,6 +130,12 @@ KernelMethodTimings measure_kernel_methods(Context& context, const Filter& filte
 }
 
 std::string recorded_figures_file(const Context& context) { return detail::measurement_file(context.device()); }
+
+std::string figure_recording_failure(const Context& context) {
+  return detail::measurement_write_failure(context.device());
+}
+
+void check_method_choice_setting() { detail::method_choice_setting(); }
 
 KernelMethodTimings kernel_method_timings(Context& context, const Filter& filter) {
   const KernelMethodTimings reference = KernelMethodTimings::reference(filter);  // refuses bcc4, bcc5
