@@ -108,6 +108,13 @@ int run_render(const std::vector<std::string>& raw_args) {
       throw Error("--filter " + filter.name() + " reconstructs " + to_string(filter.lattice()) + " data, but '" +
                   a.get("volume", "") + "' is " + to_string(volume.lattice) +
                   (volume.lattice == Lattice::cc ? " (bccspline downsample puts CC data on a BCC lattice)" : ""));
+    // One sample along an axis spans nothing there: no box to frame or to cast rays through.
+    for (int axis = 0; axis < 3; ++axis)
+      if (volume.dims[axis] < 2)
+        throw Error("'" + a.get("volume", "") + "' has " + std::to_string(volume.dims[0]) + "×" +
+                    std::to_string(volume.dims[1]) + "×" + std::to_string(volume.dims[2]) + " samples" +
+                    (volume.lattice == Lattice::bcc ? "×2" : "") + ": rendering needs at least 2 along each axis (" +
+                    "xyz"[axis] + " has 1, so the volume has no extent there)");
     apply_render_defaults(options, nullptr, &volume, a.has("iso"), a.has("transfer"), "--iso V");
     camera = camera_from(a, options.bounds ? *options.bounds : volume_box(volume));
   }

@@ -1,6 +1,7 @@
 #include "bccspline/camera.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "bccspline/error.hpp"
@@ -29,9 +30,17 @@ std::string text(const Vec3& a) {
 
 Camera Camera::orbit(double azimuth_deg, double elevation_deg, double distance, const Vec3& target) {
   if (!std::isfinite(azimuth_deg)) throw InvalidArgument("camera azimuth must be a finite number of degrees");
-  if (!(std::fabs(elevation_deg) < 90.0))
-    throw InvalidArgument("camera elevation " + detail::format_number(elevation_deg) +
-                "° is out of range: it must lie strictly between −90° and 90°");
+  // The orbit keeps z up, which a view closer to vertical than validate() allows (the angle
+  // between view and up below 1e-3 rad, 0.057°) leaves undefined: say so of the elevation given,
+  // not of an up vector the caller never gave.
+  if (!(std::fabs(elevation_deg) <= 89.9)) {
+    // Digits enough that 89.9999999 does not read as 90.
+    char given[32];
+    std::snprintf(given, sizeof given, "%.10g", elevation_deg);
+    throw InvalidArgument(std::string("camera elevation ") + given +
+                          "° is out of range: it must lie between −89.9° and 89.9° (the camera keeps z up, "
+                          "which a vertical view leaves undefined)");
+  }
   if (!(distance > 0.0) || !std::isfinite(distance))
     throw InvalidArgument("camera distance " + detail::format_number(distance) + " must be positive");
   double az = azimuth_deg * kPi / 180.0, el = elevation_deg * kPi / 180.0;
