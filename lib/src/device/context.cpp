@@ -7,6 +7,7 @@
 #include "bccspline/error.hpp"
 #include "device/buffer.hpp"
 #include "device/context_impl.hpp"
+#include "device/quiet_stderr.hpp"
 
 namespace bccspline {
 
@@ -190,7 +191,12 @@ const cl::Program& Context::Impl::build(const std::string& key, const std::strin
   cl::Program program(context, texts, &status);
   detail::check(status, "creating the OpenCL program " + name);
   std::string all_options = "-cl-std=CL1.2 " + options;
-  status = program.build(std::vector<cl::Device>{device}, all_options.c_str());
+  {
+    // The compiler's notes on a program that builds ("4 warnings generated.") are not the
+    // user's concern; a failed build's are in the log of the error below.
+    detail::QuietStderr quiet;
+    status = program.build(std::vector<cl::Device>{device}, all_options.c_str());
+  }
   if (status != CL_SUCCESS) {
     std::string log = program.getBuildInfo<CL_PROGRAM_BUILD_LOG>(device);
     throw DeviceError("building OpenCL program " + name + " (" + options + ") for " + info.device +

@@ -2,53 +2,88 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <mutex>
 #include <string>
 
 namespace bccspline::detail {
 
 // Holds back what is written to file descriptor 2 while it lives: PoCL's compiler prints
-// "N warnings generated." for programs that build, and clFFT's generated kernels (not ours to
-// fix) draw such notes. A caller whose work failed calls release() to pass the text on; on
-// success it is dropped, so a command that succeeds leaves the user's terminal clean.
+// "N warnings generated." for programs that build (the generated exact forms of cl/exact/ among
+// them), and clFFT's generated kernels (not ours to fix) draw such notes. A caller whose work
+// failed calls release() to pass the text on; on success it is dropped, so a command that
+// succeeds leaves the user's terminal clean.
+//
+// File descriptor 2 belongs to the process, and programs may build on several threads at once
+// (a context per device): the first live QuietStderr redirects it, the last one restores it, and
+// they share the held-back text.
 class QuietStderr {
  public:
   QuietStderr() {
+    std::lock_guard<std::mutex> lock(shared().mutex);
+    Shared& s = shared();
+    if (s.depth++ > 0) return;
     std::fflush(stderr);
-    file_ = std::tmpfile();
-    saved_ = file_ ? ::dup(2) : -1;
-    if (saved_ < 0 || ::dup2(::fileno(file_), 2) < 0) restore();
+    s.file = std::tmpfile();
+    s.saved = s.file ? ::dup(2) : -1;
+    if (s.saved < 0 || ::dup2(::fileno(s.file), 2) < 0) restore(s);
   }
-  ~QuietStderr() { restore(); }
+  ~QuietStderr() {
+    std::lock_guard<std::mutex> lock(shared().mutex);
+    Shared& s = shared();
+    if (released_) return;
+    if (--s.depth == 0) restore(s);
+  }
   QuietStderr(const QuietStderr&) = delete;
   QuietStderr& operator=(const QuietStderr&) = delete;
 
-  // Restores stderr and writes what was held back to it.
+  // Writes what was held back (by every live QuietStderr) to the real stderr, and holds back
+  // nothing more for this one.
   void release() {
-    if (!file_) return;
-    std::fflush(stderr);
-    std::string text;
-    std::rewind(file_);
-    char buf[4096];
-    for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, file_)) > 0;) text.append(buf, n);
-    restore();
-    std::fputs(text.c_str(), stderr);
+    std::lock_guard<std::mutex> lock(shared().mutex);
+    Shared& s = shared();
+    if (released_) return;
+    released_ = true;
+    if (s.file) {
+      std::fflush(stderr);
+      std::string text;
+      std::rewind(s.file);
+      char buf[4096];
+      for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, s.file)) > 0;) text.append(buf, n);
+      std::fseek(s.file, 0, SEEK_END);
+      const int out = s.saved >= 0 ? s.saved : 2;
+      for (std::size_t done = 0; done < text.size();) {
+        const ssize_t n = ::write(out, text.data() + done, text.size() - done);
+        if (n <= 0) break;
+        done += static_cast<std::size_t>(n);
+      }
+    }
+    if (--s.depth == 0) restore(s);
   }
 
  private:
-  void restore() {
-    if (saved_ >= 0) {
+  struct Shared {
+    std::mutex mutex;
+    int depth = 0;
+    std::FILE* file = nullptr;
+    int saved = -1;
+  };
+  static Shared& shared() {
+    static Shared s;
+    return s;
+  }
+  static void restore(Shared& s) {
+    if (s.saved >= 0) {
       std::fflush(stderr);
-      ::dup2(saved_, 2);
-      ::close(saved_);
-      saved_ = -1;
+      ::dup2(s.saved, 2);
+      ::close(s.saved);
+      s.saved = -1;
     }
-    if (file_) {
-      std::fclose(file_);
-      file_ = nullptr;
+    if (s.file) {
+      std::fclose(s.file);
+      s.file = nullptr;
     }
   }
-  std::FILE* file_ = nullptr;
-  int saved_ = -1;
+  bool released_ = false;
 };
 
 }  // namespace bccspline::detail
