@@ -64,9 +64,21 @@ int parse_int(const std::string& text, const std::string& what) {
   errno = 0;
   char* end = nullptr;
   long v = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || errno == ERANGE || v < -2147483647L || v > 2147483647L)
-    throw Error(what + " expects a whole number, got '" + text + "'");
+  if (text.empty() || *end != '\0') throw Error(what + " expects a whole number, got '" + text + "'");
+  // A whole number all the same: what is wrong is its size.
+  if (errno == ERANGE || v < -2147483647L || v > 2147483647L)
+    throw Error(what + " expects a whole number from -2147483647 to 2147483647, got '" + text + "'");
   return static_cast<int>(v);
+}
+
+std::uint64_t parse_unsigned(const std::string& text, const std::string& what) {
+  const std::string range = " expects a whole number from 0 to 18446744073709551615, got '" + text + "'";
+  // Digits only: strtoull would take "-1" as 2^64 - 1, and leading blanks or a sign.
+  if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) throw Error(what + range);
+  errno = 0;
+  const unsigned long long v = std::strtoull(text.c_str(), nullptr, 10);
+  if (errno == ERANGE) throw Error(what + range);
+  return static_cast<std::uint64_t>(v);
 }
 
 namespace {

@@ -1,5 +1,6 @@
 #pragma once
 #include <array>
+#include <cstdint>
 #include <map>
 #include <set>
 #include <string>
@@ -63,7 +64,9 @@ struct QueryPoints {
 };
 QueryPoints query_points(const std::vector<std::string>& texts, const std::array<double, 3>& lo,
                          const std::array<double, 3>& hi, double margin, double period);
-// Parses a whole integer; throws Error naming the option.
+// Parses a whole integer; throws Error naming the option (and the range, for one beyond int).
 int parse_int(const std::string& text, const std::string& what);
+// Parses a whole number from 0 to 2^64 - 1 (a seed); throws Error naming the option and range.
+std::uint64_t parse_unsigned(const std::string& text, const std::string& what);
 
 }  // namespace bccspline::cli

@@ -25,7 +25,7 @@ ErrorOptions error_options(const Arguments& a) {
   int points = a.get_int("points", static_cast<int>(o.points));
   if (points < 1 || points > 50000000) throw Error("--points must be between 1 and 50000000");
   o.points = static_cast<std::size_t>(points);
-  o.seed = static_cast<std::uint64_t>(a.get_int("seed", static_cast<int>(o.seed)));
+  if (a.has("seed")) o.seed = parse_unsigned(a.get("seed", ""), "--seed");
   std::string gradient = a.get("gradient", "central");
   if (gradient != "central" && gradient != "analytic")
     throw Error("unknown gradient '" + gradient + "' (expected central or analytic)");

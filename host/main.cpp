@@ -5,7 +5,9 @@
 #include <signal.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <new>
 #include <string>
@@ -14,6 +16,30 @@
 #include "bccspline/cleanup.hpp"
 #include "bccspline/study.hpp"
 #include "commands.hpp"
+#include "progress.hpp"
+
+// Every allocation of the process (the libraries' too) goes through these: an allocation that
+// fails leaves its size, for the message of a std::bad_alloc that carries none (main below).
+namespace {
+std::atomic<std::size_t> failed_allocation{0};
+}  // namespace
+
+void* operator new(std::size_t bytes) {
+  for (;;) {
+    if (void* p = std::malloc(bytes ? bytes : 1)) return p;
+    // The standard's loop: a new_handler may free memory and let the allocation be tried again.
+    std::new_handler handler = std::get_new_handler();
+    if (!handler) break;
+    handler();
+  }
+  failed_allocation = bytes;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t bytes) { return ::operator new(bytes); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -26,6 +52,9 @@ struct Command {
   const char* summary;
   // Further options and notes, shown by `bccspline <command> --help` only (may be empty).
   const char* details;
+  // The common options (kCommonOptions) the command takes, by name, space-separated: its help
+  // lists these and no others.
+  const char* common;
 };
 
 int run_version(const std::vector<std::string>&) {
@@ -38,21 +67,22 @@ const char* const kVolumeOptions =
     "  --dims X,Y,Z --type uint8|uint16|int16|float32 [--endian little|big] [--spacing H]\n";
 
 const Command kCommands[] = {
-    {"devices", bccspline::cli::run_devices, "devices", "list every OpenCL platform and device", ""},
+    {"devices", bccspline::cli::run_devices, "devices", "list every OpenCL platform and device", "", ""},
     {"filters", bccspline::cli::run_filters, "filters [--table-size N]",
      "every filter: support, neighbours, table bytes and time, integral, partition of unity,\n"
      "table accuracy",
-     ""},
+     "", "device quiet table-size"},
     {"calibrate", bccspline::cli::run_calibrate, "calibrate [--filter F1,F2,...] [--device D]",
      "measure on the device which kernel method is faster for each filter (and in DVR), and\n"
      "record it in the cache folder: --method automatic then chooses by it on this device",
      "  without it, PoCL's CPU device chooses by the figures built into the library and any other\n"
      "  device measures a filter the first time automatic needs it (and records it);\n"
-     "  BCCSPLINE_METHOD_CHOICE=reference uses the built-in figures everywhere (docs/exact.md)\n"},
+     "  BCCSPLINE_METHOD_CHOICE=reference uses the built-in figures everywhere (docs/exact.md)\n", "device quiet"},
     {"kernel", bccspline::cli::run_kernel,
      "kernel --filter F [--method table|exact|automatic] [--table-size N] [--table-method M]\n"
      "       x,y,z [x,y,z ...]",
-     "the filter's value at each point, from its table or its exact form", ""},
+     "the filter's value at each point, from its table or its exact form", "",
+     "device quiet table-size table-method method"},
     {"error", bccspline::cli::run_error,
      "error --signal S --filter F --resolution N [--lattice bcc|cc] [--method M] [--json]\n"
      "error --table [--signal S] [--json]\n"
@@ -69,7 +99,8 @@ const Command kCommands[] = {
      "  --prefilter none|interp|quasi  plain (default), interpolating or quasi-interpolating\n"
      "                              reconstruction\n"
      "  --neighbours table|filter   visit every lattice point with a non-zero table weight\n"
-     "                              (default) or only those in the support (table method)\n"},
+     "                              (default) or only those in the support (table method)\n",
+     "device quiet table-size table-method method"},
     {"spectrum", bccspline::cli::run_spectrum,
      "spectrum --filter F [--json]\n"
      "spectrum --table [--json] [--no-error]\n"
@@ -78,24 +109,24 @@ const Command kCommands[] = {
      "(docs/frequency-response.md); with --table every filter, with the ML rms error of the\n"
      "error table's filters at its middle resolution; --profile and --plane print H along a\n"
      "direction to X (default 3) times the pass band's edge, or on ω_z = 0, as columns for plotting",
-     ""},
+     "", "device quiet"},
     {"reconstruct", bccspline::cli::run_reconstruct,
      "reconstruct (--signal S --resolution N | --volume FILE [raw options]) --filter F\n"
      "            [--lattice bcc|cc] [--precise] [--method M] [--neighbours table|filter]\n"
      "            x,y,z [x,y,z ...]",
      "f̃ at each point, from an analytic signal's samples or a volume file: x y z value\n"
      "(points far outside keep clamp-to-edge)",
-     kVolumeOptions},
+     kVolumeOptions, "device quiet table-size table-method method"},
     {"info", bccspline::cli::run_info, "info FILE [raw options]",
-     "lattice, dims, spacing, origin, sample count, min, max, mean", kVolumeOptions},
+     "lattice, dims, spacing, origin, sample count, min, max, mean", kVolumeOptions, ""},
     {"convert", bccspline::cli::run_convert, "convert IN -o OUT.nrrd [raw options]",
-     "read any supported volume, write it as NRRD", kVolumeOptions},
+     "read any supported volume, write it as NRRD", kVolumeOptions, ""},
     {"downsample", bccspline::cli::run_downsample,
      "downsample IN --to bcc [--factor F] -o OUT.nrrd [raw options]\n"
      "downsample IN --to cc --size X,Y,Z -o OUT.nrrd [raw options]",
      "--to bcc: ideal FCC low-pass, then the BCC samples of spacing F·H (F even, default 2):\n"
      "X/F×Y/F×Z/F×2; --to cc: ideal cube low-pass onto a coarser CC grid, same extent",
-     kVolumeOptions},
+     kVolumeOptions, "device quiet"},
     {"render", bccspline::cli::run_render,
      "render (--signal S --resolution N | --volume FILE [raw options]) --filter F\n"
      "       [--mode iso|dvr] [--iso V] [--size W[xH]] [--step S] [--transfer FILE]\n"
@@ -111,30 +142,58 @@ const Command kCommands[] = {
      "--jitter SEED: each ray starts a hashed fraction of a step in (no banding; the same\n"
      "  image for the same seed); 0, the default, starts every ray at the volume's box\n"
      "camera options: [--projection perspective|orthographic] [--fov DEG] [--view-height H]\n"
-     "  --position X,Y,Z [--look-at X,Y,Z] [--up X,Y,Z] | --azimuth A --elevation E --distance D\n"},
+     "  --position X,Y,Z [--look-at X,Y,Z] [--up X,Y,Z] | --azimuth A --elevation E --distance D\n",
+     "device quiet table-size table-method method"},
     {"figures", bccspline::cli::run_figures,
      "figures -o DIR [--size N] [--points P] [--prefilter P] [--brain-iso V] [--no-brain]\n"
      "        [--method table|exact|automatic]",
      "the paper's Figures 4-6, the CC sheet, table.md/json",
-     "--method exact: the exact method for every filter that has one (all of the paper's)\n"},
-    {"version", run_version, "version", "print the library version", ""},
+     "--method exact: the exact method for every filter that has one (all of the paper's)\n",
+     "device quiet table-size table-method method"},
+    {"version", run_version, "version", "print the library version", "", ""},
 };
 
-const char* const kCommonOptions =
-    "common options:\n"
-    "  --device SEL   <platform substring>[:<device index or name substring>]\n"
-    "                 (default: $BCCSPLINE_DEVICE, else PoCL's CPU device, else the first)\n"
-    "  --quiet        no progress display\n"
-    "  --table-size N kernel table resolution (even, 16 ... 512; default 256)\n"
-    "  --table-method M  how a table is made: automatic (default), exact or fft\n"
-    "                 (kernel, reconstruct, error, render, figures; filters reports every method)\n"
-    "  --method M     how the kernel is evaluated (kernel, reconstruct, error, render, figures):\n"
-    "                 automatic (the default; figures, error --table: table): the faster, measured\n"
-    "                 per filter; exact: its exact piecewise-polynomial form, no table (bcc0, bcc1,\n"
-    "                 bcc2, box-linear, box-cubic, cc0 ... cc3); table: the kernel table\n"
-    "\n"
+// The options several commands share; each command's `common` names those it takes.
+struct CommonOption {
+  const char* name;
+  const char* text;
+};
+const CommonOption kCommonOptions[] = {
+    {"device",
+     "  --device SEL   <platform substring>[:<device index or name substring>]\n"
+     "                 (default: $BCCSPLINE_DEVICE, else PoCL's CPU device, else the first)\n"},
+    {"quiet", "  --quiet        no progress display\n"},
+    {"table-size", "  --table-size N kernel table resolution (even, 16 ... 512; default 256)\n"},
+    {"table-method", "  --table-method M  how a table is made: automatic (default), exact or fft\n"},
+    {"method",
+     "  --method M     how the kernel is evaluated: automatic (the default; figures, error --table:\n"
+     "                 table): the faster, measured per filter; table: the kernel table; exact: its\n"
+     "                 exact piecewise-polynomial form, no table, for\n"
+     "                 {exact}\n"},
+};
+
+const char* const kNames =
     "filters: bcc0 ... bcc5, box-linear, box-cubic, cc0 ... cc3\n"
     "signals: ml (Marschner-Lobb), gauss, sphere, linear\n";
+
+bool takes(const Command& c, const std::string& option) {
+  const std::string list = std::string(" ") + c.common + " ";
+  return list.find(" " + option + " ") != std::string::npos;
+}
+
+// The filters with an exact method, from the library (so the list cannot fall behind it).
+std::string exact_method_names() {
+  std::string text;
+  for (const bccspline::Filter& f : bccspline::exact_method_filters()) text += (text.empty() ? "" : ", ") + f.name();
+  return text;
+}
+
+// The option's text, its "{exact}" the filters with an exact method.
+void print_common_option(std::FILE* out, const CommonOption& o) {
+  std::string text = o.text;
+  if (auto at = text.find("{exact}"); at != std::string::npos) text.replace(at, 7, exact_method_names());
+  std::fputs(text.c_str(), out);
+}
 
 // Prints `text` with every line indented by `indent` spaces.
 void print_indented(std::FILE* out, const char* text, int indent) {
@@ -154,8 +213,16 @@ void print_overview(std::FILE* out) {
     print_indented(out, c.synopsis, 2);
     print_indented(out, c.summary, 6);
   }
+  std::fputs("\ncommon options (each command's --help lists those it takes):\n", out);
+  for (const CommonOption& o : kCommonOptions) {
+    print_common_option(out, o);
+    std::string users;
+    for (const Command& c : kCommands)
+      if (takes(c, o.name)) users += (users.empty() ? "" : ", ") + std::string(c.name);
+    std::fprintf(out, "                 taken by: %s\n", users.c_str());
+  }
   std::fputc('\n', out);
-  std::fputs(kCommonOptions, out);
+  std::fputs(kNames, out);
 }
 
 void print_usage(std::FILE* out, const Command& c) {
@@ -177,8 +244,13 @@ void print_usage(std::FILE* out, const Command& c) {
     std::fputc('\n', out);
     std::fputs(c.details, out);
   }
+  if (*c.common) {
+    std::fputs("\ncommon options:\n", out);
+    for (const CommonOption& o : kCommonOptions)
+      if (takes(c, o.name)) print_common_option(out, o);
+  }
   std::fputc('\n', out);
-  std::fputs(kCommonOptions, out);
+  std::fputs(kNames, out);
 }
 
 bool is_help(const std::string& s) { return s == "--help" || s == "-h"; }
@@ -231,14 +303,25 @@ int main(int argc, char** argv) {
   }
   remove_temporary_files_on_signals();
   try {
+    // The environment before any work: a bad setting would otherwise surface only at the first
+    // method choice, after a report's first lines or a minute of measuring.
+    if (found->run != run_version) bccspline::check_method_choice_setting();
     return found->run(args);
   } catch (const bccspline::Error& e) {
     std::fprintf(stderr, "bccspline %s: error: %s\n", command.c_str(), e.what());
     return 1;
   } catch (const std::bad_alloc&) {
     // An allocation without a message of its own (the library's volumes and buffers say how
-    // much and for what): at least not "std::bad_alloc".
-    std::fprintf(stderr, "bccspline %s: error: out of memory\n", command.c_str());
+    // much and for what): the size it asked for, and the step the command was at.
+    std::string text = "out of memory";
+    if (failed_allocation > 0) {
+      const unsigned long long b = failed_allocation;
+      text = "cannot allocate " +
+             (b < (1ull << 20) ? std::to_string((b + 1023) >> 10) + " KiB" : std::to_string((b + (1ull << 20) - 1) >> 20) + " MiB");
+      if (!bccspline::cli::last_progress_step().empty()) text += " while " + bccspline::cli::last_progress_step();
+      text += ": out of memory";
+    }
+    std::fprintf(stderr, "bccspline %s: error: %s\n", command.c_str(), text.c_str());
     return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bccspline %s: unexpected error: %s\n", command.c_str(), e.what());

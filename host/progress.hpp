@@ -5,7 +5,13 @@
 namespace bccspline::cli {
 
 // A one-line progress counter on stderr ("[3/12] tabulating bcc3"), shown only when stderr is
-// a terminal and not silenced by --quiet.
+// a terminal and not silenced by --quiet. Each line replaces the last: by an ANSI erase where the
+// terminal takes one, else by blanks (TERM=dumb or unset).
+// The step the last Progress of this process was at ("tabulating bcc3"), shown or not; empty
+// before the first. Kept after the Progress is gone, so that a failure's message, printed once the
+// stack has unwound, can say what the program was doing.
+const std::string& last_progress_step();
+
 class Progress {
  public:
   Progress(int total, bool quiet);
@@ -19,9 +25,14 @@ class Progress {
   bool enabled() const { return enabled_; }
 
  private:
+  void clear_line();
+  void show(const std::string& line);
+
   int total_;
   int done_ = 0;
   bool enabled_;
+  bool ansi_;
+  int shown_ = 0;  // bytes of the line on screen
   std::string what_;
   std::chrono::steady_clock::time_point last_;
 };

@@ -69,6 +69,16 @@ set_tests_properties(cli.calibrate PROPERTIES PASS_REGULAR_EXPRESSION
   "\\| cc2 \\| [0-9.]+ \\| [0-9.]+ \\| (exact|table) \\| [0-9.]+ \\| (exact|table) \\|.*held for this run only")
 add_test(NAME cli.fails.method_choice_unknown COMMAND ${fails} "BCCSPLINE_METHOD_CHOICE='fast' is not one of"
          env BCCSPLINE_METHOD_CHOICE=fast ${cli} kernel --filter cc2 0,0,0)
+# Checked before any work: filters would print its report's first tables, calibrate measure.
+foreach(command filters calibrate)
+  add_test(NAME cli.fails.method_choice_before_${command} COMMAND ${fails} "BCCSPLINE_METHOD_CHOICE='fast' is not one of"
+           env BCCSPLINE_METHOD_CHOICE=fast ${cli} ${command} --quiet)
+  set_tests_properties(cli.fails.method_choice_before_${command} PROPERTIES TIMEOUT 10)
+endforeach()
+# What calibrate says it recorded, and a cache folder that holds what it cannot read.
+foreach(case cache_is_file name_is_folder indicator table_folder)
+  add_test(NAME cli.cache.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cache_files.sh ${case} ${cli})
+endforeach()
 # Analytic gradients and the precise mode (tests/test_derivatives.cpp, tests/test_precise.cpp).
 add_test(NAME cli.error.analytic COMMAND ${cli} error --signal gauss --filter bcc3 --resolution 16 --gradient analytic
          --table-size 64 --points 2000 --json)
@@ -118,6 +128,9 @@ foreach(case
     "no_resolution|error needs --resolution N|error --filter bcc1"
     "table_with_filter|--table measures its own filters|error --table --filter bcc1"
     "zero_points|--points must be between|error --filter bcc1 --resolution 16 --points 0"
+    "points_beyond_int|--points expects a whole number from -2147483647 to 2147483647, got '99999999999'|error --filter bcc1 --resolution 16 --points 99999999999"
+    "seed_negative|--seed expects a whole number from 0 to 18446744073709551615, got '-1'|error --filter bcc1 --resolution 16 --seed -1"
+    "seed_beyond_64_bits|--seed expects a whole number from 0 to 18446744073709551615|error --filter bcc1 --resolution 16 --seed 18446744073709551616"
     "unknown_gradient|unknown gradient 'forward'|error --filter bcc1 --resolution 16 --gradient forward"
     "gradient_piecewise_constant|piecewise constant|error --filter bcc0 --resolution 16 --gradient analytic"
     "small_resolution|resolution 1 is out of range|error --filter bcc1 --resolution 1"
@@ -210,6 +223,8 @@ set_tests_properties(cli.fails.downsample_bcc_input PROPERTIES FIXTURES_REQUIRED
 
 
 # bccspline render: images of the requested size and format, and clear failures.
+# A raw volume of a single sample (one byte).
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/one_sample.raw "A")
 set(render_out ${CMAKE_CURRENT_BINARY_DIR}/render)
 file(MAKE_DIRECTORY ${render_out})
 set(render_ml --signal ml --resolution 16 --filter bcc1 --size 48x32 --quiet)
@@ -260,6 +275,8 @@ foreach(case
     "size_zero|--size expects W or WxH with whole numbers from 1 to 16384, got '0x10'|--signal ml --resolution 16 --filter bcc1 --size 0x10 -o x.png"
     "size_text|--size expects W or WxH.*'64by64'|--signal ml --resolution 16 --filter bcc1 --size 64by64 -o x.png"
     "elevation|camera elevation 95.* is out of range|--signal ml --resolution 16 --filter bcc1 --elevation 95 -o x.png"
+    "elevation_vertical|camera elevation 89.9999999° is out of range: it must lie between −89.9° and 89.9°|--signal ml --resolution 16 --filter bcc1 --elevation 89.9999999 -o x.png"
+    "volume_one_sample|has 1×1×1 samples: rendering needs at least 2 along each axis|--volume ${CMAKE_CURRENT_BINARY_DIR}/one_sample.raw --dims 1,1,1 --type uint8 --filter cc1 --iso 0.5 -o x.png"
     "distance|--distance expects a finite number, got 'far'|--signal ml --resolution 16 --filter bcc1 --distance far -o x.png"
     "up_parallel|camera up vector .* is parallel to the view direction|--signal ml --resolution 16 --filter bcc1 --position 0,0,5 --up 0,0,1 -o x.png"
     "position_look_at|camera position and look-at point coincide|--signal ml --resolution 16 --filter bcc1 --position 1,1,1 --look-at 1,1,1 -o x.png"
@@ -310,7 +327,7 @@ endforeach()
 # info reads piece by piece (a 2 GiB file under a 600 MB limit); out of memory says how much.
 # Label memory-limit: under AddressSanitizer, whose shadow memory needs terabytes of address
 # space, a `ulimit -v` run cannot start, so the sanitizer stage leaves them out.
-foreach(case info_raw_sparse info_nrrd_sparse out_of_memory)
+foreach(case info_raw_sparse info_nrrd_sparse out_of_memory out_of_memory_render)
   add_test(NAME cli.memory.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/memory.sh ${case} ${cli})
   set_tests_properties(cli.memory.${case} PROPERTIES LABELS memory-limit)
 endforeach()
@@ -344,6 +361,9 @@ set_tests_properties(cli.render.brain_missed PROPERTIES FIXTURES_REQUIRED colin_
 # Successful commands leave stderr empty, cold kernel cache included.
 add_test(NAME cli.quiet.reconstruct_bcc4 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/quiet_stderr.sh ${cli}
          reconstruct --signal gauss --resolution 8 --filter bcc4 --table-size 32 0,0,0)
+# bcc3's exact programs (cl/exact/, generated) draw "4 warnings generated.".
+add_test(NAME cli.quiet.kernel_bcc3_exact COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/quiet_stderr.sh ${cli}
+         kernel --filter bcc3 --method exact 0,0,0)
 add_test(NAME cli.quiet.downsample COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/quiet_stderr.sh ${cli}
          downsample ${colin} --to bcc --factor 4 -o out.nrrd --quiet)
 
@@ -377,6 +397,11 @@ set_tests_properties(cli.kernel.double_dash PROPERTIES PASS_REGULAR_EXPRESSION "
 # `bccspline <command> --help` prints that command's usage and succeeds.
 add_test(NAME cli.help.render COMMAND ${cli} render --help)
 set_tests_properties(cli.help.render PROPERTIES PASS_REGULAR_EXPRESSION "^usage:\n  bccspline render .*--error-image")
+# The exact method's filters, from the library; every common option a --help lists is taken.
+add_test(NAME cli.help.exact_filters COMMAND ${cli} kernel --help)
+set_tests_properties(cli.help.exact_filters PROPERTIES PASS_REGULAR_EXPRESSION
+  "no table, for\n +bcc0, bcc1, bcc2, bcc3, box-linear, box-cubic, cc0, cc1, cc2, cc3\n")
+add_test(NAME cli.help.common_options COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/help_options.sh ${cli})
 add_test(NAME cli.help.overview COMMAND ${cli} --help)
 set_tests_properties(cli.help.overview PROPERTIES PASS_REGULAR_EXPRESSION "bccspline <command> --help.*\n  downsample IN --to bcc")
 

@@ -6,6 +6,8 @@
 #   info_nrrd_sparse  the same for a 2 GiB NRRD file (header, then sparse zeros)
 #   out_of_memory     reconstruct at resolution 512 under an 800 MB limit fails with one line
 #                     naming the size and what it was for, not std::bad_alloc
+#   out_of_memory_render  render at resolution 512 under the same limit: one line with the size
+#                     and the step it was at, where the allocation has no message of its own
 set -u
 case_name=$1
 cli=$2
@@ -54,6 +56,16 @@ $out"
       fail "reconstruct succeeded under the limit"
     fi
     grep -q -E "^bccspline reconstruct: error: cannot allocate [0-9]+ MiB for the samples of ml \(517³×2 floats\)" "$dir/err" ||
+      fail "stderr: $(cat "$dir/err")"
+    [ "$(wc -l <"$dir/err")" -eq 1 ] || fail "more than one line: $(cat "$dir/err")"
+    [ -s "$dir/out" ] && fail "stdout: $(cat "$dir/out")"
+    ;;
+  out_of_memory_render)
+    # A std::bad_alloc from an allocation without a message of its own: its size, and the step.
+    if (ulimit -v 800000; exec "$cli" render --signal ml --resolution 512 --filter bcc1 --quiet -o "$dir/x.png") >"$dir/out" 2>"$dir/err"; then
+      fail "render succeeded under the limit"
+    fi
+    grep -q -E "^bccspline render: error: cannot allocate [0-9]+ [KM]iB (for|while) [a-z].*: out of memory$" "$dir/err" ||
       fail "stderr: $(cat "$dir/err")"
     [ "$(wc -l <"$dir/err")" -eq 1 ] || fail "more than one line: $(cat "$dir/err")"
     [ -s "$dir/out" ] && fail "stdout: $(cat "$dir/out")"
