@@ -38,8 +38,7 @@ Camera Camera::orbit(double azimuth_deg, double elevation_deg, double distance, 
     char given[32];
     std::snprintf(given, sizeof given, "%.10g", elevation_deg);
     throw InvalidArgument(std::string("camera elevation ") + given +
-                          "° is out of range: it must lie between −89.9° and 89.9° (the camera keeps z up, "
-                          "which a vertical view leaves undefined)");
+                          "° is out of range: it must lie between −89.9° and 89.9° (z is up)");
   }
   if (!(distance > 0.0) || !std::isfinite(distance))
     throw InvalidArgument("camera distance " + detail::format_number(distance) + " must be positive");
