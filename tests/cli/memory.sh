@@ -9,6 +9,8 @@
 #   render_bands      a 4096² render in one band of 4096 rows does not fit a 1.5 GB limit: it is
 #                     refused before any work with one line saying how much it needs (and
 #                     writes nothing); in bands of 64 rows the same frame's memory fits
+#   out_of_memory_render  render at resolution 512 under the same limit: one line with the size
+#                     and the step it was at, where the allocation has no message of its own
 set -u
 case_name=$1
 cli=$2
@@ -80,6 +82,16 @@ $out"
       fail "the render with --step 1e-6 succeeded"
     fi
     grep -q "samples per ray" err || fail "bands of 64 rows: stderr: $(cat err)"
+    ;;
+  out_of_memory_render)
+    # A std::bad_alloc from an allocation without a message of its own: its size, and the step.
+    if (ulimit -v 800000; exec "$cli" render --signal ml --resolution 512 --filter bcc1 --quiet -o "$dir/x.png") >"$dir/out" 2>"$dir/err"; then
+      fail "render succeeded under the limit"
+    fi
+    grep -q -E "^bccspline render: error: cannot allocate [0-9]+ [KM]iB (for|while) [a-z].*: out of memory$" "$dir/err" ||
+      fail "stderr: $(cat "$dir/err")"
+    [ "$(wc -l <"$dir/err")" -eq 1 ] || fail "more than one line: $(cat "$dir/err")"
+    [ -s "$dir/out" ] && fail "stdout: $(cat "$dir/out")"
     ;;
   *)
     echo "unknown case $case_name"; exit 2 ;;
