@@ -4,7 +4,8 @@
 #   info_raw_sparse   info on a 2 GiB raw file (sparse: zeros) under a 600 MB address-space
 #                     limit prints the exact figures (the whole volume as float would be 8 GiB)
 #   info_nrrd_sparse  the same for a 2 GiB NRRD file (header, then sparse zeros)
-#   out_of_memory     reconstruct at resolution 512 under an 800 MB limit fails with one line
+#   out_of_memory     reconstruct at resolution 512 (1055 MiB of samples) under a 1 GB limit fails
+#                     with one line
 #                     naming the size and what it was for, not std::bad_alloc
 #   render_bands      a 4096² render in one band of 4096 rows does not fit a 1.5 GB limit: it is
 #                     refused before any work with one line saying how much it needs (and
@@ -55,7 +56,7 @@ mean: 0"
 $out"
     ;;
   out_of_memory)
-    if (ulimit -v 800000; exec "$cli" reconstruct --signal ml --resolution 512 --filter bcc1 0,0,0) >"$dir/out" 2>"$dir/err"; then
+    if (ulimit -v 1000000; exec "$cli" reconstruct --signal ml --resolution 512 --filter bcc1 0,0,0) >"$dir/out" 2>"$dir/err"; then
       fail "reconstruct succeeded under the limit"
     fi
     grep -q -E "^bccspline reconstruct: error: cannot allocate [0-9]+ MiB for the samples of ml \(517³×2 floats\)" "$dir/err" ||
@@ -85,7 +86,7 @@ $out"
     ;;
   out_of_memory_render)
     # A std::bad_alloc from an allocation without a message of its own: its size, and the step.
-    if (ulimit -v 800000; exec "$cli" render --signal ml --resolution 512 --filter bcc1 --quiet -o "$dir/x.png") >"$dir/out" 2>"$dir/err"; then
+    if (ulimit -v 1000000; exec "$cli" render --signal ml --resolution 512 --filter bcc1 --quiet -o "$dir/x.png") >"$dir/out" 2>"$dir/err"; then
       fail "render succeeded under the limit"
     fi
     grep -q -E "^bccspline render: error: cannot allocate [0-9]+ [KM]iB (for|while) [a-z].*: out of memory$" "$dir/err" ||
