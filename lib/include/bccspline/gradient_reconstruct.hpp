@@ -13,8 +13,9 @@ class Context;
 
 // The analytic gradient ∇f̃(x) = Σ_p f(p) ∇φ((x − p)/h) / h, by trilinear lookups in a
 // derivative table (three per lattice point, all from the one ∂φ/∂y₀ table), over the same
-// lattice points in the support as Reconstructor. Exact up to the table's accuracy, where
-// Reconstructor::gradients takes central differences with offset h/2.
+// lattice points in the support as Reconstructor. Exact up to the table's accuracy. The table
+// method's Reconstructor::gradients sums the same, from a table it makes itself; this class takes
+// the caller's (another resolution or method).
 class GradientReconstructor {
  public:
   GradientReconstructor(Context& context, const DerivativeTable& derivative, const Volume& volume);

@@ -16,7 +16,8 @@ class Context;
 //              from the same pass as f̃. For the filters with Filter::has_exact_method(): bcc0,
 //              bcc1, bcc2, bcc3, box-linear, box-cubic, cc0 … cc3.
 //   table      trilinear lookups in a tabulated wedge table (table.hpp, docs/tables.md), for every
-//              filter; gradients by central differences.
+//              filter; Reconstructor's ∇f̃ from a derivative table (the ray caster's shading
+//              gradient by its own choice, RenderOptions::gradient).
 //   automatic  exact where the filter has one and it measured at least as fast as the table on
 //              the device (KernelMethodTimings below), the table otherwise. The exact method is
 //              never the less accurate of the two, so the faster one is chosen at equal or

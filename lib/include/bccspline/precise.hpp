@@ -82,7 +82,7 @@ class PreciseReconstructor {
   PreciseReconstructor(PreciseKernel kernel, PreciseVolume volume);
 
   std::vector<double> values(const std::vector<Point>& points) const;
-  // Central differences with offset h/2 (docs/mathematics.md), as Reconstructor::gradients.
+  // Central differences with offset h/2 (docs/mathematics.md), as Reconstructor::central_differences.
   std::vector<std::array<double, 3>> gradients(const std::vector<Point>& points) const;
   // Σ_p f(p) ∇φ((x − p)/h)/h; the kernel needs options.derivatives.
   std::vector<std::array<double, 3>> analytic_gradients(const std::vector<Point>& points) const;

@@ -16,15 +16,18 @@ class Context;
 
 using Point = std::array<float, 3>;
 
-// f̃(x) = Σ_p f(p) φ((x − p)/h) and its gradient at arbitrary points, by one of two methods
+// f̃(x) = Σ_p f(p) φ((x − p)/h) and its gradient ∇f̃ at arbitrary points, by one of two methods
 // (kernel_method.hpp):
 //   table  trilinear lookups in a kernel table, visiting only the lattice points with a non-zero
 //          weight (see Neighbours): inside the support 8 for bcc1, 64 for bcc3, 4 for box-linear,
-//          32 for box-cubic, plus by default the few in the table's band. gradients() takes
-//          central differences on f̃ with offset h/2 (docs/mathematics.md).
+//          32 for box-cubic, plus by default the few in the table's band. gradients() sums
+//          Σ_p f(p) ∇φ((x − p)/h)/h from a derivative table (derivative_table.hpp).
 //   exact  the exact piecewise-polynomial kernel (docs/exact.md), exactly the lattice points of
 //          the open support (Filter::neighbours() at a generic point); gradients() is the
 //          analytic ∇f̃ = Σ_p f(p) ∇φ((x − p)/h)/h, from the same pass over the points as f̃.
+// Both methods' gradients() are ∇f̃, each to its kernel's accuracy, so that what a call returns
+// does not depend on the method `automatic` picks on a device. Central differences of f̃ (what
+// the error figures measure, docs/mathematics.md) are central_differences(points, offset).
 // Samples outside the volume are clamped to the edge, by either method.
 class Reconstructor {
  public:
@@ -48,14 +51,21 @@ class Reconstructor {
   // place: no copy on the host (the Python package passes numpy arrays so).
   std::vector<float> values(const std::vector<Point>& points);
   std::vector<float> values(const Point* points, std::size_t count);
-  // ∇f̃ at the points: analytic by the exact method (InvalidArgument for the piecewise-constant
-  // bcc0 and cc0, whose gradient is zero wherever it exists), central differences by the table.
+  // ∇f̃ at the points, by either method (InvalidArgument for the piecewise-constant bcc0 and cc0,
+  // whose gradient is zero wherever it exists). The table method tabulates ∂φ/∂y₀ at the kernel
+  // table's resolution on its first call (tabulate_derivative, method automatic; not cached on
+  // disk): exact up to that table's accuracy.
   std::vector<Point> gradients(const std::vector<Point>& points);
   std::vector<Point> gradients(const Point* points, std::size_t count);
   // f̃ and ∇f̃ together: by the exact method from one pass (one kernel launch), by the table
   // values() and gradients().
   std::pair<std::vector<float>, std::vector<Point>> values_and_gradients(const std::vector<Point>& points);
   std::pair<std::vector<float>, std::vector<Point>> values_and_gradients(const Point* points, std::size_t count);
+  // Central differences of f̃ with offset s (world units) along each axis:
+  // ((f̃(x + s·e_d) − f̃(x − s·e_d)) / 2s) for d = 0, 1, 2; every filter, bcc0 and cc0 included.
+  // s = h/2 gives the error figures' gradients. InvalidArgument unless s is positive and finite.
+  std::vector<Point> central_differences(const std::vector<Point>& points, double offset);
+  std::vector<Point> central_differences(const Point* points, std::size_t count, double offset);
   // Number of lattice points whose weight was evaluated at each point.
   std::vector<int> neighbour_counts(const std::vector<Point>& points);
 

@@ -1,11 +1,15 @@
 #include "bccspline/reconstruct.hpp"
 
+#include <cmath>
+
 #include "bccspline/context.hpp"
+#include "bccspline/derivative_table.hpp"
 #include "bccspline/error.hpp"
 #include "device/context_impl.hpp"
 #include "device/device_volume.hpp"
 #include "device/launch.hpp"
 #include "filter/filter_program.hpp"
+#include "filter/gradient_program.hpp"
 #include "reconstruct/exact_program.hpp"
 
 namespace bccspline {
@@ -21,23 +25,40 @@ std::vector<Point> to_points(const std::vector<float>& flat, std::size_t stride,
 void require_gradient(const Filter& filter) {
   if (filter.piecewise_constant())
     throw InvalidArgument("filter " + filter.name() +
-                          " is piecewise constant: its gradient is zero wherever it exists, so the exact method has "
-                          "none; use the table method's central differences");
+                          " is piecewise constant: its gradient is zero wherever it exists, so neither method has "
+                          "one; central_differences(points, offset) measures its steps");
+}
+
+void require_offset(double offset) {
+  if (!(std::isfinite(offset) && offset > 0.0))
+    throw InvalidArgument("the central differences' offset must be positive and finite (got " +
+                          std::to_string(offset) + ")");
 }
 
 }  // namespace
 
 struct Reconstructor::Impl {
   explicit Impl(const Filter& f) : filter(f) {}
+  Context* context = nullptr;
   Context::Impl* cl = nullptr;
   Filter filter;
   KernelMethod method = KernelMethod::table;
   std::string options;
   detail::ExactProgram exact;  // the exact method's headers and data (exact_program)
   detail::DeviceVolume volume;
+  double spacing = 0.0;  // h in double: offset h/2 is then exactly ½ in lattice units
   cl::Buffer table;
   float inv_spacing = 0.0f;
   int half_res = 0;
+  // The table method's ∇f̃: ∂φ/∂y₀ tabulated at the kernel table's resolution, made on the first
+  // gradients() call (a values-only caller does not pay for it).
+  int table_resolution = 0;
+  bool has_derivative = false;
+  std::string derivative_options;
+  cl::Buffer derivative;
+  float derivative_inv_spacing = 0.0f;
+  int derivative_half_res = 0;
+  int derivative_plane_size = 0;
 
   void use_table(const KernelTable& t, Neighbours neighbours) {
     method = KernelMethod::table;
@@ -47,6 +68,20 @@ struct Reconstructor::Impl {
                        t.values.data());
     inv_spacing = static_cast<float>(1.0 / t.layout.spacing());
     half_res = t.layout.resolution() / 2;
+    table_resolution = t.layout.resolution();
+  }
+
+  void make_derivative() {
+    if (has_derivative) return;
+    // automatic: the exact derivative where the filter has one on the host, FFT otherwise; the
+    // error figures' analytic gradients (error_figures.cpp) use the same table.
+    const DerivativeTable d = tabulate_derivative(*context, filter, {table_resolution, TableMethod::automatic});
+    derivative_options = detail::gradient_build_options(filter);
+    derivative = cl->buffer(CL_MEM_READ_ONLY, d.bytes(), "the derivative table of " + filter.name(), d.values.data());
+    derivative_inv_spacing = static_cast<float>(1.0 / d.layout.spacing());
+    derivative_half_res = d.layout.resolution() / 2;
+    derivative_plane_size = static_cast<int>(d.layout.plane_size());
+    has_derivative = true;
   }
 
   // Runs `table_kernel` (cl/reconstruct.cl) or `exact_kernel` (cl/reconstruct_exact.cl) over the
@@ -76,8 +111,10 @@ Neighbours parse_neighbours(const std::string& name) {
 Reconstructor::Reconstructor(Context& context, const KernelTable& table, const Volume& volume, Neighbours neighbours)
     : impl_(std::make_unique<Impl>(table.filter)) {
   Impl& m = *impl_;
+  m.context = &context;
   m.cl = &detail::impl_of(context);
   m.volume = detail::DeviceVolume(*m.cl, volume, table.filter);
+  m.spacing = volume.spacing;
   m.use_table(table, neighbours);
 }
 
@@ -85,10 +122,12 @@ Reconstructor::Reconstructor(Context& context, const Filter& filter, const Volum
                              const TableOptions& table_options)
     : impl_(std::make_unique<Impl>(filter)) {
   Impl& m = *impl_;
+  m.context = &context;
   m.cl = &detail::impl_of(context);
   const KernelMethod resolved = resolve_kernel_method(context, filter, method);  // bad input before any device work
   if (resolved == KernelMethod::table) resolve_table_method(filter, table_options);
   m.volume = detail::DeviceVolume(*m.cl, volume, filter);
+  m.spacing = volume.spacing;
   if (resolved == KernelMethod::table) {
     m.use_table(tabulate(context, filter, table_options), Neighbours::table);
   } else {
@@ -114,8 +153,16 @@ std::vector<Point> Reconstructor::gradients(const std::vector<Point>& points) {
 }
 
 std::vector<Point> Reconstructor::gradients(const Point* points, std::size_t count) {
-  if (impl_->method == KernelMethod::exact) return values_and_gradients(points, count).second;
-  return to_points(impl_->run<float>("reconstruct_gradients", nullptr, points, count, 3), 3, 0);
+  Impl& m = *impl_;
+  if (m.method == KernelMethod::exact) return values_and_gradients(points, count).second;
+  require_gradient(m.filter);
+  if (count == 0) return {};  // no derivative table for no points
+  m.make_derivative();
+  return to_points(detail::run_over_points<float>(
+                       *m.cl, {kernels::gradient_cl, m.derivative_options, "reconstruct_analytic_gradients"}, points,
+                       count, 3, "the gradients", m.volume.samples, m.volume.dims, m.volume.origin_h, m.derivative,
+                       m.derivative_inv_spacing, m.derivative_half_res, m.derivative_plane_size),
+                   3, 0);
 }
 
 std::pair<std::vector<float>, std::vector<Point>> Reconstructor::values_and_gradients(const std::vector<Point>& points) {
@@ -125,12 +172,50 @@ std::pair<std::vector<float>, std::vector<Point>> Reconstructor::values_and_grad
 std::pair<std::vector<float>, std::vector<Point>> Reconstructor::values_and_gradients(const Point* points,
                                                                                       std::size_t count) {
   Impl& m = *impl_;
-  if (m.method != KernelMethod::exact) return {values(points, count), gradients(points, count)};
   require_gradient(m.filter);
+  if (m.method != KernelMethod::exact) return {values(points, count), gradients(points, count)};
   std::vector<float> flat = m.run<float>(nullptr, "exact_values_gradients", points, count, 4);
   std::vector<float> v(count);
   for (std::size_t i = 0; i < v.size(); ++i) v[i] = flat[4 * i];
   return {std::move(v), to_points(flat, 4, 1)};
+}
+
+std::vector<Point> Reconstructor::central_differences(const std::vector<Point>& points, double offset) {
+  return central_differences(points.data(), points.size(), offset);
+}
+
+std::vector<Point> Reconstructor::central_differences(const Point* points, std::size_t count, double offset) {
+  Impl& m = *impl_;
+  require_offset(offset);
+  if (m.method == KernelMethod::table) {
+    // In the kernel the offset is added to the lattice coordinates (x − o)/h, so that offset h/2
+    // shifts them by exactly ½ and the divisor 2·(h/2) is h itself.
+    return to_points(detail::run_over_points<float>(*m.cl, {kernels::reconstruct_cl, m.options,
+                                                            "reconstruct_central_differences"},
+                                                    points, count, 3, "the central differences", m.volume.samples,
+                                                    m.volume.dims, m.volume.origin_h, m.table, m.inv_spacing,
+                                                    m.half_res, static_cast<float>(offset / m.spacing),
+                                                    static_cast<float>(2.0 * offset)),
+                     3, 0);
+  }
+  // The exact method from its values at the six points x ± offset·e_d, in one launch: a
+  // kernel of its own would be one more copy of the exact kernel to build.
+  std::vector<Point> shifted;
+  shifted.reserve(6 * count);
+  const auto s = static_cast<float>(offset);
+  for (std::size_t i = 0; i < count; ++i)
+    for (int d = 0; d < 3; ++d)
+      for (float sign : {1.0f, -1.0f}) {
+        Point q = points[i];
+        q[d] += sign * s;
+        shifted.push_back(q);
+      }
+  const std::vector<float> w = values(shifted);
+  std::vector<Point> g(count);
+  for (std::size_t i = 0; i < count; ++i)
+    for (int d = 0; d < 3; ++d)
+      g[i][d] = static_cast<float>((w[6 * i + 2 * d] - w[6 * i + 2 * d + 1]) / (2.0 * offset));
+  return g;
 }
 
 std::vector<int> Reconstructor::neighbour_counts(const std::vector<Point>& points) {

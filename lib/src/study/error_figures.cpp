@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bccspline/error.hpp"
-#include "bccspline/gradient_reconstruct.hpp"
+#include "bccspline/reconstruct.hpp"
 #include "bccspline/precise.hpp"
 
 namespace bccspline {
@@ -85,36 +85,23 @@ std::vector<Point> central_difference_points(const std::vector<Point>& points, d
   return shifted;
 }
 
-// f̃ and ∇f̃ at the points on the device. By the table method ∇f̃ by central differences or,
-// analytic, from the derivative table at the kernel table's resolution; by the exact method the
-// analytic ∇f̃ from the same pass as f̃, or central differences (offset h/2) of the exact f̃.
+// f̃ and ∇f̃ at the points on the device: ∇f̃ analytic (by the table method from the derivative
+// table at the kernel table's resolution, by the exact method from the same pass as f̃) or, as
+// the paper measures it, by central differences with offset h/2.
 void reconstruct_on_device(Context& context, const KernelTable& table, const Volume& volume,
                            const std::vector<Point>& points, bool analytic, Neighbours neighbours,
                            KernelMethod method, std::vector<double>& values,
                            std::vector<std::array<double, 3>>& gradients) {
   std::vector<float> v;
   std::vector<Point> g;
-  if (method == KernelMethod::exact) {
-    Reconstructor reconstructor(context, table.filter, volume, KernelMethod::exact);
-    if (analytic) {
-      std::tie(v, g) = reconstructor.values_and_gradients(points);
-    } else {
-      v = reconstructor.values(points);
-      std::vector<float> w = reconstructor.values(central_difference_points(points, 0.5 * volume.spacing));
-      g.resize(points.size());
-      for (std::size_t i = 0; i < points.size(); ++i)
-        for (int d = 0; d < 3; ++d)
-          g[i][d] = static_cast<float>((w[6 * i + 2 * d] - w[6 * i + 2 * d + 1]) / volume.spacing);
-    }
+  Reconstructor reconstructor = method == KernelMethod::exact
+                                    ? Reconstructor(context, table.filter, volume, KernelMethod::exact)
+                                    : Reconstructor(context, table, volume, neighbours);
+  if (analytic) {
+    std::tie(v, g) = reconstructor.values_and_gradients(points);
   } else {
-    Reconstructor reconstructor(context, table, volume, neighbours);
     v = reconstructor.values(points);
-    if (analytic) {
-      DerivativeTable derivative = tabulate_derivative(context, table.filter, {table.layout.resolution()});
-      g = GradientReconstructor(context, derivative, volume).gradients(points);
-    } else {
-      g = reconstructor.gradients(points);
-    }
+    g = reconstructor.central_differences(points, 0.5 * volume.spacing);
   }
   values.assign(v.begin(), v.end());
   gradients.resize(g.size());

@@ -43,7 +43,7 @@ bool visits(const Table& table, const Vec3& y, Neighbours neighbours = Neighbour
 // filters, table lookup for the others, zero where reconstruction visits no point.
 double kernel_value(const Table& table, const Vec3& y, Neighbours neighbours = Neighbours::table);
 
-// f̃(x) and its central-difference gradient (offset h/2), as Reconstructor computes them.
+// f̃(x) and its central differences (offset h/2), as Reconstructor computes them.
 double reconstruct(const Table& table, const Volume& volume, const Vec3& x, Neighbours neighbours = Neighbours::table);
 Vec3 gradient(const Table& table, const Volume& volume, const Vec3& x, Neighbours neighbours = Neighbours::table);
 int neighbour_count(const Table& table, const Volume& volume, const Vec3& x, Neighbours neighbours = Neighbours::table);
