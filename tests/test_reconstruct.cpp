@@ -18,6 +18,49 @@ Volume random_volume(Lattice lattice, unsigned seed) {
   return Volume::sample(lattice, {12, 10, 11}, 0.25, {-1.2, -1.0, -0.8}, [&](double, double, double) { return u(rng); });
 }
 
+// Central differences of r's values at offset s, computed here from values() at x ± s·e_d,
+// each divided by the step the float points actually take (`exact_step`) or by 2s.
+std::vector<Vec3> differences_of_values(Reconstructor& r, const std::vector<Point>& points, double s,
+                                        bool exact_step) {
+  std::vector<Point> shifted;
+  for (const Point& p : points)
+    for (int d = 0; d < 3; ++d)
+      for (double sign : {1.0, -1.0}) {
+        Point q = p;
+        q[d] = static_cast<float>(q[d] + sign * s);
+        shifted.push_back(q);
+      }
+  const std::vector<float> w = r.values(shifted);
+  std::vector<Vec3> g(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (int d = 0; d < 3; ++d) {
+      const double step = exact_step ? double(shifted[6 * i + 2 * d][d]) - shifted[6 * i + 2 * d + 1][d] : 2.0 * s;
+      g[i][d] = (double(w[6 * i + 2 * d]) - w[6 * i + 2 * d + 1]) / step;
+    }
+  return g;
+}
+
+std::vector<Vec3> widened(const std::vector<Point>& g) {
+  std::vector<Vec3> w(g.size());
+  for (std::size_t i = 0; i < g.size(); ++i) w[i] = to_double(g[i]);
+  return w;
+}
+
+// The median over the points of |a − b| / |b|, where |b| > 0.5 (as the error figures' angles,
+// which leave out the flat places where a direction means little).
+double median_relative_error(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  std::vector<double> e;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const double norm = std::sqrt(b[i][0] * b[i][0] + b[i][1] * b[i][1] + b[i][2] * b[i][2]);
+    if (norm <= 0.5) continue;
+    const Vec3 d{a[i][0] - b[i][0], a[i][1] - b[i][1], a[i][2] - b[i][2]};
+    e.push_back(std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) / norm);
+  }
+  REQUIRE(e.size() > a.size() / 2);
+  std::nth_element(e.begin(), e.begin() + e.size() / 2, e.end());
+  return e[e.size() / 2];
+}
+
 }  // namespace
 
 TEST_CASE("OpenCL reconstruction matches the plain C++ reference", "[reconstruct][reference]") {
@@ -32,7 +75,7 @@ TEST_CASE("OpenCL reconstruction matches the plain C++ reference", "[reconstruct
     Volume volume = random_volume(f.lattice(), 4);
     Reconstructor r(context(), table, volume);
     std::vector<float> values = r.values(points);
-    std::vector<Point> gradients = r.gradients(points);
+    std::vector<Point> gradients = r.central_differences(points, 0.5 * volume.spacing);
     double worst = 0.0, worst_gradient = 0.0, gradient_scale = 0.0;
     int compared = 0;
     for (std::size_t i = 0; i < points.size(); ++i) {
@@ -183,9 +226,14 @@ TEST_CASE("interpolating filters reproduce the samples at the lattice points", "
   }
 }
 
-TEST_CASE("the central-difference gradient of a linear function is exact", "[reconstruct][gradient]") {
-  // Every filter but the indicators reproduces linear functions (symmetric, partition of unity).
-  for (const char* name : {"bcc1", "bcc3", "box-cubic", "cc3"}) {
+TEST_CASE("the central differences and the gradient of a linear function are exact", "[reconstruct][gradient]") {
+  // Every filter but the indicators reproduces linear functions (symmetric, partition of unity),
+  // so central differences of f̃ are exact at any offset, and so is ∇f̃ up to the derivative
+  // table's accuracy (FFT tables at R = 256 for bcc3 and box-cubic: 4.8e-6 and 1.8e-4, see
+  // test_derivatives.cpp).
+  const std::vector<std::pair<const char*, double>> cases{{"bcc1", 1e-5}, {"bcc3", 2e-5}, {"box-cubic", 3e-4},
+                                                          {"cc3", 1e-5}};
+  for (const auto& [name, gradient_tolerance] : cases) {
     INFO(name);
     Filter f = Filter::parse(name);
     Volume volume = Volume::sample(f.lattice(), {16, 16, 16}, 0.125, {-1, -1, -1},
@@ -193,16 +241,98 @@ TEST_CASE("the central-difference gradient of a linear function is exact", "[rec
     std::vector<Point> points = random_points(2000, -0.4f, 0.4f, 3);
     Reconstructor r(context(), tabulate(context(), f), volume);
     std::vector<float> v = r.values(points);
+    std::vector<Point> half = r.central_differences(points, 0.5 * volume.spacing);
+    std::vector<Point> fifth = r.central_differences(points, 0.2 * volume.spacing);
     std::vector<Point> g = r.gradients(points);
     for (std::size_t i = 0; i < points.size(); ++i) {
       const Point& p = points[i];
       double tolerance = (f == Filter::parse("bcc1")) ? 4e-3 : 1e-4;
       CHECK(v[i] == Approx(0.3 * p[0] - 0.7 * p[1] + 0.2 * p[2] + 0.5).margin(tolerance));
-      CHECK(g[i][0] == Approx(0.3).margin(tolerance * 16));
-      CHECK(g[i][1] == Approx(-0.7).margin(tolerance * 16));
-      CHECK(g[i][2] == Approx(0.2).margin(tolerance * 16));
+      // The differences divide the values' error by 2s: 1/(2·h/2) = 8 and 1/(2·h/5) = 20.
+      for (const auto& [d, scale] : {std::pair{&half, 8.0}, std::pair{&fifth, 20.0}}) {
+        CHECK((*d)[i][0] == Approx(0.3).margin(tolerance * 2 * scale));
+        CHECK((*d)[i][1] == Approx(-0.7).margin(tolerance * 2 * scale));
+        CHECK((*d)[i][2] == Approx(0.2).margin(tolerance * 2 * scale));
+      }
+      CHECK(g[i][0] == Approx(0.3).margin(gradient_tolerance));
+      CHECK(g[i][1] == Approx(-0.7).margin(gradient_tolerance));
+      CHECK(g[i][2] == Approx(0.2).margin(gradient_tolerance));
     }
   }
+}
+
+TEST_CASE("gradients() is the gradient of f̃ by either method", "[reconstruct][gradient]") {
+  // Marschner–Lobb at N = 32 (CC at equal sample count), where central differences with offset
+  // h/2 are far from ∇f̃: gradients() must not depend on the method automatic picks. The
+  // reference is ∇f̃ from fine differences of the exact method's values, extrapolated
+  // (Richardson: (4·D(s/2) − D(s))/3 cancels the s² term, which at s = h/64 alone is 2.5e-4 of
+  // ∇f̃ on ML).
+  const Signal ml = Signal::parse("ml");
+  const std::vector<Point> points = random_points(3000, -0.9f, 0.9f, 17);
+  for (const char* name : {"bcc1", "bcc3", "box-cubic", "cc3"}) {
+    INFO(name);
+    const Filter f = Filter::parse(name);
+    const Volume volume =
+        sample_signal(context(), ml, signal_grid(f, f.lattice() == Lattice::cc ? equal_sample_count_resolution(32) : 32));
+    Reconstructor exact(context(), f, volume, KernelMethod::exact);
+    Reconstructor table(context(), f, volume, KernelMethod::table);
+    REQUIRE(exact.method() == KernelMethod::exact);
+    REQUIRE(table.method() == KernelMethod::table);
+    const std::vector<Vec3> coarse = differences_of_values(exact, points, volume.spacing / 32, true);
+    std::vector<Vec3> fine = differences_of_values(exact, points, volume.spacing / 64, true);
+    for (std::size_t i = 0; i < fine.size(); ++i)
+      for (int d = 0; d < 3; ++d) fine[i][d] = (4.0 * fine[i][d] - coarse[i][d]) / 3.0;
+    const std::vector<Vec3> by_exact = widened(exact.gradients(points));
+    const std::vector<Vec3> by_table = widened(table.gradients(points));
+    const std::vector<Vec3> half = widened(table.central_differences(points, 0.5 * volume.spacing));
+    const double exact_error = median_relative_error(by_exact, fine);
+    const double table_error = median_relative_error(by_table, fine);
+    const double between = median_relative_error(by_table, by_exact);
+    const double half_error = median_relative_error(half, fine);
+    UNSCOPED_INFO("median relative error: exact " << exact_error << ", table " << table_error << ", table vs exact "
+                                                  << between << ", h/2 differences " << half_error);
+    CHECK(exact_error <= 3e-4);  // float rounding of the values over the fine offsets
+    CHECK(table_error <= 1e-3);
+    CHECK(between <= 1e-3);
+    CHECK(half_error >= 0.1);  // what the table's gradients() returned before: the checks tell them apart
+  }
+}
+
+TEST_CASE("central_differences() are the difference quotients of values()", "[reconstruct][gradient]") {
+  const std::vector<Point> points = random_points(2000, -0.8f, 1.2f, 29);
+  for (const auto& [name, method] : {std::pair{"bcc1", KernelMethod::table}, std::pair{"bcc3", KernelMethod::table},
+                                     std::pair{"box-cubic", KernelMethod::exact}, std::pair{"cc3", KernelMethod::exact},
+                                     std::pair{"cc3", KernelMethod::table}}) {
+    INFO(name << " by " << to_string(method));
+    const Filter f = Filter::parse(name);
+    const Volume volume = random_volume(f.lattice(), 5);
+    Reconstructor r(context(), f, volume, method, {64});
+    for (double s : {0.5 * volume.spacing, 0.2 * volume.spacing, 1.5 * volume.spacing}) {
+      INFO("offset " << s);
+      const std::vector<Vec3> expected = differences_of_values(r, points, s, false);
+      const std::vector<Point> d = r.central_differences(points, s);
+      // The values' float error (about 1e-7 of samples in [0, 1]) over 2s, with the table method's
+      // shift added to the lattice coordinates, not to x (a rounding apart).
+      double worst = 0.0;
+      for (std::size_t i = 0; i < points.size(); ++i)
+        for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(d[i][k] - expected[i][k]));
+      CHECK(worst <= 2e-6 / s);
+    }
+  }
+}
+
+TEST_CASE("gradients refuse the indicators and central differences a bad offset", "[reconstruct][gradient][errors]") {
+  const Volume bcc = random_volume(Lattice::bcc, 1);
+  const std::vector<Point> points{{0.1f, 0.2f, 0.3f}};
+  for (KernelMethod method : {KernelMethod::table, KernelMethod::exact}) {
+    Reconstructor r(context(), Filter::parse("bcc0"), bcc, method, {32});
+    CHECK_THROWS_MATCHES(r.gradients(points), InvalidArgument, testing::Says(Catch::Contains("piecewise constant")));
+    CHECK_THROWS_MATCHES(r.values_and_gradients(points), InvalidArgument, testing::Says(Catch::Contains("central_differences")));
+    CHECK(r.central_differences(points, 0.1).size() == 1);
+  }
+  Reconstructor r(context(), Filter::parse("bcc1"), bcc, KernelMethod::table, {32});
+  for (double bad : {0.0, -0.1, std::nan("")})
+    CHECK_THROWS_MATCHES(r.central_differences(points, bad), InvalidArgument, testing::Says(Catch::Contains("offset must be positive")));
 }
 
 TEST_CASE("reconstruction refuses mismatched or malformed input", "[reconstruct][errors]") {
