@@ -3,6 +3,7 @@
 #include <set>
 
 #include "arguments.hpp"
+#include "camera_options.hpp"
 #include "bccspline/study.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
@@ -119,7 +120,7 @@ int run_error(const std::vector<std::string>& args) {
 // Usage: kCommands in host/main.cpp.
 int run_reconstruct(const std::vector<std::string>& args) {
   std::set<std::string> values_options{"signal", "filter", "resolution", "lattice", "table-size", "method",
-                                       "table-method", "device", "neighbours", "volume"};
+                                       "table-method", "device", "neighbours", "volume", "gradient", "offset"};
   for (const std::string& o : volume_value_options()) values_options.insert(o);
   Arguments a(args, values_options, {"quiet", "precise"});
   if (!a.has("filter")) throw Error("reconstruct needs --filter F");
@@ -172,7 +173,20 @@ int run_reconstruct(const std::vector<std::string>& args) {
   const KernelMethod requested =
       kernel_method(a, a.has("neighbours") || a.has("precise") ? KernelMethod::table : KernelMethod::automatic);
 
+  // --gradient adds three columns: ∇f̃ (analytic, by either method) or the central differences
+  // of f̃ with --offset (default h/2, the error figures').
+  const std::string gradient = a.get("gradient", "");
+  if (!gradient.empty() && gradient != "analytic" && gradient != "central")
+    throw Error("unknown gradient '" + gradient + "' (expected analytic or central)");
+  if (a.has("offset") && gradient != "central") throw Error("--offset is the offset of --gradient central");
+  const double offset = a.has("offset") ? parse_number(a.get("offset", ""), "--offset") : 0.5 * h;
+  if (!(offset > 0.0)) throw Error("--offset must be positive");
+  if (gradient == "analytic" && filter.piecewise_constant())
+    throw Error("--gradient analytic: " + filter.name() +
+                " is piecewise constant, its gradient zero wherever it exists: use --gradient central");
+
   if (a.has("precise")) {
+    if (!gradient.empty()) throw Error("--gradient applies to the device path; --precise prints values only");
     if (neighbours != Neighbours::table)
       throw Error("--neighbours applies to the device path; --precise always sums every point with a non-zero weight");
     if (requested == KernelMethod::exact)
@@ -196,14 +210,18 @@ int run_reconstruct(const std::vector<std::string>& args) {
   Context context(a.get("device", ""));
   const KernelMethod method = resolve_kernel_method(context, filter, requested);  // automatic: on this device
   if (!scanned) volume = sample_signal(context, *signal, signal_grid(filter, resolution));
-  std::vector<float> values;
-  if (method == KernelMethod::exact) {
-    values = Reconstructor(context, filter, volume, KernelMethod::exact).values(points);
-  } else {
-    values = Reconstructor(context, tabulate(context, filter, table_options), volume, neighbours).values(points);
+  Reconstructor reconstructor = method == KernelMethod::exact
+                                    ? Reconstructor(context, filter, volume, KernelMethod::exact)
+                                    : Reconstructor(context, tabulate(context, filter, table_options), volume, neighbours);
+  const std::vector<float> values = reconstructor.values(points);
+  std::vector<Point> gradients;
+  if (gradient == "analytic") gradients = reconstructor.gradients(points);
+  if (gradient == "central") gradients = reconstructor.central_differences(points, offset);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    std::printf("%.9g %.9g %.9g %.9g", given[i][0], given[i][1], given[i][2], values[i]);
+    if (!gradients.empty()) std::printf(" %.9g %.9g %.9g", gradients[i][0], gradients[i][1], gradients[i][2]);
+    std::printf("\n");
   }
-  for (std::size_t i = 0; i < points.size(); ++i)
-    std::printf("%.9g %.9g %.9g %.9g\n", given[i][0], given[i][1], given[i][2], values[i]);
   return 0;
 }
 

@@ -82,9 +82,11 @@ const Command kCommands[] = {
     {"reconstruct", bccspline::cli::run_reconstruct,
      "reconstruct (--signal S --resolution N | --volume FILE [raw options]) --filter F\n"
      "            [--lattice bcc|cc] [--precise] [--method M] [--neighbours table|filter]\n"
-     "            x,y,z [x,y,z ...]",
+     "            [--gradient analytic | --gradient central [--offset S]] x,y,z [x,y,z ...]",
      "f̃ at each point, from an analytic signal's samples or a volume file: x y z value\n"
-     "(points far outside keep clamp-to-edge)",
+     "(points far outside keep clamp-to-edge); with --gradient three more columns:\n"
+     "analytic: ∇f̃, by either method (the table's from a derivative table; not bcc0, cc0);\n"
+     "central: (f̃(x + S·e) − f̃(x − S·e)) / 2S along each axis, S world units (default h/2)",
      kVolumeOptions},
     {"info", bccspline::cli::run_info, "info FILE [raw options]",
      "lattice, dims, spacing, origin, sample count, min, max, mean", kVolumeOptions},

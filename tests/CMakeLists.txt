@@ -122,6 +122,10 @@ foreach(case
     "gradient_piecewise_constant|piecewise constant|error --filter bcc0 --resolution 16 --gradient analytic"
     "small_resolution|resolution 1 is out of range|error --filter bcc1 --resolution 1"
     "reconstruct_no_points|at least one point|reconstruct --filter bcc1 --resolution 16"
+    "reconstruct_unknown_gradient|unknown gradient 'forward' \\(expected analytic or central\\)|reconstruct --filter bcc1 --resolution 16 --gradient forward 0,0,0"
+    "reconstruct_offset_alone|--offset is the offset of --gradient central|reconstruct --filter bcc1 --resolution 16 --offset 0.1 0,0,0"
+    "reconstruct_bad_offset|--offset must be positive|reconstruct --filter bcc1 --resolution 16 --gradient central --offset -0.1 0,0,0"
+    "reconstruct_gradient_indicator|use --gradient central|reconstruct --filter cc0 --resolution 16 --gradient analytic 0,0,0"
     "unknown_prefilter|unknown prefilter 'cubic'|error --filter bcc3 --resolution 16 --prefilter cubic"
     "unknown_neighbours|unknown neighbour set 'all'|error --filter bcc1 --resolution 16 --neighbours all"
     "neighbours_precise|--neighbours applies to the device path|reconstruct --filter bcc1 --resolution 16 --precise --neighbours filter 0,0,0"
@@ -369,6 +373,10 @@ set_tests_properties(cli.render.table_method PROPERTIES PASS_REGULAR_EXPRESSION 
 
 # Points far outside the volume (and outside the kernel's support) keep their meaning.
 add_test(NAME cli.far_points COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/far_points.sh ${cli})
+
+# reconstruct --gradient: ∇f̃ by either method, and central differences as the values' quotients.
+add_test(NAME cli.reconstruct.gradient COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/gradient_columns.sh ${cli})
+set_tests_properties(cli.reconstruct.gradient PROPERTIES PASS_REGULAR_EXPRESSION "ok: gradient columns")
 
 # "--" ends the options; what follows are operands.
 add_test(NAME cli.kernel.double_dash COMMAND ${cli} kernel --filter bcc1 -- 0,0,0 -0.5,0.5,0.5)
