@@ -11,8 +11,8 @@ class Reconstructor:
 
     ``filter``: a name (``"bcc0"`` … ``"bcc5"``, ``"box-linear"``, ``"box-cubic"``, ``"cc0"`` …
     ``"cc3"``) or a Filter of the volume's lattice. ``method``: ``"table"`` (trilinear lookups in a
-    kernel table of ``table_size``³, central-difference gradients), ``"exact"`` (the exact
-    piecewise-polynomial kernel, analytic gradients; bcc0 … bcc2, the box splines, cc0 … cc3) or
+    kernel table of ``table_size``³, gradients from a derivative table), ``"exact"`` (the exact
+    piecewise-polynomial kernel and its gradient; bcc0 … bcc3, the box splines, cc0 … cc3) or
     ``"automatic"`` (exact where it is faster); None is ``"automatic"``, as in the C++ API (the
     CLI's default is ``"table"``). ``prefilter``: ``"none"`` (c = f, the paper's), ``"interp"`` or
     ``"quasi"`` (docs/prefilters.md). Samples outside the volume are clamped to the edge.
@@ -46,9 +46,16 @@ class Reconstructor:
         return self._handle.values(as_points(points))
 
     def gradients(self, points):
-        """∇f̃ at ``points``, an ``(n, 3)`` float32 array: analytic by the exact method (not for
-        the piecewise-constant bcc0 and cc0), central differences with offset h/2 by the table."""
+        """∇f̃ at ``points``, an ``(n, 3)`` float32 array, by either method (the table method's from
+        a derivative table at ``table_size``, made on the first call); not for the
+        piecewise-constant bcc0 and cc0, whose gradient is zero wherever it exists."""
         return self._handle.gradients(as_points(points))
+
+    def central_differences(self, points, offset):
+        """Central differences of f̃ with ``offset`` s (world units) along each axis,
+        (f̃(x + s·e_d) − f̃(x − s·e_d)) / 2s, an ``(n, 3)`` float32 array; every filter. The error
+        figures' gradients are these at s = h/2 (``volume.spacing / 2``)."""
+        return self._handle.central_differences(as_points(points), float(offset))
 
     def neighbour_counts(self, points):
         """How many lattice points were weighted at each point, an ``(n,)`` int32 array."""

@@ -72,6 +72,20 @@ py::array_t<float> at_points(ReconstructorHandle& h, const py::array_t<float, py
   return hand_over(std::move(result), shape);
 }
 
+// Reconstructor::central_differences, as at_points (the offset in world units).
+py::array_t<float> central_differences(ReconstructorHandle& h, const py::array_t<float, py::array::c_style>& points,
+                                       double offset) {
+  if (points.ndim() != 2 || points.shape(1) != 3) throw InvalidArgument("points must be an array of shape (n, 3)");
+  const auto count = static_cast<std::size_t>(points.shape(0));
+  const Point* view = reinterpret_cast<const Point*>(points.data());
+  std::vector<Point> result;
+  {
+    DeviceWork work(*h.context);
+    result = h.reconstructor->central_differences(view, count, offset);
+  }
+  return hand_over(std::move(result), {static_cast<py::ssize_t>(count), 3});
+}
+
 py::array_t<int> neighbour_counts(ReconstructorHandle& h, const py::array_t<float, py::array::c_style>& points) {
   std::vector<Point> list = points_from(points);
   std::vector<int> counts;
@@ -119,6 +133,7 @@ void bind_reconstruct(py::module_& m) {
       .def_property_readonly("context", [](const ReconstructorHandle& h) { return h.context; })
       .def("values", &at_points<float, &Reconstructor::values, 1>, py::arg("points").noconvert())
       .def("gradients", &at_points<Point, &Reconstructor::gradients, 3>, py::arg("points").noconvert())
+      .def("central_differences", &central_differences, py::arg("points").noconvert(), py::arg("offset"))
       .def("neighbour_counts", &neighbour_counts, py::arg("points").noconvert());
 }
 

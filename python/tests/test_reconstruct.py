@@ -47,22 +47,39 @@ def test_linear_signal_is_reproduced(context, points, name):
         exact = 0.5 + 0.2 * points[:, 0] - 0.3 * points[:, 1] + 0.4 * points[:, 2]
         np.testing.assert_allclose(r.values(points), exact, atol=5e-6)
         # Generic points only: on a kink of the kernel (points[0] and points[1] are lattice points)
-        # the exact method's gradient is that of one piece.
+        # the exact method's gradient is that of one piece. The table's ∇f̃ carries its derivative
+        # table's error: box-cubic's FFT table at 256 is 1.8e-4 off on a linear signal.
         generic = points[2:]
-        np.testing.assert_allclose(r.gradients(generic), np.broadcast_to([0.2, -0.3, 0.4], generic.shape), atol=5e-5)
+        np.testing.assert_allclose(r.gradients(generic), np.broadcast_to([0.2, -0.3, 0.4], generic.shape),
+                                   atol=5e-5 if method == "exact" else 3e-4)
+        # Central differences of a linear f̃ are exact at any offset.
+        np.testing.assert_allclose(r.central_differences(generic, volume.spacing / 3),
+                                   np.broadcast_to([0.2, -0.3, 0.4], generic.shape), atol=2e-4)
 
 
-def test_table_gradients_are_central_differences_of_the_values(context, points):
+@pytest.mark.parametrize("method", ["table", "exact"])
+def test_central_differences_are_quotients_of_the_values(context, points, method):
     volume = bccspline.sample_signal("ml", "bcc", 16, filter="bcc3", context=context)
-    r = bccspline.Reconstructor(context, "bcc3", volume, method="table")
-    h = volume.spacing
-    gradients = r.gradients(points)
-    assert gradients.shape == (len(points), 3) and gradients.dtype == np.float32
-    for axis in range(3):
-        step = np.zeros(3, np.float32)
-        step[axis] = h / 2
-        expected = (r.values(points + step).astype(np.float64) - r.values(points - step)) / h
-        np.testing.assert_allclose(gradients[:, axis], expected, atol=2e-5)
+    r = bccspline.Reconstructor(context, "bcc3", volume, method=method)
+    for s in (volume.spacing / 2, volume.spacing / 5):
+        differences = r.central_differences(points, s)
+        assert differences.shape == (len(points), 3) and differences.dtype == np.float32
+        for axis in range(3):
+            step = np.zeros(3, np.float32)
+            step[axis] = s
+            expected = (r.values(points + step).astype(np.float64) - r.values(points - step)) / (2 * s)
+            np.testing.assert_allclose(differences[:, axis], expected, atol=1e-6 / s)
+
+
+def test_gradients_do_not_depend_on_the_method(context, points):
+    # Marschner–Lobb at N = 32, where central differences with offset h/2 are far off ∇f̃.
+    volume = bccspline.sample_signal("ml", "bcc", 32, filter="bcc3", context=context)
+    table = bccspline.Reconstructor(context, "bcc3", volume, method="table")
+    exact = bccspline.Reconstructor(context, "bcc3", volume, method="exact")
+    scale = np.linalg.norm(exact.gradients(points), axis=1).max()
+    np.testing.assert_allclose(table.gradients(points), exact.gradients(points), atol=1e-3 * scale)
+    half = table.central_differences(points, volume.spacing / 2)
+    assert np.abs(half - exact.gradients(points)).max() > 0.05 * scale
 
 
 def test_exact_gradients_are_the_derivative_of_the_values(context, points):
@@ -138,8 +155,11 @@ def test_bad_input_raises_clear_errors(context):
         bccspline.Reconstructor(context, "bcc1", bcc, prefilter="cubic")
     with pytest.raises(ValueError, match="table"):
         bccspline.Reconstructor(context, "bcc1", bcc, method="table", table_size=17)
-    with pytest.raises(ValueError):
-        bccspline.Reconstructor(context, "bcc0", bcc, method="exact").gradients(np.zeros((1, 3)))
+    for method in ("table", "exact"):
+        with pytest.raises(ValueError, match="piecewise constant"):
+            bccspline.Reconstructor(context, "bcc0", bcc, method=method).gradients(np.zeros((1, 3)))
+    with pytest.raises(ValueError, match="offset must be positive"):
+        r.central_differences(np.zeros((1, 3), np.float32), 0.0)
     with pytest.raises(TypeError, match="bccspline.Context"):
         bccspline.Reconstructor("pocl", "bcc1", bcc)
     with pytest.raises(TypeError, match="bccspline.Volume"):
