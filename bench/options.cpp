@@ -16,7 +16,7 @@ const char* usage =
     "  --all-devices   every OpenCL device present, one section each\n"
     "  --json FILE     also write the rows as a JSON array\n"
     "  --repeats N     repetitions per measurement, the median is reported (default 3)\n"
-    "  --smoke         every row at toy sizes, one repetition (for CI)\n"
+    "  --smoke         every row family at toy sizes, a few filters each, one repetition (for CI)\n"
     "  --only PREFIX   only rows whose name starts with PREFIX (e.g. reconstruct/bcc3);\n"
     "                  several prefixes separated by commas (tabulate/bcc3,render/)\n"
     "  --points N      reconstruction points per measurement (default 4194304)\n";

@@ -8,7 +8,7 @@ struct Options {
   std::string device;        // --device SEL (as the bccspline program takes it); empty: the default
   bool all_devices = false;  // --all-devices: one section per OpenCL device present
   std::string json;          // --json FILE
-  bool smoke = false;        // --smoke: every row at toy sizes, for CI
+  bool smoke = false;        // --smoke: every row family at toy sizes, a few filters each, for CI
   int repeats = 3;           // --repeats N: each measurement is repeated, the median reported
   std::string only;          // --only P1,P2,…: rows whose name starts with one of them (and what they need)
 

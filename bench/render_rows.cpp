@@ -239,7 +239,7 @@ void brain_rows(Run& run, const Volume& cc, const std::optional<Volume>& bcc, in
   const Camera cc_camera = framing_camera(volume_box(cc));
   // Step ½ h: 0.5 mm on the CC original, 1 mm on the BCC volume; VTK samples at 0.5 mm.
   const PeerRows peer = peer_rows(run, cc, cc_camera, side, 0.5 * cc.spacing, run.wants("peer/"));
-  for (const char* name : {"cc1", "cc3", "bcc1", "box-linear", "bcc3", "box-cubic"}) {
+  for (const char* name : run.filters({"cc1", "cc3", "bcc1", "box-linear", "bcc3", "box-cubic"}, {"cc1", "bcc3"})) {
     const Filter f = Filter::parse(name);
     for (const std::string mode : {"dvr", "iso", "dvr-precomputed", "dvr-central"}) {
       const std::string row = std::string("render-brain/") + name + "/" + mode;
@@ -293,7 +293,8 @@ void render_rows(Run& run) {
     return;
   const Options& o = run.options;
   const int side = o.smoke ? 64 : 512;
-  const char* filters[] = {"bcc1", "bcc3", "box-linear", "box-cubic", "cc1", "cc3"};
+  const std::vector<const char*> filters =
+      run.filters({"bcc1", "bcc3", "box-linear", "box-cubic", "cc1", "cc3"}, {"bcc1", "bcc3", "cc3"});
 
   // Isosurface f = 0.5 of Marschner–Lobb, BCC 64³×2 (CC 81³ for the cc filters).
   for (const char* name : filters) {

@@ -77,7 +77,7 @@ void tabulate_rows(Run& run) {
                     {{"plan_seconds", run.context.build_seconds() - before}},
                     "the transform alone, plan baked before"});
 
-    for (const char* name : {"bcc1", "bcc3", "box-linear", "box-cubic"}) {
+    for (const char* name : run.filters({"bcc1", "bcc3", "box-linear", "box-cubic"}, {"bcc3", "box-linear"})) {
       std::string row = std::string("tabulate/") + name + "/" + std::to_string(n);
       if (!run.wants(row)) continue;
       progress(row);
@@ -166,7 +166,9 @@ std::map<std::string, double> closed_form_rows(Run& run) {
 
 void reconstruct_rows(Run& run, const std::map<std::string, double>& closed) {
   const Options& o = run.options;
-  const char* filters[] = {"bcc1", "bcc3", "box-linear", "box-cubic", "cc1", "cc3"};
+  // cc1 for vs-cc1, a box spline and cc1 for sisl, bcc3 and box-cubic for cost-ratio.
+  const std::vector<const char*> filters =
+      run.filters({"bcc1", "bcc3", "box-linear", "box-cubic", "cc1", "cc3"}, {"bcc3", "box-cubic", "cc1"});
   const char* patterns[] = {"random", "ray"};
   std::map<std::string, double> rate;  // "<filter>/<pattern>" → samples/s
   const std::string cpu_name = cpu_baseline_name();
@@ -304,7 +306,8 @@ void exact_rows(Run& run, const std::map<std::string, double>& closed) {
   const Options& o = run.options;
   // cc2 besides the six compared with the closed-form loops: KernelMethod::automatic's table
   // (lib/src/reconstruct/kernel_method.cpp) is measured for every continuous filter with an exact form.
-  for (const char* name : {"cc1", "cc3", "box-linear", "bcc1", "box-cubic", "bcc2", "bcc3", "cc2"}) {
+  for (const char* name :
+       run.filters({"cc1", "cc3", "box-linear", "bcc1", "box-cubic", "bcc2", "bcc3", "cc2"}, {"cc3", "box-cubic", "bcc2"})) {
     const std::string stem = std::string("exact/") + name, versus = std::string("exact-vs-table/") + name;
     if (!run.wants(stem) && !run.wants(versus)) continue;
     const Filter f = Filter::parse(name);

@@ -1,6 +1,7 @@
 #pragma once
 #include <map>
 #include <string>
+#include <vector>
 
 #include "bccspline/context.hpp"
 #include "options.hpp"
@@ -18,6 +19,13 @@ struct Run {
 
   // Whether rows named `prefix…` are asked for (--only).
   bool wants(const std::string& prefix) const;
+  // The filters a row family measures: `all`, or in a smoke run `smoke`, a few that still give
+  // every family and the rows check_smoke.cmake names. Each filter is programs to build (per
+  // filter, method and kind of row), which is most of a smoke run's time on a cold kernel cache
+  // or a busy machine.
+  std::vector<const char*> filters(std::vector<const char*> all, std::vector<const char*> smoke) const {
+    return options.smoke ? smoke : all;
+  }
 };
 
 // tabulate/<filter>/<N> (+ /compile), fft/clfft/<N>, fft/fftw/<N>, fft/fftw-even/<N>
