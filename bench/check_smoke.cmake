@@ -43,6 +43,22 @@ foreach(f IN LISTS families)
     message(FATAL_ERROR "no ${f}* row in ${JSON}")
   endif()
 endforeach()
+# A few filters per family: each filter is programs to build, most of a smoke run's time, and the
+# test must finish on a busy machine with a cold kernel cache.
+foreach(family tabulate reconstruct exact exact-vs-table render render-table render-exact render-brain)
+  set(filters "")
+  foreach(i RANGE ${last})
+    string(JSON name GET "${json}" ${i} name)
+    if(name MATCHES "^${family}/([^/]+)/")
+      list(APPEND filters "${CMAKE_MATCH_1}")
+    endif()
+  endforeach()
+  list(REMOVE_DUPLICATES filters)
+  list(LENGTH filters count)
+  if(count GREATER 3)
+    message(FATAL_ERROR "the smoke run measures ${count} filters in ${family}/ (${filters}); at most 3")
+  endif()
+endforeach()
 foreach(name reconstruct/bcc3/random reconstruct/box-cubic/ray reconstruct/cc1/random tabulate/bcc3/64
              exact/bcc2/ray exact-vs-table/box-cubic/random exact/cc3/random
              render/bcc3/dvr render-table/bcc1/iso render-exact/cc3/dvr render-brain/bcc3/iso)
