@@ -41,8 +41,10 @@ if(BCCSPLINE_BUILD_TESTS)
     COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:bccspline_bench>
             -DJSON=${CMAKE_CURRENT_BINARY_DIR}/smoke.json
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_smoke.cmake)
-  # COST: started early by ctest -j, beside the short tests (it takes about 30 s).
-  set_tests_properties(bench.smoke PROPERTIES TIMEOUT 120 COST 100 LABELS bench
+  # COST: started early by ctest -j, beside the short tests. It took 46 s on 2 cores with other
+  # builds running; most of it is program builds, which a cold kernel cache or a busy core
+  # stretches several times over: the limit is the suite's own (the test binary's cases have 600).
+  set_tests_properties(bench.smoke PROPERTIES TIMEOUT 600 COST 100 LABELS bench
                        ENVIRONMENT "BCCSPLINE_CACHE_DIR=off")
   # The VTK peer rows: left out cleanly without VTK, parsed when a peer runs (a stand-in for VTK).
   add_test(NAME bench.peer
