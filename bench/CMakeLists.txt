@@ -41,9 +41,9 @@ if(BCCSPLINE_BUILD_TESTS)
     COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:bccspline_bench>
             -DJSON=${CMAKE_CURRENT_BINARY_DIR}/smoke.json
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_smoke.cmake)
-  # COST: started early by ctest -j, beside the short tests. It took 46 s on 2 cores with other
-  # builds running; most of it is program builds, which a cold kernel cache or a busy core
-  # stretches several times over: the limit is the suite's own (the test binary's cases have 600).
+  # COST: started early by ctest -j, beside the short tests. On 2 cores with other builds running
+  # it took 46 s, and 233 s on a cold PoCL kernel cache (most of a run is program builds): the
+  # limit is the test binary's cases' own, with room for a slower machine.
   set_tests_properties(bench.smoke PROPERTIES TIMEOUT 600 COST 100 LABELS bench
                        ENVIRONMENT "BCCSPLINE_CACHE_DIR=off")
   # The VTK peer rows: left out cleanly without VTK, parsed when a peer runs (a stand-in for VTK).
@@ -51,6 +51,6 @@ if(BCCSPLINE_BUILD_TESTS)
     COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:bccspline_bench>
             -DJSON=${CMAKE_CURRENT_BINARY_DIR}/peer.json -DFAKE=${CMAKE_CURRENT_SOURCE_DIR}/fake_vtk_peer.sh
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_peer.cmake)
-  set_tests_properties(bench.peer PROPERTIES TIMEOUT 120 LABELS bench
+  set_tests_properties(bench.peer PROPERTIES TIMEOUT 600 LABELS bench
                        ENVIRONMENT "BCCSPLINE_CACHE_DIR=off")
 endif()
