@@ -113,9 +113,13 @@ const Command kCommands[] = {
     {"reconstruct", bccspline::cli::run_reconstruct,
      "reconstruct (--signal S --resolution N | --volume FILE [raw options]) --filter F\n"
      "            [--lattice bcc|cc] [--precise] [--method M] [--neighbours table|filter]\n"
-     "            [--prefilter none|interp|quasi] x,y,z [x,y,z ...]",
+     "            [--prefilter none|interp|quasi]\n"
+     "            [--gradient analytic | --gradient central [--offset S]] x,y,z [x,y,z ...]",
      "f̃ at each point, from an analytic signal's samples or a volume file: x y z value\n"
-     "(beyond the faces the volume is mirrored about its outermost lattice planes)",
+     "(beyond the faces the volume is mirrored about its outermost lattice planes); with\n"
+     "--gradient three more columns: analytic: ∇f̃, by either method (the table's from a\n"
+     "derivative table; not bcc0, cc0); central: (f̃(x + S·e) − f̃(x − S·e)) / 2S along each\n"
+     "axis, S world units (default h/2)",
      kVolumeOptions, "device quiet table-size table-method method"},
     {"info", bccspline::cli::run_info, "info FILE [raw options]",
      "lattice, dims, spacing, origin, sample count, min, max, mean", kVolumeOptions, ""},

@@ -50,8 +50,8 @@ class Reconstructor:
 
     ``filter``: a name (``"bcc0"`` … ``"bcc5"``, ``"box-linear"``, ``"box-cubic"``, ``"cc0"`` …
     ``"cc3"``) or a Filter of the volume's lattice. ``method``: ``"table"`` (trilinear lookups in a
-    kernel table of ``table_size``³, central-difference gradients), ``"exact"`` (the exact
-    piecewise-polynomial kernel, analytic gradients; bcc0 … bcc3, box-linear, box-cubic, cc0 … cc3) or
+    kernel table of ``table_size``³, gradients from a derivative table), ``"exact"`` (the exact
+    piecewise-polynomial kernel and its gradient; bcc0 … bcc3, box-linear, box-cubic, cc0 … cc3) or
     ``"automatic"`` (exact where it is faster); None is ``"automatic"``, as in the C++ API (the
     CLI's default is ``"table"``). ``prefilter``: ``"none"`` (c = f, the paper's), ``"interp"`` or
     ``"quasi"`` (docs/prefilters.md). Beyond its faces the volume is mirrored about its
@@ -114,10 +114,20 @@ class Reconstructor:
         return values
 
     def gradients(self, points):
-        """∇f̃ at ``points``, an ``(n, 3)`` float32 array: analytic by the exact method (not for
-        the piecewise-constant bcc0 and cc0), central differences with offset h/2 by the table."""
+        """∇f̃ at ``points``, an ``(n, 3)`` float32 array, by either method (the table method's from
+        a derivative table at ``table_size``, made on the first call); not for the
+        piecewise-constant bcc0 and cc0, whose gradient is zero wherever it exists. Long calls run
+        in pieces, so Ctrl-C stops them within a second."""
         check_process()
         return in_pieces(self._handle.gradients, as_points(points))
+
+    def central_differences(self, points, offset):
+        """Central differences of f̃ with ``offset`` s (world units) along each axis,
+        (f̃(x + s·e_d) − f̃(x − s·e_d)) / 2s, an ``(n, 3)`` float32 array; every filter. The error
+        figures' gradients are these at s = h/2 (``volume.spacing / 2``)."""
+        check_process()
+        s = float(offset)
+        return in_pieces(lambda piece: self._handle.central_differences(piece, s), as_points(points))
 
     def neighbour_counts(self, points):
         """How many lattice points were weighted at each point, an ``(n,)`` int32 array."""
