@@ -430,6 +430,10 @@ if(Python3_Interpreter_FOUND)
   # start it first, beside the others, instead of last and alone.
   set_tests_properties(exact.generator PROPERTIES TIMEOUT 900 PASS_REGULAR_EXPRESSION "all checks passed"
                        LABELS generator COST 1000)
+  # docs/benchmarks.md: every measured table as scripts/bench_tables.py writes it from the
+  # committed bench JSON (docs/bench-*.json). Label docs: no compiled code.
+  add_test(NAME docs.bench_tables COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/bench_tables.py --check)
+  set_tests_properties(docs.bench_tables PROPERTIES LABELS docs)
 endif()
 
 # The shared libraries export their public API only (symbols are hidden by default).
