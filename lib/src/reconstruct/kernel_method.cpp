@@ -16,8 +16,8 @@ namespace {
 // The reference figures (KernelMethodTimings::reference): the benchmark's
 // exact-vs-table/<filter>/<pattern> rows, the exact method's samples/s over the table path's
 // (R = 256), ML 64³×2 or 81³, 4 M resident points, in alternating passes, on PoCL's CPU device
-// (pthread-skylake-avx512, 2 cores of an Intel Xeon), 2026-12-16, the run of docs/exact.md,
-// "Speed" (docs/bench-exact.json). bcc0 and cc0 run the same indicator loop either way (the
+// (pthread-skylake-avx512, 2 cores of an Intel Xeon), 2026-12-16, the run of docs/benchmarks.md,
+// "The exact kernel method" (docs/bench-exact.json). bcc0 and cc0 run the same indicator loop either way (the
 // exact method only skips the table), so 1 by construction. bcc3 (its data form's lane
 // evaluator, 235 pieces of degree 9, 88 candidates for 64 points a sample) from the same rows of
 // a later run the same day: 1 M points, on a loaded machine, the ratio from alternating passes.
