@@ -71,7 +71,8 @@ std::string to_string(ShadingGradient gradient);
 // exact form in DVR:
 //   gradient analytic: exact where its values run at ≥ ¼ of the table's (kernel_method_timings:
 //     the table's analytic gradient reads three derivative tables besides the value's); on
-//     PoCL's CPU device all but bcc3, whose data form runs at about a ninth of its table.
+//     PoCL's CPU device all but bcc3, whose data form runs at well under a quarter of its
+//     table's rate (the figures: docs/benchmarks.md, "The exact kernel method").
 //   gradient automatic, for the filters shaded analytically (order ≥ 2): the faster DVR frame
 //     by dvr_method_timings; where no DVR figure is known (bcc2 and bcc3 on PoCL's CPU device),
 //     the choice by values.
