@@ -317,7 +317,8 @@ __kernel void raycast_iso(VOLUME_PARAMS, float4 origin_h, __global const char *b
   float3 uh = ua + offset * ud;
   float3 grad = shading_gradient_at(VOLUME_ARGS, uh) / h;
   float3 normal = length(grad) > 0.0f ? normalize(grad) : -d;
-  color[g] = (float4)(shade(surface.xyz, normal, d, shading), 1.0f);
+  // A colour, in [0, 1]: the specular term adds past 1 where the diffuse one is bright.
+  color[g] = (float4)(clamp(shade(surface.xyz, normal, d, shading), 0.0f, 1.0f), 1.0f);
   depth[g] = ta + offset;
   if (surface_outputs) {
     // The world position of the hit and ∇f̃ there, for measurements on the surface (the study
@@ -375,7 +376,7 @@ __kernel void raycast_dvr(VOLUME_PARAMS, float4 origin_h, __global const char *b
     alpha_sum += (1.0f - alpha_sum) * a;
     if (alpha_sum >= termination) break;
   }
-  color[g] = (float4)(sum + (1.0f - alpha_sum) * background.xyz, alpha_sum);
+  color[g] = (float4)(clamp(sum + (1.0f - alpha_sum) * background.xyz, 0.0f, 1.0f), alpha_sum);
   depth[g] = first;
 }
 

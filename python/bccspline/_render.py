@@ -90,9 +90,6 @@ def render(context, volume, filter, size=(512, 512), mode="iso", iso=None, camer
                                 None if iso is None else float(iso), float(step), rows, transfer_file,
                                 bool(skipping), gradient, "automatic" if method is None else method, prefilter,
                                 int(table_size), bool(error_image), _jitter_seed(jitter))
-    # Specular highlights add up past 1; an image is a colour in [0, 1] (as the PNG writer
-    # clamps), so matplotlib's imshow shows it as it is.
-    np.clip(rgba, 0.0, 1.0, out=rgba)
     return (rgba, angles) if error_image else rgba
 
 

@@ -159,7 +159,7 @@ struct RenderOptions {
 };
 
 struct RenderResult {
-  Image color;  // RGBA; alpha is 1 where a ray hit (isosurface) or its accumulated opacity (DVR)
+  Image color;  // RGBA in [0, 1]; alpha is 1 where a ray hit (isosurface) or its accumulated opacity (DVR)
   Image depth;  // 1 channel: ray distance to the hit (from the eye, or from the image plane for
                 //   orthographic views); NaN where the ray missed
   // With RenderOptions::surface_outputs (empty images otherwise), 3 channels each, NaN where the
