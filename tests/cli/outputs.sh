@@ -159,22 +159,27 @@ case $case_name in
     ;;
   killed)
     cd "$dir" || exit 1
-    truncate -s 64000000 big.raw
+    truncate -s 134217728 big.raw  # sparse; written as 512 MiB of floats, a wide window to catch
     head -c 64 /dev/zero >small.raw
     temporaries() { ls -A | grep '^\.big\.nrrd\.tmp-'; }
-    # Starts a large convert and waits until its temporary file exists; sets pid.
+    # Starts a large convert and waits until its temporary file exists; sets pid and live (the
+    # file). Fails (1) when the convert finished before its file was seen: the caller tries again.
     start_convert() {
-      "$cli" convert big.raw --dims 400,400,400 --type uint8 -o big.nrrd 2>/dev/null &
+      "$cli" convert big.raw --dims 512,512,512 --type uint8 -o big.nrrd 2>/dev/null &
       pid=$!
       for _ in $(seq 6000); do
-        [ -n "$(temporaries)" ] && return 0
+        live=$(temporaries)
+        [ -n "$live" ] && return 0
         kill -0 "$pid" 2>/dev/null || break
         sleep 0.005
       done
-      fail "no temporary file of the convert appeared"
+      wait "$pid" 2>/dev/null
+      rm -f big.nrrd
+      return 1
     }
-    for attempt in 1 2 3; do
-      start_convert
+    stale=
+    for attempt in 1 2 3 4 5; do
+      start_convert || continue
       kill -s KILL "$pid"
       wait "$pid" 2>/dev/null
       stale=$(temporaries)
@@ -186,14 +191,21 @@ case $case_name in
     "$cli" convert small.raw --dims 4,4,4 --type uint8 -o big.nrrd 2>err || fail "convert: $(cat err)"
     [ -z "$(temporaries)" ] || fail "the stale temporary file was kept: $(temporaries)"
     [ -s big.nrrd ] || fail "no big.nrrd"
-    # A run that is alive keeps its temporary file while another writes the same target.
-    start_convert
-    live=$(temporaries)
+    # A run that is alive keeps its temporary file while another writes the same target. It is
+    # stopped (SIGSTOP) while the other runs, so that it cannot finish and rename its file first.
+    stopped=
+    for attempt in 1 2 3 4 5; do
+      start_convert || continue
+      kill -s STOP "$pid"
+      if [ -e "$live" ]; then stopped=1; break; fi
+      kill -s CONT "$pid"  # it finished between the look and the stop: try again
+      wait "$pid" 2>/dev/null
+    done
+    [ -n "$stopped" ] || fail "no convert could be stopped while writing (nothing to test)"
     "$cli" convert small.raw --dims 4,4,4 --type uint8 -o big.nrrd 2>err || fail "convert: $(cat err)"
-    if kill -0 "$pid" 2>/dev/null; then
-      [ -e "$live" ] || fail "the temporary file of a live run was removed"
-    fi
+    [ -e "$live" ] || fail "the temporary file of a live run was removed"
     kill -s TERM "$pid" 2>/dev/null
+    kill -s CONT "$pid" 2>/dev/null
     wait "$pid" 2>/dev/null
     rm -f err
     [ "$(ls -A | sort)" = "$(printf 'big.nrrd\nbig.raw\nsmall.raw')" ] || fail "files: $(ls -A)"
