@@ -34,6 +34,7 @@ set(BCCSPLINE_CORE_SOURCES
   reconstruct/precise.cpp
   reconstruct/precise_device.cpp
   reconstruct/prefilter.cpp
+  reconstruct/lattice_convolution.cpp
   reconstruct/prefilter_interpolate.cpp
   reconstruct/prefilter_precise.cpp
   reconstruct/prefilter_quasi.cpp
