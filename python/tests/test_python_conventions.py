@@ -50,8 +50,8 @@ def test_filters_cameras_and_contexts_pickle(context):
     assert pickle.loads(pickle.dumps(f)) == f and copy.deepcopy(f).name == "box-cubic"
     cam = bccspline.Camera("orthographic", (1.0, 2.0, 3.0), (0.0, 0.5, 0.0), (0.0, 0.0, 1.0), 40.0, 2.5)
     twin = pickle.loads(pickle.dumps(cam))
-    assert (twin.projection, twin.position, twin.look_at, twin.up, twin.fov, twin.view_height) == (
-        "orthographic", (1.0, 2.0, 3.0), (0.0, 0.5, 0.0), (0.0, 0.0, 1.0), 40.0, 2.5)
+    assert (twin.projection, tuple(twin.position), tuple(twin.look_at), tuple(twin.up), twin.fov,
+            twin.view_height) == ("orthographic", (1.0, 2.0, 3.0), (0.0, 0.5, 0.0), (0.0, 0.0, 1.0), 40.0, 2.5)
     other = pickle.loads(pickle.dumps(context))
     assert other.device.selector == context.device.selector and other.device.name == context.device.name
 
@@ -185,7 +185,7 @@ def _expand(names):
 
 def test_docstrings_list_the_filters_the_code_has():
     exact = {f.name for f in bccspline.filters() if f.has_exact_method}
-    listed = re.search(r"analytic gradients; ([^)]*)\)", " ".join(bccspline.Reconstructor.__doc__.split()))
+    listed = re.search(r"kernel and its gradient; ([^)]*)\)", " ".join(bccspline.Reconstructor.__doc__.split()))
     assert _expand(listed[1]) == exact
     every = re.search(r"knows \(([^)]*)\)", " ".join(inspect.getdoc(bccspline.filters).split()))
     assert _expand(every[1]) == {f.name for f in bccspline.filters()}
