@@ -76,8 +76,9 @@ foreach(command filters calibrate)
   set_tests_properties(cli.fails.method_choice_before_${command} PROPERTIES TIMEOUT 10)
 endforeach()
 # What calibrate says it recorded, and a cache folder that holds what it cannot read.
-foreach(case cache_is_file name_is_folder indicator table_folder)
+foreach(case cache_is_file name_is_folder indicator table_folder read_only)
   add_test(NAME cli.cache.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cache_files.sh ${case} ${cli})
+  set_tests_properties(cli.cache.${case} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
 # Analytic gradients and the precise mode (tests/test_derivatives.cpp, tests/test_precise.cpp).
 add_test(NAME cli.error.analytic COMMAND ${cli} error --signal gauss --filter bcc3 --resolution 16 --gradient analytic

@@ -6,11 +6,13 @@
 #   name_is_folder   a folder where the device's measurements file goes: the same
 #   indicator        calibrate --filter bcc0 says nothing was measured or recorded, and records nothing
 #   table_folder     a folder where a cached table goes: the command works as without a cache
+#   read_only        a cache folder that cannot be written (immutable, which binds root too):
+#                    calibrate fails at once naming it; skipped (77) where chattr +i is refused
 set -u
 case_name=$1
 cli=$2
 dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
+trap 'chattr -i "$dir/cache" 2>/dev/null; rm -rf "$dir"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 export BCCSPLINE_CACHE_DIR="$dir/cache"
 # Refused before any measurement: a second is plenty, measuring takes ten.
@@ -23,6 +25,14 @@ expect_refusal() {
 }
 
 case $case_name in
+  read_only)
+    mkdir "$BCCSPLINE_CACHE_DIR"
+    # A mode of 0555 does not stop root, which runs the tests here; the immutable flag does.
+    chattr +i "$BCCSPLINE_CACHE_DIR" 2>/dev/null || { echo "skipped: chattr +i is refused here"; exit 77; }
+    if touch "$BCCSPLINE_CACHE_DIR/probe" 2>/dev/null; then echo "skipped: the folder is still writable"; exit 77; fi
+    expect_refusal "cannot record the figures in $BCCSPLINE_CACHE_DIR/measurements-[0-9a-f]+\.txt: the cache folder is not writable" \
+      calibrate --filter bcc1 --quiet
+    ;;
   cache_is_file)
     echo "not a folder" >"$BCCSPLINE_CACHE_DIR"
     expect_refusal "cannot record the figures in $BCCSPLINE_CACHE_DIR/measurements-[0-9a-f]+\.txt: the cache folder .* is not a folder" \
