@@ -20,10 +20,25 @@
 
 // Every allocation of the process (the libraries' too) goes through these: an allocation that
 // fails leaves its size, for the message of a std::bad_alloc that carries none (main below).
+// Not under AddressSanitizer, whose own operator new some of the libraries still reach (their
+// memory would then be freed here, by free, which it reports as a mismatch); its runs impose no
+// memory limits, so the size is not missed there.
 namespace {
 std::atomic<std::size_t> failed_allocation{0};
 }  // namespace
 
+#if defined(__SANITIZE_ADDRESS__)
+#define BCCSPLINE_REPLACE_OPERATOR_NEW 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define BCCSPLINE_REPLACE_OPERATOR_NEW 0
+#endif
+#endif
+#ifndef BCCSPLINE_REPLACE_OPERATOR_NEW
+#define BCCSPLINE_REPLACE_OPERATOR_NEW 1
+#endif
+
+#if BCCSPLINE_REPLACE_OPERATOR_NEW
 void* operator new(std::size_t bytes) {
   for (;;) {
     if (void* p = std::malloc(bytes ? bytes : 1)) return p;
@@ -40,6 +55,7 @@ void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#endif
 
 namespace {
 
