@@ -104,26 +104,31 @@ std::array<float, 3> parse_point(const std::string& text) {
   return to_float(d);
 }
 
-QueryPoints query_points(const std::vector<std::string>& texts, const std::array<double, 3>& lo,
-                         const std::array<double, 3>& hi, double margin, double period) {
+namespace {
+
+// Each text parsed in double, kept as given, folded by `fold` and then rounded to float.
+template <class Fold>
+QueryPoints folded_query_points(const std::vector<std::string>& texts, Fold fold) {
   QueryPoints q;
   for (const std::string& text : texts) {
     q.given.push_back(parse_point_double(text));
     check_single_precision(text, q.given.back());
-    q.folded.push_back(to_float(fold_towards(q.given.back(), lo, hi, margin, period)));
+    q.folded.push_back(to_float(fold(q.given.back())));
   }
   return q;
 }
 
+}  // namespace
+
+QueryPoints query_points(const std::vector<std::string>& texts, const std::array<double, 3>& lo,
+                         const std::array<double, 3>& hi, double margin, double period) {
+  return folded_query_points(texts,
+                             [&](const std::array<double, 3>& p) { return fold_towards(p, lo, hi, margin, period); });
+}
+
 QueryPoints mirrored_query_points(const std::vector<std::string>& texts, const std::array<double, 3>& lo,
                                   const std::array<double, 3>& hi) {
-  QueryPoints q;
-  for (const std::string& text : texts) {
-    q.given.push_back(parse_point_double(text));
-    check_single_precision(text, q.given.back());
-    q.folded.push_back(to_float(mirror_into(q.given.back(), lo, hi)));
-  }
-  return q;
+  return folded_query_points(texts, [&](const std::array<double, 3>& p) { return mirror_into(p, lo, hi); });
 }
 
 std::array<double, 3> mirror_into(const std::array<double, 3>& p, const std::array<double, 3>& lo,

@@ -5,7 +5,7 @@ import time
 import numpy as np
 
 from . import _core
-from ._arrays import as_float32, as_points
+from ._arrays import as_points
 from ._context import check_process, handle_of
 from ._volume import check_volume, mirror_planes
 
@@ -97,11 +97,7 @@ class Reconstructor:
         if mode not in _MODES:
             raise ValueError(f"mode must be one of {', '.join(repr(m) for m in _MODES)}, got {mode!r}")
         check_process()
-        given = as_float32(points, "points")
-        if given.ndim != 2 or given.shape[1] != 3:
-            raise ValueError(f"points must be an array of shape (n, 3), got shape {given.shape}")
-        if not np.isfinite(given).all():
-            raise ValueError("points must be finite (NaN, infinite, or beyond float32's range found)")
+        given = as_points(points)  # the checks every point list gets
         source = np.asarray(points, dtype=np.float64) if np.asarray(points).dtype == np.float64 else given
         if mode == "nearest":
             inside = np.clip(source, self._lo, self._hi)
