@@ -2,7 +2,9 @@
 //
 // Every command's usage text lives in kCommands below, once: `bccspline --help` prints the
 // overview made from it, `bccspline <command> --help` that command's entry.
+#include <pthread.h>
 #include <signal.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
@@ -11,6 +13,7 @@
 #include <cstring>
 #include <new>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "bccspline/cleanup.hpp"
@@ -281,34 +284,55 @@ constexpr int kTerminationSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT};
 
 // Ctrl-C, kill, a closed terminal: the temporary files of outputs being written and the folders
 // made for them are removed, then the signal takes its default course, so the exit status still
-// says which signal ended the program (a shell sees 128 + the signal number). The signal raised
-// again stays pending (blocked while the handler runs) until the handler returns.
-extern "C" void on_termination_signal(int sig) {
-  bccspline::remove_temporary_files();
-  ::signal(sig, SIG_DFL);
-  ::raise(sig);
-}
+// says which signal ended the program (a shell sees 128 + the signal number).
+//
+// The signals are not taken by a handler but by one thread that waits for them (sigwait), with
+// them blocked in every other thread: LLVM, loaded by PoCL to compile the kernels, installs its
+// own handlers for SIGINT, SIGTERM and SIGHUP (SA_RESETHAND | SA_NODEFER) over the program's,
+// so that a second Ctrl-C arriving while the first is handled (timeout -s INT sends two) met the
+// default action and ended the program before any file was removed. A blocked signal reaches no
+// handler, whoever installed it; two of them in a row are one pending signal for the waiting
+// thread. Threads inherit the mask of the thread that creates them, and this runs before any
+// other thread exists.
+sigset_t mask_at_start;
+
+// A program run from here (a linker PoCL may call) starts with the signals of its own caller.
+extern "C" void restore_signal_mask_in_child() { pthread_sigmask(SIG_SETMASK, &mask_at_start, nullptr); }
 
 void remove_temporary_files_on_signals() {
-  for (int sig : kTerminationSignals) {
-    struct sigaction old {};
-    // A signal the caller ignores (nohup, a background job's SIGINT) stays ignored.
-    if (::sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
-    struct sigaction action {};
-    action.sa_handler = on_termination_signal;
-    // Every termination signal waits while the handler runs in this thread, and the handler
-    // stays in place: a second Ctrl-C (timeout -s INT sends two) would otherwise kill the
-    // program by default in the middle of removing the files. One that reaches another thread
-    // meanwhile runs the handler there too, which removes the same files and ends the same way.
-    sigemptyset(&action.sa_mask);
-    for (int other : kTerminationSignals) sigaddset(&action.sa_mask, other);
-    action.sa_flags = 0;
-    ::sigaction(sig, &action, nullptr);
-  }
   // A file-size limit (ulimit -f) would kill the program by SIGXFSZ in the middle of a write,
   // leaving its temporary file; ignored, the write fails with EFBIG instead, which every writer
   // reports (naming the file) after removing what it wrote.
   ::signal(SIGXFSZ, SIG_IGN);
+  sigset_t termination, watched;
+  sigemptyset(&termination);
+  sigemptyset(&watched);
+  bool any_watched = false;
+  for (int sig : kTerminationSignals) {
+    sigaddset(&termination, sig);
+    struct sigaction old {};
+    // A signal the caller ignores (nohup, a background job's SIGINT) stays ignored: blocked
+    // like the others, so that no handler installed later acts on it, but never waited for.
+    if (::sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
+    sigaddset(&watched, sig);
+    any_watched = true;
+  }
+  pthread_sigmask(SIG_BLOCK, &termination, &mask_at_start);
+  pthread_atfork(nullptr, nullptr, restore_signal_mask_in_child);
+  if (!any_watched) return;
+  std::thread([watched] {
+    int sig = 0;
+    if (sigwait(&watched, &sig) != 0) return;  // only for an invalid set, which this is not
+    bccspline::remove_temporary_files();
+    // The default action, in this thread, the only one where the signal is then unblocked.
+    ::signal(sig, SIG_DFL);
+    sigset_t just_this;
+    sigemptyset(&just_this);
+    sigaddset(&just_this, sig);
+    pthread_sigmask(SIG_UNBLOCK, &just_this, nullptr);
+    ::raise(sig);
+    ::_exit(128 + sig);  // not reached: the signal ends the program
+  }).detach();
 }
 
 }  // namespace

@@ -335,7 +335,7 @@ add_test(NAME cli.render.fails.figures_prefilter COMMAND ${fails} "unknown prefi
 # killed run left is removed by the next), a long name's temporary name within NAME_MAX, two
 # outputs never one file.
 foreach(case render_failed_output render_same_output long_name figures_write_failure figures_rename_failure interrupted
-        figures_interrupted killed file_size_limit)
+        figures_interrupted interrupt_ignored killed file_size_limit)
   add_test(NAME cli.outputs.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/outputs.sh ${case} ${cli})
 endforeach()
 

@@ -127,6 +127,26 @@ case $case_name in
       [ "$(ls -A)" = "big.raw" ] || fail "SIG$sig left: $(ls -A)"
     done
     ;;
+  interrupt_ignored)
+    cd "$dir" || exit 1
+    # A caller that ignores SIGINT (nohup, a background job) keeps the program running through
+    # it: the write completes, whatever handlers the libraries loaded later install.
+    truncate -s 64000000 big.raw
+    (trap '' INT; exec "$cli" convert big.raw --dims 400,400,400 --type uint8 -o big.nrrd 2>err) &
+    pid=$!
+    seen=0
+    for _ in $(seq 2000); do
+      if ls -A | grep -q '^\.big\.nrrd\.tmp-'; then seen=1; break; fi
+      kill -0 "$pid" 2>/dev/null || break
+      sleep 0.005
+    done
+    [ "$seen" = 1 ] || fail "the write was never seen under way"
+    kill -s INT "$pid"
+    wait "$pid"
+    status=$?
+    [ "$status" -eq 0 ] || fail "an ignored SIGINT ended the program: exit status $status ($(cat err))"
+    [ "$(stat -c %s big.nrrd)" -gt 256000000 ] || fail "big.nrrd is not complete"
+    ;;
   figures_interrupted)
     cd "$dir" || exit 1
     mkdir old

@@ -227,8 +227,9 @@ SignalBlock::~SignalBlock() {
 
 void remove_temporary_files() noexcept {
   // unlink, nanosleep and the atomic loads are async-signal-safe; nothing else is called. The
-  // handler runs in a thread without a SignalBlock (the blocked ones cannot take the signal),
-  // so waiting for the blocks to end cannot wait for itself.
+  // caller is in no SignalBlock (a handler runs in a thread where the signal is not blocked; a
+  // thread that waits for the signals holds no block), so waiting for the blocks to end cannot
+  // wait for itself.
   io::terminating.store(1);
   const timespec pause{0, 1000000};
   while (io::blocked.load() > 0) ::nanosleep(&pause, nullptr);
