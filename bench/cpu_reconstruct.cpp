@@ -121,16 +121,24 @@ void cpu_reconstruct(const KernelTable& table, const Volume& volume, const std::
   using Fam = Filter::Family;
   const Filter& f = table.filter;
   if (f.lattice() != volume.lattice) throw Error("the C++ baseline got a " + f.name() + " table for other data");
-  const std::string name = f.name();
-  if (name == "bcc1") return run<Fam::bcc_spline, 2, 2>(table, volume, points, values);
-  if (name == "bcc2") return run<Fam::bcc_spline, 3, 2>(table, volume, points, values);
-  if (name == "bcc3") return run<Fam::bcc_spline, 4, 2>(table, volume, points, values);
-  if (name == "box-linear") return run<Fam::box_spline, 2, 2>(table, volume, points, values);
-  if (name == "box-cubic") return run<Fam::box_spline, 4, 2>(table, volume, points, values);
-  if (name == "cc1") return run<Fam::tensor_bspline, 2, 1>(table, volume, points, values);
-  if (name == "cc2") return run<Fam::tensor_bspline, 3, 1>(table, volume, points, values);
-  if (name == "cc3") return run<Fam::tensor_bspline, 4, 1>(table, volume, points, values);
-  throw Error("the C++ baseline has no path for " + name);
+  // One loop per family, specialised by the support's width 2B (the registry's filters have
+  // 1 … 6; the loop takes the continuous ones up to 4: bcc1 … bcc3, both box splines, cc1 … cc3).
+  const int two_b = static_cast<int>(std::lround(2.0 * f.half_width()));
+  if (!f.piecewise_constant()) {
+    if (f.family() == Fam::bcc_spline) {
+      if (two_b == 2) return run<Fam::bcc_spline, 2, 2>(table, volume, points, values);
+      if (two_b == 3) return run<Fam::bcc_spline, 3, 2>(table, volume, points, values);
+      if (two_b == 4) return run<Fam::bcc_spline, 4, 2>(table, volume, points, values);
+    } else if (f.family() == Fam::box_spline) {
+      if (two_b == 2) return run<Fam::box_spline, 2, 2>(table, volume, points, values);
+      if (two_b == 4) return run<Fam::box_spline, 4, 2>(table, volume, points, values);
+    } else {
+      if (two_b == 2) return run<Fam::tensor_bspline, 2, 1>(table, volume, points, values);
+      if (two_b == 3) return run<Fam::tensor_bspline, 3, 1>(table, volume, points, values);
+      if (two_b == 4) return run<Fam::tensor_bspline, 4, 1>(table, volume, points, values);
+    }
+  }
+  throw Error("the C++ baseline has no path for " + f.name());
 }
 
 }  // namespace bccspline::bench

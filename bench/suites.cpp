@@ -10,6 +10,7 @@
 #include "cpu_reconstruct.hpp"
 #include "device_runs.hpp"
 #include "fftw_baseline.hpp"
+#include "filter/filter_registry.hpp"
 #include "timing.hpp"
 #include "workloads.hpp"
 
@@ -38,6 +39,23 @@ const PublishedFigure sisl_figures[] = {
     {"box-cubic", "sisl quintic box spline, 8-11 k samples/s per core (published, upper end)", 11e3},
     {"cc1", "sisl CC trilinear 81^3, 110 M samples/s per core (published)", 110e6},
 };
+
+// From the filter registry: every continuous filter with an exact form (the figures
+// KernelMethod::automatic starts from are measured for each), and those with a data form
+// besides their generated header.
+std::vector<const char*> exact_form_filters() {
+  std::vector<const char*> names;
+  for (const detail::FilterEntry& e : detail::filter_registry())
+    if (e.exact == detail::ExactForm::header || e.exact == detail::ExactForm::data) names.push_back(e.name);
+  return names;
+}
+
+std::vector<const char*> two_form_filters() {
+  std::vector<const char*> names;
+  for (const detail::FilterEntry& e : detail::filter_registry())
+    if (e.exact == detail::ExactForm::header && e.data) names.push_back(e.name);
+  return names;
+}
 
 }  // namespace
 
@@ -304,10 +322,7 @@ void reconstruct_rows(Run& run, const std::map<std::string, double>& closed) {
 
 void exact_rows(Run& run, const std::map<std::string, double>& closed) {
   const Options& o = run.options;
-  // cc2 besides the six compared with the closed-form loops: KernelMethod::automatic's table
-  // (lib/src/reconstruct/kernel_method.cpp) is measured for every continuous filter with an exact form.
-  for (const char* name :
-       run.filters({"cc1", "cc3", "box-linear", "bcc1", "box-cubic", "bcc2", "bcc3", "cc2"}, {"cc3", "box-cubic", "bcc2"})) {
+  for (const char* name : run.filters(exact_form_filters(), {"cc3", "box-cubic", "bcc2"})) {
     const std::string stem = std::string("exact/") + name, versus = std::string("exact-vs-table/") + name;
     if (!run.wants(stem) && !run.wants(versus)) continue;
     const Filter f = Filter::parse(name);
@@ -364,13 +379,13 @@ void exact_rows(Run& run, const std::map<std::string, double>& closed) {
 }
 
 void exact_data_rows(Run& run) {
-  // bcc2 has both exact forms: its generated header (1 MB of OpenCL C, the default) and its data
-  // form (cl/exact/exact_data.clh over the pieces as data, the form of bcc3). The program's
+  // A filter with both exact forms (bcc2): its generated header (the default) and its data form
+  // (cl/exact/exact_data.clh over the pieces as data). The program's
   // build (the first program of each form in this process, and its first pass, in which PoCL
   // compiles the work-group function; less a pass's time) and the rates in alternating passes.
   // The PoCL kernel cache shortens a build it has seen: POCL_KERNEL_CACHE=0 for cold builds.
   const Options& o = run.options;
-  for (const char* name : {"bcc2"}) {
+  for (const char* name : two_form_filters()) {
     const std::string stem = std::string("exact-data/") + name;
     if (!run.wants(stem)) continue;
     const Filter f = Filter::parse(name);

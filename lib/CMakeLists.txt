@@ -16,6 +16,7 @@ set(BCCSPLINE_CORE_SOURCES
   device/device_measurements.cpp
   device/fft_plan.cpp
   filter/filter.cpp
+  filter/filter_registry.cpp
   filter/frequency_response.cpp
   filter/truncated_octahedron.cpp
   table/derivative_layout.cpp

@@ -7,6 +7,7 @@ add_executable(bccspline_tests
   test_exact.cpp
   test_exact_data.cpp
   test_filters.cpp
+  test_filter_registry.cpp
   test_frequency_response.cpp
   test_precise.cpp
   test_prefilter.cpp

@@ -14,8 +14,8 @@ class Context;
 // A tabulated partial derivative ∂φ/∂y₀ of a reconstruction filter (single precision, the
 // layout of DerivativeLayout). By the filters' symmetry the one table serves all three axes.
 //   fft    iω₀·φ̂(ω) sampled on the device, inverse 3D FFT (clFFT), real part
-//   exact  the exact derivative of the spatial form (Filter::exact_gradient): bcc1, box-linear,
-//          cc<n>
+//   exact  the exact derivative of the spatial form (Filter::exact_gradient), for a filter with
+//          one (Filter::has_exact_spatial_form)
 // The piecewise-constant filters (bcc0, cc0) have no derivative table: their derivative is
 // zero almost everywhere.
 struct DerivativeTable {

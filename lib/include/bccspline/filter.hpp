@@ -42,12 +42,13 @@ class Filter {
   // (value 1/m on a boundary shared by m cells), since interpolating a table of a
   // discontinuous function breaks the partition of unity in a band around the boundary.
   bool piecewise_constant() const;
-  // bcc0, bcc1, box-linear and cc<n> have exact spatial forms, tabulated directly by default.
+  // Whether φ has a closed spatial form (exact_value), tabulated directly by default. Which
+  // filters have which form: the filter registry (lib/src/filter/filter_registry.cpp) and docs/exact.md.
   bool has_exact_spatial_form() const;
   // Whether the device can evaluate the kernel exactly, without a table (KernelMethod::exact,
-  // kernel_method.hpp): bcc0, bcc1, bcc2, bcc3, box-linear, box-cubic and cc<n>, from the exact
-  // piecewise-polynomial forms of cl/exact/ (bcc3's as data: docs/exact.md). bcc4 and bcc5 have
-  // none: their pieces (degree 12 and 15) are not derived.
+  // kernel_method.hpp), from an exact piecewise-polynomial form of cl/exact/ (a generated header
+  // or the pieces as data). bcc4 and bcc5 have none: their pieces (degree 12 and 15) are not
+  // derived.
   bool has_exact_method() const;
 
   // True when y (in units of h) lies in the interior of the support (closed support for the

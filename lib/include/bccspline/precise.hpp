@@ -30,8 +30,8 @@ struct PreciseOptions {
 };
 
 // φ(y) and ∇φ(y) (units of h) in double precision.
-//   exact  bcc0, bcc1, box-linear, cc<n>: Filter::exact_value and Filter::exact_gradient
-//   table  bcc2…bcc5, box-cubic: double tables of φ (and ∂φ/∂y₀) at the nodes of the
+//   exact  Filter::exact_value and Filter::exact_gradient, where has_exact_spatial_form()
+//   table  the others: double tables of φ (and ∂φ/∂y₀) at the nodes of the
 //          resolution-R grid, summed from the Fourier series with twice the FFT tables'
 //          frequencies (see spectral_oversampling), read by tricubic Lagrange interpolation
 //          (4 nodes per axis, error O(Δ⁴)). Because the lattice lies on the table's nodes, a
@@ -99,8 +99,8 @@ class PreciseReconstructor {
 // piecewise polynomials of the exact method (cl/exact/, their double form), summed over every
 // lattice point of the support box (cl/reconstruct_exact_double.cl), on a device with
 // cl_khr_fp64 (PoCL's CPU device has it). It stands in for PreciseReconstructor's double tables
-// where a filter has an exact piecewise-polynomial form but no closed form on the host:
-// box-cubic, bcc2 and bcc3 (device_precise_filter; bcc3's from the double array of its data form).
+// where a filter has an exact piecewise-polynomial form but no closed form on the host
+// (device_precise_filter; a data-driven filter's from the double array of its data form).
 class PreciseDeviceReconstructor {
  public:
   // Throws InvalidArgument for a filter without an exact method or a lattice mismatch, and
@@ -121,9 +121,8 @@ class PreciseDeviceReconstructor {
 };
 
 // Whether the precise mode takes PreciseDeviceReconstructor for this filter on this device: a
-// filter with an exact method but no exact spatial form (box-cubic, bcc2, bcc3) on a device with
-// double precision. The others keep PreciseReconstructor (exact forms on the host, or double
-// tables for bcc4 and bcc5).
+// filter with an exact method but no exact spatial form on a device with double precision. The
+// others keep PreciseReconstructor (exact forms on the host, or double tables).
 bool device_precise_filter(const Context& context, const Filter& filter);
 
 }  // namespace bccspline

@@ -13,7 +13,7 @@ class Context;
 
 // How a table's samples are obtained.
 //   fft    spectrum on the device, inverse 3D FFT (clFFT), shift/scale/real part
-//   exact  the exact spatial form (bcc0, bcc1, box-linear, cc<n> only)
+//   exact  the exact spatial form, for a filter with one (Filter::has_exact_spatial_form)
 //   automatic  exact where the filter has one, fft otherwise
 enum class TableMethod { automatic, exact, fft };
 std::string to_string(TableMethod method);

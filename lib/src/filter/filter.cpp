@@ -6,6 +6,7 @@
 
 #include "bccspline/error.hpp"
 #include "bccspline/truncated_octahedron.hpp"
+#include "filter/filter_registry.hpp"
 
 namespace bccspline {
 namespace {
@@ -82,10 +83,7 @@ Filter Filter::parse(const std::string& name) {
 
 std::vector<Filter> Filter::all() {
   std::vector<Filter> filters;
-  for (int n = 0; n <= 5; ++n) filters.push_back(Filter(Family::bcc_spline, n));
-  filters.push_back(Filter(Family::box_spline, 1));
-  filters.push_back(Filter(Family::box_spline, 2));
-  for (int n = 0; n <= 3; ++n) filters.push_back(Filter(Family::tensor_bspline, n));
+  for (const detail::FilterEntry& e : detail::filter_registry()) filters.push_back(Filter(e.family, e.order));
   return filters;
 }
 
@@ -130,24 +128,15 @@ int Filter::neighbours() const {
 double Filter::integral() const { return family_ == Family::tensor_bspline ? 1.0 : kCellVolume; }
 double Filter::density() const { return lattice() == Lattice::bcc ? 2.0 : 1.0; }
 
-bool Filter::interpolating() const {
-  return (family_ == Family::bcc_spline && order_ <= 1) ||
-         (family_ == Family::box_spline && order_ == 1) ||
-         (family_ == Family::tensor_bspline && order_ <= 1);
-}
+bool Filter::interpolating() const { return detail::registry_entry(*this).interpolating; }
 
 bool Filter::piecewise_constant() const {
   return family_ != Family::box_spline && order_ == 0;
 }
 
-bool Filter::has_exact_spatial_form() const {
-  return family_ == Family::tensor_bspline || (family_ == Family::bcc_spline && order_ <= 1) ||
-         (family_ == Family::box_spline && order_ == 1);
-}
+bool Filter::has_exact_spatial_form() const { return detail::registry_entry(*this).exact_spatial_form; }
 
-bool Filter::has_exact_method() const {
-  return family_ != Family::bcc_spline || order_ <= 3;
-}
+bool Filter::has_exact_method() const { return detail::registry_entry(*this).exact != detail::ExactForm::none; }
 
 bool Filter::in_support(const std::array<double, 3>& y) const {
   double a = std::abs(y[0]), b = std::abs(y[1]), c = std::abs(y[2]);

@@ -3,34 +3,18 @@
 #include <cstring>
 #include <sstream>
 
+#include "filter/filter_registry.hpp"
+
 namespace bccspline::detail {
 
-namespace {
-
-// Every filter with a data form; `data_driven` when the exact method uses it (the others keep
-// their generated header, and their data form serves the tests that compare the two).
-struct Entry {
-  const ExactData* data;
-  bool data_driven;
-};
-
-const Entry kEntries[] = {
-    {&exact_data_bcc2, false},
-    {&exact_data_bcc3, true},
-};
-
-}  // namespace
-
 const ExactData* exact_data(const Filter& filter) {
-  for (const Entry& e : kEntries)
-    if (e.data_driven && filter.name() == e.data->filter) return e.data;
-  return nullptr;
+  const FilterEntry& entry = registry_entry(filter);
+  return entry.exact == ExactForm::data ? entry.data : nullptr;
 }
 
 const ExactData* exact_data_of(const std::string& filter) {
-  for (const Entry& e : kEntries)
-    if (filter == e.data->filter) return e.data;
-  return nullptr;
+  const FilterEntry* entry = find_registry_entry(filter);
+  return entry ? entry->data : nullptr;
 }
 
 std::string exact_data_build_options(const ExactData& data) {

@@ -10,20 +10,19 @@
 #include "device/context_impl.hpp"
 #include "device/opencl.hpp"
 #include "filter/filter_program.hpp"
+#include "filter/filter_registry.hpp"
 #include "reconstruct/exact_data.hpp"
 
 namespace bccspline::detail {
 
-// The filter's name in the functions of its exact header (exact_<ident>, exact_<ident>_value_gradient):
-// bcc1, bcc2, box_linear, box_cubic, cc0 … cc3; empty for bcc0, whose indicator common.clh
-// evaluates, and for the data-driven filters, which have no header of their own.
+// The filter's name in the functions of its exact header (exact_<ident>, exact_<ident>_value_gradient),
+// from the filter registry; empty for the filters without a header of their own (bcc0's
+// indicator is evaluated by common.clh, a data-driven filter by exact_data.clh).
 inline std::string exact_ident(const Filter& filter) {
   if (!filter.has_exact_method())
     throw InvalidArgument("filter " + filter.name() + " has no exact method");
   if (exact_data(filter)) return "";
-  if (filter.family() == Filter::Family::box_spline) return filter.order() == 1 ? "box_linear" : "box_cubic";
-  if (filter.family() == Filter::Family::bcc_spline && filter.order() == 0) return "";
-  return filter.name();
+  return registry_entry(filter).exact_ident;
 }
 
 // What a program of the exact method needs: its build options (filter_build_options, then
@@ -61,11 +60,7 @@ inline ExactProgram exact_program(Context::Impl& cl, const Filter& filter, bool 
   } else {
     if (!ident.empty()) p.options += " -DEXACT_IDENT=" + ident;
     // Only the filter's own header: bcc2's is about 1 MB.
-    if (ident == "bcc1") p.headers.push_back(&kernels::exact_bcc1_clh);
-    else if (ident == "bcc2") p.headers.push_back(&kernels::exact_bcc2_clh);
-    else if (ident == "box_linear") p.headers.push_back(&kernels::exact_box_linear_clh);
-    else if (ident == "box_cubic") p.headers.push_back(&kernels::exact_box_cubic_clh);
-    else if (filter.family() == Filter::Family::tensor_bspline) p.headers.push_back(&kernels::exact_cc_clh);
+    if (const KernelSource* header = registry_entry(filter).exact_header) p.headers.push_back(header);
     const double unused = 0.0;
     p.data = cl.buffer(CL_MEM_READ_ONLY, sizeof(float), "a stand-in for the exact pieces", &unused);
     if (with_double)

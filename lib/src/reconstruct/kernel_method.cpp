@@ -7,29 +7,12 @@
 #include "bccspline/context.hpp"
 #include "bccspline/error.hpp"
 #include "device/device_measurements.hpp"
+#include "filter/filter_registry.hpp"
 #include "reconstruct/method_choice.hpp"
 #include "reconstruct/method_measurement.hpp"
 
 namespace bccspline {
 namespace {
-
-// The reference figures (KernelMethodTimings::reference): the benchmark's
-// exact-vs-table/<filter>/<pattern> rows, the exact method's samples/s over the table path's
-// (R = 256), ML 64³×2 or 81³, 4 M resident points, in alternating passes, on PoCL's CPU device
-// (pthread-skylake-avx512, 2 cores of an Intel Xeon), 2026-12-16, the run of docs/benchmarks.md,
-// "The exact kernel method" (docs/bench-exact.json). bcc0 and cc0 run the same indicator loop either way (the
-// exact method only skips the table), so 1 by construction. bcc3 (its data form's lane
-// evaluator, 235 pieces of degree 9, 88 candidates for 64 points a sample) from the same rows of
-// a later run the same day: 1 M points, on a loaded machine, the ratio from alternating passes.
-struct Measured {
-  const char* filter;
-  double random, ray;  // exact / table
-};
-constexpr Measured kExactOverTable[] = {
-    {"bcc0", 1.0, 1.0},        {"bcc1", 0.89, 1.22}, {"bcc2", 0.34, 0.38}, {"bcc3", 0.116, 0.117}, {"box-linear", 1.89, 2.37},
-    {"box-cubic", 0.91, 1.10}, {"cc0", 1.0, 1.0},    {"cc1", 3.58, 4.47},  {"cc2", 10.33, 10.17},
-    {"cc3", 5.47, 5.11},
-};
 
 std::string key(const Filter& filter, const char* pattern) {
   return "exact-over-table/" + filter.name() + "/" + pattern;
@@ -106,9 +89,11 @@ std::vector<Filter> exact_method_filters() {
 }
 
 KernelMethodTimings KernelMethodTimings::reference(const Filter& filter) {
-  if (filter.has_exact_method())
-    for (const Measured& m : kExactOverTable)
-      if (filter.name() == m.filter) return {m.random, m.ray, Source::reference};
+  // The figures and where they were measured: the filter registry (filter/filter_registry.cpp).
+  if (filter.has_exact_method()) {
+    const detail::ExactOverTable& r = detail::registry_entry(filter).exact_over_table;
+    return {r.random, r.ray, Source::reference};
+  }
   throw InvalidArgument("filter " + filter.name() + " has no exact method, so no figures to choose it by");
 }
 

@@ -21,6 +21,7 @@
 #include "device/device_volume.hpp"
 #include "device/launch.hpp"
 #include "filter/filter_program.hpp"
+#include "filter/filter_registry.hpp"
 #include "reconstruct/exact_program.hpp"
 #include "core/constants.hpp"
 #include "core/format_number.hpp"
@@ -97,18 +98,6 @@ std::string to_string(ShadingGradient gradient) {
 
 namespace {
 
-// The reference figures of dvr_method_timings: DVR frame time by the table method over that by
-// the exact method, each shaded as `automatic` shades it (the table from the gradient volume, the
-// exact method by its one-pass analytic gradient): the bench's render-table/ and
-// render-exact/<filter>/dvr rows (the brain, 512², PoCL's CPU device, 2 cores, 2026-12-16,
-// docs/benchmarks.md), cc2 from two pairs of 256² CLI frames of the same brain. bcc2 and bcc3
-// have none (not measured since the gradient volume): they keep the choice by values, the table.
-struct DvrMeasured {
-  const char* filter;
-  double table_over_exact;
-};
-constexpr DvrMeasured kDvrTableOverExact[] = {{"box-cubic", 0.76}, {"cc2", 2.1}, {"cc3", 2.32}};
-
 // The exact method's one pass against the table's derivative-table lookups for an analytic
 // gradient asked for: the table then reads three derivative tables besides the value's, about
 // four table passes a sample, so the exact method wins where its values run at ≥ ¼ of the table's.
@@ -130,8 +119,9 @@ bool analytic_shading(const Filter& filter, ShadingGradient gradient) {
 DvrMethodTimings DvrMethodTimings::reference(const Filter& filter) {
   if (!shades_dvr_analytically(filter))
     throw InvalidArgument("filter " + filter.name() + " is not shaded analytically in DVR by an exact method: no DVR figures");
-  for (const DvrMeasured& m : kDvrTableOverExact)
-    if (filter.name() == m.filter) return {m.table_over_exact, KernelMethodTimings::Source::reference};
+  // The figures and where they were measured: the filter registry (filter/filter_registry.cpp).
+  const double ratio = detail::registry_entry(filter).dvr_table_over_exact;
+  if (ratio > 0) return {ratio, KernelMethodTimings::Source::reference};
   return {std::nullopt, KernelMethodTimings::Source::reference};
 }
 

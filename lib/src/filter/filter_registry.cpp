@@ -1,0 +1,62 @@
+#include "filter/filter_registry.hpp"
+
+#include "bccspline/error.hpp"
+#include "kernel_sources.hpp"
+#include "reconstruct/exact_data.hpp"
+
+namespace bccspline::detail {
+namespace {
+
+using Family = Filter::Family;
+
+// The reference figures, exact over table: the benchmark's exact-vs-table/<filter>/<pattern>
+// rows, ML 64³×2 or 81³, 4 M resident points, in alternating passes, on PoCL's CPU device
+// (pthread-skylake-avx512, 2 cores of an Intel Xeon), 2026-12-16, the run of docs/benchmarks.md,
+// "The exact kernel method" (docs/bench-exact.json). The indicators run the same loop either way
+// (the exact method only skips the table), so 1 by construction. bcc3 (its data form's lane
+// evaluator, 235 pieces of degree 9) from the same rows of a later run the same day: 1 M points,
+// on a loaded machine, the ratio from alternating passes.
+//
+// DVR, table over exact: the bench's render-table/ and render-exact/<filter>/dvr rows (the
+// brain, 512², the same device, 2026-12-16, docs/benchmarks.md), cc2 from two pairs of 256² CLI
+// frames of the same brain. bcc2 and bcc3 have none (not measured since the gradient volume):
+// they keep the choice by values.
+// In a function, so that it exists before any static initialiser elsewhere asks for it.
+const std::vector<FilterEntry>& registry() {
+  // clang-format off
+  static const std::vector<FilterEntry> entries = {
+    // name          family               n  interp spatial exact form          ident         header                        data              exact/table     DVR
+    {"bcc0",       Family::bcc_spline,     0, true,  true,  ExactForm::indicator, "",           nullptr,                      nullptr,          {1.0, 1.0},     0},
+    {"bcc1",       Family::bcc_spline,     1, true,  true,  ExactForm::header,    "bcc1",       &kernels::exact_bcc1_clh,      nullptr,          {0.89, 1.22},   0},
+    {"bcc2",       Family::bcc_spline,     2, false, false, ExactForm::header,    "bcc2",       &kernels::exact_bcc2_clh,      &exact_data_bcc2, {0.34, 0.38},   0},
+    {"bcc3",       Family::bcc_spline,     3, false, false, ExactForm::data,      "",           nullptr,                      &exact_data_bcc3, {0.116, 0.117}, 0},
+    {"bcc4",       Family::bcc_spline,     4, false, false, ExactForm::none,      "",           nullptr,                      nullptr,          {0, 0},         0},
+    {"bcc5",       Family::bcc_spline,     5, false, false, ExactForm::none,      "",           nullptr,                      nullptr,          {0, 0},         0},
+    {"box-linear", Family::box_spline,     1, true,  true,  ExactForm::header,    "box_linear", &kernels::exact_box_linear_clh, nullptr,          {1.89, 2.37},   0},
+    {"box-cubic",  Family::box_spline,     2, false, false, ExactForm::header,    "box_cubic",  &kernels::exact_box_cubic_clh,  nullptr,          {0.91, 1.10},   0.76},
+    {"cc0",        Family::tensor_bspline, 0, true,  true,  ExactForm::indicator, "cc0",        &kernels::exact_cc_clh,        nullptr,          {1.0, 1.0},     0},
+    {"cc1",        Family::tensor_bspline, 1, true,  true,  ExactForm::header,    "cc1",        &kernels::exact_cc_clh,        nullptr,          {3.58, 4.47},   0},
+    {"cc2",        Family::tensor_bspline, 2, false, true,  ExactForm::header,    "cc2",        &kernels::exact_cc_clh,        nullptr,          {10.33, 10.17}, 2.1},
+    {"cc3",        Family::tensor_bspline, 3, false, true,  ExactForm::header,    "cc3",        &kernels::exact_cc_clh,        nullptr,          {5.47, 5.11},   2.32},
+  };
+  // clang-format on
+  return entries;
+}
+
+}  // namespace
+
+const std::vector<FilterEntry>& filter_registry() { return registry(); }
+
+const FilterEntry& registry_entry(const Filter& filter) {
+  for (const FilterEntry& e : registry())
+    if (e.family == filter.family() && e.order == filter.order()) return e;
+  throw Error("filter " + filter.name() + " is missing from the filter registry");
+}
+
+const FilterEntry* find_registry_entry(const std::string& name) {
+  for (const FilterEntry& e : registry())
+    if (name == e.name) return &e;
+  return nullptr;
+}
+
+}  // namespace bccspline::detail
