@@ -6,7 +6,7 @@
 #include "device/context_impl.hpp"
 #include "device/launch.hpp"
 #include "filter/filter_program.hpp"
-#include "reconstruct/exact_program.hpp"
+#include "exact/exact_program.hpp"
 #include "reconstruct/resident_reconstruction.hpp"
 #include "bench_kernel_sources.hpp"
 #include "timing.hpp"

@@ -1,4 +1,4 @@
-// Prefilters (lib/src/reconstruct/prefilter*.cpp): the mirror extension of a lattice volume, the
+// Prefilters (lib/src/prefilter/prefilter*.cpp): the mirror extension of a lattice volume, the
 // quasi-interpolation FIR, and the frequency-domain division of generalized interpolation.
 //
 // The volume is extended beyond its faces by the one boundary rule of common.clh

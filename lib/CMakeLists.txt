@@ -1,6 +1,7 @@
 # Three targets, built from the same sources:
 #   bccspline        the library (shared unless BUILD_SHARED_LIBS=OFF): core/, device/, filter/,
-#                    table/, reconstruct/, render/, io/ and the kernels of cl/. Symbols are hidden
+#                    table/, exact/, prefilter/, method/, reconstruct/, render/, io/ and the
+#                    kernels of cl/. Symbols are hidden
 #                    except the public API (BCCSPLINE_EXPORT on the namespace of each public header).
 #   bccspline_study  the paper-study helpers over the public API: the analytic test signals and
 #                    the kernels of cl/study/, the angular error of a rendered surface, the plain
@@ -26,20 +27,20 @@ set(BCCSPLINE_CORE_SOURCES
   table/table_layout.cpp
   table/tabulate.cpp
   table/tabulate_derivative.cpp
-  reconstruct/exact_data.cpp
-  reconstruct/exact_data_bcc2.cpp
-  reconstruct/exact_data_bcc3.cpp
+  exact/exact_data.cpp
+  exact/generated/exact_data_bcc2.cpp
+  exact/generated/exact_data_bcc3.cpp
+  method/kernel_method.cpp
+  method/method_measurement.cpp
   reconstruct/gradient_reconstruct.cpp
-  reconstruct/kernel_method.cpp
-  reconstruct/method_measurement.cpp
   reconstruct/precise.cpp
   reconstruct/precise_device.cpp
-  reconstruct/prefilter.cpp
-  reconstruct/lattice_convolution.cpp
-  reconstruct/prefilter_interpolate.cpp
-  reconstruct/prefilter_precise.cpp
-  reconstruct/prefilter_quasi.cpp
-  reconstruct/prefilter_taps.cpp
+  prefilter/prefilter.cpp
+  prefilter/lattice_convolution.cpp
+  prefilter/prefilter_interpolate.cpp
+  prefilter/prefilter_precise.cpp
+  prefilter/prefilter_quasi.cpp
+  prefilter/prefilter_taps.cpp
   reconstruct/reconstruct.cpp
   reconstruct/resample.cpp
   reconstruct/resident_reconstruction.cpp

@@ -1,4 +1,4 @@
-// The data form of the exact method (cl/exact/exact_data.clh, lib/src/reconstruct/exact_data.hpp):
+// The data form of the exact method (cl/exact/exact_data.clh, lib/src/exact/exact_data.hpp):
 // one evaluator for every data-driven filter, reading the pieces and the decision tree from a
 // __global array. bcc2 has both forms, so its data form is checked against its generated header
 // (the default for bcc2), kernel and reconstruction, values and gradients.
@@ -9,7 +9,7 @@
 #include "device/context_impl.hpp"
 #include "device/device_volume.hpp"
 #include "device/launch.hpp"
-#include "reconstruct/exact_program.hpp"
+#include "exact/exact_program.hpp"
 #include "support.hpp"
 
 using namespace bccspline;

@@ -8,7 +8,7 @@
 
 #include "filter/filter_registry.hpp"
 #include "kernel_source.hpp"
-#include "reconstruct/exact_data.hpp"
+#include "exact/exact_data.hpp"
 #include "support.hpp"
 
 using namespace bccspline;

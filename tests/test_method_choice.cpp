@@ -10,8 +10,8 @@
 #include <string>
 
 #include "device/device_measurements.hpp"
-#include "reconstruct/method_choice.hpp"
-#include "reconstruct/method_measurement.hpp"
+#include "method/method_choice.hpp"
+#include "method/method_measurement.hpp"
 #include "support.hpp"
 
 using namespace bccspline;

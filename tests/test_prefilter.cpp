@@ -2,7 +2,7 @@
 #include <cmath>
 #include <random>
 
-#include "reconstruct/prefilter_detail.hpp"
+#include "prefilter/prefilter_detail.hpp"
 #include "support.hpp"
 
 using namespace bccspline;

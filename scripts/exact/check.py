@@ -7,7 +7,7 @@ usage: python3 scripts/exact/check.py [--quick] [--no-c] [--opencl] [--fft BCCSP
  bcc3 needs python-flint and has a data form, no header: its own checks are listed in check_bcc3)
 
  1. regenerates everything into a temporary folder and compares it byte for byte with the
-    committed pieces_<filter>.json and cl/exact/exact_<ident>.clh (bcc2, whose derivation takes
+    committed pieces_<filter>.json and cl/exact/generated/exact_<ident>.clh (bcc2, whose derivation takes
     ~40 min, is loaded from its committed JSON and only written out again, unless --full);
  2. the known exact values (and bcc3's two, as 2·(bcc1 * bcc1) from bcc1's pieces); the pieces against the independent exact evaluators (the overlap
     volume for bcc1, also the zonotope-tile sum of box splines; the box-spline recurrence, and
@@ -24,7 +24,7 @@ usage: python3 scripts/exact/check.py [--quick] [--no-c] [--opencl] [--fft BCCSP
     as OpenCL C by clang (syntax) when clang is there;
  9. optional (--opencl): the headers built and run by the OpenCL implementation (PoCL), float;
 10. optional (--fft): the library's FFT table lookups (bccspline kernel --table-method fft);
-11. the data forms (lib/src/reconstruct/exact_data_<ident>.cpp, emit_data.py: bcc2's, and the
+11. the data forms (lib/src/exact/generated/exact_data_<ident>.cpp, emit_data.py: bcc2's, and the
     data-only filters' such as bcc3, which get no header) regenerated and compared byte for byte,
     and the device evaluator's walk (grid cube, pruned tree, local Horner) redone in Python on the
     rounded data, against the committed pieces' exact values and gradients at random points.

@@ -1,4 +1,4 @@
-"""Writers: pieces_<filter>.json and cl/exact/exact_<ident>.clh."""
+"""Writers: pieces_<filter>.json and cl/exact/generated/exact_<ident>.clh."""
 from decimal import Decimal, Context, ROUND_HALF_EVEN, localcontext
 from fractions import Fraction
 import json

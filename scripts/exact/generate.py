@@ -1,11 +1,11 @@
 #!/usr/bin/env python3
-"""Generates scripts/exact/pieces_<filter>.json, cl/exact/exact_<ident>.clh and, for the filters
-with a data form, lib/src/reconstruct/exact_data_<ident>.cpp.
+"""Generates scripts/exact/pieces_<filter>.json, cl/exact/generated/exact_<ident>.clh and, for the filters
+with a data form, lib/src/exact/generated/exact_data_<ident>.cpp.
 
 usage: python3 scripts/exact/generate.py [--out DIR] [--headers DIR] [--data DIR] [--from-pieces]
                                         [--jobs N] [--checkpoint FILE] [filter ...]
-(default DIR: scripts/exact; headers: cl/exact, where the library embeds them; data:
- lib/src/reconstruct; default filters: box-linear bcc1 box-cubic, about 4 s; bcc2 only when named,
+(default DIR: scripts/exact; headers: cl/exact/generated, where the library embeds them; data:
+ lib/src/exact/generated; default filters: box-linear bcc1 box-cubic, about 4 s; bcc2 only when named,
  about 7 min; bcc3 only when named, from bcc2's committed pieces, needs python-flint: --jobs 2 and
  --checkpoint FILE recommended. --from-pieces writes the files again from the committed
  pieces_<filter>.json without re-deriving them: seconds. The data-only filters (DATA_ONLY: bcc3)
@@ -21,9 +21,9 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 # The library's kernel folder: cl/CMakeLists.txt embeds the headers from here.
-HEADERS = os.path.normpath(os.path.join(HERE, "..", "..", "cl", "exact"))
+HEADERS = os.path.normpath(os.path.join(HERE, "..", "..", "cl", "exact", "generated"))
 # The library's sources: lib/CMakeLists.txt compiles the data forms from here.
-DATA = os.path.normpath(os.path.join(HERE, "..", "..", "lib", "src", "reconstruct"))
+DATA = os.path.normpath(os.path.join(HERE, "..", "..", "lib", "src", "exact", "generated"))
 
 import emit  # noqa: E402
 import emit_data  # noqa: E402
@@ -42,7 +42,7 @@ def data_name(name):
 
 
 def write_data(name, pieces_path, data_dir):
-    """lib/src/reconstruct/exact_data_<ident>.cpp from pieces_<filter>.json."""
+    """lib/src/exact/generated/exact_data_<ident>.cpp from pieces_<filter>.json."""
     os.makedirs(data_dir, exist_ok=True)
     text = emit_data.cpp_source(emit_data.load(pieces_path))
     with open(os.path.join(data_dir, data_name(name)), "w", encoding="utf-8", newline="\n") as f:
@@ -103,9 +103,9 @@ def rewrite(out_dir, header_dir, names, log=print, data_dir=DATA):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default=HERE, help="folder of pieces_<filter>.json (default: scripts/exact)")
-    ap.add_argument("--headers", default=HEADERS, help="folder of exact_<ident>.clh (default: cl/exact)")
+    ap.add_argument("--headers", default=HEADERS, help="folder of exact_<ident>.clh (default: cl/exact/generated)")
     ap.add_argument("--data", default=DATA,
-                    help="folder of exact_data_<ident>.cpp (default: lib/src/reconstruct)")
+                    help="folder of exact_data_<ident>.cpp (default: lib/src/exact/generated)")
     ap.add_argument("--from-pieces", action="store_true",
                     help="write the files from the committed pieces instead of deriving them")
     ap.add_argument("--progress", action="store_true", help="report every cell")

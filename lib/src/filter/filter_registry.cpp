@@ -2,7 +2,7 @@
 
 #include "bccspline/error.hpp"
 #include "kernel_sources.hpp"
-#include "reconstruct/exact_data.hpp"
+#include "exact/exact_data.hpp"
 
 namespace bccspline::detail {
 namespace {

@@ -7,7 +7,7 @@
 #include "device/context_impl.hpp"
 #include "device/launch.hpp"
 #include "filter/lattice_check.hpp"
-#include "reconstruct/exact_program.hpp"
+#include "exact/exact_program.hpp"
 
 namespace bccspline {
 

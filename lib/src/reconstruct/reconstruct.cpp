@@ -10,7 +10,7 @@
 #include "device/launch.hpp"
 #include "filter/filter_program.hpp"
 #include "filter/gradient_program.hpp"
-#include "reconstruct/exact_program.hpp"
+#include "exact/exact_program.hpp"
 
 namespace bccspline {
 namespace {

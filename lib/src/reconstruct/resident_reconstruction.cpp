@@ -4,7 +4,7 @@
 
 #include "device/launch.hpp"
 #include "filter/filter_program.hpp"
-#include "reconstruct/exact_program.hpp"
+#include "exact/exact_program.hpp"
 
 namespace bccspline::detail {
 namespace {

@@ -1,6 +1,6 @@
 #pragma once
 // f̃ at points that stay on the device, one kernel launch a pass: what the kernel methods are
-// timed with (the method choice, reconstruct/method_measurement.hpp, and the bench), so that the
+// timed with (the method choice, method/method_measurement.hpp, and the bench), so that the
 // figure is the kernel's alone, as a ray caster calling reconstruct_at inside its own kernel sees
 // it, and not the transfer of points and values that Reconstructor::values() adds.
 #include <memory>
@@ -8,7 +8,7 @@
 
 #include "bccspline/reconstruct.hpp"
 #include "device/context_impl.hpp"
-#include "reconstruct/exact_data.hpp"
+#include "exact/exact_data.hpp"
 
 namespace bccspline::detail {
 

@@ -13,7 +13,7 @@
 #include "bccspline/context.hpp"
 #include "bccspline/error.hpp"
 #include "device/device_measurements.hpp"
-#include "reconstruct/method_choice.hpp"
+#include "method/method_choice.hpp"
 #include "render/block_range.hpp"
 #include "render/dvr_method_measurement.hpp"
 #include "render/gradient_volume.hpp"
@@ -22,7 +22,7 @@
 #include "device/launch.hpp"
 #include "filter/filter_program.hpp"
 #include "filter/filter_registry.hpp"
-#include "reconstruct/exact_program.hpp"
+#include "exact/exact_program.hpp"
 #include "core/constants.hpp"
 #include "core/format_number.hpp"
 

@@ -8,8 +8,8 @@
 #include "bccspline/error.hpp"
 #include "device/device_measurements.hpp"
 #include "filter/filter_registry.hpp"
-#include "reconstruct/method_choice.hpp"
-#include "reconstruct/method_measurement.hpp"
+#include "method/method_choice.hpp"
+#include "method/method_measurement.hpp"
 
 namespace bccspline {
 namespace {

@@ -8,7 +8,7 @@
 #include "bccspline/error.hpp"
 #include "bccspline/reconstruct.hpp"
 #include "filter/lattice_check.hpp"
-#include "reconstruct/prefilter_detail.hpp"
+#include "prefilter/prefilter_detail.hpp"
 
 namespace bccspline {
 namespace {

@@ -1,4 +1,4 @@
-#include "reconstruct/exact_data.hpp"
+#include "exact/exact_data.hpp"
 
 #include <cstring>
 #include <sstream>

@@ -1,7 +1,7 @@
 #pragma once
 // The programs of the exact method (cl/reconstruct_exact.cl, cl/reconstruct_exact_double.cl,
 // cl/raycast.cl with EXACT_METHOD): which headers of cl/exact/ they are built from, with which
-// options, and for a data-driven filter the data array they read (reconstruct/exact_data.hpp).
+// options, and for a data-driven filter the data array they read (exact/exact_data.hpp).
 #include <string>
 #include <vector>
 
@@ -11,7 +11,7 @@
 #include "device/opencl.hpp"
 #include "filter/filter_program.hpp"
 #include "filter/filter_registry.hpp"
-#include "reconstruct/exact_data.hpp"
+#include "exact/exact_data.hpp"
 
 namespace bccspline::detail {
 
@@ -27,7 +27,7 @@ inline std::string exact_ident(const Filter& filter) {
 
 // What a program of the exact method needs: its build options (filter_build_options, then
 // EXACT_IDENT, or EXACT_DATA and the layout), the headers between common.clh and the source
-// (the filter's exact form: the generated cl/exact/exact_<ident>.clh, the hand-written
+// (the filter's exact form: the generated cl/exact/generated/exact_<ident>.clh, the hand-written
 // exact_cc.clh or the data evaluator exact_data.clh; then exact_reconstruct.clh), and the data
 // array every exact kernel takes (`exact_data`): the data form's floats for a data-driven
 // filter, a one-number stand-in, never read, for the others; `data_double` likewise for the

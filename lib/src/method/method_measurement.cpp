@@ -1,4 +1,4 @@
-#include "reconstruct/method_measurement.hpp"
+#include "method/method_measurement.hpp"
 
 #include <algorithm>
 #include <cmath>

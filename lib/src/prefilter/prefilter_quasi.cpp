@@ -5,7 +5,7 @@
 #include "bccspline/error.hpp"
 #include "device/context_impl.hpp"
 #include "device/launch.hpp"
-#include "reconstruct/prefilter_detail.hpp"
+#include "prefilter/prefilter_detail.hpp"
 
 namespace bccspline::detail {
 

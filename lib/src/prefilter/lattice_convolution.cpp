@@ -1,6 +1,6 @@
 // convolve_lattice (lattice_convolution.hpp): one loop for float and double samples, kept out
 // of the header so that its instantiations stay internal to the library.
-#include "reconstruct/lattice_convolution.hpp"
+#include "prefilter/lattice_convolution.hpp"
 
 #include <cmath>
 #include <cstddef>

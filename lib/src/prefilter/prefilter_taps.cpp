@@ -35,7 +35,7 @@
 
 #include "bccspline/error.hpp"
 #include "bccspline/prefilter.hpp"
-#include "reconstruct/prefilter_detail.hpp"
+#include "prefilter/prefilter_detail.hpp"
 
 namespace bccspline {
 namespace {

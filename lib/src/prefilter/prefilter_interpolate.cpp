@@ -20,8 +20,8 @@
 #include "bccspline/error.hpp"
 #include "device/context_impl.hpp"
 #include "device/launch.hpp"
-#include "reconstruct/lattice_convolution.hpp"
-#include "reconstruct/prefilter_detail.hpp"
+#include "prefilter/lattice_convolution.hpp"
+#include "prefilter/prefilter_detail.hpp"
 
 namespace bccspline::detail {
 namespace {

@@ -12,8 +12,8 @@
 #include "bccspline/error.hpp"
 #include "filter/lattice_check.hpp"
 #include "bccspline/prefilter.hpp"
-#include "reconstruct/lattice_convolution.hpp"
-#include "reconstruct/prefilter_detail.hpp"
+#include "prefilter/lattice_convolution.hpp"
+#include "prefilter/prefilter_detail.hpp"
 
 namespace bccspline {
 namespace {
