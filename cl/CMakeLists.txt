@@ -6,6 +6,8 @@
 # the one header of its filter (lib/src/exact/exact_program.hpp), or for a data-driven
 # filter exact_data.clh, which evaluates it from the data array the host uploads.
 include(${PROJECT_SOURCE_DIR}/cmake/kernel_sources.cmake)
+# The generated exact forms, whatever scripts/exact/generate.py has written there.
+file(GLOB exact_generated_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/exact/generated/exact_*.clh)
 bccspline_kernel_sources(bccspline_kernels
   NAMESPACE bccspline::kernels
   HEADER kernel_sources.hpp
@@ -25,10 +27,7 @@ bccspline_kernel_sources(bccspline_kernels
     reconstruct_exact_double.cl
     exact/exact_reconstruct.clh
     exact/exact_cc.clh
-    exact/generated/exact_box_linear.clh
-    exact/generated/exact_bcc1.clh
-    exact/generated/exact_box_cubic.clh
-    exact/generated/exact_bcc2.clh
+    ${exact_generated_headers}
     exact/exact_data.clh)
 
 # The kernels of the study library, embedded into libbccspline_study as

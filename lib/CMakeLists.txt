@@ -28,8 +28,6 @@ set(BCCSPLINE_CORE_SOURCES
   table/tabulate.cpp
   table/tabulate_derivative.cpp
   exact/exact_data.cpp
-  exact/generated/exact_data_bcc2.cpp
-  exact/generated/exact_data_bcc3.cpp
   method/kernel_method.cpp
   method/method_measurement.cpp
   reconstruct/gradient_reconstruct.cpp
@@ -59,6 +57,9 @@ set(BCCSPLINE_CORE_SOURCES
   io/volume_io_nrrd.cpp
   io/volume_io_raw.cpp)
 list(TRANSFORM BCCSPLINE_CORE_SOURCES PREPEND src/)
+# The data forms of the exact kernels, whatever scripts/exact/generate.py has written there.
+file(GLOB BCCSPLINE_EXACT_DATA_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/exact/generated/exact_data_*.cpp)
+list(APPEND BCCSPLINE_CORE_SOURCES ${BCCSPLINE_EXACT_DATA_SOURCES})
 set(BCCSPLINE_STUDY_SOURCES
   study/angular_error.cpp
   study/camera_placement.cpp

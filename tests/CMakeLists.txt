@@ -42,32 +42,24 @@ catch_discover_tests(bccspline_tests PROPERTIES TIMEOUT 600 ENVIRONMENT "${BCCSP
 # The command-line program: output format and clear failures.
 set(cli $<TARGET_FILE:bccspline_cli>)
 set(fails ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_failure.sh)
-add_test(NAME cli.kernel.values COMMAND ${cli} kernel --filter bcc1 0,0,0 0.5,0.5,0.5 0.25,0,0)
-set_tests_properties(cli.kernel.values PROPERTIES
-  PASS_REGULAR_EXPRESSION "^0 0 0 1\n0.5 0.5 0.5 0\n0.25 0 0 0.[0-9]+\n$")
-add_test(NAME cli.error.json COMMAND ${cli} error --signal ml --filter bcc1 --resolution 16 --json --points 2000)
-set_tests_properties(cli.error.json PROPERTIES PASS_REGULAR_EXPRESSION
-  "^{\"signal\":\"ml\",\"lattice\":\"bcc\",\"filter\":\"bcc1\",\"resolution\":16,\"samples\":8192,\"rms\":0\\.[0-9]+,\"max\":0\\.[0-9]+,\"grad_mean_deg\":[0-9.]+,\"grad_p95_deg\":[0-9.]+}\n$")
+# A command that must succeed with output matching --matches (and none matching --not-matching);
+# on failure it prints what was expected and everything that came (tests/cli/expect_output.py).
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+set(expect ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_output.py)
+add_test(NAME cli.kernel.values COMMAND ${expect} --matches "^0 0 0 1\n0.5 0.5 0.5 0\n0.25 0 0 0.[0-9]+\n$" -- ${cli} kernel --filter bcc1 0,0,0 0.5,0.5,0.5 0.25,0,0)
+add_test(NAME cli.error.json COMMAND ${expect} --matches "^{\"signal\":\"ml\",\"lattice\":\"bcc\",\"filter\":\"bcc1\",\"resolution\":16,\"samples\":8192,\"rms\":0\\.[0-9]+,\"max\":0\\.[0-9]+,\"grad_mean_deg\":[0-9.]+,\"grad_p95_deg\":[0-9.]+}\n$" -- ${cli} error --signal ml --filter bcc1 --resolution 16 --json --points 2000)
 # bcc1 interpolates, and the origin is a lattice point of every grid: f̃(0) = f(0) = 0.6.
-add_test(NAME cli.reconstruct COMMAND ${cli} reconstruct --signal ml --resolution 16 --filter bcc1 0,0,0 0.1,0.2,0.3)
-set_tests_properties(cli.reconstruct PROPERTIES PASS_REGULAR_EXPRESSION "^0 0 0 0\\.(6|6000000[0-9]+|59999[0-9]+)\n0.1[0-9]* 0.2[0-9]* 0.3[0-9]* 0\\.[0-9]+\n$")
+add_test(NAME cli.reconstruct COMMAND ${expect} --matches "^0 0 0 0\\.(6|6000000[0-9]+|59999[0-9]+)\n0.1[0-9]* 0.2[0-9]* 0.3[0-9]* 0\\.[0-9]+\n$" -- ${cli} reconstruct --signal ml --resolution 16 --filter bcc1 0,0,0 0.1,0.2,0.3)
 # The exact method (tests/test_exact.cpp): bcc1 is 1 at the origin, 0 on the support's vertices and
 # 49/128 = 0.3828125 at (¼, ¼, ¼); the table method of old, under its new name; the exact gradient.
-add_test(NAME cli.kernel.exact COMMAND ${cli} kernel --filter bcc1 --method exact 0,0,0 0.5,0.5,0.5 0.25,0.25,0.25)
-set_tests_properties(cli.kernel.exact PROPERTIES PASS_REGULAR_EXPRESSION
-  "^0 0 0 1\n0.5 0.5 0.5 0\n0.25 0.25 0.25 0\\.3828[0-9]+\n$")
-add_test(NAME cli.kernel.table_method COMMAND ${cli} kernel --filter bcc1 --table-method fft --table-size 64 0,0,0)
-set_tests_properties(cli.kernel.table_method PROPERTIES PASS_REGULAR_EXPRESSION "^0 0 0 0\\.9[0-9]+\n$")
-add_test(NAME cli.reconstruct.exact COMMAND ${cli} reconstruct --signal ml --resolution 16 --filter bcc1 --method exact 0,0,0)
-set_tests_properties(cli.reconstruct.exact PROPERTIES PASS_REGULAR_EXPRESSION "^0 0 0 0\\.(6|6000000[0-9]+|59999[0-9]+)\n$")
-add_test(NAME cli.error.exact COMMAND ${cli} error --signal gauss --filter bcc2 --resolution 16 --method exact
+add_test(NAME cli.kernel.exact COMMAND ${expect} --matches "^0 0 0 1\n0.5 0.5 0.5 0\n0.25 0.25 0.25 0\\.3828[0-9]+\n$" -- ${cli} kernel --filter bcc1 --method exact 0,0,0 0.5,0.5,0.5 0.25,0.25,0.25)
+add_test(NAME cli.kernel.table_method COMMAND ${expect} --matches "^0 0 0 0\\.9[0-9]+\n$" -- ${cli} kernel --filter bcc1 --table-method fft --table-size 64 0,0,0)
+add_test(NAME cli.reconstruct.exact COMMAND ${expect} --matches "^0 0 0 0\\.(6|6000000[0-9]+|59999[0-9]+)\n$" -- ${cli} reconstruct --signal ml --resolution 16 --filter bcc1 --method exact 0,0,0)
+add_test(NAME cli.error.exact COMMAND ${expect} --matches "\"gradient\":\"analytic\",\"method\":\"exact\"}\n$" -- ${cli} error --signal gauss --filter bcc2 --resolution 16 --method exact
          --gradient analytic --points 2000 --json)
-set_tests_properties(cli.error.exact PROPERTIES PASS_REGULAR_EXPRESSION "\"gradient\":\"analytic\",\"method\":\"exact\"}\n$")
 # bccspline calibrate (docs/exact.md, "Choosing the method"): both figures for cc2 on this device,
 # and with the cache off (as ctest runs) the notice that they held for this run only.
-add_test(NAME cli.calibrate COMMAND ${cli} calibrate --filter cc2 --quiet)
-set_tests_properties(cli.calibrate PROPERTIES PASS_REGULAR_EXPRESSION
-  "\\| cc2 \\| [0-9.]+ \\| [0-9.]+ \\| (exact|table) \\| [0-9.]+ \\| (exact|table) \\|.*held for this run only")
+add_test(NAME cli.calibrate COMMAND ${expect} --matches "\\| cc2 \\| [0-9.]+ \\| [0-9.]+ \\| (exact|table) \\| [0-9.]+ \\| (exact|table) \\|.*held for this run only" -- ${cli} calibrate --filter cc2 --quiet)
 add_test(NAME cli.fails.method_choice_unknown COMMAND ${fails} "BCCSPLINE_METHOD_CHOICE='fast' is not one of"
          env BCCSPLINE_METHOD_CHOICE=fast ${cli} kernel --filter cc2 0,0,0)
 # Checked before any work: filters would print its report's first tables, calibrate measure.
@@ -82,22 +74,14 @@ foreach(case cache_is_file name_is_folder indicator table_folder read_only)
   set_tests_properties(cli.cache.${case} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
 # Analytic gradients and the precise mode (tests/test_derivatives.cpp, tests/test_precise.cpp).
-add_test(NAME cli.error.analytic COMMAND ${cli} error --signal gauss --filter bcc3 --resolution 16 --gradient analytic
+add_test(NAME cli.error.analytic COMMAND ${expect} --matches "\"gradient\":\"analytic\"}\n$" -- ${cli} error --signal gauss --filter bcc3 --resolution 16 --gradient analytic
          --table-size 64 --points 2000 --json)
-set_tests_properties(cli.error.analytic PROPERTIES PASS_REGULAR_EXPRESSION "\"gradient\":\"analytic\"}\n$")
-add_test(NAME cli.reconstruct.precise COMMAND ${cli} reconstruct --signal ml --resolution 16 --filter bcc1 --precise 0,0,0)
-set_tests_properties(cli.reconstruct.precise PROPERTIES PASS_REGULAR_EXPRESSION
-  "^0 0 0 0\\.(6|6000000000000[0-9]*|5999999999999[0-9]*)\n$")
+add_test(NAME cli.reconstruct.precise COMMAND ${expect} --matches "^0 0 0 0\\.(6|6000000000000[0-9]*|5999999999999[0-9]*)\n$" -- ${cli} reconstruct --signal ml --resolution 16 --filter bcc1 --precise 0,0,0)
 # The paper's comparison by tables, as the figures' table.md (no method column), unless --method.
-add_test(NAME cli.error.paper_table COMMAND ${cli} error --table --json --points 1000 --table-size 32 --quiet)
-set_tests_properties(cli.error.paper_table PROPERTIES
-  PASS_REGULAR_EXPRESSION "\"filter\": \"cc3\",[ \n]*\"resolution\": 121" FAIL_REGULAR_EXPRESSION "\"method\"")
-add_test(NAME cli.error.prefilter COMMAND ${cli} error --signal gauss --filter bcc3 --resolution 8 --json --points 2000 --prefilter quasi --table-size 32)
-set_tests_properties(cli.error.prefilter PROPERTIES PASS_REGULAR_EXPRESSION "\"grad_p95_deg\":[0-9.e-]+,\"prefilter\":\"quasi\"}\n$")
-add_test(NAME cli.devices COMMAND ${cli} devices)
-set_tests_properties(cli.devices PROPERTIES PASS_REGULAR_EXPRESSION "Portable Computing Language")
-add_test(NAME cli.version COMMAND ${cli} version)
-set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^bccspline ${PROJECT_VERSION}\n$")
+add_test(NAME cli.error.paper_table COMMAND ${expect} --matches "\"filter\": \"cc3\",[ \n]*\"resolution\": 121" --not-matching "\"method\"" -- ${cli} error --table --json --points 1000 --table-size 32 --quiet)
+add_test(NAME cli.error.prefilter COMMAND ${expect} --matches "\"grad_p95_deg\":[0-9.e-]+,\"prefilter\":\"quasi\"}\n$" -- ${cli} error --signal gauss --filter bcc3 --resolution 8 --json --points 2000 --prefilter quasi --table-size 32)
+add_test(NAME cli.devices COMMAND ${expect} --matches "Portable Computing Language" -- ${cli} devices)
+add_test(NAME cli.version COMMAND ${expect} --matches "^bccspline ${PROJECT_VERSION}\n$" -- ${cli} version)
 # The filter report, run once and checked table by table (tests/cli/filters.sh); --table 32 is
 # --table-size 32.
 add_test(NAME cli.filters COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/filters.sh ${cli})
@@ -177,23 +161,13 @@ endforeach()
 
 # bccspline spectrum (docs/frequency-response.md): the JSON keys, the host-only table, and the
 # table with the error table's ML rms at its middle resolution (the README's 64³×2 row).
-add_test(NAME cli.spectrum.json COMMAND ${cli} spectrum --filter bcc1 --json)
-set_tests_properties(cli.spectrum.json PROPERTIES PASS_REGULAR_EXPRESSION
-  "^{\"filter\":\"bcc1\",\"lattice\":\"bcc\",\"smoothing\":0\\.2937[0-9]+,\"postaliasing\":0\\.04166[0-9]+,\"energy\":[0-9.]+,\"total\":0\\.3160174[0-9]+,\"error\":[0-9.e-]+}\n$")
-add_test(NAME cli.spectrum.table COMMAND ${cli} spectrum --table --no-error)
-set_tests_properties(cli.spectrum.table PROPERTIES PASS_REGULAR_EXPRESSION
-  "\\| cc3 \\| cc \\| 6\\.0037e-01 \\| 1\\.9906e-03 \\| 6\\.0236e-01 \\| 0\\.110154 \\|\n$")
-add_test(NAME cli.spectrum.table_errors COMMAND ${cli} spectrum --table --quiet)
-set_tests_properties(cli.spectrum.table_errors PROPERTIES PASS_REGULAR_EXPRESSION
-  "\\| bcc1 \\| bcc \\| 2\\.9373e-01 \\| 4\\.1661e-02 \\| [0-9.e+-]+ \\| 0\\.316017 \\| 9\\.[0-9]+e-03 \\| 64³×2 \\|\n")
-add_test(NAME cli.spectrum.profile COMMAND ${cli} spectrum --filter bcc1 --profile 111 --samples 3)
-set_tests_properties(cli.spectrum.profile PROPERTIES PASS_REGULAR_EXPRESSION
-  "^# bcc1 along \\[111\\]: pass band edge at \\|omega\\| = 5\\.44139[0-9]+\n# r/edge \\|omega\\| H\n0 0 1\n1\\.5 8\\.16[0-9]+ [0-9.e-]+\n3 16\\.3[0-9]+ [0-9.e-]+\n$")
+add_test(NAME cli.spectrum.json COMMAND ${expect} --matches "^{\"filter\":\"bcc1\",\"lattice\":\"bcc\",\"smoothing\":0\\.2937[0-9]+,\"postaliasing\":0\\.04166[0-9]+,\"energy\":[0-9.]+,\"total\":0\\.3160174[0-9]+,\"error\":[0-9.e-]+}\n$" -- ${cli} spectrum --filter bcc1 --json)
+add_test(NAME cli.spectrum.table COMMAND ${expect} --matches "\\| cc3 \\| cc \\| 6\\.0037e-01 \\| 1\\.9906e-03 \\| 6\\.0236e-01 \\| 0\\.110154 \\|\n$" -- ${cli} spectrum --table --no-error)
+add_test(NAME cli.spectrum.table_errors COMMAND ${expect} --matches "\\| bcc1 \\| bcc \\| 2\\.9373e-01 \\| 4\\.1661e-02 \\| [0-9.e+-]+ \\| 0\\.316017 \\| 9\\.[0-9]+e-03 \\| 64³×2 \\|\n" -- ${cli} spectrum --table --quiet)
+add_test(NAME cli.spectrum.profile COMMAND ${expect} --matches "^# bcc1 along \\[111\\]: pass band edge at \\|omega\\| = 5\\.44139[0-9]+\n# r/edge \\|omega\\| H\n0 0 1\n1\\.5 8\\.16[0-9]+ [0-9.e-]+\n3 16\\.3[0-9]+ [0-9.e-]+\n$" -- ${cli} spectrum --filter bcc1 --profile 111 --samples 3)
 
 # Volume files: exact info output, NRRD round trip, and no partial output after a failed convert.
-add_test(NAME cli.info.colin27 COMMAND ${cli} info /usr/share/mricron/templates/ch2.nii.gz)
-set_tests_properties(cli.info.colin27 PROPERTIES PASS_REGULAR_EXPRESSION
-  "lattice: cc\ndims: 181 217 181\nspacing: 1\norigin: 0 0 0\nsamples: 7109137\nmin: 0\nmax: 254\nmean: 44.61177[0-9]*\n$")
+add_test(NAME cli.info.colin27 COMMAND ${expect} --matches "lattice: cc\ndims: 181 217 181\nspacing: 1\norigin: 0 0 0\nsamples: 7109137\nmin: 0\nmax: 254\nmean: 44.61177[0-9]*\n$" -- ${cli} info /usr/share/mricron/templates/ch2.nii.gz)
 foreach(case info_raw convert_roundtrip no_partial_input no_partial_rename no_partial_write onto_input output_name
         fifo_inputs)
   add_test(NAME cli.volume.${case} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/volume_files.sh ${case} ${cli})
@@ -203,11 +177,10 @@ endforeach()
 # refused), and the clear failures of bad options.
 set(colin /usr/share/mricron/templates/ch2.nii.gz)
 set(colin_bcc ${CMAKE_CURRENT_BINARY_DIR}/colin27_bcc.nrrd)
-add_test(NAME cli.downsample.colin27 COMMAND ${cli} downsample ${colin} --to bcc -o ${colin_bcc} --quiet)
-# The summary line starts a line of stdout; ctest matches stdout and stderr together, and on a
-# cold PoCL kernel cache the clFFT kernels' compiler prints "N warnings generated." to stderr.
-set_tests_properties(cli.downsample.colin27 PROPERTIES FIXTURES_SETUP colin_bcc
-  PASS_REGULAR_EXPRESSION "(^|\n)cc 181×217×181 → bcc 90×108×90×2, spacing 1 → 2, ")
+add_test(NAME cli.downsample.colin27 COMMAND ${expect} --matches "(^|\n)cc 181×217×181 → bcc 90×108×90×2, spacing 1 → 2, " -- ${cli} downsample ${colin} --to bcc -o ${colin_bcc} --quiet)
+# The summary line starts a line of stdout; the check reads stderr, then stdout, and on a cold
+# PoCL kernel cache the clFFT kernels' compiler prints "N warnings generated." to stderr.
+set_tests_properties(cli.downsample.colin27 PROPERTIES FIXTURES_SETUP colin_bcc)
 foreach(case
     "bad_to|unknown target lattice --to 'fcc'|downsample ${colin} --to fcc -o out.nrrd"
     "no_to|downsample needs --to bcc or --to cc|downsample ${colin} -o out.nrrd"
@@ -235,44 +208,29 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/one_sample.raw "A")
 set(render_out ${CMAKE_CURRENT_BINARY_DIR}/render)
 file(MAKE_DIRECTORY ${render_out})
 set(render_ml --signal ml --resolution 16 --filter bcc1 --size 48x32 --quiet)
-add_test(NAME cli.render.iso COMMAND ${cli} render ${render_ml} -o ${render_out}/ml.png
+add_test(NAME cli.render.iso COMMAND ${expect} --matches "ml.png: 48x32 isosurface bcc1, ml 16\\^3x2, [0-9.]+ s, [0-9]+ hits, angular error mean [0-9.]+ deg" -- ${cli} render ${render_ml} -o ${render_out}/ml.png
          --error-image ${render_out}/ml_error.exr --depth-image ${render_out}/ml_depth.exr)
-set_tests_properties(cli.render.iso PROPERTIES
-  PASS_REGULAR_EXPRESSION "ml.png: 48x32 isosurface bcc1, ml 16\\^3x2, [0-9.]+ s, [0-9]+ hits, angular error mean [0-9.]+ deg")
 # The exact method: analytic one-pass gradients in the ray caster; the method named in the report.
-add_test(NAME cli.render.exact COMMAND ${cli} render --signal ml --resolution 16 --filter box-cubic --size 32
+add_test(NAME cli.render.exact COMMAND ${expect} --matches "32x32 isosurface box-cubic, ml 16\\^3x2, [0-9.]+ s, [1-9][0-9]* hits, angular error mean [0-9.]+ deg.*\\(exact method, " -- ${cli} render --signal ml --resolution 16 --filter box-cubic --size 32
          --method exact --quiet -o ${render_out}/exact.png --error-image ${render_out}/exact_error.png)
-set_tests_properties(cli.render.exact PROPERTIES
-  PASS_REGULAR_EXPRESSION "32x32 isosurface box-cubic, ml 16\\^3x2, [0-9.]+ s, [1-9][0-9]* hits, angular error mean [0-9.]+ deg.*\\(exact method, ")
-add_test(NAME cli.render.exact_dvr_devices_all COMMAND ${cli} render --signal gauss --resolution 16 --filter bcc1
+add_test(NAME cli.render.exact_dvr_devices_all COMMAND ${expect} --matches "32x32 dvr bcc1, gauss 16\\^3x2.*\\(exact method, [0-9]+ devices" -- ${cli} render --signal gauss --resolution 16 --filter bcc1
          --size 32 --mode dvr --method exact --devices all --quiet -o ${render_out}/exact_dvr.png)
-set_tests_properties(cli.render.exact_dvr_devices_all PROPERTIES
-  PASS_REGULAR_EXPRESSION "32x32 dvr bcc1, gauss 16\\^3x2.*\\(exact method, [0-9]+ devices")
 # DVR by default: the exact method where its one-pass gradient measured faster (cc3), jittered;
 # elsewhere the table shaded from its gradient volume (box-cubic).
-add_test(NAME cli.render.dvr_default_jitter COMMAND ${cli} render --signal gauss --resolution 16 --filter cc3
+add_test(NAME cli.render.dvr_default_jitter COMMAND ${expect} --matches "32x32 dvr cc3, gauss 16\\^3.*\\(exact method" -- ${cli} render --signal gauss --resolution 16 --filter cc3
          --size 32 --mode dvr --jitter 7 --quiet -o ${render_out}/dvr_jitter.png)
-set_tests_properties(cli.render.dvr_default_jitter PROPERTIES
-  PASS_REGULAR_EXPRESSION "32x32 dvr cc3, gauss 16\\^3.*\\(exact method")
-add_test(NAME cli.render.dvr_default_gradient_volume COMMAND ${cli} render --signal gauss --resolution 16
+add_test(NAME cli.render.dvr_default_gradient_volume COMMAND ${expect} --matches "32x32 dvr box-cubic, gauss 16\\^3x2, [0-9.]+ s \\+ [0-9.]+ s gradient volume \\(table method" -- ${cli} render --signal gauss --resolution 16
          --filter box-cubic --size 32 --mode dvr --quiet -o ${render_out}/dvr_gradient_volume.png)
-set_tests_properties(cli.render.dvr_default_gradient_volume PROPERTIES
-  PASS_REGULAR_EXPRESSION "32x32 dvr box-cubic, gauss 16\\^3x2, [0-9.]+ s \\+ [0-9.]+ s gradient volume \\(table method")
-add_test(NAME cli.render.dvr_devices_all COMMAND ${cli} render --signal gauss --resolution 16 --filter bcc1 --size 32
+add_test(NAME cli.render.dvr_devices_all COMMAND ${expect} --matches "32x32 dvr bcc1, gauss 16\\^3x2.*devices" -- ${cli} render --signal gauss --resolution 16 --filter bcc1 --size 32
          --mode dvr --transfer ${CMAKE_CURRENT_SOURCE_DIR}/data/golden_dvr.tf --devices all --quiet -o ${render_out}/gauss.exr)
-set_tests_properties(cli.render.dvr_devices_all PROPERTIES PASS_REGULAR_EXPRESSION "32x32 dvr bcc1, gauss 16\\^3x2.*devices")
 # Analytic gradients from the derivative table: exact for a linear signal, so the error image is black.
-add_test(NAME cli.render.analytic_gradient COMMAND ${cli} render --signal linear --resolution 8 --filter bcc3 --size 32
+add_test(NAME cli.render.analytic_gradient COMMAND ${expect} --matches "isosurface bcc3, linear 8\\^3x2, [0-9.]+ s, [1-9][0-9]* hits, angular error mean 0\\.0[0-9]* deg, p95 0\\.0" -- ${cli} render --signal linear --resolution 8 --filter bcc3 --size 32
          --gradient analytic --quiet -o ${render_out}/analytic.png)
-set_tests_properties(cli.render.analytic_gradient PROPERTIES
-  PASS_REGULAR_EXPRESSION "isosurface bcc3, linear 8\\^3x2, [0-9.]+ s, [1-9][0-9]* hits, angular error mean 0\\.0[0-9]* deg, p95 0\\.0")
 # Interpolating prefilter on the way into the ray caster, on one device and on all of them.
-add_test(NAME cli.render.prefilter COMMAND ${cli} render --signal ml --resolution 16 --filter bcc3 --size 32
+add_test(NAME cli.render.prefilter COMMAND ${expect} --matches "32x32 isosurface bcc3, ml 16\\^3x2" -- ${cli} render --signal ml --resolution 16 --filter bcc3 --size 32
          --prefilter interp --quiet -o ${render_out}/prefiltered.png)
-set_tests_properties(cli.render.prefilter PROPERTIES PASS_REGULAR_EXPRESSION "32x32 isosurface bcc3, ml 16\\^3x2")
-add_test(NAME cli.render.prefilter_devices_all COMMAND ${cli} render --signal ml --resolution 16 --filter bcc3 --size 32
+add_test(NAME cli.render.prefilter_devices_all COMMAND ${expect} --matches "32x32 isosurface bcc3, ml 16\\^3x2.*devices" -- ${cli} render --signal ml --resolution 16 --filter bcc3 --size 32
          --prefilter quasi --devices all --quiet -o ${render_out}/prefiltered_all.png)
-set_tests_properties(cli.render.prefilter_devices_all PROPERTIES PASS_REGULAR_EXPRESSION "32x32 isosurface bcc3, ml 16\\^3x2.*devices")
 set(tf_dir ${CMAKE_CURRENT_SOURCE_DIR}/data)
 foreach(case
     "no_source|render needs either --signal S --resolution N or --volume FILE|--filter bcc1 -o x.png"
@@ -324,10 +282,8 @@ add_test(NAME cli.render.fails.band_rows COMMAND ${fails} "--band-rows 0 is out 
          --signal ml --resolution 16 --filter bcc1 --band-rows 0 -o x.png)
 
 # bccspline figures, small: every sheet and the table, without the brain.
-add_test(NAME cli.figures.small COMMAND ${cli} figures -o ${render_out}/figures --size 24 --table-size 64
+add_test(NAME cli.figures.small COMMAND ${expect} --matches "figure4.png, figure5.png, figure_cc.png, table.md, table.json \\(" -- ${cli} figures -o ${render_out}/figures --size 24 --table-size 64
          --points 1000 --no-brain --quiet)
-set_tests_properties(cli.figures.small PROPERTIES
-  PASS_REGULAR_EXPRESSION "figure4.png, figure5.png, figure_cc.png, table.md, table.json \\(")
 add_test(NAME cli.render.fails.figures_no_output COMMAND ${fails} "figures needs -o DIR" ${cli} figures --size 64)
 add_test(NAME cli.render.fails.figures_size COMMAND ${fails} "--size 8 is out of range" ${cli} figures -o x --size 8)
 add_test(NAME cli.render.fails.figures_prefilter COMMAND ${fails} "unknown prefilter 'best'" ${cli} figures -o x --prefilter best)
@@ -365,14 +321,12 @@ endforeach()
 
 # A real volume renders with the defaults: the camera frames it (no warning that nothing was
 # hit); a camera that misses it is told so on stderr.
-add_test(NAME cli.render.brain_framed COMMAND ${cli} render --volume ${colin_bcc} --filter box-linear --iso 70
+add_test(NAME cli.render.brain_framed COMMAND ${expect} --matches "64x64 isosurface box-linear" --not-matching "warning" -- ${cli} render --volume ${colin_bcc} --filter box-linear --iso 70
          --size 64 --quiet -o ${CMAKE_CURRENT_BINARY_DIR}/brain_framed.png)
-set_tests_properties(cli.render.brain_framed PROPERTIES FIXTURES_REQUIRED colin_bcc
-  PASS_REGULAR_EXPRESSION "64x64 isosurface box-linear" FAIL_REGULAR_EXPRESSION "warning")
-add_test(NAME cli.render.brain_missed COMMAND ${cli} render --volume ${colin_bcc} --filter box-linear --iso 70
+set_tests_properties(cli.render.brain_framed PROPERTIES FIXTURES_REQUIRED colin_bcc)
+add_test(NAME cli.render.brain_missed COMMAND ${expect} --matches "warning: no ray met the isosurface" -- ${cli} render --volume ${colin_bcc} --filter box-linear --iso 70
          --size 32 --distance 5 --quiet -o ${CMAKE_CURRENT_BINARY_DIR}/brain_missed.png)
-set_tests_properties(cli.render.brain_missed PROPERTIES FIXTURES_REQUIRED colin_bcc
-  PASS_REGULAR_EXPRESSION "warning: no ray met the isosurface")
+set_tests_properties(cli.render.brain_missed PROPERTIES FIXTURES_REQUIRED colin_bcc)
 
 # Successful commands leave stderr empty, cold kernel cache included.
 add_test(NAME cli.quiet.reconstruct_bcc4 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/quiet_stderr.sh ${cli}
@@ -384,24 +338,21 @@ add_test(NAME cli.quiet.downsample COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/
          downsample ${colin} --to bcc --factor 4 -o out.nrrd --quiet)
 
 # reconstruct evaluates a volume file too (the brain on BCC, from the downsample test).
-add_test(NAME cli.reconstruct.volume COMMAND ${cli} reconstruct --volume ${colin_bcc} --filter box-linear
+add_test(NAME cli.reconstruct.volume COMMAND ${expect} --matches "^90 108 90 [0-9.]+\n1e\\+09 0 0 [0-9.e+-]+\n$" -- ${cli} reconstruct --volume ${colin_bcc} --filter box-linear
          90,108,90 1e9,0,0)
-set_tests_properties(cli.reconstruct.volume PROPERTIES FIXTURES_REQUIRED colin_bcc
-  PASS_REGULAR_EXPRESSION "^90 108 90 [0-9.]+\n1e\\+09 0 0 [0-9.e+-]+\n$")
+set_tests_properties(cli.reconstruct.volume PROPERTIES FIXTURES_REQUIRED colin_bcc)
 add_test(NAME cli.fails.reconstruct_volume_and_signal COMMAND ${fails} "either --volume FILE or --signal"
          ${cli} reconstruct --volume ${colin_bcc} --signal ml --filter box-linear 0,0,0)
 
 # bcc4 and bcc5 at the default 200 000 points: their gradient kernels once overflowed a PoCL
 # worker's stack with the work-groups PoCL chose itself.
 foreach(filter bcc4 bcc5)
-  add_test(NAME cli.error.${filter} COMMAND ${cli} error --signal ml --filter ${filter} --resolution 16 --quiet)
-  set_tests_properties(cli.error.${filter} PROPERTIES PASS_REGULAR_EXPRESSION "\\| ml \\| bcc \\| ${filter} \\| 16³×2 \\|")
+  add_test(NAME cli.error.${filter} COMMAND ${expect} --matches "\\| ml \\| bcc \\| ${filter} \\| 16³×2 \\|" -- ${cli} error --signal ml --filter ${filter} --resolution 16 --quiet)
 endforeach()
 
 # --table-method is a common option: render takes it too.
-add_test(NAME cli.render.table_method COMMAND ${cli} render --signal ml --resolution 8 --filter bcc1 --size 16
+add_test(NAME cli.render.table_method COMMAND ${expect} --matches "16x16 isosurface bcc1" -- ${cli} render --signal ml --resolution 8 --filter bcc1 --size 16
          --table-method fft --table-size 32 --quiet -o ${CMAKE_CURRENT_BINARY_DIR}/table_method.png)
-set_tests_properties(cli.render.table_method PROPERTIES PASS_REGULAR_EXPRESSION "16x16 isosurface bcc1")
 
 # Points far outside the volume (and outside the kernel's support) keep their meaning.
 add_test(NAME cli.far_points COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/far_points.sh ${cli})
@@ -409,23 +360,17 @@ add_test(NAME cli.reconstruct.prefilter_faces COMMAND bash ${CMAKE_CURRENT_SOURC
          ${CMAKE_CURRENT_BINARY_DIR}/prefilter_faces)
 
 # reconstruct --gradient: ∇f̃ by either method, and central differences as the values' quotients.
-add_test(NAME cli.reconstruct.gradient COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/gradient_columns.sh ${cli})
-set_tests_properties(cli.reconstruct.gradient PROPERTIES PASS_REGULAR_EXPRESSION "ok: gradient columns")
+add_test(NAME cli.reconstruct.gradient COMMAND ${expect} --matches "ok: gradient columns" -- bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/gradient_columns.sh ${cli})
 
 # "--" ends the options; what follows are operands.
-add_test(NAME cli.kernel.double_dash COMMAND ${cli} kernel --filter bcc1 -- 0,0,0 -0.5,0.5,0.5)
-set_tests_properties(cli.kernel.double_dash PROPERTIES PASS_REGULAR_EXPRESSION "^0 0 0 1\n-0.5 0.5 0.5 0\n$")
+add_test(NAME cli.kernel.double_dash COMMAND ${expect} --matches "^0 0 0 1\n-0.5 0.5 0.5 0\n$" -- ${cli} kernel --filter bcc1 -- 0,0,0 -0.5,0.5,0.5)
 
 # `bccspline <command> --help` prints that command's usage and succeeds.
-add_test(NAME cli.help.render COMMAND ${cli} render --help)
-set_tests_properties(cli.help.render PROPERTIES PASS_REGULAR_EXPRESSION "^usage:\n  bccspline render .*--error-image")
+add_test(NAME cli.help.render COMMAND ${expect} --matches "^usage:\n  bccspline render .*--error-image" -- ${cli} render --help)
 # The exact method's filters, from the library; every common option a --help lists is taken.
-add_test(NAME cli.help.exact_filters COMMAND ${cli} kernel --help)
-set_tests_properties(cli.help.exact_filters PROPERTIES PASS_REGULAR_EXPRESSION
-  "no table, for\n +bcc0, bcc1, bcc2, bcc3, box-linear, box-cubic, cc0, cc1, cc2, cc3\n")
+add_test(NAME cli.help.exact_filters COMMAND ${expect} --matches "no table, for\n +bcc0, bcc1, bcc2, bcc3, box-linear, box-cubic, cc0, cc1, cc2, cc3\n" -- ${cli} kernel --help)
 add_test(NAME cli.help.common_options COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/help_options.sh ${cli})
-add_test(NAME cli.help.overview COMMAND ${cli} --help)
-set_tests_properties(cli.help.overview PROPERTIES PASS_REGULAR_EXPRESSION "bccspline <command> --help.*\n  downsample IN --to bcc")
+add_test(NAME cli.help.overview COMMAND ${expect} --matches "bccspline <command> --help.*\n  downsample IN --to bcc" -- ${cli} --help)
 
 # scripts/exact: the exact piecewise forms regenerated and compared byte for byte with the
 # committed pieces and cl/exact/ (bcc2 written again from its pieces), then checked exactly
@@ -445,6 +390,11 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME docs.bench_tables COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/bench_tables.py --check)
   set_tests_properties(docs.bench_tables PROPERTIES LABELS docs)
 endif()
+
+# The README's C++ example is examples/cpp/reconstruct.cpp, which install.examples builds and runs.
+add_test(NAME docs.readme_example COMMAND bash -c
+  "diff <(sed -n '/^```cpp$/,/^```$/p' '${PROJECT_SOURCE_DIR}/README.md' | sed '1d;/^```$/,$d') '${PROJECT_SOURCE_DIR}/examples/cpp/reconstruct.cpp'")
+set_tests_properties(docs.readme_example PROPERTIES LABELS docs)
 
 # The shared libraries export their public API only (symbols are hidden by default).
 if(BUILD_SHARED_LIBS)

@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 #include <cstdlib>
+#include <stdexcept>
+#include <vector>
 
 #include "device/context_impl.hpp"
 #include "support.hpp"
@@ -107,3 +109,35 @@ TEST_CASE("allocations the device cannot hold are refused with a message", "[con
 }
 
 TEST_CASE("version", "[context]") { CHECK(version() == "0.1.0"); }
+
+TEST_CASE("the build listener hears each program and plan build once, start and end", "[context]") {
+  Context c;
+  std::vector<Context::BuildEvent> events;
+  c.set_build_listener([&](const Context::BuildEvent& e) { events.push_back(e); });
+  const Filter f = Filter::parse("bcc1");
+  // An FFT table: clFFT's plan and the spectrum's programs.
+  const KernelTable table = tabulate(c, f, {32, TableMethod::fft, false});
+  REQUIRE(events.size() >= 4);
+  REQUIRE(events.size() % 2 == 0);
+  bool plan = false, program = false;
+  for (std::size_t i = 0; i < events.size(); i += 2) {
+    INFO(events[i].what);
+    CHECK_FALSE(events[i].finished);
+    CHECK(events[i + 1].finished);
+    CHECK(events[i + 1].what == events[i].what);
+    CHECK(events[i + 1].seconds >= 0.0);
+    plan = plan || events[i].what.rfind("clFFT plan ", 0) == 0;
+    program = program || events[i].what.rfind("OpenCL program ", 0) == 0;
+  }
+  CHECK(plan);
+  CHECK(program);
+  // Kept by the context: the same work again builds nothing.
+  events.clear();
+  tabulate(c, f, {32, TableMethod::fft, false});
+  CHECK(events.empty());
+  // A listener that throws does not fail the build it hears of.
+  Context other;
+  other.set_build_listener([](const Context::BuildEvent&) { throw std::runtime_error("listener failed"); });
+  const KernelTable again = tabulate(other, f, {32, TableMethod::fft, false});
+  CHECK(again.values == table.values);
+}

@@ -1,11 +1,26 @@
 """OpenCL devices and contexts."""
 
+import logging
 import os
 import threading
 
 from . import _core
 
 DeviceInfo = _core.DeviceInfo
+
+# The package's log. A call that needs an OpenCL program for the first time in its context
+# builds it first (a fraction of a second, up to minutes for the largest exact forms on a CPU
+# device); each build is logged at INFO as it starts and when it ends, so that
+# logging.basicConfig(level=logging.INFO) shows what a slow first call waits for.
+log = logging.getLogger("bccspline")
+
+
+def _log_build(what, finished, seconds):
+    """Called by the extension for each build of a context (Context::set_build_listener)."""
+    if finished:
+        log.info("built %s in %.2f s", what, seconds)
+    else:
+        log.info("building %s (on its first use in this context; kept for the calls after it)", what)
 
 
 # The process whose OpenCL state the package holds: set by the first call that reaches OpenCL.

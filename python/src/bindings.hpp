@@ -21,7 +21,18 @@ namespace py = pybind11;
 // makes no promise for that (its kernels' arguments are set per call), so each call locks the
 // context. Threads with a Context each run side by side.
 struct ContextHandle {
-  explicit ContextHandle(const std::string& selector) : context(selector) {}
+  // The context's builds (programs on first use, clFFT plans) go to Python's logging, through
+  // bccspline._context._log_build, with the GIL taken for it: the calls that build release it.
+  explicit ContextHandle(const std::string& selector) : context(selector) {
+    context.set_build_listener([](const Context::BuildEvent& event) {
+      py::gil_scoped_acquire gil;
+      try {
+        py::module_::import("bccspline._context").attr("_log_build")(event.what, event.finished, event.seconds);
+      } catch (py::error_already_set& error) {
+        error.discard_as_unraisable("bccspline: logging a build");
+      }
+    });
+  }
   Context context;
   std::mutex mutex;
 };

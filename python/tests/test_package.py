@@ -85,3 +85,50 @@ def test_stubs_name_every_public_function():
     for name in bccspline.__all__:
         if name != "__version__":
             assert re.search(rf"^(def|class) {name}\b|^{name} = |^{name}: ", stub, re.M), name
+
+
+def test_first_use_builds_are_logged(caplog):
+    """A fresh context builds what a call needs and says so through logging, at INFO."""
+    import numpy as np
+    context = bccspline.Context()
+    volume = bccspline.sample_signal("gauss", "bcc", 8, context=context)
+    points = np.zeros((4, 3), dtype=np.float32)
+    with caplog.at_level("INFO", logger="bccspline"):
+        bccspline.Reconstructor(context, "bcc1", volume, "exact").values(points)
+    messages = [r.getMessage() for r in caplog.records if r.name == "bccspline"]
+    starts = [m for m in messages if m.startswith("building OpenCL program ")]
+    ends = [m for m in messages if re.match(r"built OpenCL program .* in [0-9.]+ s$", m)]
+    assert starts, messages
+    assert len(ends) == len(starts), messages
+    # Built once per context: the same call again builds nothing.
+    caplog.clear()
+    with caplog.at_level("INFO", logger="bccspline"):
+        bccspline.Reconstructor(context, "bcc1", volume, "exact").values(points)
+    assert not [r for r in caplog.records if r.name == "bccspline" and "OpenCL program" in r.getMessage()]
+
+
+def test_a_failing_log_handler_does_not_fail_the_call():
+    import logging
+    import numpy as np
+
+    class Broken(logging.Handler):
+        def emit(self, record):
+            raise RuntimeError("this handler is broken")
+
+        def handleError(self, record):
+            raise RuntimeError("and so is its error handling")
+
+    handler = Broken(level=logging.INFO)
+    logger = logging.getLogger("bccspline")
+    old_level = logger.level
+    logger.addHandler(handler)
+    logger.setLevel(logging.INFO)
+    try:
+        context = bccspline.Context()
+        volume = bccspline.sample_signal("gauss", "bcc", 8, context=context)
+        values = bccspline.Reconstructor(context, "bcc1", volume, "exact").values(
+            np.zeros((2, 3), dtype=np.float32))
+        assert values.shape == (2,)
+    finally:
+        logger.removeHandler(handler)
+        logger.setLevel(old_level)

@@ -21,6 +21,13 @@ add_test(NAME install.cmake_consumer
 set_tests_properties(install.cmake_consumer PROPERTIES
   FIXTURES_REQUIRED bccspline_installed LABELS install ENVIRONMENT "${_env}")
 
+# The C++ examples (examples/cpp), built against the installed package and run.
+add_test(NAME install.examples
+  COMMAND ${BASH_EXECUTABLE} ${_driver} examples ${_prefix} ${PROJECT_SOURCE_DIR}/examples/cpp
+          ${CMAKE_CURRENT_BINARY_DIR}/examples $<CONFIG>)
+set_tests_properties(install.examples PROPERTIES
+  FIXTURES_REQUIRED bccspline_installed LABELS install ENVIRONMENT "${_env}")
+
 if(PKG_CONFIG_FOUND)
   add_test(NAME install.pkgconfig_consumer
     COMMAND ${BASH_EXECUTABLE} ${_driver} pkgconfig ${_prefix} ${CMAKE_INSTALL_LIBDIR} ${_consumer}

@@ -11,6 +11,9 @@
 #       Compiles <consumer-src>/main.cpp with the flags of <prefix>/<libdir>/pkgconfig/
 #       bccspline.pc (--static when only libbccspline.a is installed), then runs it.
 #
+#   run_consumer.sh examples  <prefix> <examples-src> <work-dir> [<config>]
+#       Builds the C++ examples (examples/cpp) against <prefix> and runs each of them.
+#
 # The consumer must print "bccspline <version>" first. Environment: CMAKE, CXX and PKG_CONFIG
 # name the tools (default cmake, c++, pkg-config); CMAKE_GENERATOR is honoured by cmake itself.
 set -euo pipefail
@@ -20,7 +23,7 @@ cxx=${CXX:-c++}
 pkg_config=${PKG_CONFIG:-pkg-config}
 
 usage() {
-  sed -n '2,15p' "$0" >&2
+  sed -n '2,17p' "$0" >&2
   exit 2
 }
 
@@ -87,6 +90,26 @@ case $mode in
     "$cxx" -std=c++17 $cflags "$src/main.cpp" -o "$work/bccspline_consumer" $libs
     export LD_LIBRARY_PATH="$full_libdir${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
     run_and_check "$work/bccspline_consumer" "$version"
+    ;;
+
+  examples)
+    [[ $# -ge 3 && $# -le 4 ]] || usage
+    prefix=$1 src=$2 work=$3 config=${4:-}
+    rm -rf "$work"
+    "$cmake_bin" -S "$src" -B "$work" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF \
+      ${config:+-DCMAKE_BUILD_TYPE="$config"}
+    "$cmake_bin" --build "$work" ${config:+--config "$config"}
+    find_example() { find "$work" -type f -name "$1" -perm -u+x | head -n 1; }
+    for example in reconstruct resample_cc_to_bcc; do
+      exe=$(find_example $example)
+      [[ -n $exe ]] || { echo "example $example was not built" >&2; exit 1; }
+      "$exe" || { echo "example $example failed" >&2; exit 1; }
+    done
+    exe=$(find_example render_isosurface)
+    [[ -n $exe ]] || { echo "example render_isosurface was not built" >&2; exit 1; }
+    "$exe" "$work/isosurface.png" || { echo "example render_isosurface failed" >&2; exit 1; }
+    [[ $(head -c 8 "$work/isosurface.png" | od -An -tx1 | tr -d ' \n') == 89504e470d0a1a0a ]] ||
+      { echo "render_isosurface wrote no PNG" >&2; exit 1; }
     ;;
 
   *)

@@ -1,6 +1,7 @@
 #pragma once
 #include "bccspline/export.hpp"
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -46,6 +47,17 @@ class Context {
   // Seconds this context has spent building programs and baking FFT plans (work that the
   // timings of tabulation and reconstruction leave out).
   double build_seconds() const;
+
+  // Compilation a call may wait on: the programs a call needs are built on their first use in a
+  // context (from a fraction of a second to minutes for the largest exact forms on a CPU device)
+  // and clFFT plans are baked. A listener, when set, hears of each such build as it starts and
+  // again when it has ended, in the thread that waits for it; an exception it throws is ignored.
+  struct BuildEvent {
+    std::string what;   // "OpenCL program <its sources>" or "clFFT plan 256x256x256"
+    bool finished;      // false: it starts now; true: it has ended
+    double seconds;     // when finished: how long it took
+  };
+  void set_build_listener(std::function<void(const BuildEvent&)> listener);
 
   // Interop, for OpenCL code of your own on this context's device (docs/api.md). The OpenCL
   // objects themselves, as opaque pointers so that this header includes no OpenCL: cast them to

@@ -155,6 +155,19 @@ Context& Context::operator=(Context&&) noexcept = default;
 const DeviceInfo& Context::device() const { return impl_->info; }
 double Context::build_seconds() const { return impl_->build_seconds; }
 
+void Context::set_build_listener(std::function<void(const BuildEvent&)> listener) {
+  impl_->build_listener = std::move(listener);
+}
+
+void Context::Impl::announce_build(const std::string& what, bool finished, double seconds) noexcept {
+  if (!build_listener) return;
+  try {
+    build_listener(BuildEvent{what, finished, seconds});
+  } catch (...) {
+    // A listener's failure (a closed log, say) must not fail the build it was told of.
+  }
+}
+
 void* Context::native_context() const { return impl_->context(); }
 void* Context::native_device() const { return impl_->device(); }
 void* Context::native_queue() const { return impl_->queue(); }
@@ -185,6 +198,8 @@ const cl::Program& Context::Impl::build(const std::string& key, const std::strin
   auto it = programs_.find(cache_key);
   if (it != programs_.end()) return it->second;
 
+  const std::string what = "OpenCL program " + name;
+  announce_build(what, false, 0.0);
   auto start = std::chrono::steady_clock::now();
   cl::Program::Sources texts(sources.begin(), sources.end());
   cl_int status = CL_SUCCESS;
@@ -203,7 +218,9 @@ const cl::Program& Context::Impl::build(const std::string& key, const std::strin
                           " failed: " + detail::status_name(status) + "\nbuild log:\n" + log,
                       status, log);
   }
-  build_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  build_seconds += seconds;
+  announce_build(what, true, seconds);
   return programs_.emplace(cache_key, std::move(program)).first->second;
 }
 

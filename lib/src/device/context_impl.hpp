@@ -44,6 +44,9 @@ struct Context::Impl {
 
   // Seconds spent building programs and baking FFT plans so far (reported apart from the work itself).
   double build_seconds = 0.0;
+  // Context::set_build_listener's listener, and the call that tells it (never throws).
+  std::function<void(const BuildEvent&)> build_listener;
+  void announce_build(const std::string& what, bool finished, double seconds) noexcept;
 
   ~Impl();
 

@@ -173,18 +173,27 @@ namespace bccspline {
 detail::FftPlan& Context::Impl::fft_plan(std::array<int, 3> dims) {
   auto it = fft_plans_.find(dims);
   if (it != fft_plans_.end()) return *it->second;
+  const std::string what =
+      "clFFT plan " + std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + "x" + std::to_string(dims[2]);
+  announce_build(what, false, 0.0);
   auto start = std::chrono::steady_clock::now();
   auto plan = std::make_unique<detail::FftPlan>(context, queue, dims);
-  build_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  build_seconds += seconds;
+  announce_build(what, true, seconds);
   return *fft_plans_.emplace(dims, std::move(plan)).first->second;
 }
 
 detail::FftPlan& Context::Impl::fft_line_plan(int length, int count) {
   auto it = fft_line_plans_.find({length, count});
   if (it != fft_line_plans_.end()) return *it->second;
+  const std::string what = "clFFT plan " + std::to_string(count) + " lines of " + std::to_string(length);
+  announce_build(what, false, 0.0);
   auto start = std::chrono::steady_clock::now();
   auto plan = std::make_unique<detail::FftPlan>(context, queue, detail::FftPlan::RealLines{length, count});
-  build_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  build_seconds += seconds;
+  announce_build(what, true, seconds);
   return *fft_line_plans_.emplace(std::make_pair(length, count), std::move(plan)).first->second;
 }
 

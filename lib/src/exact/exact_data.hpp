@@ -46,10 +46,6 @@ struct ExactData {
   const int* codes;
 };
 
-// The filters whose exact method runs from data rather than from a generated header.
-extern const ExactData exact_data_bcc2;
-extern const ExactData exact_data_bcc3;
-
 // The data of the filter's exact form when it is evaluated from data (exact_data.clh), else null.
 const ExactData* exact_data(const Filter& filter);
 

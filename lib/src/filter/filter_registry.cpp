@@ -5,6 +5,11 @@
 #include "exact/exact_data.hpp"
 
 namespace bccspline::detail {
+
+// The data forms (lib/src/exact/generated/exact_data_<ident>.cpp).
+extern const ExactData exact_data_bcc2;
+extern const ExactData exact_data_bcc3;
+
 namespace {
 
 using Family = Filter::Family;
