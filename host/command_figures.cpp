@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "arguments.hpp"
+#include "bccspline/advanced/output_files.hpp"
 #include "bccspline/study.hpp"
 #include "commands.hpp"
 #include "progress.hpp"

@@ -2,7 +2,7 @@
 #include <string>
 
 #include "bccspline/image.hpp"
-#include "bccspline/output_files.hpp"
+#include "bccspline/advanced/output_files.hpp"
 #include "bccspline/render.hpp"
 
 namespace bccspline::cli {

@@ -16,7 +16,7 @@
 #include <thread>
 #include <vector>
 
-#include "bccspline/cleanup.hpp"
+#include "bccspline/advanced/cleanup.hpp"
 #include "bccspline/study.hpp"
 #include "commands.hpp"
 #include "progress.hpp"

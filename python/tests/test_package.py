@@ -118,17 +118,25 @@ def test_a_failing_log_handler_does_not_fail_the_call():
         def handleError(self, record):
             raise RuntimeError("and so is its error handling")
 
+    import sys
     handler = Broken(level=logging.INFO)
     logger = logging.getLogger("bccspline")
     old_level = logger.level
     logger.addHandler(handler)
     logger.setLevel(logging.INFO)
+    # The handler's exception is reported as unraisable (it cannot cross the library's build),
+    # not raised from the call.
+    unraisable = []
+    old_hook = sys.unraisablehook
+    sys.unraisablehook = unraisable.append
     try:
         context = bccspline.Context()
         volume = bccspline.sample_signal("gauss", "bcc", 8, context=context)
         values = bccspline.Reconstructor(context, "bcc1", volume, "exact").values(
             np.zeros((2, 3), dtype=np.float32))
         assert values.shape == (2,)
+        assert unraisable and all(isinstance(u.exc_value, RuntimeError) for u in unraisable)
     finally:
+        sys.unraisablehook = old_hook
         logger.removeHandler(handler)
         logger.setLevel(old_level)

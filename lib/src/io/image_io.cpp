@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "bccspline/error.hpp"
-#include "bccspline/output_files.hpp"
+#include "bccspline/advanced/output_files.hpp"
 #include "io/temporary_file.hpp"
 
 namespace bccspline {

@@ -17,7 +17,7 @@
 #include <cstring>
 #include <vector>
 
-#include "bccspline/cleanup.hpp"
+#include "bccspline/advanced/cleanup.hpp"
 #include "bccspline/error.hpp"
 
 namespace bccspline {
