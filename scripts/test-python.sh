@@ -3,7 +3,8 @@
 # (build/python-venv/), then pytest on python/tests, which compares the package's numbers with the
 # CLI built in build/ (run scripts/build.sh first). numpy, pytest, scipy (map_coordinates, the
 # reference for points outside a volume), matplotlib (the examples'
-# test), scikit-build-core and pybind11 come from PyPI into the environment. The extension is
+# test), Dask, Zarr and dask.distributed (bccspline.dask and its 2-process cluster test),
+# scikit-build-core and pybind11 come from PyPI into the environment. The extension is
 # built without build isolation into build/python-wheel/, so a rerun compiles only what changed.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -13,7 +14,8 @@ export CMAKE_BUILD_PARALLEL_LEVEL="${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)}"
 
 [ -x "$venv/bin/python" ] || "$python" -m venv "$venv"
 "$venv/bin/python" -m pip install -q --disable-pip-version-check \
-  "scikit-build-core>=0.10" "pybind11>=2.12" "numpy>=1.21" "pytest>=7" "matplotlib>=3.5" "scipy>=1.6"
+  "scikit-build-core>=0.10" "pybind11>=2.12" "numpy>=1.21" "pytest>=7" "matplotlib>=3.5" "scipy>=1.6" \
+  "dask[array]>=2024.1" "zarr>=3" "distributed>=2024.1"
 "$venv/bin/python" -m pip install -q --disable-pip-version-check --no-build-isolation \
   -C build-dir="$root/build/python-wheel/{wheel_tag}" "$root"
 cd "$root/python/tests"

@@ -83,6 +83,12 @@ void bind_filters(py::module_& m) {
       .def_property_readonly("integral", &Filter::integral, "∫φ: 1/2 for the BCC filters, 1 for cc<n>.")
       .def_property_readonly("approximation_order", [](const Filter& f) { return approximation_order(f); },
                              "L: the prefiltered error falls as h^L.")
+      .def("prefilter_margin",
+           [](const Filter& f, const std::string& prefilter) { return prefilter_margin(f, parse_prefilter(prefilter)); },
+           py::arg("prefilter"),
+           "How far (in spacings) a prefilter's coefficient at a lattice point depends on the samples: 0 for "
+           "'none', 2 for 'quasi', and for 'interp' the distance over which the inverse filter's response decays "
+           "below 1e-7 of its peak, plus 2. A volume cut that far beyond a region gives the same coefficients in it.")
       .def_property_readonly("interpolating", &Filter::interpolating)
       .def_property_readonly("piecewise_constant", &Filter::piecewise_constant)
       .def_property_readonly("has_exact_method", &Filter::has_exact_method,

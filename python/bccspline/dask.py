@@ -1,0 +1,358 @@
+"""Volumes larger than memory: BCC (or CC) volumes chunked in Zarr and reconstructed with Dask.
+
+``pip install .[dask]`` brings in Dask and Zarr. A :class:`ChunkedVolume` is a Dask array laid
+out as :attr:`bccspline.Volume.array` (``(2, Z, Y, X)`` for BCC, ``(Z, Y, X)`` for CC) with the
+lattice, spacing and origin beside it. Each task of :func:`resample` and :func:`reconstruct`
+cuts from it the samples its points need (their filter's support, plus the prefilter's reach:
+``Filter.prefilter_margin``, plus two spacings), so that it computes what one machine computes
+from the whole volume: the same values to float32 rounding (the cut volume's origin is another
+number), and for the interpolating prefilter to its truncation at 1e-7 of its response. The
+mirror extension beyond the faces is applied to the points against the whole volume before they
+are cut. Tasks take their samples as arguments, so they run on any Dask scheduler (threads,
+processes, ``dask.distributed``); each worker process uses its own default OpenCL context.
+
+Storage: :func:`to_zarr` writes a volume as one Zarr array, chunked along Z, Y and X with both
+BCC sub-lattices in each chunk, and its attributes ``{"bccspline": {"version": 1, "lattice":
+..., "spacing": ..., "origin": [x, y, z]}}``; :func:`open_volume` reads it back. Zarr formats 2
+and 3 are read, and either is written (3 by default).
+"""
+
+import math
+import os
+import shutil
+
+import numpy as np
+
+try:
+    import dask
+    import dask.array as da
+    import zarr
+except ImportError as missing:  # pragma: no cover - the message is the point
+    raise ImportError(
+        f"bccspline.dask needs Dask and Zarr ({missing.name} is missing): pip install 'bccspline[dask]' "
+        "(or dask[array] and zarr)") from missing
+
+from ._reconstruct import Reconstructor, reflect_points
+from ._volume import Volume
+
+FORMAT_KEY = "bccspline"
+FORMAT_VERSION = 1
+_MODES = ("mirror", "nearest", "constant")
+
+
+class ChunkedVolume:
+    """Samples on a BCC or CC lattice held as a Dask array (``array``), laid out as
+    ``bccspline.Volume.array``: ``(2, Z, Y, X)`` for ``"bcc"``, ``(Z, Y, X)`` for ``"cc"``."""
+
+    __slots__ = ("array", "lattice", "spacing", "origin")
+
+    def __init__(self, array, lattice, spacing=1.0, origin=(0.0, 0.0, 0.0)):
+        if lattice not in ("bcc", "cc"):
+            raise ValueError(f"lattice must be 'bcc' or 'cc', got {lattice!r}")
+        array = da.asarray(array)
+        if lattice == "bcc" and (array.ndim != 4 or array.shape[0] != 2):
+            raise ValueError(f"a BCC volume's array has shape (2, Z, Y, X), got {array.shape}")
+        if lattice == "cc" and array.ndim != 3:
+            raise ValueError(f"a CC volume's array has shape (Z, Y, X), got {array.shape}")
+        if min(array.shape) < 1:
+            raise ValueError(f"the volume's array is empty: shape {array.shape}")
+        if not np.issubdtype(array.dtype, np.number) or np.issubdtype(array.dtype, np.complexfloating):
+            raise TypeError(f"a volume's samples are real numbers, got dtype {array.dtype}")
+        spacing = float(spacing)
+        if not (spacing > 0.0 and math.isfinite(spacing)):
+            raise ValueError(f"spacing must be a positive number, got {spacing!r}")
+        origin = tuple(float(o) for o in origin)
+        if len(origin) != 3 or not all(math.isfinite(o) for o in origin):
+            raise ValueError(f"origin must be three finite numbers (x, y, z), got {origin!r}")
+        if lattice == "bcc" and array.chunks[0] != (2,):
+            array = array.rechunk({0: 2})  # both sub-lattices of a region in one chunk
+        self.array = array.astype(np.float32) if array.dtype != np.float32 else array
+        self.lattice, self.spacing, self.origin = lattice, spacing, origin
+
+    @property
+    def dims(self):
+        """Points per axis of each sub-lattice, ``(X, Y, Z)``."""
+        return tuple(reversed(self.array.shape[-3:]))
+
+    @property
+    def shape(self):
+        return tuple(self.array.shape)
+
+    @property
+    def box(self):
+        """The box of the samples, ``(lo, hi)``, as ``bccspline.Volume.box``."""
+        lo = np.asarray(self.origin)
+        return tuple(lo), tuple(lo + self.spacing * (np.asarray(self.dims) - 1.0))
+
+    def mirror_planes(self):
+        """The outermost lattice planes, ``(lo, hi)``: what reconstruction mirrors about."""
+        lo = np.asarray(self.origin, dtype=np.float64)
+        last = np.asarray(self.dims, dtype=np.float64) - 1.0 + (0.5 if self.lattice == "bcc" else 0.0)
+        return lo, lo + self.spacing * last
+
+    def compute(self, **kwargs):
+        """The whole volume in memory, a ``bccspline.Volume`` (kwargs go to ``dask.compute``)."""
+        (samples,) = dask.compute(self.array, **kwargs)
+        return Volume.from_array(samples, self.lattice, self.spacing, self.origin)
+
+    def __repr__(self):
+        return (f"ChunkedVolume(lattice='{self.lattice}', shape={self.shape}, chunks={self.array.chunksize}, "
+                f"spacing={self.spacing}, origin={self.origin})")
+
+
+def from_array(array, lattice, spacing=1.0, origin=(0.0, 0.0, 0.0), chunks=None):
+    """A ChunkedVolume of a Dask (or numpy) array laid out as ``Volume.array``; ``chunks``
+    (for Z, Y, X, or one number for all three) rechunks it."""
+    volume = ChunkedVolume(array, lattice, spacing, origin)
+    if chunks is not None:
+        volume.array = volume.array.rechunk(_chunk_spec(volume.lattice, chunks))
+    return volume
+
+
+def from_volume(volume, chunks=64):
+    """A ChunkedVolume of an in-memory ``bccspline.Volume`` (its samples are copied once)."""
+    if not isinstance(volume, Volume):
+        raise TypeError(f"volume must be a bccspline.Volume, got {type(volume).__name__}")
+    array = da.from_array(np.array(volume.array), chunks=_chunk_spec(volume.lattice, chunks))
+    return ChunkedVolume(array, volume.lattice, volume.spacing, volume.origin)
+
+
+def _as_chunked(volume):
+    if isinstance(volume, ChunkedVolume):
+        return volume
+    if isinstance(volume, Volume):
+        return from_volume(volume)
+    raise TypeError(f"volume must be a ChunkedVolume or a bccspline.Volume, got {type(volume).__name__}")
+
+
+def _chunk_spec(lattice, chunks):
+    if np.isscalar(chunks):
+        chunks = (int(chunks),) * 3
+    chunks = tuple(int(c) for c in chunks)
+    if len(chunks) != 3 or min(chunks) < 1:
+        raise ValueError(f"chunks must be one whole number or three (Z, Y, X), each ≥ 1, got {chunks!r}")
+    return ((2,) + chunks) if lattice == "bcc" else chunks
+
+
+# Storage --------------------------------------------------------------------------------------
+
+def to_zarr(volume, path, chunks=64, *, zarr_format=3, overwrite=False):
+    """Writes a volume (a ChunkedVolume or a ``bccspline.Volume``) to a Zarr array at ``path``,
+    chunked ``chunks`` along Z, Y, X (both BCC sub-lattices in each chunk), with the lattice,
+    spacing and origin in its attributes. An existing ``path`` is refused unless ``overwrite``;
+    a write that fails leaves no store behind."""
+    volume = _as_chunked(volume)
+    path = os.fspath(path)
+    if zarr_format not in (2, 3):
+        raise ValueError(f"zarr_format must be 2 or 3, got {zarr_format!r}")
+    if os.path.exists(path) and not overwrite:
+        raise FileExistsError(f"{path!r} exists: pass overwrite=True to replace it")
+    spec = _chunk_spec(volume.lattice, chunks)
+    partial = path + ".partial"
+    shutil.rmtree(partial, ignore_errors=True)
+    try:
+        store = zarr.open_array(partial, mode="w", shape=volume.shape, chunks=spec, dtype="float32",
+                                zarr_format=zarr_format)
+        store.attrs[FORMAT_KEY] = {"version": FORMAT_VERSION, "lattice": volume.lattice,
+                                   "spacing": volume.spacing, "origin": list(volume.origin)}
+        da.store(volume.array.rechunk(spec), store, lock=False)
+    except BaseException:
+        shutil.rmtree(partial, ignore_errors=True)
+        raise
+    if os.path.exists(path):
+        shutil.rmtree(path)
+    os.replace(partial, path)
+
+
+def open_volume(path):
+    """The ChunkedVolume of a Zarr array written by :func:`to_zarr` (read lazily, chunk by chunk).
+    Raises FileNotFoundError for a missing store and ValueError naming what is wrong with one
+    that is not such a volume (no or bad attributes, a shape the lattice cannot have)."""
+    path = os.fspath(path)
+    if not os.path.exists(path):
+        raise FileNotFoundError(f"no Zarr store at {path!r}")
+    try:
+        store = zarr.open_array(path, mode="r")
+    except Exception as error:
+        raise ValueError(f"{path!r} is not a Zarr array: {error}") from None
+    meta = store.attrs.get(FORMAT_KEY)
+    if not isinstance(meta, dict):
+        raise ValueError(f"{path!r} has no '{FORMAT_KEY}' attributes: not a volume written by bccspline.dask.to_zarr")
+    if meta.get("version") != FORMAT_VERSION:
+        raise ValueError(f"{path!r}: '{FORMAT_KEY}' attributes of version {meta.get('version')!r}, "
+                         f"this package reads version {FORMAT_VERSION}")
+    missing = [k for k in ("lattice", "spacing", "origin") if k not in meta]
+    if missing:
+        raise ValueError(f"{path!r}: the '{FORMAT_KEY}' attributes lack {', '.join(missing)}")
+    try:
+        return ChunkedVolume(da.from_zarr(store), meta["lattice"], meta["spacing"], meta["origin"])
+    except (ValueError, TypeError) as error:
+        raise ValueError(f"{path!r}: {error}") from None
+
+
+# Reconstruction -------------------------------------------------------------------------------
+
+def _halo(filter_name, prefilter):
+    """Spacings of samples a point needs beyond its own cell: the support, the prefilter's
+    reach, and two spacings for the table's band and the sub-lattices' half offset."""
+    from . import Filter
+    f = Filter(filter_name) if isinstance(filter_name, str) else filter_name
+    return int(math.ceil(f.support)) + f.prefilter_margin(prefilter) + 2, f
+
+
+def _cut(volume, lo_index, hi_index):
+    """The samples with index lo_index … hi_index (inclusive, per axis x, y, z, clamped to the
+    volume) as a Dask array, and the origin of the cut."""
+    dims = np.asarray(volume.dims)
+    lo = np.clip(lo_index, 0, dims - 1)
+    hi = np.clip(hi_index, 0, dims - 1)
+    region = (slice(lo[2], hi[2] + 1), slice(lo[1], hi[1] + 1), slice(lo[0], hi[0] + 1))
+    if volume.lattice == "bcc":
+        region = (slice(None),) + region
+    origin = tuple(np.asarray(volume.origin) + volume.spacing * lo)
+    return volume.array[region], origin
+
+
+def _points_inside(points, lo, hi, mode):
+    """The points reconstruction evaluates for ``mode`` (against the whole volume), and the mask
+    of those outside it."""
+    outside = ((points < lo) | (points > hi)).any(axis=1)
+    if mode == "nearest":
+        return np.clip(points, lo, hi), outside
+    return reflect_points(points, lo, hi), outside
+
+
+def _mirror_signs(points, lo, hi):
+    """Per point and axis, −1 where the mirror extension reflected the point an odd number of
+    times (the gradient of the mirrored volume there is the reflected gradient), else 1."""
+    length = hi - lo
+    safe = np.where(length > 0.0, length, 1.0)
+    odd = np.mod(np.floor((points - lo) / safe), 2.0) == 1.0
+    beyond = (points < lo) | (points > hi)
+    return np.where(beyond & odd & (length > 0.0), -1.0, 1.0).astype(np.float32)
+
+
+def _evaluate(samples, lattice, spacing, origin, filter, method, prefilter, table_size, points, what):
+    """One task: the cut volume's f̃ (or ∇f̃) at points inside it."""
+    cut = Volume.from_array(np.asarray(samples), lattice, spacing, origin)
+    r = Reconstructor(None, filter, cut, method, prefilter, table_size=table_size)
+    if what == "gradients":
+        return r.gradients(points)
+    return r.values(points)
+
+
+def _index_range(points, volume, halo):
+    """Per axis, the sample indices (inclusive) a set of points needs."""
+    t = (points - np.asarray(volume.origin)) / volume.spacing
+    return np.floor(t.min(axis=0)).astype(np.int64) - halo, np.ceil(t.max(axis=0)).astype(np.int64) + halo
+
+
+def resample(volume, filter, shape=None, *, spacing=None, origin=None, chunks=64, method=None, prefilter="none",
+             table_size=256, mode="mirror", cval=0.0):
+    """f̃ of ``volume`` on a cubic grid, as a lazy ``(Z, Y, X)`` float32 Dask array chunked
+    ``chunks``: the chunked form of ``bccspline.resample``, with its arguments (``shape``,
+    ``spacing``, ``origin`` of the grid; ``method``, ``prefilter``, ``table_size``; ``mode`` and
+    ``cval`` for grid points beyond the volume). Each output chunk is one task that reads only
+    the input chunks its points reach."""
+    volume = _as_chunked(volume)
+    if mode not in _MODES:
+        raise ValueError(f"mode must be one of {', '.join(repr(m) for m in _MODES)}, got {mode!r}")
+    halo, f = _halo(filter, prefilter)
+    if f.lattice != volume.lattice:
+        raise ValueError(f"filter {f.name} reconstructs {f.lattice} data, the volume is {volume.lattice}")
+    h = float(volume.spacing if spacing is None else spacing)
+    if not (h > 0.0 and math.isfinite(h)):
+        raise ValueError(f"spacing must be a positive number, got {spacing!r}")
+    o = np.asarray(volume.origin if origin is None else origin, dtype=np.float64)
+    if o.shape != (3,) or not np.isfinite(o).all():
+        raise ValueError(f"origin must be three finite numbers (x, y, z), got {origin!r}")
+    if shape is None:
+        _, box_hi = volume.box
+        counts = np.floor((np.asarray(box_hi) - o) / h + 1e-9).astype(np.int64) + 1
+        if (counts < 1).any():
+            raise ValueError(f"the volume's box lies below origin={tuple(o)}: give shape=(Z, Y, X)")
+        shape = (int(counts[2]), int(counts[1]), int(counts[0]))
+    shape = tuple(int(n) for n in shape)
+    if len(shape) != 3 or min(shape) < 1:
+        raise ValueError(f"shape must be three whole numbers ≥ 1 (Z, Y, X), got {shape!r}")
+    spec = _chunk_spec("cc", chunks)
+    lo, hi = volume.mirror_planes()
+    evaluate = dask.delayed(_evaluate, pure=True)
+    blocks = []
+    for z0 in range(0, shape[0], spec[0]):
+        plane = []
+        for y0 in range(0, shape[1], spec[1]):
+            row = []
+            for x0 in range(0, shape[2], spec[2]):
+                nz, ny, nx = min(spec[0], shape[0] - z0), min(spec[1], shape[1] - y0), min(spec[2], shape[2] - x0)
+                z = o[2] + h * np.arange(z0, z0 + nz)
+                y = o[1] + h * np.arange(y0, y0 + ny)
+                x = o[0] + h * np.arange(x0, x0 + nx)
+                zz, yy, xx = np.meshgrid(z, y, x, indexing="ij")
+                grid = np.stack([xx.ravel(), yy.ravel(), zz.ravel()], axis=1)
+                inside, outside = _points_inside(grid, lo, hi, mode)
+                samples, cut_origin = _cut(volume, *_index_range(inside, volume, halo))
+                values = evaluate(samples, volume.lattice, volume.spacing, cut_origin, f.name, method, prefilter,
+                                  table_size, inside.astype(np.float32), "values")
+                block = da.from_delayed(values, shape=(nz * ny * nx,), dtype=np.float32).reshape(nz, ny, nx)
+                if mode == "constant" and outside.any():
+                    block = da.where(outside.reshape(nz, ny, nx), np.float32(cval), block)
+                row.append(block)
+            plane.append(row)
+        blocks.append(plane)
+    return da.block(blocks)
+
+
+def reconstruct(volume, filter, points, *, gradients=False, method=None, prefilter="none", table_size=256,
+                mode="mirror", cval=0.0, chunks=64, scheduler=None):
+    """f̃ of ``volume`` at ``points`` (an ``(n, 3)`` array, world coordinates), and with
+    ``gradients`` also ∇f̃ (an ``(n, 3)`` array; beyond the volume, by ``mode``, the gradient of
+    the mirrored volume, of the nearest point, or ``cval``), computed now: the points are sorted into the
+    blocks of ``chunks`` samples (Z, Y, X) they fall in, and each block's points are one task on
+    the samples they need. ``mode`` and ``cval`` as ``Reconstructor.values``; ``scheduler`` goes
+    to ``dask.compute``."""
+    volume = _as_chunked(volume)
+    if mode not in _MODES:
+        raise ValueError(f"mode must be one of {', '.join(repr(m) for m in _MODES)}, got {mode!r}")
+    halo, f = _halo(filter, prefilter)
+    if f.lattice != volume.lattice:
+        raise ValueError(f"filter {f.name} reconstructs {f.lattice} data, the volume is {volume.lattice}")
+    given = np.asarray(points, dtype=np.float64)
+    if given.ndim != 2 or given.shape[1] != 3:
+        raise ValueError(f"points must be an (n, 3) array of x, y, z, got shape {given.shape}")
+    if not np.isfinite(given).all():
+        raise ValueError("points must be finite")
+    lo, hi = volume.mirror_planes()
+    inside, outside = _points_inside(given, lo, hi, mode)
+    spec = np.asarray(_chunk_spec("cc", chunks)[::-1])  # x, y, z
+    cell = np.floor((inside - np.asarray(volume.origin)) / volume.spacing).astype(np.int64)
+    block_of = np.clip(cell, 0, np.asarray(volume.dims) - 1) // spec
+    keys, which = np.unique(block_of, axis=0, return_inverse=True)
+    which = which.reshape(-1)
+    evaluate = dask.delayed(_evaluate, pure=True)
+    tasks, members = [], []
+    for b in range(len(keys)):
+        idx = np.nonzero(which == b)[0]
+        mine = inside[idx]
+        samples, cut_origin = _cut(volume, *_index_range(mine, volume, halo))
+        args = (samples, volume.lattice, volume.spacing, cut_origin, f.name, method, prefilter, table_size,
+                mine.astype(np.float32))
+        tasks.append((evaluate(*args, "values"), evaluate(*args, "gradients") if gradients else None))
+        members.append(idx)
+    results = dask.compute(*[t for pair in tasks for t in pair if t is not None], scheduler=scheduler)
+    values = np.empty(len(given), dtype=np.float32)
+    grads = np.empty((len(given), 3), dtype=np.float32) if gradients else None
+    k = 0
+    for idx in members:
+        values[idx] = results[k]
+        k += 1
+        if gradients:
+            grads[idx] = results[k]
+            k += 1
+    if gradients and mode == "mirror":
+        grads *= _mirror_signs(given, lo, hi)
+    if mode == "constant":
+        values[outside] = cval
+        if gradients:
+            grads[outside] = cval
+    return (values, grads) if gradients else values
