@@ -1,9 +1,21 @@
 #pragma once
 #include <unistd.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <mutex>
 #include <string>
+
+#if defined(__SANITIZE_ADDRESS__)
+#define BCCSPLINE_SANITIZER_REPORTS 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define BCCSPLINE_SANITIZER_REPORTS 1
+#endif
+#endif
+#ifdef BCCSPLINE_SANITIZER_REPORTS
+#include <sanitizer/common_interface_defs.h>
+#endif
 
 namespace bccspline::detail {
 
@@ -15,7 +27,8 @@ namespace bccspline::detail {
 //
 // File descriptor 2 belongs to the process, and programs may build on several threads at once
 // (a context per device): the first live QuietStderr redirects it, the last one restores it, and
-// they share the held-back text.
+// they share the held-back text. In a sanitizer build the sanitizers' reports go to the real
+// stderr meanwhile: a report ends the process, which would otherwise take it down unseen.
 class QuietStderr {
  public:
   QuietStderr() {
@@ -25,7 +38,13 @@ class QuietStderr {
     std::fflush(stderr);
     s.file = std::tmpfile();
     s.saved = s.file ? ::dup(2) : -1;
-    if (s.saved < 0 || ::dup2(::fileno(s.file), 2) < 0) restore(s);
+    if (s.saved < 0 || ::dup2(::fileno(s.file), 2) < 0) {
+      restore(s);
+      return;
+    }
+#ifdef BCCSPLINE_SANITIZER_REPORTS
+    __sanitizer_set_report_fd(reinterpret_cast<void*>(static_cast<std::intptr_t>(s.saved)));
+#endif
   }
   ~QuietStderr() {
     std::lock_guard<std::mutex> lock(shared().mutex);
@@ -73,6 +92,9 @@ class QuietStderr {
   }
   static void restore(Shared& s) {
     if (s.saved >= 0) {
+#ifdef BCCSPLINE_SANITIZER_REPORTS
+      __sanitizer_set_report_fd(reinterpret_cast<void*>(static_cast<std::intptr_t>(2)));
+#endif
       std::fflush(stderr);
       ::dup2(s.saved, 2);
       ::close(s.saved);
