@@ -13,6 +13,17 @@
 //   dvr:        1 the transfer function is transparent over the block's range, 0 evaluate
 // A skipped sample is given the block's sign without a lookup, and the march jumps to the last
 // sample inside the block; the samples are the same t_k as without skipping, so is the image.
+// A block is tested once, at the first sample of the ray inside it: the march then knows the last
+// sample before the block's exit and tests again only past it. A sample that rounding puts one
+// block too far is evaluated rather than skipped, which changes nothing (evaluating is always
+// right; skipping only saves the work).
+//
+// Profile counters (-DSAMPLE_COUNTERS=1, RenderOptions::count_samples): each work-item counts in
+// private integers and adds them once, at its end, into counters[] (64-bit atomics):
+//   0 rays (that enter the box)  1 samples marched  2 skipped  3 reconstructed  4 composited
+// (reconstructed: evaluations of f̃ by the march and, for isosurfaces, the refinement; composited:
+// DVR samples shaded and blended, isosurface hits shaded). Built without it, the counts compile
+// to nothing.
 
 // The derivative table (derivative_table.hpp) is read only when the program is built with
 // -DANALYTIC_GRADIENT=1, the gradient volume only with -DGRADIENT_VOLUME=1; otherwise the host
@@ -195,6 +206,31 @@ inline bool begin_ray(size_t id, int width, int height, int row0, int rows, floa
   return true;
 }
 
+#ifndef SAMPLE_COUNTERS
+#define SAMPLE_COUNTERS 0
+#endif
+#if SAMPLE_COUNTERS
+#pragma OPENCL EXTENSION cl_khr_int64_base_atomics : enable
+typedef struct {
+  uint rays, marched, skipped, reconstructed, composited;
+} Counts;
+#define COUNT(field, n) (counts.field += (uint)(n))
+// One work-item's counts into the frame's totals.
+inline void add_counts(volatile __global ulong *counters, Counts counts) {
+  atom_add(&counters[0], (ulong)counts.rays);
+  atom_add(&counters[1], (ulong)counts.marched);
+  atom_add(&counters[2], (ulong)counts.skipped);
+  atom_add(&counters[3], (ulong)counts.reconstructed);
+  atom_add(&counters[4], (ulong)counts.composited);
+}
+#define BEGIN_COUNTS Counts counts = {0u, 0u, 0u, 0u, 0u}
+#define END_COUNTS add_counts(counters, counts)
+#else
+#define COUNT(field, n) ((void)0)
+#define BEGIN_COUNTS
+#define END_COUNTS
+#endif
+
 inline int block_state(__global const char *blocks, int4 bdims, float3 u) {
   int3 b = convert_int3(floor(u / (float)bdims.w));
   if (b.x < 0 || b.y < 0 || b.z < 0 || b.x >= bdims.x || b.y >= bdims.y || b.z >= bdims.z) return 0;
@@ -214,12 +250,26 @@ inline float block_exit(int4 bdims, float3 u, float3 uo, float3 ud) {
   return e;
 }
 
+// x^e for the specular term, x in [0, 1]. An integer exponent (the default shininess, 40) by
+// repeated squaring: one multiplication per bit of e and one per set bit, within a few ulps of
+// pow, where pow costs a logarithm, an exponential and their range reductions at every shaded
+// sample. Any other exponent by pow. The test is on a kernel argument, the same for every ray.
+inline float specular_power(float x, float e) {
+  if (!(e >= 0.0f && e <= 65536.0f && e == floor(e))) return pow(x, e);
+  float r = 1.0f;
+  for (uint n = (uint)e; n != 0u; n >>= 1) {
+    if (n & 1u) r *= x;
+    x *= x;
+  }
+  return r;
+}
+
 // Blinn–Phong with a headlight: light, view and half vector all point back along the ray.
 // shading = (ambient, diffuse, specular, shininess).
 inline float3 shade(float3 base, float3 normal, float3 d, float4 shading) {
   float3 n = dot(normal, d) > 0.0f ? -normal : normal;  // two-sided
   float lambert = fmax(dot(n, -d), 0.0f);
-  return base * (shading.x + shading.y * lambert) + (float3)(shading.z * pow(lambert, shading.w));
+  return base * (shading.x + shading.y * lambert) + (float3)(shading.z * specular_power(lambert, shading.w));
 }
 
 __kernel void raycast_iso(VOLUME_PARAMS, float4 origin_h, __global const char *blocks, int4 block_dims,
@@ -227,7 +277,8 @@ __kernel void raycast_iso(VOLUME_PARAMS, float4 origin_h, __global const char *b
                           float4 cam_right, float4 cam_up, int perspective, int width, int height, int row0,
                           int rows, uint jitter_seed, float iso, float step, float tolerance, int surface_outputs, float4 surface,
                           float4 shading, float4 background, __global float4 *color, __global float *depth,
-                          __global float *hits, __global float *gradients) {
+                          __global float *hits, __global float *gradients, volatile __global ulong *counters) {
+  BEGIN_COUNTS;
   Ray r;
   bool traced = begin_ray(get_global_id(0), width, height, row0, rows, cam_position, cam_forward, cam_right, cam_up,
                           perspective, box_lo, box_hi, origin_h, step, jitter_seed, background, color, depth, &r);
@@ -236,7 +287,11 @@ __kernel void raycast_iso(VOLUME_PARAMS, float4 origin_h, __global const char *b
     vstore3((float3)(NAN), r.g, hits);
     vstore3((float3)(NAN), r.g, gradients);
   }
-  if (!traced) return;
+  if (!traced) {
+    END_COUNTS;
+    return;
+  }
+  COUNT(rays, 1);
   int g = r.g, n = r.n;
   float h = origin_h.w, t0 = r.t0, dt = r.dt;
   float3 d = r.d, uo = r.uo, ud = r.ud;
@@ -246,17 +301,28 @@ __kernel void raycast_iso(VOLUME_PARAMS, float4 origin_h, __global const char *b
   int hit_k = -1;
   float cur_value = 0.0f;
   bool cur_known = false;
+  int block_last = -1;  // the last sample inside the block tested last (no test up to it)
   for (int k = 0; k <= n; ++k) {
     float t = t0 + (float)k * dt;
     float3 u = uo + t * ud;
-    int state = skipping ? block_state(blocks, block_dims, u) : 0;
+    int state = 0, last = k;
+    if (skipping && k > block_last) {
+      state = block_state(blocks, block_dims, u);
+      // The last sample before the block's exit (kept clear of it by 1e-3 of a step against
+      // rounding).
+      last = (int)floor((block_exit(block_dims, u, uo, ud) - t0) / dt - 1e-3f);
+      block_last = last;
+    }
+    COUNT(marched, 1);
     int sign;
     float v = 0.0f;
     if (state == 0) {
       v = value_at(VOLUME_ARGS, u) - iso;
+      COUNT(reconstructed, 1);
       sign = v >= 0.0f ? 1 : -1;
     } else {
       sign = state;
+      COUNT(skipped, 1);
     }
     if (k > 0 && sign != prev_sign) {
       hit_k = k;
@@ -267,20 +333,24 @@ __kernel void raycast_iso(VOLUME_PARAMS, float4 origin_h, __global const char *b
     prev_sign = sign;
     prev_value = v;
     prev_known = state == 0;
-    if (state != 0) {
-      // Every sample up to the block's exit has the block's sign: jump to the last of them
-      // (kept clear of the exit by 1e-3 of a step against rounding).
-      int last = (int)floor((block_exit(block_dims, u, uo, ud) - t0) / dt - 1e-3f);
-      if (last > k) k = min(last, n);
+    if (state != 0 && last > k) {
+      // Every sample up to the block's exit has the block's sign: jump to the last of them.
+      COUNT(marched, min(last, n) - k);
+      COUNT(skipped, min(last, n) - k);
+      k = min(last, n);
     }
   }
-  if (hit_k < 0) return;
+  if (hit_k < 0) {
+    END_COUNTS;
+    return;
+  }
 
   // Refinement within [t_{k−1}, t_k], in offsets from t_{k−1} (small numbers, fine resolution).
   float ta = t0 + (float)(hit_k - 1) * dt;
   float3 ua = uo + ta * ud;
   float f_lo = prev_known ? prev_value : value_at(VOLUME_ARGS, ua) - iso;
   float f_hi = cur_known ? cur_value : value_at(VOLUME_ARGS, uo + (t0 + (float)hit_k * dt) * ud) - iso;
+  COUNT(reconstructed, (prev_known ? 0 : 1) + (cur_known ? 0 : 1));
   // The Illinois variant of regula falsi: a secant step inside the bracket [lo, hi] (offsets from
   // t_{k−1}) that keeps the sign change; when the same end moves twice in a row, the value at the
   // other end is halved, so both ends close in (superlinear, about 5 evaluations from ½h to
@@ -293,6 +363,7 @@ __kernel void raycast_iso(VOLUME_PARAMS, float4 origin_h, __global const char *b
     // shrinks whatever the function does.
     if ((it & 7) == 7 || !(x > lo && x < hi)) x = 0.5f * (lo + hi);
     float f_x = value_at(VOLUME_ARGS, ua + x * ud) - iso;
+    COUNT(reconstructed, 1);
     if (f_x == 0.0f) {
       lo = hi = x;
       f_lo = f_hi = 0.0f;
@@ -316,6 +387,7 @@ __kernel void raycast_iso(VOLUME_PARAMS, float4 origin_h, __global const char *b
   float offset = lo + w * (hi - lo);
   float3 uh = ua + offset * ud;
   float3 grad = shading_gradient_at(VOLUME_ARGS, uh) / h;
+  COUNT(composited, 1);
   float3 normal = length(grad) > 0.0f ? normalize(grad) : -d;
   // A colour, in [0, 1]: the specular term adds past 1 where the diffuse one is bright.
   color[g] = (float4)(clamp(shade(surface.xyz, normal, d, shading), 0.0f, 1.0f), 1.0f);
@@ -326,21 +398,29 @@ __kernel void raycast_iso(VOLUME_PARAMS, float4 origin_h, __global const char *b
     vstore3(origin_h.xyz + h * uh, g, hits);
     vstore3(grad, g, gradients);
   }
+  END_COUNTS;
 }
 
 // Front-to-back emission–absorption: C += (1 − A)·α·c, A += (1 − A)·α, until A ≥ termination.
 // The transfer function comes as tf_size RGBA entries over [tf_range.x, tf_range.y], linearly
-// interpolated; α is per h and corrected for the step as 1 − (1 − α)^step.
+// interpolated. Its α is already the opacity of one step: the host corrects each entry's opacity
+// per h as 1 − (1 − α)^step once per frame (render.cpp), so no sample pays for a pow; between
+// entries the corrected opacity is interpolated instead of the per-h one, a difference of order
+// the square of one entry's change in α (1024 entries), far below a grey level.
 __kernel void raycast_dvr(VOLUME_PARAMS, float4 origin_h, __global const char *blocks, int4 block_dims,
                           int skipping, float4 box_lo, float4 box_hi, float4 cam_position, float4 cam_forward,
                           float4 cam_right, float4 cam_up, int perspective, int width, int height, int row0,
                           int rows, uint jitter_seed, float step, __global const float4 *tf, int tf_size, float2 tf_range,
                           float termination, float4 shading, float4 background, __global float4 *color,
-                          __global float *depth) {
+                          __global float *depth, volatile __global ulong *counters) {
+  BEGIN_COUNTS;
   Ray r;
   if (!begin_ray(get_global_id(0), width, height, row0, rows, cam_position, cam_forward, cam_right, cam_up,
-                 perspective, box_lo, box_hi, origin_h, step, jitter_seed, background, color, depth, &r))
+                 perspective, box_lo, box_hi, origin_h, step, jitter_seed, background, color, depth, &r)) {
+    END_COUNTS;
     return;
+  }
+  COUNT(rays, 1);
   int g = r.g, n = r.n;
   float h = origin_h.w, t0 = r.t0, dt = r.dt;
   float3 d = r.d, uo = r.uo, ud = r.ud;
@@ -348,14 +428,26 @@ __kernel void raycast_dvr(VOLUME_PARAMS, float4 origin_h, __global const char *b
   float alpha_sum = 0.0f;
   float first = NAN;
   float scale = (float)(tf_size - 1) / (tf_range.y - tf_range.x);
+  int block_last = -1;  // the last sample inside the block tested last (no test up to it)
   for (int k = 0; k <= n; ++k) {
     float t = t0 + (float)k * dt;
     float3 u = uo + t * ud;
-    if (skipping && block_state(blocks, block_dims, u) != 0) {
+    if (skipping && k > block_last) {
+      // The last sample before the block's exit (kept clear of it by 1e-3 of a step against
+      // rounding).
       int last = (int)floor((block_exit(block_dims, u, uo, ud) - t0) / dt - 1e-3f);
-      if (last > k) k = min(last, n);
-      continue;
+      block_last = last;
+      if (block_state(blocks, block_dims, u) != 0) {
+        // Transparent up to the exit: on past the block's last sample.
+        int to = max(k, min(last, n));
+        COUNT(marched, to - k + 1);
+        COUNT(skipped, to - k + 1);
+        k = to;
+        continue;
+      }
     }
+    COUNT(marched, 1);
+    COUNT(reconstructed, 1);
 #if ONE_PASS_GRADIENT || GRADIENT_VOLUME
     float3 grad;
     float v = value_gradient_at(VOLUME_ARGS, u, &grad);
@@ -365,8 +457,9 @@ __kernel void raycast_dvr(VOLUME_PARAMS, float4 origin_h, __global const char *b
     float x = clamp((v - tf_range.x) * scale, 0.0f, (float)(tf_size - 1));
     int i = min((int)x, tf_size - 2);
     float4 c = mix(tf[i], tf[i + 1], x - (float)i);
-    float a = 1.0f - pow(1.0f - clamp(c.w, 0.0f, 1.0f), step);
+    float a = c.w;  // corrected for the step on the host
     if (a <= 1e-5f) continue;
+    COUNT(composited, 1);
 #if !ONE_PASS_GRADIENT && !GRADIENT_VOLUME
     float3 grad = gradient_at(VOLUME_ARGS, u);  // six more reconstructions, for opaque samples only
 #endif
@@ -378,6 +471,7 @@ __kernel void raycast_dvr(VOLUME_PARAMS, float4 origin_h, __global const char *b
   }
   color[g] = (float4)(clamp(sum + (1.0f - alpha_sum) * background.xyz, 0.0f, 1.0f), alpha_sum);
   depth[g] = first;
+  END_COUNTS;
 }
 
 #if !GRADIENT_VOLUME

@@ -153,9 +153,26 @@ struct RenderOptions {
   // 1 at the end; TiledRenderer::render calls it as its devices finish bands, one call at a
   // time, from its threads. Without it, a frame is one launch. render_rows() never calls it.
   std::function<void(double fraction)> progress;
+  // The frame's profile counts (RenderResult::counts): the ray caster is then built with its
+  // counters and adds each ray's counts with atomics at its end, a cost a profile accepts and
+  // a frame without it does not pay.
+  bool count_samples = false;
 
   // Throws Error naming the bad option (size, step, tolerance, iso value, bounds, transfer function).
   void validate() const;
+};
+
+// What one frame's rays did (RenderOptions::count_samples; all 0 without it). marched counts
+// every sample position t_k a ray reached before it left the box, hit the surface or turned
+// opaque; each of them was either skipped (in an empty-space block, no reconstruction) or
+// reconstructed. reconstructed also counts an isosurface's refinement; composited counts the DVR
+// samples shaded and blended (opacity above 1e-5) and the isosurface hits shaded.
+struct RenderCounts {
+  std::uint64_t rays = 0;  // that enter the box
+  std::uint64_t samples_marched = 0;
+  std::uint64_t samples_skipped = 0;
+  std::uint64_t samples_reconstructed = 0;
+  std::uint64_t samples_composited = 0;
 };
 
 struct RenderResult {
@@ -171,6 +188,7 @@ struct RenderResult {
   // With RenderOptions::gradient precomputed: the device time this call spent making the
   // renderer's gradient volume (on its first such frame; 0 once it exists), not in `seconds`.
   double gradient_volume_seconds = 0.0;
+  RenderCounts counts;  // with RenderOptions::count_samples
 };
 
 // Ray casting of a volume on one device, reconstructing by the same code as Reconstructor, by

@@ -385,6 +385,11 @@ RenderResult Renderer::render(const Camera& camera, const RenderOptions& options
     }
     r.seconds += part.seconds;
     r.gradient_volume_seconds += part.gradient_volume_seconds;
+    r.counts.rays += part.counts.rays;
+    r.counts.samples_marched += part.counts.samples_marched;
+    r.counts.samples_skipped += part.counts.samples_skipped;
+    r.counts.samples_reconstructed += part.counts.samples_reconstructed;
+    r.counts.samples_composited += part.counts.samples_composited;
     options.progress(static_cast<double>(row1) / options.height);
   }
   return r;
@@ -449,7 +454,13 @@ RenderResult Renderer::render_rows(const Camera& camera, const RenderOptions& o,
       (derivative_table ? detail::gradient_build_options(m.filter) + " -DEXACT_METHOD=0 -DANALYTIC_GRADIENT=1"
                         : m.options + " -DANALYTIC_GRADIENT=0") +
       (one_pass ? " -DONE_PASS_GRADIENT=1" : " -DONE_PASS_GRADIENT=0") +
-      (gradient_volume ? " -DGRADIENT_VOLUME=1" : " -DGRADIENT_VOLUME=0");
+      (gradient_volume ? " -DGRADIENT_VOLUME=1" : " -DGRADIENT_VOLUME=0") +
+      (o.count_samples ? " -DSAMPLE_COUNTERS=1" : "");
+  // The profile counters (raycast.cl): five 64-bit totals, read only when counted.
+  constexpr std::size_t kCounters = 5;
+  std::vector<cl_ulong> counts(kCounters, 0);
+  cl::Buffer counters = m.cl->buffer(CL_MEM_READ_WRITE, counts.size() * sizeof(cl_ulong),
+                                     "the profile counters", counts.data());
   cl::Kernel k = m.cl->kernel(kernels::raycast_cl, options, iso ? "raycast_iso" : "raycast_dvr", m.headers);
   // The arguments of raycast_iso and raycast_dvr (cl/raycast.cl): a shared head, the mode's own
   // block, a shared tail.
@@ -473,11 +484,14 @@ RenderResult Renderer::render_rows(const Camera& camera, const RenderOptions& o,
       lo -= 1.0;
       hi += 1.0;
     }
+    // Each entry's opacity per h corrected for the step, 1 − (1 − α)^step, once per frame here
+    // rather than by a pow at every sample (raycast_dvr).
     std::vector<cl_float4> entries(kTransferEntries);
     for (int i = 0; i < kTransferEntries; ++i) {
       auto c = o.transfer.at(lo + (hi - lo) * i / (kTransferEntries - 1));
+      const double alpha = 1.0 - std::pow(1.0 - std::clamp(c[3], 0.0, 1.0), o.step);
       entries[i] = {{static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]),
-                     static_cast<float>(c[3])}};
+                     static_cast<float>(alpha)}};
     }
     transfer = m.cl->buffer(CL_MEM_READ_ONLY, entries.size() * sizeof(cl_float4), "the transfer function",
                             entries.data());
@@ -486,7 +500,8 @@ RenderResult Renderer::render_rows(const Camera& camera, const RenderOptions& o,
                               static_cast<float>(o.termination_opacity));
   }
   a = detail::set_args_from(k, a, shading, f4(o.background), color, depth);
-  if (iso) detail::set_args_from(k, a, hits, gradients);
+  if (iso) a = detail::set_args_from(k, a, hits, gradients);
+  detail::set_args_from(k, a, counters);
 
   auto start = std::chrono::steady_clock::now();
   // One work-item per pixel of whole 8×8 tiles (raycast.cl's tile_pixel), in groups of one tile.
@@ -511,6 +526,10 @@ RenderResult Renderer::render_rows(const Camera& camera, const RenderOptions& o,
     // Volume rendering finds no surface.
     r.hits = Image(o.width, rows, 3, std::numeric_limits<float>::quiet_NaN());
     r.gradients = Image(o.width, rows, 3, std::numeric_limits<float>::quiet_NaN());
+  }
+  if (o.count_samples) {
+    detail::read(*m.cl, counters, counts, "the profile counters");
+    r.counts = {counts[0], counts[1], counts[2], counts[3], counts[4]};
   }
   return r;
 }
