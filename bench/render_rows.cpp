@@ -36,6 +36,18 @@ double frame_seconds(Renderer& renderer, const Camera& camera, const RenderOptio
   return renderer.render(camera, options).seconds;
 }
 
+// The profile of the same frame (RenderOptions::count_samples, RenderCounts), from one more
+// frame that is not timed: the counters' atomics stay out of the timed one.
+std::map<std::string, double> profile_counts(Renderer& renderer, const Camera& camera, RenderOptions options) {
+  options.count_samples = true;
+  const RenderCounts c = renderer.render(camera, options).counts;
+  return {{"rays", static_cast<double>(c.rays)},
+          {"samples_marched", static_cast<double>(c.samples_marched)},
+          {"samples_skipped", static_cast<double>(c.samples_skipped)},
+          {"samples_reconstructed", static_cast<double>(c.samples_reconstructed)},
+          {"samples_composited", static_cast<double>(c.samples_composited)}};
+}
+
 Camera view_of(const Volume& v) {
   Vec3 centre, extent;
   for (int d = 0; d < 3; ++d) {
@@ -271,7 +283,7 @@ void brain_rows(Run& run, const Volume& cc, const std::optional<Volume>& bcc, in
                     precomputed              ? ", shaded from the precomputed gradient volume (made before the frame, in gradient_volume_seconds)"
                     : mode == "dvr-central" ? ", shaded by central differences"
                                             : "");
-      std::map<std::string, double> extras;
+      std::map<std::string, double> extras = profile_counts(renderer, framing_camera(volume_box(v)), options);
       if (precomputed) extras["gradient_volume_seconds"] = gradient_volume_s;
       const std::optional<double> vtk = dvr ? peer.dvr : peer.iso;
       const std::string baseline = dvr ? "peer/vtk-fixedpoint/dvr" : "peer/vtk-flyingedges/iso";
