@@ -8,8 +8,9 @@ Every measured figure of docs/benchmarks.md sits between a pair of marker commen
     <!-- bench-tables:end NAME -->
 
 and is made here from the JSON that `bccspline-bench --json` wrote for that run
-(docs/bench-render.json, docs/bench-exact.json). Other pages link to these sections instead of
-repeating the figures.
+(docs/bench-render.json, docs/bench-exact.json), or, for the ray caster's levers,
+docs/bench-raycast.json: {"passes": [{build: rows, …}, …]}, each pass one such run per build in
+turn. Other pages link to these sections instead of repeating the figures.
 
     python3 scripts/bench_tables.py            # rewrite the blocks of docs/benchmarks.md
     python3 scripts/bench_tables.py --check    # exit 1 and print a diff where the page differs
@@ -39,6 +40,13 @@ class Rows:
         with open(path, encoding="utf-8") as file:
             rows = json.load(file)
         self.rows = {row["name"]: row for row in rows}
+
+    @classmethod
+    def of(cls, path, rows):
+        """Rows already read (one build of a Passes file)."""
+        run = cls.__new__(cls)
+        run.path, run.rows = path, {row["name"]: row for row in rows}
+        return run
 
     def __getitem__(self, name):
         try:
@@ -198,6 +206,86 @@ def render_methods(run):
                   "table / exact", "default (iso, DVR)"], rows)
 
 
+# --- bench-raycast.json ------------------------------------------------------------------------
+# The ray caster's levers: passes of whole `--only render-brain/,peer/` runs, one per build of
+# the ray caster in turn, each lever added to the build before it (BUILDS, in order).
+
+BUILDS = [("before", "before"), ("opacity", "step opacity in the table"),
+          ("specular", "specular by squaring"), ("blocks", "block test per block")]
+MODES_LEVERS = ["dvr", "iso"]
+
+
+class Passes:
+    """Passes of runs of several builds: {"passes": [{build: [rows]}, ...]}."""
+
+    def __init__(self, path, data):
+        self.path = path
+        self.passes = [{build: Rows.of(f"{path} pass {i + 1} {build}", rows) for build, rows in one.items()}
+                       for i, one in enumerate(data["passes"])]
+
+    def over(self, build, name, key="value"):
+        """The row's figure in every pass."""
+        return [one[build].value(name, key) for one in self.passes]
+
+
+def render_levers(passes):
+    rows = []
+    for name in FILTERS_BRAIN:
+        for mode in MODES_LEVERS:
+            row = f"render-brain/{name}/{mode}"
+            seconds = {build: passes.over(build, row) for build, _ in BUILDS}
+            # A lever's gain as its build's VTK ratio over the previous build's: each ratio is
+            # taken within one run, so the load of the shared machine, which moves whole runs,
+            # cancels as far as it slows VTK and the library alike.
+            ratios = {build: passes.over(build, row, "ratio") for build, _ in BUILDS}
+            cells = [f"`{name}` {'DVR' if mode == 'dvr' else 'iso'}", span(seconds["before"]),
+                     span(seconds["blocks"]), span(ratios["before"]), span(ratios["blocks"])]
+            for (previous, _), (build, _) in zip(BUILDS, BUILDS[1:]):
+                cells.append(span([b / a for a, b in zip(ratios[previous], ratios[build])]))
+            cells.append(span([b / a for a, b in zip(ratios["before"], ratios["blocks"])]))
+            rows.append(cells)
+    return table(["row", "before s", "after s", "VTK / ours before", "VTK / ours after"] +
+                 [f"{label} ×" for _, label in BUILDS[1:]] + ["all ×"], rows)
+
+
+# The ray caster's targets: VTK's time over ours, the better of the passes.
+RAYCAST_TARGETS = [("cc1", "dvr", 1.0), ("cc3", "dvr", 0.5), ("bcc1", "dvr", 0.7), ("box-linear", "dvr", 0.7),
+                   ("box-cubic", "dvr", 0.35), ("bcc3", "dvr", 0.15)] + \
+                  [(name, "iso", 1.0) for name in FILTERS_BRAIN]
+
+
+def render_raycast_targets(passes):
+    rows = []
+    for name, mode, target in RAYCAST_TARGETS:
+        measured = max(passes.over("blocks", f"render-brain/{name}/{mode}", "ratio"))
+        rows.append([f"`render-brain/{name}/{mode}`", f"≥ {target}", sig(measured), verdict(measured, target)])
+    return table(["row, VTK's time / ours", "target", "measured", ""], rows)
+
+
+def render_profile(passes):
+    # The counts of the last build (the same in every pass); its time the faster of the passes,
+    # the less disturbed by the machine's other work.
+    last = passes.passes[0]["blocks"]
+    rows = []
+    for name in FILTERS_BRAIN:
+        for mode in MODES_LEVERS:
+            row = last[f"render-brain/{name}/{mode}"]
+            seconds = min(passes.over("blocks", f"render-brain/{name}/{mode}"))
+            rays, marched = row["rays"], row["samples_marched"]
+            reconstructed = row["samples_reconstructed"]
+            rows.append([f"`{name}` {'DVR' if mode == 'dvr' else 'iso'}", rate(rays), sig(marched / rays),
+                         f"{sig(100 * row['samples_skipped'] / marched)} %", sig(reconstructed / rays),
+                         sig(row["samples_composited"] / rays),
+                         sig(1e9 * seconds / marched), sig(1e9 * seconds / reconstructed)])
+    # VTK samples the CC brain's rays at the same 0.5 mm as cc1: its frame over cc1's marched count.
+    cc1 = last["render-brain/cc1/dvr"]
+    vtk = min(passes.over("blocks", "peer/vtk-fixedpoint/dvr"))
+    rows.append(["VTK FixedPoint DVR, at cc1's samples", rate(cc1["rays"]), sig(cc1["samples_marched"] / cc1["rays"]),
+                 "", "", "", sig(1e9 * vtk / cc1["samples_marched"]), ""])
+    return table(["row", "rays", "marched / ray", "skipped", "reconstructed / ray", "composited / ray",
+                  "ns / marched", "ns / reconstructed"], rows)
+
+
 # --- bench-exact.json --------------------------------------------------------------------------
 
 def reconstruct(run):
@@ -308,12 +396,22 @@ BLOCKS = {
     "render-brain": ("bench-render.json", render_brain),
     "render-targets": ("bench-render.json", render_targets),
     "render-methods": ("bench-render.json", render_methods),
+    "render-levers": ("bench-raycast.json", render_levers),
+    "render-profile": ("bench-raycast.json", render_profile),
+    "render-raycast-targets": ("bench-raycast.json", render_raycast_targets),
     "reconstruct": ("bench-exact.json", reconstruct),
     "reconstruct-summary": ("bench-exact.json", reconstruct_summary),
     "reconstruct-rows": ("bench-exact.json", reconstruct_rows),
     "exact": ("bench-exact.json", exact),
     "exact-targets": ("bench-exact.json", exact_targets),
 }
+
+
+def load(path):
+    """A bench run's rows, or the passes of several builds (bench-raycast.json)."""
+    with open(path, encoding="utf-8") as file:
+        data = json.load(file)
+    return Passes(path, data) if isinstance(data, dict) else Rows(path)
 
 
 def generate(text, json_dir):
@@ -340,7 +438,7 @@ def generate(text, json_dir):
             raise SystemExit(f"bench_tables: block {name!r} has no {end!r}") from None
         source, make = BLOCKS[name]
         if source not in runs:
-            runs[source] = Rows(json_dir / source)
+            runs[source] = load(json_dir / source)
         out += make(runs[source])
         out.append(end)
         i = close + 1
