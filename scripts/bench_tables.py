@@ -248,7 +248,7 @@ def render_levers(passes):
                  [f"{label} ×" for _, label in BUILDS[1:]] + ["all ×"], rows)
 
 
-# The ray caster's targets: VTK's time over ours, the better of the passes.
+# The ray caster's targets: VTK's time over ours, the best of the passes.
 RAYCAST_TARGETS = [("cc1", "dvr", 1.0), ("cc3", "dvr", 0.5), ("bcc1", "dvr", 0.7), ("box-linear", "dvr", 0.7),
                    ("box-cubic", "dvr", 0.35), ("bcc3", "dvr", 0.15)] + \
                   [(name, "iso", 1.0) for name in FILTERS_BRAIN]
