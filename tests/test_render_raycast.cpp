@@ -307,3 +307,25 @@ TEST_CASE("profile counts: every marched sample skipped or reconstructed, the sa
     CHECK(all.samples_composited == c.samples_composited);
   }
 }
+
+TEST_CASE("profile counts of a frame in bands and over two devices: the one frame's", "[render][raycast]") {
+  const Volume v = sample_signal(context(), Signal::parse("gauss"), signal_grid(Filter::parse("bcc1"), 16));
+  Renderer renderer(context(), table_of("bcc1"), v);
+  // Two contexts on the same device, by the same table as `renderer`.
+  TiledRenderer tiled({"", ""}, Filter::parse("bcc1"), {128, TableMethod::automatic}, KernelMethod::table);
+  tiled.load_volume(v);
+  auto same = [](const RenderCounts& a, const RenderCounts& b) {
+    return a.rays == b.rays && a.samples_marched == b.samples_marched && a.samples_skipped == b.samples_skipped &&
+           a.samples_reconstructed == b.samples_reconstructed && a.samples_composited == b.samples_composited;
+  };
+  for (RenderMode mode : {RenderMode::dvr, RenderMode::isosurface}) {
+    RenderOptions o = signal_options(mode, "gauss");
+    o.count_samples = true;
+    const RenderCounts whole = renderer.render(oblique_view(), o).counts;
+    REQUIRE(whole.rays > 0);
+    RenderOptions banded = o;
+    banded.progress = [](double) {};
+    CHECK(same(renderer.render(oblique_view(), banded).counts, whole));
+    CHECK(same(tiled.render(oblique_view(), o).counts, whole));
+  }
+}

@@ -174,6 +174,15 @@ struct RenderCounts {
   std::uint64_t samples_reconstructed = 0;
   std::uint64_t samples_composited = 0;
 };
+// The counts of two parts of a frame (bands of rows, devices) together.
+inline RenderCounts& operator+=(RenderCounts& a, const RenderCounts& b) {
+  a.rays += b.rays;
+  a.samples_marched += b.samples_marched;
+  a.samples_skipped += b.samples_skipped;
+  a.samples_reconstructed += b.samples_reconstructed;
+  a.samples_composited += b.samples_composited;
+  return a;
+}
 
 struct RenderResult {
   Image color;  // RGBA in [0, 1]; alpha is 1 where a ray hit (isosurface) or its accumulated opacity (DVR)
@@ -188,7 +197,7 @@ struct RenderResult {
   // With RenderOptions::gradient precomputed: the device time this call spent making the
   // renderer's gradient volume (on its first such frame; 0 once it exists), not in `seconds`.
   double gradient_volume_seconds = 0.0;
-  RenderCounts counts;  // with RenderOptions::count_samples
+  RenderCounts counts;  // with RenderOptions::count_samples (Renderer and TiledRenderer alike)
 };
 
 // Ray casting of a volume on one device, reconstructing by the same code as Reconstructor, by

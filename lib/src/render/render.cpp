@@ -385,11 +385,7 @@ RenderResult Renderer::render(const Camera& camera, const RenderOptions& options
     }
     r.seconds += part.seconds;
     r.gradient_volume_seconds += part.gradient_volume_seconds;
-    r.counts.rays += part.counts.rays;
-    r.counts.samples_marched += part.counts.samples_marched;
-    r.counts.samples_skipped += part.counts.samples_skipped;
-    r.counts.samples_reconstructed += part.counts.samples_reconstructed;
-    r.counts.samples_composited += part.counts.samples_composited;
+    r.counts += part.counts;
     options.progress(static_cast<double>(row1) / options.height);
   }
   return r;

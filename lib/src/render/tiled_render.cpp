@@ -147,7 +147,7 @@ RenderResult TiledRenderer::render_rows(const Camera& camera, const RenderOption
   }
   m.rows.assign(n, 0);
   std::atomic<int> next{row_begin};
-  std::mutex failure_lock, progress_lock;
+  std::mutex failure_lock, progress_lock, counts_lock;  // counts_lock: r.counts
   std::exception_ptr failure;
   int rows_done = 0;  // under progress_lock
 
@@ -168,6 +168,10 @@ RenderResult TiledRenderer::render_rows(const Camera& camera, const RenderOption
           copy_rows(r.gradients, part.gradients, row0 - row_begin);
         }
         m.rows[device] += row1 - row0;
+        if (options.count_samples) {
+          std::lock_guard<std::mutex> lock(counts_lock);
+          r.counts += part.counts;
+        }
         if (options.progress) {
           std::lock_guard<std::mutex> lock(progress_lock);
           rows_done += row1 - row0;
