@@ -153,10 +153,36 @@ struct RenderOptions {
   // 1 at the end; TiledRenderer::render calls it as its devices finish bands, one call at a
   // time, from its threads. Without it, a frame is one launch. render_rows() never calls it.
   std::function<void(double fraction)> progress;
+  // The frame's profile counts (RenderResult::counts): the ray caster is then built with its
+  // counters and adds each ray's counts with atomics at its end, a cost a profile accepts and
+  // a frame without it does not pay.
+  bool count_samples = false;
 
   // Throws Error naming the bad option (size, step, tolerance, iso value, bounds, transfer function).
   void validate() const;
 };
+
+// What one frame's rays did (RenderOptions::count_samples; all 0 without it). marched counts
+// every sample position t_k a ray reached before it left the box, hit the surface or turned
+// opaque; each of them was either skipped (in an empty-space block, no reconstruction) or
+// reconstructed. reconstructed also counts an isosurface's refinement; composited counts the DVR
+// samples shaded and blended (opacity above 1e-5) and the isosurface hits shaded.
+struct RenderCounts {
+  std::uint64_t rays = 0;  // that enter the box
+  std::uint64_t samples_marched = 0;
+  std::uint64_t samples_skipped = 0;
+  std::uint64_t samples_reconstructed = 0;
+  std::uint64_t samples_composited = 0;
+};
+// The counts of two parts of a frame (bands of rows, devices) together.
+inline RenderCounts& operator+=(RenderCounts& a, const RenderCounts& b) {
+  a.rays += b.rays;
+  a.samples_marched += b.samples_marched;
+  a.samples_skipped += b.samples_skipped;
+  a.samples_reconstructed += b.samples_reconstructed;
+  a.samples_composited += b.samples_composited;
+  return a;
+}
 
 struct RenderResult {
   Image color;  // RGBA in [0, 1]; alpha is 1 where a ray hit (isosurface) or its accumulated opacity (DVR)
@@ -171,6 +197,7 @@ struct RenderResult {
   // With RenderOptions::gradient precomputed: the device time this call spent making the
   // renderer's gradient volume (on its first such frame; 0 once it exists), not in `seconds`.
   double gradient_volume_seconds = 0.0;
+  RenderCounts counts;  // with RenderOptions::count_samples (Renderer and TiledRenderer alike)
 };
 
 // Ray casting of a volume on one device, reconstructing by the same code as Reconstructor, by
