@@ -1,6 +1,6 @@
 // bccspline calibrate: measures on one device what `automatic` chooses the kernel method by, and
 // records it in the cache folder, where every later process on this device reads it
-// (kernel_method_timings, dvr_method_timings).
+// (method_speed_ratios, dvr_speed_ratio).
 #include <unistd.h>
 
 #include <cerrno>
@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "arguments.hpp"
+#include "bccspline/advanced/method_figures.hpp"
 #include "bccspline/study.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
@@ -66,8 +67,8 @@ int run_calibrate(const std::vector<std::string>& args) {
   Progress progress(2 * static_cast<int>(filters.size()), a.has("quiet"));
   struct Row {
     Filter filter;
-    KernelMethodTimings values;
-    std::optional<DvrMethodTimings> dvr;
+    MethodSpeedRatios values;
+    std::optional<DvrSpeedRatio> dvr;
   };
   std::vector<Row> rows;
   for (const Filter& f : filters) {

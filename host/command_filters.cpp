@@ -5,6 +5,7 @@
 #include <random>
 
 #include "arguments.hpp"
+#include "bccspline/advanced/method_figures.hpp"
 #include "bccspline/study.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
@@ -231,9 +232,9 @@ int run_filters(const std::vector<std::string>& args) {
       std::snprintf(rates, sizeof rates, "%.2f | %.2f | %.2f", m.table_rate / 1e6, m.exact_rate / 1e6, m.exact_rate / m.table_rate);
     else
       std::snprintf(rates, sizeof rates, "%.2f | — | —", m.table_rate / 1e6);
-    // automatic's choice on this device, and the figures it rests on (kernel_method_timings).
+    // automatic's choice on this device, and the figures it rests on (method_speed_ratios).
     std::string picks = to_string(resolve_kernel_method(context, r.filter, KernelMethod::automatic));
-    if (exact) picks += " (" + to_string(kernel_method_timings(context, r.filter).source) + " figures)";
+    if (exact) picks += " (" + to_string(method_speed_ratios(context, r.filter).source) + " figures)";
     std::printf("| %s | %s | %s | %s%s | %s |\n", r.filter.name().c_str(), picks.c_str(), rates,
                 deviation_text(m.table_deviation).c_str(), m.table_against_exact_method ? " (from the exact method)" : "",
                 deviation_text(m.exact_deviation).c_str());

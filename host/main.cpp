@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "bccspline/advanced/cleanup.hpp"
+#include "bccspline/advanced/method_figures.hpp"
 #include "bccspline/study.hpp"
 #include "commands.hpp"
 #include "progress.hpp"

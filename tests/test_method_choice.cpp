@@ -9,6 +9,7 @@
 #include <fstream>
 #include <string>
 
+#include "bccspline/advanced/method_figures.hpp"
 #include "device/device_measurements.hpp"
 #include "method/method_choice.hpp"
 #include "method/method_measurement.hpp"
@@ -17,7 +18,7 @@
 using namespace bccspline;
 using bccspline::testing::context;
 using bccspline::testing::Says;
-using Source = KernelMethodTimings::Source;
+using Source = MethodSpeedRatios::Source;
 
 namespace {
 
@@ -182,9 +183,9 @@ TEST_CASE("automatic chooses by the figures recorded for the device, else the re
   const Filter cc3 = Filter::parse("cc3"), bcc3 = Filter::parse("bcc3");
   if (reference_device) {
     // Nothing recorded: the reference figures, never a measurement.
-    const KernelMethodTimings t = kernel_method_timings(c, cc3);
+    const MethodSpeedRatios t = method_speed_ratios(c, cc3);
     CHECK(t.source == Source::reference);
-    CHECK(t.random == KernelMethodTimings::reference(cc3).random);
+    CHECK(t.random == MethodSpeedRatios::reference(cc3).random);
     CHECK(resolve_kernel_method(c, cc3, KernelMethod::automatic) == resolve_kernel_method(cc3, KernelMethod::automatic));
     CHECK(fresh.cache.files() == 0);
   }
@@ -197,7 +198,7 @@ TEST_CASE("automatic chooses by the figures recorded for the device, else the re
   detail::record_measurement(c.device(), "exact-over-table/bcc3/random", 1.1);
   detail::record_measurement(c.device(), "exact-over-table/bcc3/ray", 1.2);
   detail::forget_measurements_in_memory();
-  const KernelMethodTimings t = kernel_method_timings(c, cc3);
+  const MethodSpeedRatios t = method_speed_ratios(c, cc3);
   CHECK(t.source == Source::recorded);
   CHECK(t.random == 0.8);
   CHECK(t.ray == 1.5);
@@ -212,14 +213,14 @@ TEST_CASE("automatic chooses by the figures recorded for the device, else the re
   CHECK(resolve_kernel_method(c, bcc3, KernelMethod::table) == KernelMethod::table);
   CHECK(resolve_kernel_method(c, Filter::parse("bcc4"), KernelMethod::automatic) == KernelMethod::table);
   CHECK_THROWS_AS(resolve_kernel_method(c, Filter::parse("bcc4"), KernelMethod::exact), InvalidArgument);
-  CHECK_THROWS_AS(kernel_method_timings(c, Filter::parse("bcc5")), InvalidArgument);
+  CHECK_THROWS_AS(method_speed_ratios(c, Filter::parse("bcc5")), InvalidArgument);
   {
     MethodChoice reference("reference");  // the built-in figures, whatever is recorded
-    CHECK(kernel_method_timings(c, cc3).source == Source::reference);
+    CHECK(method_speed_ratios(c, cc3).source == Source::reference);
     CHECK(resolve_kernel_method(c, bcc3, KernelMethod::automatic) == KernelMethod::table);
   }
   // bcc0 and cc0 run the same indicator loop by either method: 1, never measured or recorded.
-  const KernelMethodTimings indicator = kernel_method_timings(c, Filter::parse("bcc0"));
+  const MethodSpeedRatios indicator = method_speed_ratios(c, Filter::parse("bcc0"));
   CHECK(indicator.source == Source::reference);
   CHECK(indicator.random == 1.0);
 }
@@ -230,13 +231,13 @@ TEST_CASE("DVR chooses by the device's DVR figure, and the analytic gradient by 
   const Filter cc2 = Filter::parse("cc2"), bcc2 = Filter::parse("bcc2"), bcc1 = Filter::parse("bcc1");
   REQUIRE(resolve_render_method(cc2, KernelMethod::automatic, RenderMode::dvr) == KernelMethod::exact);
   REQUIRE(resolve_render_method(bcc2, KernelMethod::automatic, RenderMode::dvr) == KernelMethod::table);
-  CHECK_FALSE(DvrMethodTimings::reference(bcc2).table_over_exact);  // not measured: by values
-  CHECK_THROWS_AS(DvrMethodTimings::reference(bcc1), InvalidArgument);  // C⁰: not shaded analytically
+  CHECK_FALSE(DvrSpeedRatio::reference(bcc2).table_over_exact);  // not measured: by values
+  CHECK_THROWS_AS(DvrSpeedRatio::reference(bcc1), InvalidArgument);  // C⁰: not shaded analytically
   detail::record_measurement(c.device(), "dvr-table-over-exact/cc2", 0.9);
   detail::record_measurement(c.device(), "dvr-table-over-exact/bcc2", 1.4);
   detail::record_measurement(c.device(), "exact-over-table/bcc2/random", 0.2);
   detail::record_measurement(c.device(), "exact-over-table/bcc2/ray", 0.2);
-  CHECK(dvr_method_timings(c, cc2).source == Source::recorded);
+  CHECK(dvr_speed_ratio(c, cc2).source == Source::recorded);
   CHECK(resolve_render_method(c, cc2, KernelMethod::automatic, RenderMode::dvr) == KernelMethod::table);
   CHECK(resolve_render_method(c, bcc2, KernelMethod::automatic, RenderMode::dvr) == KernelMethod::exact);
   // Isosurfaces by values; an analytic gradient by the exact method where its values run at ≥ ¼
@@ -256,7 +257,7 @@ TEST_CASE("measuring the methods on this device times both and records the figur
   const Filter cc2 = Filter::parse("cc2");
   // cc2's separable closed form against 64 table lookups a point: about 10× on PoCL's CPU
   // device, so the choice cannot depend on the load of the machine.
-  const KernelMethodTimings t = kernel_method_timings(c, cc2);
+  const MethodSpeedRatios t = method_speed_ratios(c, cc2);
   CHECK(t.source == Source::measured);
   CHECK(std::isfinite(t.random));
   CHECK(std::isfinite(t.ray));
@@ -264,15 +265,15 @@ TEST_CASE("measuring the methods on this device times both and records the figur
     CHECK(t.random > 2.0);
     CHECK(t.ray > 2.0);
   }
-  CHECK(kernel_method_timings(c, cc2).source == Source::recorded);  // not measured twice
+  CHECK(method_speed_ratios(c, cc2).source == Source::recorded);  // not measured twice
   CHECK(std::filesystem::exists(detail::measurement_file(c.device())));  // beside cc2's table
   detail::forget_measurements_in_memory();
-  const KernelMethodTimings again = kernel_method_timings(c, cc2);
+  const MethodSpeedRatios again = method_speed_ratios(c, cc2);
   CHECK(again.source == Source::recorded);
   CHECK(again.random == t.random);
   CHECK(recorded_figures_file(c) == detail::measurement_file(c.device()));
 
-  const DvrMethodTimings dvr = measure_dvr_methods(c, cc2);
+  const DvrSpeedRatio dvr = measure_dvr_methods(c, cc2);
   CHECK(dvr.source == Source::measured);
   REQUIRE(dvr.table_over_exact);
   CHECK(*dvr.table_over_exact > 0.0);

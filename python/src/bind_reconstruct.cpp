@@ -1,6 +1,8 @@
 // Reconstruction at arbitrary points: f̃ and ∇f̃.
 #include "bindings.hpp"
 
+#include "bccspline/advanced/method_figures.hpp"
+
 #include <pybind11/stl.h>
 
 #include <cstring>
@@ -102,14 +104,14 @@ py::array_t<int> neighbour_counts(ReconstructorHandle& h, const py::array_t<floa
 // DVR frame seconds by the table over the exact method's (None where no figure is known).
 py::dict method_timings(SharedContext context, py::handle filter_arg, bool measure) {
   const Filter filter = filter_from(filter_arg);
-  KernelMethodTimings values;
-  std::optional<DvrMethodTimings> dvr;
+  MethodSpeedRatios values;
+  std::optional<DvrSpeedRatio> dvr;
   {
     DeviceWork work(*context);
     Context& c = context->context;
-    values = measure ? measure_kernel_methods(c, filter) : kernel_method_timings(c, filter);
+    values = measure ? measure_kernel_methods(c, filter) : method_speed_ratios(c, filter);
     if (analytic_shading(filter, ShadingGradient::automatic))
-      dvr = measure ? measure_dvr_methods(c, filter) : dvr_method_timings(c, filter);
+      dvr = measure ? measure_dvr_methods(c, filter) : dvr_speed_ratio(c, filter);
   }
   py::dict d;
   d["exact_over_table_random"] = values.random;

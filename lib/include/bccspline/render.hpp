@@ -69,12 +69,12 @@ std::string to_string(ShadingGradient gradient);
 // unless it is automatic (an exact request for a filter without an exact form is an
 // InvalidArgument, as for resolve_kernel_method). automatic, for a continuous filter with an
 // exact form in DVR:
-//   gradient analytic: exact where its values run at ≥ ¼ of the table's (kernel_method_timings:
+//   gradient analytic: exact where its values run at ≥ ¼ of the table's (method_speed_ratios:
 //     the table's analytic gradient reads three derivative tables besides the value's); on
 //     PoCL's CPU device all but bcc3, whose data form runs at well under a quarter of its
 //     table's rate (the figures: docs/benchmarks.md, "The exact kernel method").
 //   gradient automatic, for the filters shaded analytically (order ≥ 2): the faster DVR frame
-//     by dvr_method_timings; where no DVR figure is known (bcc2 and bcc3 on PoCL's CPU device),
+//     by dvr_speed_ratio; where no DVR figure is known (bcc2 and bcc3 on PoCL's CPU device),
 //     the choice by values.
 // Otherwise, and for isosurfaces (whose march is values; the one gradient per ray at the hit
 // hardly counts): resolve_kernel_method's choice, by the speed of values. The
@@ -87,22 +87,6 @@ KernelMethod resolve_render_method(Context& context, const Filter& filter, Kerne
 KernelMethod resolve_render_method(const Filter& filter, KernelMethod method, RenderMode mode,
                                    ShadingGradient gradient = ShadingGradient::automatic);
 
-// What resolve_render_method's DVR choice rests on for a filter with an exact form shaded
-// analytically (order ≥ 2: bcc2, bcc3, box-cubic, cc2, cc3): DVR frame seconds by the table,
-// shaded from its gradient volume, over those by the exact method's one pass, with where the
-// figure comes from (KernelMethodTimings::Source). The reference figures (PoCL's CPU device)
-// cover box-cubic (0.76), cc2 (2.1) and cc3 (2.32); bcc2 and bcc3 have none (nullopt).
-struct DvrMethodTimings {
-  std::optional<double> table_over_exact;
-  KernelMethodTimings::Source source = KernelMethodTimings::Source::reference;
-  // InvalidArgument for a filter not shaded so.
-  static DvrMethodTimings reference(const Filter& filter);
-};
-// As kernel_method_timings: recorded for this device, else the reference figure on PoCL's CPU
-// device, else measured now (measure_dvr_methods) and recorded; BCCSPLINE_METHOD_CHOICE as there.
-DvrMethodTimings dvr_method_timings(Context& context, const Filter& filter);
-// Measures now: small DVR frames of a smooth volume by both methods, alternately; records it.
-DvrMethodTimings measure_dvr_methods(Context& context, const Filter& filter);
 
 // Blinn–Phong with a headlight (the light sits at the eye, so the half vector is the view
 // direction). Two-sided: the normal is turned towards the viewer.

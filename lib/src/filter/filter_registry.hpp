@@ -30,7 +30,7 @@ enum class ExactForm {
 };
 
 // Samples per second of the exact method over the table method's (R = 256), at random points
-// and along rays: the reference figures of KernelMethodTimings::reference.
+// and along rays: the reference figures of MethodSpeedRatios::reference.
 struct ExactOverTable {
   double random, ray;
 };
@@ -52,7 +52,7 @@ struct FilterEntry {
   // ExactForm other than none: the reference figures of the method choice.
   ExactOverTable exact_over_table;
   // DVR frame time by the table method over that by the exact method, each shaded as automatic
-  // shades it (DvrMethodTimings::reference); 0 where not measured.
+  // shades it (DvrSpeedRatio::reference); 0 where not measured.
   double dvr_table_over_exact;
 };
 

@@ -1,5 +1,7 @@
 #include "bccspline/kernel_method.hpp"
 
+#include "bccspline/advanced/method_figures.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
@@ -55,12 +57,12 @@ FigureSource figure_source(const DeviceInfo& device) {
   return is_reference_device(device) ? FigureSource::recorded_else_reference : FigureSource::recorded_else_measure;
 }
 
-KernelMethodTimings::Source figures_to_use(const DeviceInfo& device, bool recorded) {
+MethodSpeedRatios::Source figures_to_use(const DeviceInfo& device, bool recorded) {
   const FigureSource source = figure_source(device);
-  if (source == FigureSource::reference_only) return KernelMethodTimings::Source::reference;
-  if (recorded) return KernelMethodTimings::Source::recorded;
-  return source == FigureSource::recorded_else_reference ? KernelMethodTimings::Source::reference
-                                                         : KernelMethodTimings::Source::measured;
+  if (source == FigureSource::reference_only) return MethodSpeedRatios::Source::reference;
+  if (recorded) return MethodSpeedRatios::Source::recorded;
+  return source == FigureSource::recorded_else_reference ? MethodSpeedRatios::Source::reference
+                                                         : MethodSpeedRatios::Source::measured;
 }
 
 }  // namespace detail
@@ -88,7 +90,7 @@ std::vector<Filter> exact_method_filters() {
   return filters;
 }
 
-KernelMethodTimings KernelMethodTimings::reference(const Filter& filter) {
+MethodSpeedRatios MethodSpeedRatios::reference(const Filter& filter) {
   // The figures and where they were measured: the filter registry (filter/filter_registry.cpp).
   if (filter.has_exact_method()) {
     const detail::ExactOverTable& r = detail::registry_entry(filter).exact_over_table;
@@ -97,21 +99,21 @@ KernelMethodTimings KernelMethodTimings::reference(const Filter& filter) {
   throw InvalidArgument("filter " + filter.name() + " has no exact method, so no figures to choose it by");
 }
 
-std::string to_string(KernelMethodTimings::Source source) {
+std::string to_string(MethodSpeedRatios::Source source) {
   switch (source) {
-    case KernelMethodTimings::Source::reference: return "reference";
-    case KernelMethodTimings::Source::recorded: return "recorded";
-    case KernelMethodTimings::Source::measured: return "measured";
+    case MethodSpeedRatios::Source::reference: return "reference";
+    case MethodSpeedRatios::Source::recorded: return "recorded";
+    case MethodSpeedRatios::Source::measured: return "measured";
   }
   return "?";
 }
 
-KernelMethodTimings measure_kernel_methods(Context& context, const Filter& filter) {
-  if (filter.piecewise_constant()) return KernelMethodTimings::reference(filter);  // 1 by construction
+MethodSpeedRatios measure_kernel_methods(Context& context, const Filter& filter) {
+  if (filter.piecewise_constant()) return MethodSpeedRatios::reference(filter);  // 1 by construction
   const detail::MethodRatio r = detail::measure_exact_over_table(context, filter);
   detail::record_measurement(context.device(), key(filter, "random"), r.random);
   detail::record_measurement(context.device(), key(filter, "ray"), r.ray);
-  return {r.random, r.ray, KernelMethodTimings::Source::measured};
+  return {r.random, r.ray, MethodSpeedRatios::Source::measured};
 }
 
 std::string recorded_figures_file(const Context& context) { return detail::measurement_file(context.device()); }
@@ -122,28 +124,28 @@ std::string figure_recording_failure(const Context& context) {
 
 void check_method_choice_setting() { detail::method_choice_setting(); }
 
-KernelMethodTimings kernel_method_timings(Context& context, const Filter& filter) {
-  const KernelMethodTimings reference = KernelMethodTimings::reference(filter);  // refuses bcc4, bcc5
+MethodSpeedRatios method_speed_ratios(Context& context, const Filter& filter) {
+  const MethodSpeedRatios reference = MethodSpeedRatios::reference(filter);  // refuses bcc4, bcc5
   if (filter.piecewise_constant()) return reference;
   const auto random = detail::recalled_measurement(context.device(), key(filter, "random"));
   const auto ray = detail::recalled_measurement(context.device(), key(filter, "ray"));
   switch (detail::figures_to_use(context.device(), random && ray)) {
-    case KernelMethodTimings::Source::reference: return reference;
-    case KernelMethodTimings::Source::recorded: return {*random, *ray, KernelMethodTimings::Source::recorded};
-    case KernelMethodTimings::Source::measured: break;
+    case MethodSpeedRatios::Source::reference: return reference;
+    case MethodSpeedRatios::Source::recorded: return {*random, *ray, MethodSpeedRatios::Source::recorded};
+    case MethodSpeedRatios::Source::measured: break;
   }
   return measure_kernel_methods(context, filter);
 }
 
 KernelMethod resolve_kernel_method(Context& context, const Filter& filter, KernelMethod method) {
   if (method != KernelMethod::automatic || !filter.has_exact_method()) return resolve_kernel_method(filter, method);
-  return kernel_method_timings(context, filter).exact_is_faster() ? KernelMethod::exact : KernelMethod::table;
+  return method_speed_ratios(context, filter).exact_is_faster() ? KernelMethod::exact : KernelMethod::table;
 }
 
 KernelMethod resolve_kernel_method(const Filter& filter, KernelMethod method) {
   switch (method) {
     case KernelMethod::automatic:
-      return filter.has_exact_method() && KernelMethodTimings::reference(filter).exact_is_faster() ? KernelMethod::exact
+      return filter.has_exact_method() && MethodSpeedRatios::reference(filter).exact_is_faster() ? KernelMethod::exact
                                                                                                   : KernelMethod::table;
     case KernelMethod::exact:
       if (!filter.has_exact_method())

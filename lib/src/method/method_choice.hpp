@@ -1,7 +1,8 @@
 #pragma once
 // Where the figures of a choice by measurement come from on a device (kernel_method.hpp): the
-// kernel methods' (kernel_method_timings) and the DVR ones (dvr_method_timings, render.hpp)
+// kernel methods' (method_speed_ratios) and the DVR ones (dvr_speed_ratio, render.hpp)
 // follow the same rule.
+#include "bccspline/advanced/method_figures.hpp"
 #include "bccspline/context.hpp"
 #include "bccspline/kernel_method.hpp"
 
@@ -19,6 +20,6 @@ enum class FigureSource {
 FigureSource figure_source(const DeviceInfo& device);
 // The figures a choice on `device` takes, given whether any are `recorded` for it: reference,
 // recorded, or measured (measure them now), by figure_source.
-KernelMethodTimings::Source figures_to_use(const DeviceInfo& device, bool recorded);
+MethodSpeedRatios::Source figures_to_use(const DeviceInfo& device, bool recorded);
 
 }  // namespace bccspline::detail

@@ -1,7 +1,8 @@
 #pragma once
 // The measurement behind resolve_render_method's DVR choice on a device with no figure recorded
-// (render.hpp, dvr_method_timings): a DVR frame by the table method, shaded as `automatic` shades
+// (render.hpp, dvr_speed_ratio): a DVR frame by the table method, shaded as `automatic` shades
 // it (from its gradient volume), against one by the exact method (its one-pass analytic gradient).
+#include "bccspline/advanced/method_figures.hpp"
 #include "bccspline/context.hpp"
 #include "bccspline/filter.hpp"
 

@@ -1,5 +1,7 @@
 #include "bccspline/render.hpp"
 
+#include "bccspline/advanced/method_figures.hpp"
+
 #include "bccspline/derivative_table.hpp"
 #include "filter/gradient_program.hpp"
 
@@ -116,29 +118,29 @@ bool analytic_shading(const Filter& filter, ShadingGradient gradient) {
   return gradient == ShadingGradient::analytic || (gradient == ShadingGradient::automatic && filter.order() >= 2);
 }
 
-DvrMethodTimings DvrMethodTimings::reference(const Filter& filter) {
+DvrSpeedRatio DvrSpeedRatio::reference(const Filter& filter) {
   if (!shades_dvr_analytically(filter))
     throw InvalidArgument("filter " + filter.name() + " is not shaded analytically in DVR by an exact method: no DVR figures");
   // The figures and where they were measured: the filter registry (filter/filter_registry.cpp).
   const double ratio = detail::registry_entry(filter).dvr_table_over_exact;
-  if (ratio > 0) return {ratio, KernelMethodTimings::Source::reference};
-  return {std::nullopt, KernelMethodTimings::Source::reference};
+  if (ratio > 0) return {ratio, MethodSpeedRatios::Source::reference};
+  return {std::nullopt, MethodSpeedRatios::Source::reference};
 }
 
-DvrMethodTimings measure_dvr_methods(Context& context, const Filter& filter) {
-  DvrMethodTimings::reference(filter);  // refuses the filters without these figures
+DvrSpeedRatio measure_dvr_methods(Context& context, const Filter& filter) {
+  DvrSpeedRatio::reference(filter);  // refuses the filters without these figures
   const double ratio = detail::measure_dvr_table_over_exact(context, filter);
   detail::record_measurement(context.device(), dvr_key(filter), ratio);
-  return {ratio, KernelMethodTimings::Source::measured};
+  return {ratio, MethodSpeedRatios::Source::measured};
 }
 
-DvrMethodTimings dvr_method_timings(Context& context, const Filter& filter) {
-  const DvrMethodTimings reference = DvrMethodTimings::reference(filter);
+DvrSpeedRatio dvr_speed_ratio(Context& context, const Filter& filter) {
+  const DvrSpeedRatio reference = DvrSpeedRatio::reference(filter);
   const std::optional<double> recorded = detail::recalled_measurement(context.device(), dvr_key(filter));
   switch (detail::figures_to_use(context.device(), recorded.has_value())) {
-    case KernelMethodTimings::Source::reference: return reference;
-    case KernelMethodTimings::Source::recorded: return {*recorded, KernelMethodTimings::Source::recorded};
-    case KernelMethodTimings::Source::measured: break;
+    case MethodSpeedRatios::Source::reference: return reference;
+    case MethodSpeedRatios::Source::recorded: return {*recorded, MethodSpeedRatios::Source::recorded};
+    case MethodSpeedRatios::Source::measured: break;
   }
   return measure_dvr_methods(context, filter);
 }
@@ -166,16 +168,16 @@ KernelMethod render_method(const Filter& filter, KernelMethod method, RenderMode
 KernelMethod resolve_render_method(const Filter& filter, KernelMethod method, RenderMode mode,
                                    ShadingGradient gradient) {
   const KernelMethod chosen =
-      render_method(filter, method, mode, gradient, [&] { return KernelMethodTimings::reference(filter); },
-                    [&] { return DvrMethodTimings::reference(filter); });
+      render_method(filter, method, mode, gradient, [&] { return MethodSpeedRatios::reference(filter); },
+                    [&] { return DvrSpeedRatio::reference(filter); });
   return chosen == KernelMethod::automatic ? resolve_kernel_method(filter, method) : chosen;
 }
 
 KernelMethod resolve_render_method(Context& context, const Filter& filter, KernelMethod method, RenderMode mode,
                                    ShadingGradient gradient) {
   const KernelMethod chosen =
-      render_method(filter, method, mode, gradient, [&] { return kernel_method_timings(context, filter); },
-                    [&] { return dvr_method_timings(context, filter); });
+      render_method(filter, method, mode, gradient, [&] { return method_speed_ratios(context, filter); },
+                    [&] { return dvr_speed_ratio(context, filter); });
   return chosen == KernelMethod::automatic ? resolve_kernel_method(context, filter, method) : chosen;
 }
 
