@@ -272,6 +272,9 @@ inline float3 shade(float3 base, float3 normal, float3 d, float4 shading) {
   return base * (shading.x + shading.y * lambert) + (float3)(shading.z * specular_power(lambert, shading.w));
 }
 
+// The host sets the arguments of both kernels by these names (render.cpp, through
+// lib/src/device/kernel_arguments.hpp, which checks each name and type against the kernel):
+// renaming a parameter here means renaming it there; the order is free.
 __kernel void raycast_iso(VOLUME_PARAMS, float4 origin_h, __global const char *blocks, int4 block_dims,
                           int skipping, float4 box_lo, float4 box_hi, float4 cam_position, float4 cam_forward,
                           float4 cam_right, float4 cam_up, int perspective, int width, int height, int row0,

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "device/context_impl.hpp"
+#include "device/kernel_arguments.hpp"
 #include "support.hpp"
 
 using namespace bccspline;
@@ -140,4 +141,34 @@ TEST_CASE("the build listener hears each program and plan build once, start and 
   other.set_build_listener([](const Context::BuildEvent&) { throw std::runtime_error("listener failed"); });
   const KernelTable again = tabulate(other, f, {32, TableMethod::fft, false});
   CHECK(again.values == table.values);
+}
+
+TEST_CASE("kernel arguments by name: checked against the kernel's own declaration", "[context][errors]") {
+  Context c;
+  Context::Impl& cl = detail::impl_of(c);
+  const cl::Program& program = cl.build(
+      "test:named_arguments", "named_arguments",
+      {"__kernel void f(__global float *out, float step, int4 dims, uint seed) {"
+       " out[0] = step + (float)dims.y + (float)seed; }"},
+      detail::kKernelArgInfoOption);
+  cl::Kernel k(program, "f");
+  {
+    detail::KernelArguments args(k);
+    cl::Buffer out = cl.buffer(CL_MEM_READ_WRITE, sizeof(float), "the test's output");
+    args.set("out", out).set("step", 0.5f).set("dims", cl_int4{{1, 2, 3, 0}}).set("seed", cl_uint{4});
+    CHECK_NOTHROW(args.check_complete());
+    detail::run(cl, k, cl::NDRange(1), cl::NullRange);
+    float result = 0.0f;
+    cl.queue.enqueueReadBuffer(out, CL_TRUE, 0, sizeof(float), &result);
+    CHECK(result == 6.5f);  // the values reached the parameters they were named for
+  }
+  detail::KernelArguments args(k);
+  CHECK_THROWS_MATCHES(args.set("steps", 1.0f), Error, testing::Says(Catch::Contains("f has no argument 'steps'")));
+  CHECK_THROWS_MATCHES(args.set("step", cl_int{1}), Error,
+                       testing::Says(Catch::Contains("'step' is declared float, the host passes int")));
+  CHECK_THROWS_MATCHES(args.set("out", 1.0f), Error, testing::Says(Catch::Contains("declared float*")));
+  args.set("step", 1.0f);
+  CHECK_THROWS_MATCHES(args.set("step", 2.0f), Error, testing::Says(Catch::Contains("'step' is set twice")));
+  CHECK_THROWS_MATCHES(args.check_complete(), Error,
+                       testing::Says(Catch::Contains("arguments not set: out, dims, seed")));
 }

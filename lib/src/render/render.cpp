@@ -21,6 +21,7 @@
 #include "render/gradient_volume.hpp"
 #include "device/context_impl.hpp"
 #include "device/device_volume.hpp"
+#include "device/kernel_arguments.hpp"
 #include "device/launch.hpp"
 #include "filter/filter_program.hpp"
 #include "filter/filter_registry.hpp"
@@ -449,22 +450,50 @@ RenderResult Renderer::render_rows(const Camera& camera, const RenderOptions& o,
   std::vector<cl_ulong> counts(kCounters, 0);
   cl::Buffer counters = m.cl->buffer(CL_MEM_READ_WRITE, counts.size() * sizeof(cl_ulong),
                                      "the profile counters", counts.data());
-  cl::Kernel k = m.cl->kernel(kernels::raycast_cl, options, iso ? "raycast_iso" : "raycast_dvr", m.headers);
-  // The arguments of raycast_iso and raycast_dvr (cl/raycast.cl): a shared head, the mode's own
-  // block, a shared tail.
-  cl_uint a = detail::set_args(
-      k, m.samples.samples, m.samples.dims, m.table, m.inv_spacing, m.half_res,
-      derivative_table ? *m.derivative : m.table, m.d_inv_spacing, m.d_half_res, m.d_plane_size,
-      gradient_volume ? *m.gradient_volume : m.table, m.samples.origin_h, blocks, cl_int4{{m.ranges.blocks[0], m.ranges.blocks[1], m.ranges.blocks[2], m.ranges.size}},
-      static_cast<cl_int>(o.empty_space_skipping ? 1 : 0), f4(box.lo), f4(box.hi), f4(camera.position),
-      f4(frame.forward), f4(right), f4(up), static_cast<cl_int>(camera.projection == Projection::perspective ? 1 : 0),
-      static_cast<cl_int>(o.width), static_cast<cl_int>(o.height), static_cast<cl_int>(row_begin),
-      static_cast<cl_int>(rows), static_cast<cl_uint>(o.jitter_seed));
-  cl_float4 shading{{o.shading.ambient, o.shading.diffuse, o.shading.specular, o.shading.shininess}};
+  cl::Kernel k = m.cl->kernel(kernels::raycast_cl, options + detail::kKernelArgInfoOption,
+                              iso ? "raycast_iso" : "raycast_dvr", m.headers);
+  // The arguments of raycast_iso and raycast_dvr (cl/raycast.cl), by the names the kernel
+  // declares: what the two modes share, then each mode's own.
+  detail::KernelArguments args(k);
+  args.set("volume", m.samples.samples)
+      .set("dims", m.samples.dims)
+      .set("table", m.table)
+      .set("inv_spacing", m.inv_spacing)
+      .set("half_res", m.half_res)
+      .set("derivative", derivative_table ? *m.derivative : m.table)
+      .set("d_inv_spacing", m.d_inv_spacing)
+      .set("d_half_res", m.d_half_res)
+      .set("d_plane_size", m.d_plane_size)
+      .set("gradient_volume", gradient_volume ? *m.gradient_volume : m.table)
+      .set("origin_h", m.samples.origin_h)
+      .set("blocks", blocks)
+      .set("block_dims", cl_int4{{m.ranges.blocks[0], m.ranges.blocks[1], m.ranges.blocks[2], m.ranges.size}})
+      .set("skipping", static_cast<cl_int>(o.empty_space_skipping ? 1 : 0))
+      .set("box_lo", f4(box.lo))
+      .set("box_hi", f4(box.hi))
+      .set("cam_position", f4(camera.position))
+      .set("cam_forward", f4(frame.forward))
+      .set("cam_right", f4(right))
+      .set("cam_up", f4(up))
+      .set("perspective", static_cast<cl_int>(camera.projection == Projection::perspective ? 1 : 0))
+      .set("width", static_cast<cl_int>(o.width))
+      .set("height", static_cast<cl_int>(o.height))
+      .set("row0", static_cast<cl_int>(row_begin))
+      .set("rows", static_cast<cl_int>(rows))
+      .set("jitter_seed", static_cast<cl_uint>(o.jitter_seed))
+      .set("step", static_cast<float>(o.step))
+      .set("shading", cl_float4{{o.shading.ambient, o.shading.diffuse, o.shading.specular, o.shading.shininess}})
+      .set("background", f4(o.background))
+      .set("color", color)
+      .set("depth", depth)
+      .set("counters", counters);
   if (iso) {
-    a = detail::set_args_from(k, a, static_cast<float>(o.iso_value), static_cast<float>(o.step),
-                              static_cast<float>(o.refine_tolerance),
-                              static_cast<cl_int>(surface ? 1 : 0), f4(o.shading.color));
+    args.set("iso", static_cast<float>(o.iso_value))
+        .set("tolerance", static_cast<float>(o.refine_tolerance))
+        .set("surface_outputs", static_cast<cl_int>(surface ? 1 : 0))
+        .set("surface", f4(o.shading.color))
+        .set("hits", hits)
+        .set("gradients", gradients);
   } else {
     // The transfer function sampled over its control points' range (constant beyond it).
     double lo = o.transfer.points.front().value, hi = o.transfer.points.back().value;
@@ -483,13 +512,12 @@ RenderResult Renderer::render_rows(const Camera& camera, const RenderOptions& o,
     }
     transfer = m.cl->buffer(CL_MEM_READ_ONLY, entries.size() * sizeof(cl_float4), "the transfer function",
                             entries.data());
-    a = detail::set_args_from(k, a, static_cast<float>(o.step), transfer, static_cast<cl_int>(kTransferEntries),
-                              cl_float2{{static_cast<float>(lo), static_cast<float>(hi)}},
-                              static_cast<float>(o.termination_opacity));
+    args.set("tf", transfer)
+        .set("tf_size", static_cast<cl_int>(kTransferEntries))
+        .set("tf_range", cl_float2{{static_cast<float>(lo), static_cast<float>(hi)}})
+        .set("termination", static_cast<float>(o.termination_opacity));
   }
-  a = detail::set_args_from(k, a, shading, f4(o.background), color, depth);
-  if (iso) a = detail::set_args_from(k, a, hits, gradients);
-  detail::set_args_from(k, a, counters);
+  args.check_complete();
 
   auto start = std::chrono::steady_clock::now();
   // One work-item per pixel of whole 8×8 tiles (raycast.cl's tile_pixel), in groups of one tile.
