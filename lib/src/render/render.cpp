@@ -384,170 +384,214 @@ RenderResult Renderer::render(const Camera& camera, const RenderOptions& options
   return r;
 }
 
-RenderResult Renderer::render_rows(const Camera& camera, const RenderOptions& o, int row_begin, int row_end) {
-  o.validate();
-  Camera::Frame frame = camera.frame();  // validates the camera
-  if (row_begin < 0 || row_end > o.height || row_begin >= row_end)
-    throw InvalidArgument("row range [" + std::to_string(row_begin) + ", " + std::to_string(row_end) +
-                ") is empty or outside the image's " + std::to_string(o.height) + " rows");
-  Impl& m = *impl_;
-  const int rows = row_end - row_begin;
-  const std::size_t pixels = static_cast<std::size_t>(o.width) * rows;
+namespace {
 
-  // right and up at half the image's extent (unit distance for perspective views).
-  double half_h = camera.projection == Projection::perspective ? std::tan(camera.fov_deg * kPi / 360.0)
-                                                               : camera.view_height / 2.0;
-  double half_w = half_h * o.width / o.height;
+// The image plane's right and up vectors at half the image's extent (at unit distance for
+// perspective views): the camera's frame scaled to the field of view or the view height.
+struct ImagePlane {
   Vec3 right, up;
+};
+
+ImagePlane image_plane(const Camera& camera, const Camera::Frame& frame, const RenderOptions& options) {
+  const double half_h = camera.projection == Projection::perspective ? std::tan(camera.fov_deg * kPi / 360.0)
+                                                                     : camera.view_height / 2.0;
+  const double half_w = half_h * options.width / options.height;
+  ImagePlane plane;
   for (int a = 0; a < 3; ++a) {
-    right[a] = frame.right[a] * half_w;
-    up[a] = frame.up[a] * half_h;
+    plane.right[a] = frame.right[a] * half_w;
+    plane.up[a] = frame.up[a] * half_h;
   }
-  Box box = o.bounds ? *o.bounds : m.extent();
-  {
-    // A ray crosses the box in at most its diagonal; a step so small that one ray takes more
-    // than kMaxSamplesPerRay samples would run for hours without changing the image.
-    double diagonal = 0.0;
-    for (int a = 0; a < 3; ++a) diagonal += (box.hi[a] - box.lo[a]) * (box.hi[a] - box.lo[a]);
-    diagonal = std::sqrt(diagonal);
-    const double samples = diagonal / (o.step * m.volume.spacing);
-    if (samples > kMaxSamplesPerRay)
-      throw InvalidArgument("ray step " + detail::format_number(o.step) + " h takes up to " + detail::format_number(std::ceil(samples)) +
-                            " samples per ray through this volume, more than the " + detail::format_number(kMaxSamplesPerRay) +
-                            " allowed: use a step of at least " +
-                            detail::format_number(diagonal / (kMaxSamplesPerRay * m.volume.spacing)) + " h");
-  }
+  return plane;
+}
 
-  std::vector<cl_char> states = m.block_states(o);
-  cl::Buffer blocks = m.cl->buffer(CL_MEM_READ_ONLY, states.size(), "the empty-space blocks", states.data());
-  cl::Buffer color = m.cl->buffer(CL_MEM_WRITE_ONLY, pixels * sizeof(cl_float4), "the rendered colours");
-  cl::Buffer depth = m.cl->buffer(CL_MEM_WRITE_ONLY, pixels * sizeof(float), "the rendered depths");
-  // The surface outputs, three floats a pixel; without them the kernel writes nothing there.
-  const bool surface = o.surface_outputs && o.mode == RenderMode::isosurface;
+// A ray crosses the box in at most its diagonal; a step so small that one ray takes more than
+// kMaxSamplesPerRay samples would run for hours without changing the image.
+void check_samples_per_ray(const Box& box, double step, double spacing) {
+  double diagonal = 0.0;
+  for (int a = 0; a < 3; ++a) diagonal += (box.hi[a] - box.lo[a]) * (box.hi[a] - box.lo[a]);
+  diagonal = std::sqrt(diagonal);
+  const double samples = diagonal / (step * spacing);
+  if (samples > kMaxSamplesPerRay)
+    throw InvalidArgument("ray step " + detail::format_number(step) + " h takes up to " +
+                          detail::format_number(std::ceil(samples)) + " samples per ray through this volume, more than the " +
+                          detail::format_number(kMaxSamplesPerRay) + " allowed: use a step of at least " +
+                          detail::format_number(diagonal / (kMaxSamplesPerRay * spacing)) + " h");
+}
+
+// The transfer function on the device: kTransferEntries entries over its control points' range
+// (constant beyond it), each entry's opacity per h corrected for the step, 1 − (1 − α)^step, once
+// per frame here rather than by a pow at every sample (raycast_dvr).
+struct TransferTable {
+  std::vector<cl_float4> entries;
+  cl_float2 range;
+};
+
+TransferTable transfer_table(const RenderOptions& options) {
+  double lo = options.transfer.points.front().value, hi = options.transfer.points.back().value;
+  if (!(hi > lo)) {
+    lo -= 1.0;
+    hi += 1.0;
+  }
+  TransferTable t;
+  t.range = {{static_cast<float>(lo), static_cast<float>(hi)}};
+  t.entries.resize(kTransferEntries);
+  for (int i = 0; i < kTransferEntries; ++i) {
+    auto c = options.transfer.at(lo + (hi - lo) * i / (kTransferEntries - 1));
+    const double alpha = 1.0 - std::pow(1.0 - std::clamp(c[3], 0.0, 1.0), options.step);
+    t.entries[i] = {{static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]),
+                     static_cast<float>(alpha)}};
+  }
+  return t;
+}
+
+// The profile counters (raycast.cl): five 64-bit totals, read back only when counted.
+constexpr std::size_t kCounters = 5;
+
+// What one launch writes: colours and depths, the surface outputs (three floats a pixel, empty
+// without them: the kernel then writes nothing there) and the profile counters.
+struct FrameBuffers {
+  cl::Buffer color, depth, hits, gradients, counters;
+};
+
+FrameBuffers frame_buffers(Context::Impl& cl, std::size_t pixels, bool surface) {
+  FrameBuffers b;
+  b.color = cl.buffer(CL_MEM_WRITE_ONLY, pixels * sizeof(cl_float4), "the rendered colours");
+  b.depth = cl.buffer(CL_MEM_WRITE_ONLY, pixels * sizeof(float), "the rendered depths");
   const std::size_t surface_floats = surface ? 3 * pixels : 0;
-  cl::Buffer hits = m.cl->buffer(CL_MEM_WRITE_ONLY, surface_floats * sizeof(float), "the hit positions");
-  cl::Buffer gradients = m.cl->buffer(CL_MEM_WRITE_ONLY, surface_floats * sizeof(float), "the gradients at the hits");
-  cl::Buffer transfer;
+  b.hits = cl.buffer(CL_MEM_WRITE_ONLY, surface_floats * sizeof(float), "the hit positions");
+  b.gradients = cl.buffer(CL_MEM_WRITE_ONLY, surface_floats * sizeof(float), "the gradients at the hits");
+  std::vector<cl_ulong> zeros(kCounters, 0);
+  b.counters = cl.buffer(CL_MEM_READ_WRITE, kCounters * sizeof(cl_ulong), "the profile counters", zeros.data());
+  return b;
+}
 
-  bool iso = o.mode == RenderMode::isosurface;
-  if (o.gradient == ShadingGradient::analytic && m.filter.piecewise_constant())
-    throw InvalidArgument("an analytic gradient is zero wherever it exists for " + m.filter.name() +
+}  // namespace
+
+RenderResult Renderer::render_rows(const Camera& camera, const RenderOptions& options, int row_begin, int row_end) {
+  options.validate();
+  const Camera::Frame frame = camera.frame();  // validates the camera
+  if (row_begin < 0 || row_end > options.height || row_begin >= row_end)
+    throw InvalidArgument("row range [" + std::to_string(row_begin) + ", " + std::to_string(row_end) +
+                          ") is empty or outside the image's " + std::to_string(options.height) + " rows");
+  Impl& self = *impl_;
+  const int rows = row_end - row_begin;
+  const std::size_t pixels = static_cast<std::size_t>(options.width) * rows;
+  const bool iso = options.mode == RenderMode::isosurface;
+  const bool surface = options.surface_outputs && iso;
+  if (options.gradient == ShadingGradient::analytic && self.filter.piecewise_constant())
+    throw InvalidArgument("an analytic gradient is zero wherever it exists for " + self.filter.name() +
                           " (piecewise constant): shade it by central differences");
-  // The exact method of a continuous filter has the analytic gradient with the value; the table
-  // method has it from the derivative table, only when asked for.
-  const bool one_pass = m.method == KernelMethod::exact && analytic_shading(m.filter, o.gradient);
-  const bool derivative_table = o.gradient == ShadingGradient::analytic && m.method == KernelMethod::table;
-  const bool gradient_volume = m.uses_gradient_volume(o);
-  const double gradient_volume_seconds = m.prepare(o);
-  const std::string options =
-      (derivative_table ? detail::gradient_build_options(m.filter) + " -DEXACT_METHOD=0 -DANALYTIC_GRADIENT=1"
-                        : m.options + " -DANALYTIC_GRADIENT=0") +
+
+  // Where rays march, and the empty-space blocks they may skip.
+  const ImagePlane plane = image_plane(camera, frame, options);
+  const Box box = options.bounds ? *options.bounds : self.extent();
+  check_samples_per_ray(box, options.step, self.volume.spacing);
+  const std::vector<cl_char> states = self.block_states(options);
+  cl::Buffer blocks = self.cl->buffer(CL_MEM_READ_ONLY, states.size(), "the empty-space blocks", states.data());
+
+  // How the shading gradient is had: the exact method of a continuous filter has the analytic
+  // gradient with the value; the table method has it from the derivative table, only when asked
+  // for; or from the precomputed gradient volume.
+  const bool one_pass = self.method == KernelMethod::exact && analytic_shading(self.filter, options.gradient);
+  const bool derivative_table = options.gradient == ShadingGradient::analytic && self.method == KernelMethod::table;
+  const bool gradient_volume = self.uses_gradient_volume(options);
+  const double gradient_volume_seconds = self.prepare(options);
+  const std::string build_options =
+      (derivative_table ? detail::gradient_build_options(self.filter) + " -DEXACT_METHOD=0 -DANALYTIC_GRADIENT=1"
+                        : self.options + " -DANALYTIC_GRADIENT=0") +
       (one_pass ? " -DONE_PASS_GRADIENT=1" : " -DONE_PASS_GRADIENT=0") +
       (gradient_volume ? " -DGRADIENT_VOLUME=1" : " -DGRADIENT_VOLUME=0") +
-      (o.count_samples ? " -DSAMPLE_COUNTERS=1" : "");
-  // The profile counters (raycast.cl): five 64-bit totals, read only when counted.
-  constexpr std::size_t kCounters = 5;
-  std::vector<cl_ulong> counts(kCounters, 0);
-  cl::Buffer counters = m.cl->buffer(CL_MEM_READ_WRITE, counts.size() * sizeof(cl_ulong),
-                                     "the profile counters", counts.data());
-  cl::Kernel k = m.cl->kernel(kernels::raycast_cl, options + detail::kKernelArgInfoOption,
-                              iso ? "raycast_iso" : "raycast_dvr", m.headers);
+      (options.count_samples ? " -DSAMPLE_COUNTERS=1" : "") + detail::kKernelArgInfoOption;
+  cl::Kernel kernel = self.cl->kernel(kernels::raycast_cl, build_options, iso ? "raycast_iso" : "raycast_dvr", self.headers);
+  FrameBuffers out = frame_buffers(*self.cl, pixels, surface);
+
   // The arguments of raycast_iso and raycast_dvr (cl/raycast.cl), by the names the kernel
   // declares: what the two modes share, then each mode's own.
-  detail::KernelArguments args(k);
-  args.set("volume", m.samples.samples)
-      .set("dims", m.samples.dims)
-      .set("table", m.table)
-      .set("inv_spacing", m.inv_spacing)
-      .set("half_res", m.half_res)
-      .set("derivative", derivative_table ? *m.derivative : m.table)
-      .set("d_inv_spacing", m.d_inv_spacing)
-      .set("d_half_res", m.d_half_res)
-      .set("d_plane_size", m.d_plane_size)
-      .set("gradient_volume", gradient_volume ? *m.gradient_volume : m.table)
-      .set("origin_h", m.samples.origin_h)
+  detail::KernelArguments args(kernel);
+  args.set("volume", self.samples.samples)
+      .set("dims", self.samples.dims)
+      .set("table", self.table)
+      .set("inv_spacing", self.inv_spacing)
+      .set("half_res", self.half_res)
+      .set("derivative", derivative_table ? *self.derivative : self.table)
+      .set("d_inv_spacing", self.d_inv_spacing)
+      .set("d_half_res", self.d_half_res)
+      .set("d_plane_size", self.d_plane_size)
+      .set("gradient_volume", gradient_volume ? *self.gradient_volume : self.table)
+      .set("origin_h", self.samples.origin_h)
       .set("blocks", blocks)
-      .set("block_dims", cl_int4{{m.ranges.blocks[0], m.ranges.blocks[1], m.ranges.blocks[2], m.ranges.size}})
-      .set("skipping", static_cast<cl_int>(o.empty_space_skipping ? 1 : 0))
+      .set("block_dims", cl_int4{{self.ranges.blocks[0], self.ranges.blocks[1], self.ranges.blocks[2], self.ranges.size}})
+      .set("skipping", static_cast<cl_int>(options.empty_space_skipping ? 1 : 0))
       .set("box_lo", f4(box.lo))
       .set("box_hi", f4(box.hi))
       .set("cam_position", f4(camera.position))
       .set("cam_forward", f4(frame.forward))
-      .set("cam_right", f4(right))
-      .set("cam_up", f4(up))
+      .set("cam_right", f4(plane.right))
+      .set("cam_up", f4(plane.up))
       .set("perspective", static_cast<cl_int>(camera.projection == Projection::perspective ? 1 : 0))
-      .set("width", static_cast<cl_int>(o.width))
-      .set("height", static_cast<cl_int>(o.height))
+      .set("width", static_cast<cl_int>(options.width))
+      .set("height", static_cast<cl_int>(options.height))
       .set("row0", static_cast<cl_int>(row_begin))
       .set("rows", static_cast<cl_int>(rows))
-      .set("jitter_seed", static_cast<cl_uint>(o.jitter_seed))
-      .set("step", static_cast<float>(o.step))
-      .set("shading", cl_float4{{o.shading.ambient, o.shading.diffuse, o.shading.specular, o.shading.shininess}})
-      .set("background", f4(o.background))
-      .set("color", color)
-      .set("depth", depth)
-      .set("counters", counters);
+      .set("jitter_seed", static_cast<cl_uint>(options.jitter_seed))
+      .set("step", static_cast<float>(options.step))
+      .set("shading", cl_float4{{options.shading.ambient, options.shading.diffuse, options.shading.specular,
+                                 options.shading.shininess}})
+      .set("background", f4(options.background))
+      .set("color", out.color)
+      .set("depth", out.depth)
+      .set("counters", out.counters);
+  cl::Buffer transfer;
   if (iso) {
-    args.set("iso", static_cast<float>(o.iso_value))
-        .set("tolerance", static_cast<float>(o.refine_tolerance))
+    args.set("iso", static_cast<float>(options.iso_value))
+        .set("tolerance", static_cast<float>(options.refine_tolerance))
         .set("surface_outputs", static_cast<cl_int>(surface ? 1 : 0))
-        .set("surface", f4(o.shading.color))
-        .set("hits", hits)
-        .set("gradients", gradients);
+        .set("surface", f4(options.shading.color))
+        .set("hits", out.hits)
+        .set("gradients", out.gradients);
   } else {
-    // The transfer function sampled over its control points' range (constant beyond it).
-    double lo = o.transfer.points.front().value, hi = o.transfer.points.back().value;
-    if (!(hi > lo)) {
-      lo -= 1.0;
-      hi += 1.0;
-    }
-    // Each entry's opacity per h corrected for the step, 1 − (1 − α)^step, once per frame here
-    // rather than by a pow at every sample (raycast_dvr).
-    std::vector<cl_float4> entries(kTransferEntries);
-    for (int i = 0; i < kTransferEntries; ++i) {
-      auto c = o.transfer.at(lo + (hi - lo) * i / (kTransferEntries - 1));
-      const double alpha = 1.0 - std::pow(1.0 - std::clamp(c[3], 0.0, 1.0), o.step);
-      entries[i] = {{static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]),
-                     static_cast<float>(alpha)}};
-    }
-    transfer = m.cl->buffer(CL_MEM_READ_ONLY, entries.size() * sizeof(cl_float4), "the transfer function",
-                            entries.data());
+    const TransferTable table = transfer_table(options);
+    transfer = self.cl->buffer(CL_MEM_READ_ONLY, table.entries.size() * sizeof(cl_float4), "the transfer function",
+                               table.entries.data());
     args.set("tf", transfer)
         .set("tf_size", static_cast<cl_int>(kTransferEntries))
-        .set("tf_range", cl_float2{{static_cast<float>(lo), static_cast<float>(hi)}})
-        .set("termination", static_cast<float>(o.termination_opacity));
+        .set("tf_range", table.range)
+        .set("termination", static_cast<float>(options.termination_opacity));
   }
   args.check_complete();
 
-  auto start = std::chrono::steady_clock::now();
-  // One work-item per pixel of whole 8×8 tiles (raycast.cl's tile_pixel), in groups of one tile.
-  std::size_t tiles = static_cast<std::size_t>((o.width + 7) / 8) * ((rows + 7) / 8);
-  detail::run(*m.cl, k, cl::NDRange(tiles * 64), cl::NDRange(64));
-  RenderResult r;
-  r.gradient_volume_seconds = gradient_volume_seconds;
+  // One work-item per pixel of whole 8×8 tiles (raycast.cl's tile_pixel), in groups of one tile;
+  // the frame's time is the launch and the colours' read-back.
+  const auto start = std::chrono::steady_clock::now();
+  const std::size_t tiles = static_cast<std::size_t>((options.width + 7) / 8) * ((rows + 7) / 8);
+  detail::run(*self.cl, kernel, cl::NDRange(tiles * 64), cl::NDRange(64));
+  RenderResult result;
+  result.gradient_volume_seconds = gradient_volume_seconds;
   std::vector<cl_float4> rgba(pixels);
-  r.depth = Image(o.width, rows, 1);
-  detail::read(*m.cl, color, rgba, "the rendered colours");
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  detail::read(*m.cl, depth, r.depth.pixels, "the rendered depths");
-  r.color = Image(o.width, rows, 4);
+  detail::read(*self.cl, out.color, rgba, "the rendered colours");
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  result.depth = Image(options.width, rows, 1);
+  detail::read(*self.cl, out.depth, result.depth.pixels, "the rendered depths");
+  result.color = Image(options.width, rows, 4);
   for (std::size_t i = 0; i < pixels; ++i)
-    for (int c = 0; c < 4; ++c) r.color.pixels[4 * i + c] = rgba[i].s[c];
+    for (int c = 0; c < 4; ++c) result.color.pixels[4 * i + c] = rgba[i].s[c];
   if (surface) {
-    r.hits = Image(o.width, rows, 3);
-    r.gradients = Image(o.width, rows, 3);
-    detail::read(*m.cl, hits, r.hits.pixels, "the hit positions");
-    detail::read(*m.cl, gradients, r.gradients.pixels, "the gradients at the hits");
-  } else if (o.surface_outputs) {
+    result.hits = Image(options.width, rows, 3);
+    result.gradients = Image(options.width, rows, 3);
+    detail::read(*self.cl, out.hits, result.hits.pixels, "the hit positions");
+    detail::read(*self.cl, out.gradients, result.gradients.pixels, "the gradients at the hits");
+  } else if (options.surface_outputs) {
     // Volume rendering finds no surface.
-    r.hits = Image(o.width, rows, 3, std::numeric_limits<float>::quiet_NaN());
-    r.gradients = Image(o.width, rows, 3, std::numeric_limits<float>::quiet_NaN());
+    result.hits = Image(options.width, rows, 3, std::numeric_limits<float>::quiet_NaN());
+    result.gradients = Image(options.width, rows, 3, std::numeric_limits<float>::quiet_NaN());
   }
-  if (o.count_samples) {
-    detail::read(*m.cl, counters, counts, "the profile counters");
-    r.counts = {counts[0], counts[1], counts[2], counts[3], counts[4]};
+  if (options.count_samples) {
+    std::vector<cl_ulong> counts(kCounters, 0);
+    detail::read(*self.cl, out.counters, counts, "the profile counters");
+    result.counts = {counts[0], counts[1], counts[2], counts[3], counts[4]};
   }
-  return r;
+  return result;
 }
 
 }  // namespace bccspline
