@@ -79,6 +79,13 @@ py::tuple render_frame(SharedContext context, const VolumeHandle& volume, py::ha
     throw InvalidArgument("the angular-error image needs mode='iso'");
   options.surface_outputs = error_image;
   options.jitter_seed = jitter;
+  // The frame is cast in bands of rows (about 20; the same rays, so the same image), and between
+  // two bands the interpreter's pending signals are handled: Ctrl-C raises KeyboardInterrupt
+  // within a band instead of at the end of the frame.
+  options.progress = [](double) {
+    py::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+  };
   options.validate();
   camera.validate();
 

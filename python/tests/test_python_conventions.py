@@ -99,6 +99,26 @@ def test_ctrl_c_stops_a_long_call_within_a_second(context):
     assert stopped - sent[0] < 1.0
 
 
+def test_ctrl_c_stops_a_render_frame_within_a_second(context):
+    volume = bccspline.sample_signal("ml", "bcc", 24, filter="bcc3", context=context)
+    bccspline.render(context, volume, "bcc3", size=(16, 16), mode="dvr", method="exact")  # programs built first
+    began = time.perf_counter()
+    bccspline.render(context, volume, "bcc3", size=(160, 160), mode="dvr", method="exact")
+    band = (time.perf_counter() - began) / 20  # a frame is cast in about 20 bands
+    sent = []
+    timer = threading.Timer(0.5, lambda: (sent.append(time.perf_counter()), os.kill(os.getpid(), signal.SIGINT)))
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            bccspline.render(context, volume, "bcc3", size=(1600, 1600), mode="dvr", method="exact")
+        stopped = time.perf_counter()
+    finally:
+        timer.cancel()
+    assert sent, "the frame ended before the signal was sent: it is too short to test"
+    # A 1600² frame's band is 100 times a 160² frame's.
+    assert stopped - sent[0] < 1.0 + 100 * band
+
+
 @pytest.mark.parametrize("mode", ["mirror", "nearest", "constant"])
 def test_points_outside_follow_map_coordinates(context, mode):
     # Trilinear (cc1) on a CC volume is scipy's order=1 spline: the same f̃ inside, and the same
