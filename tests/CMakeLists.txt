@@ -370,6 +370,9 @@ add_test(NAME cli.kernel.double_dash COMMAND ${expect} --matches "^0 0 0 1\n-0.5
 add_test(NAME cli.help.render COMMAND ${expect} --matches "^usage:\n  bccspline render .*--error-image" -- ${cli} render --help)
 # The exact method's filters, from the library; every common option a --help lists is taken.
 add_test(NAME cli.help.exact_filters COMMAND ${expect} --matches "no table, for\n +bcc0, bcc1, bcc2, bcc3, box-linear, box-cubic, cc0, cc1, cc2, cc3\n" -- ${cli} kernel --help)
+# Every option a --help lists is described in the docs.
+add_test(NAME cli.help.options_documented COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/options_documented.sh ${cli}
+         ${PROJECT_SOURCE_DIR}/docs)
 add_test(NAME cli.help.common_options COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/help_options.sh ${cli})
 add_test(NAME cli.help.overview COMMAND ${expect} --matches "bccspline <command> --help.*\n  downsample IN --to bcc" -- ${cli} --help)
 
