@@ -94,8 +94,7 @@ class Reconstructor:
         volume, which the reconstruction reads beyond the faces anyway; ``"nearest"`` f̃ at the
         nearest point of the volume's box; ``"constant"`` ``cval`` (NaN marks them, say).
         Long calls run in pieces, so Ctrl-C stops them within a second."""
-        if mode not in _MODES:
-            raise ValueError(f"mode must be one of {', '.join(repr(m) for m in _MODES)}, got {mode!r}")
+        check_mode(mode)
         check_process()
         given = as_points(points)  # the checks every point list gets
         source = np.asarray(points, dtype=np.float64) if np.asarray(points).dtype == np.float64 else given
@@ -134,18 +133,16 @@ class Reconstructor:
         return f"Reconstructor(filter='{self.filter.name}', method='{self.method}', prefilter='{self.prefilter}')"
 
 
-def resample(volume, filter, shape=None, *, spacing=None, origin=None, method=None, prefilter="none",
-             table_size=256, mode="mirror", cval=0.0, context=None):
-    """f̃ of ``volume`` reconstructed with ``filter`` on a cubic grid, as a ``(Z, Y, X)`` float32
-    array: ``out[k, j, i] = f̃(origin + spacing·(i, j, k))``, the layout of a CC Volume's array
-    (``Volume.from_array(out, "cc", spacing, origin)`` makes it one).
+def check_mode(mode):
+    if mode not in _MODES:
+        raise ValueError(f"mode must be one of {', '.join(repr(m) for m in _MODES)}, got {mode!r}")
 
-    ``spacing`` defaults to the volume's, ``origin`` to its origin, and ``shape`` ``(Z, Y, X)``
-    to the grid that covers the volume's box at that spacing (for a CC volume, its own grid).
-    ``method``, ``prefilter`` and ``table_size`` are the Reconstructor's, ``mode`` and ``cval``
-    those of Reconstructor.values (for grid points beyond the volume). The grid is reconstructed
-    slab by slab, so memory stays bounded and Ctrl-C stops it between slabs."""
-    check_volume(volume)
+
+def resample_grid(volume, shape, spacing, origin):
+    """The cubic grid of resample(), checked: ``(shape, h, o)`` with shape ``(Z, Y, X)``, spacing
+    ``h`` (default the volume's) and origin ``o`` (default the volume's); without a shape, the
+    grid that covers the volume's box at that spacing. ``volume`` needs ``spacing``, ``origin``
+    and ``box``: a Volume or a bccspline.dask.ChunkedVolume."""
     h = float(volume.spacing if spacing is None else spacing)
     if not h > 0.0 or not np.isfinite(h):
         raise ValueError(f"spacing must be a positive number, got {spacing!r}")
@@ -164,6 +161,22 @@ def resample(volume, filter, shape=None, *, spacing=None, origin=None, method=No
         raise ValueError(f"shape must be three whole numbers (Z, Y, X), got {shape!r}") from None
     if len(shape) != 3 or min(shape) < 1:
         raise ValueError(f"shape must be three whole numbers ≥ 1 (Z, Y, X), got {shape!r}")
+    return shape, h, o
+
+
+def resample(volume, filter, shape=None, *, spacing=None, origin=None, method=None, prefilter="none",
+             table_size=256, mode="mirror", cval=0.0, context=None):
+    """f̃ of ``volume`` reconstructed with ``filter`` on a cubic grid, as a ``(Z, Y, X)`` float32
+    array: ``out[k, j, i] = f̃(origin + spacing·(i, j, k))``, the layout of a CC Volume's array
+    (``Volume.from_array(out, "cc", spacing, origin)`` makes it one).
+
+    ``spacing`` defaults to the volume's, ``origin`` to its origin, and ``shape`` ``(Z, Y, X)``
+    to the grid that covers the volume's box at that spacing (for a CC volume, its own grid).
+    ``method``, ``prefilter`` and ``table_size`` are the Reconstructor's, ``mode`` and ``cval``
+    those of Reconstructor.values (for grid points beyond the volume). The grid is reconstructed
+    slab by slab, so memory stays bounded and Ctrl-C stops it between slabs."""
+    check_volume(volume)
+    shape, h, o = resample_grid(volume, shape, spacing, origin)
     nz, ny, nx = shape
     r = Reconstructor(context, filter, volume, method, prefilter, table_size=table_size)
     out = np.empty(shape, dtype=np.float32)

@@ -32,12 +32,11 @@ except ImportError as missing:  # pragma: no cover - the message is the point
         f"bccspline.dask needs Dask and Zarr ({missing.name} is missing): pip install 'bccspline[dask]' "
         "(or dask[array] and zarr)") from missing
 
-from ._reconstruct import Reconstructor, reflect_points
-from ._volume import Volume
+from ._reconstruct import Reconstructor, check_mode, reflect_points, resample_grid
+from ._volume import Volume, mirror_planes
 
 FORMAT_KEY = "bccspline"
 FORMAT_VERSION = 1
-_MODES = ("mirror", "nearest", "constant")
 
 
 class ChunkedVolume:
@@ -83,12 +82,6 @@ class ChunkedVolume:
         """The box of the samples, ``(lo, hi)``, as ``bccspline.Volume.box``."""
         lo = np.asarray(self.origin)
         return tuple(lo), tuple(lo + self.spacing * (np.asarray(self.dims) - 1.0))
-
-    def mirror_planes(self):
-        """The outermost lattice planes, ``(lo, hi)``: what reconstruction mirrors about."""
-        lo = np.asarray(self.origin, dtype=np.float64)
-        last = np.asarray(self.dims, dtype=np.float64) - 1.0 + (0.5 if self.lattice == "bcc" else 0.0)
-        return lo, lo + self.spacing * last
 
     def compute(self, **kwargs):
         """The whole volume in memory, a ``bccspline.Volume`` (kwargs go to ``dask.compute``)."""
@@ -192,12 +185,17 @@ def open_volume(path):
 
 # Reconstruction -------------------------------------------------------------------------------
 
-def _halo(filter_name, prefilter):
-    """Spacings of samples a point needs beyond its own cell: the support, the prefilter's
-    reach, and two spacings for the table's band and the sub-lattices' half offset."""
+def _checked(volume, filter, prefilter, mode):
+    """The checks resample and reconstruct share: the mode, the filter's lattice. Returns the
+    Filter and the halo: the spacings of samples a point needs beyond its own cell (the support,
+    the prefilter's reach, and two spacings for the table's band and the sub-lattices' half
+    offset)."""
     from . import Filter
-    f = Filter(filter_name) if isinstance(filter_name, str) else filter_name
-    return int(math.ceil(f.support)) + f.prefilter_margin(prefilter) + 2, f
+    check_mode(mode)
+    f = Filter(filter) if isinstance(filter, str) else filter
+    if f.lattice != volume.lattice:
+        raise ValueError(f"filter {f.name} reconstructs {f.lattice} data, the volume is {volume.lattice}")
+    return f, int(math.ceil(f.support)) + f.prefilter_margin(prefilter) + 2
 
 
 def _cut(volume, lo_index, hi_index):
@@ -255,28 +253,10 @@ def resample(volume, filter, shape=None, *, spacing=None, origin=None, chunks=64
     ``cval`` for grid points beyond the volume). Each output chunk is one task that reads only
     the input chunks its points reach."""
     volume = _as_chunked(volume)
-    if mode not in _MODES:
-        raise ValueError(f"mode must be one of {', '.join(repr(m) for m in _MODES)}, got {mode!r}")
-    halo, f = _halo(filter, prefilter)
-    if f.lattice != volume.lattice:
-        raise ValueError(f"filter {f.name} reconstructs {f.lattice} data, the volume is {volume.lattice}")
-    h = float(volume.spacing if spacing is None else spacing)
-    if not (h > 0.0 and math.isfinite(h)):
-        raise ValueError(f"spacing must be a positive number, got {spacing!r}")
-    o = np.asarray(volume.origin if origin is None else origin, dtype=np.float64)
-    if o.shape != (3,) or not np.isfinite(o).all():
-        raise ValueError(f"origin must be three finite numbers (x, y, z), got {origin!r}")
-    if shape is None:
-        _, box_hi = volume.box
-        counts = np.floor((np.asarray(box_hi) - o) / h + 1e-9).astype(np.int64) + 1
-        if (counts < 1).any():
-            raise ValueError(f"the volume's box lies below origin={tuple(o)}: give shape=(Z, Y, X)")
-        shape = (int(counts[2]), int(counts[1]), int(counts[0]))
-    shape = tuple(int(n) for n in shape)
-    if len(shape) != 3 or min(shape) < 1:
-        raise ValueError(f"shape must be three whole numbers ≥ 1 (Z, Y, X), got {shape!r}")
+    f, halo = _checked(volume, filter, prefilter, mode)
+    shape, h, o = resample_grid(volume, shape, spacing, origin)
     spec = _chunk_spec("cc", chunks)
-    lo, hi = volume.mirror_planes()
+    lo, hi = mirror_planes(volume)
     evaluate = dask.delayed(_evaluate, pure=True)
     blocks = []
     for z0 in range(0, shape[0], spec[0]):
@@ -312,17 +292,13 @@ def reconstruct(volume, filter, points, *, gradients=False, method=None, prefilt
     the samples they need. ``mode`` and ``cval`` as ``Reconstructor.values``; ``scheduler`` goes
     to ``dask.compute``."""
     volume = _as_chunked(volume)
-    if mode not in _MODES:
-        raise ValueError(f"mode must be one of {', '.join(repr(m) for m in _MODES)}, got {mode!r}")
-    halo, f = _halo(filter, prefilter)
-    if f.lattice != volume.lattice:
-        raise ValueError(f"filter {f.name} reconstructs {f.lattice} data, the volume is {volume.lattice}")
+    f, halo = _checked(volume, filter, prefilter, mode)
     given = np.asarray(points, dtype=np.float64)
     if given.ndim != 2 or given.shape[1] != 3:
         raise ValueError(f"points must be an (n, 3) array of x, y, z, got shape {given.shape}")
     if not np.isfinite(given).all():
         raise ValueError("points must be finite")
-    lo, hi = volume.mirror_planes()
+    lo, hi = mirror_planes(volume)
     inside, outside = _points_inside(given, lo, hi, mode)
     spec = np.asarray(_chunk_spec("cc", chunks)[::-1])  # x, y, z
     cell = np.floor((inside - np.asarray(volume.origin)) / volume.spacing).astype(np.int64)
