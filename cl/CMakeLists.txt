@@ -27,6 +27,7 @@ bccspline_kernel_sources(bccspline_kernels
     reconstruct_exact_double.cl
     exact/exact_reconstruct.clh
     exact/exact_cc.clh
+    exact/exact_pointfold.clh
     ${exact_generated_headers}
     exact/exact_data.clh)
 

@@ -39,10 +39,14 @@ struct ExactProgram {
   cl::Buffer data_double;
 };
 
+// How exact_reconstruct_at sums: by the point-fold form where the filter has one (one
+// polynomial per point), or neighbour by neighbour over the kernel's pieces (the tests' oracle).
+enum class ExactSum { fastest, per_neighbour };
+
 // The exact program of `filter`, evaluated from `data` (by default the filter's own data form
 // when it is data-driven, exact_data(filter); the tests pass bcc2's to compare the two forms).
 inline ExactProgram exact_program(Context::Impl& cl, const Filter& filter, bool with_double = false,
-                                  const ExactData* data = nullptr) {
+                                  const ExactData* data = nullptr, ExactSum sum = ExactSum::fastest) {
   const std::string ident = exact_ident(filter);  // refuses a filter without an exact method
   if (!data) data = exact_data(filter);
   ExactProgram p;
@@ -61,6 +65,12 @@ inline ExactProgram exact_program(Context::Impl& cl, const Filter& filter, bool 
     if (!ident.empty()) p.options += " -DEXACT_IDENT=" + ident;
     // Only the filter's own header: bcc2's is about 1 MB.
     if (const KernelSource* header = registry_entry(filter).exact_header) p.headers.push_back(header);
+    const KernelSource* pointfold = registry_entry(filter).pointfold_header;
+    if (pointfold && sum == ExactSum::fastest) {
+      p.options += " -DEXACT_POINTFOLD=1";
+      p.headers.push_back(pointfold);
+      p.headers.push_back(&kernels::exact_pointfold_clh);
+    }
     const double unused = 0.0;
     p.data = cl.buffer(CL_MEM_READ_ONLY, sizeof(float), "a stand-in for the exact pieces", &unused);
     if (with_double)

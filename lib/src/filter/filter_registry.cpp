@@ -30,19 +30,19 @@ using Family = Filter::Family;
 const std::vector<FilterEntry>& registry() {
   // clang-format off
   static const std::vector<FilterEntry> entries = {
-    // name          family               n  interp spatial exact form          ident         header                        data              exact/table     DVR
-    {"bcc0",       Family::bcc_spline,     0, true,  true,  ExactForm::indicator, "",           nullptr,                      nullptr,          {1.0, 1.0},     0},
-    {"bcc1",       Family::bcc_spline,     1, true,  true,  ExactForm::header,    "bcc1",       &kernels::exact_bcc1_clh,      nullptr,          {0.89, 1.22},   0},
-    {"bcc2",       Family::bcc_spline,     2, false, false, ExactForm::header,    "bcc2",       &kernels::exact_bcc2_clh,      &exact_data_bcc2, {0.34, 0.38},   0},
-    {"bcc3",       Family::bcc_spline,     3, false, false, ExactForm::data,      "",           nullptr,                      &exact_data_bcc3, {0.116, 0.117}, 0},
-    {"bcc4",       Family::bcc_spline,     4, false, false, ExactForm::none,      "",           nullptr,                      nullptr,          {0, 0},         0},
-    {"bcc5",       Family::bcc_spline,     5, false, false, ExactForm::none,      "",           nullptr,                      nullptr,          {0, 0},         0},
-    {"box-linear", Family::box_spline,     1, true,  true,  ExactForm::header,    "box_linear", &kernels::exact_box_linear_clh, nullptr,          {1.89, 2.37},   0},
-    {"box-cubic",  Family::box_spline,     2, false, false, ExactForm::header,    "box_cubic",  &kernels::exact_box_cubic_clh,  nullptr,          {0.91, 1.10},   0.76},
-    {"cc0",        Family::tensor_bspline, 0, true,  true,  ExactForm::indicator, "cc0",        &kernels::exact_cc_clh,        nullptr,          {1.0, 1.0},     0},
-    {"cc1",        Family::tensor_bspline, 1, true,  true,  ExactForm::header,    "cc1",        &kernels::exact_cc_clh,        nullptr,          {3.58, 4.47},   0},
-    {"cc2",        Family::tensor_bspline, 2, false, true,  ExactForm::header,    "cc2",        &kernels::exact_cc_clh,        nullptr,          {10.33, 10.17}, 2.1},
-    {"cc3",        Family::tensor_bspline, 3, false, true,  ExactForm::header,    "cc3",        &kernels::exact_cc_clh,        nullptr,          {5.47, 5.11},   2.32},
+  // name          family                  n  interp spatial exact form            ident         header                          point-fold                                data              exact/table     DVR
+    {"bcc0",       Family::bcc_spline,     0, true,  true,  ExactForm::indicator, "",           nullptr,                        nullptr,                                  nullptr,          {1.0, 1.0},     0},
+    {"bcc1",       Family::bcc_spline,     1, true,  true,  ExactForm::header,    "bcc1",       &kernels::exact_bcc1_clh,       &kernels::exact_pointfold_bcc1_clh,       nullptr,          {0.89, 1.22},   0},
+    {"bcc2",       Family::bcc_spline,     2, false, false, ExactForm::header,    "bcc2",       &kernels::exact_bcc2_clh,       nullptr,                                  &exact_data_bcc2, {0.34, 0.38},   0},
+    {"bcc3",       Family::bcc_spline,     3, false, false, ExactForm::data,      "",           nullptr,                        nullptr,                                  &exact_data_bcc3, {0.116, 0.117}, 0},
+    {"bcc4",       Family::bcc_spline,     4, false, false, ExactForm::none,      "",           nullptr,                        nullptr,                                  nullptr,          {0, 0},         0},
+    {"bcc5",       Family::bcc_spline,     5, false, false, ExactForm::none,      "",           nullptr,                        nullptr,                                  nullptr,          {0, 0},         0},
+    {"box-linear", Family::box_spline,     1, true,  true,  ExactForm::header,    "box_linear", &kernels::exact_box_linear_clh, &kernels::exact_pointfold_box_linear_clh, nullptr,          {1.89, 2.37},   0},
+    {"box-cubic",  Family::box_spline,     2, false, false, ExactForm::header,    "box_cubic",  &kernels::exact_box_cubic_clh,  nullptr,                                  nullptr,          {0.91, 1.10},   0.76},
+    {"cc0",        Family::tensor_bspline, 0, true,  true,  ExactForm::indicator, "cc0",        &kernels::exact_cc_clh,         nullptr,                                  nullptr,          {1.0, 1.0},     0},
+    {"cc1",        Family::tensor_bspline, 1, true,  true,  ExactForm::header,    "cc1",        &kernels::exact_cc_clh,         nullptr,                                  nullptr,          {3.58, 4.47},   0},
+    {"cc2",        Family::tensor_bspline, 2, false, true,  ExactForm::header,    "cc2",        &kernels::exact_cc_clh,         nullptr,                                  nullptr,          {10.33, 10.17}, 2.1},
+    {"cc3",        Family::tensor_bspline, 3, false, true,  ExactForm::header,    "cc3",        &kernels::exact_cc_clh,         nullptr,                                  nullptr,          {5.47, 5.11},   2.32},
   };
   // clang-format on
   return entries;

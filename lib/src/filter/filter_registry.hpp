@@ -46,6 +46,11 @@ struct FilterEntry {
   // header's functions (exact_<ident>, exact_<ident>_value_gradient) and the header itself.
   const char* exact_ident;
   const KernelSource* exact_header;
+  // The point-fold form (cl/exact/generated/exact_pointfold_<ident>.clh, scripts/exact/pointfold.py):
+  // f̃ as one polynomial per point on the region the folded point lies in, which the exact
+  // method evaluates in place of the per-neighbour sum over the header's kernel; null where none
+  // is derived.
+  const KernelSource* pointfold_header;
   // The data form of the pieces: what ExactForm::data evaluates, or for a filter with a header
   // as well (bcc2) a second form the tests and the bench compare with the header.
   const ExactData* data;
