@@ -51,6 +51,7 @@ import emit_data  # noqa: E402
 import generate  # noqa: E402
 import kernels as K  # noqa: E402
 import pieces as Q  # noqa: E402
+import pointfold as PF  # noqa: E402
 import poly as P  # noqa: E402
 from polytope import dot  # noqa: E402
 
@@ -611,6 +612,48 @@ def check_data(name, quick):
           (n, inside, err["vd"], err["vf"], err["gd"], err["gf"], time.time() - t0))
 
 
+def check_pointfold(pc, quick):
+    """The point-fold form (pointfold.py), exactly: every case's partition of unity and linear
+    reproduction, and f̃ and ∇f̃ against the per-neighbour sum at random rational points, half of
+    them within 1/4096 of a case boundary, with random rational samples."""
+    t0 = time.time()
+    pf = PF.PointFold(pc)
+    name = pc.spec.name
+    for case in range(len(pf.cases)):
+        for what in PF.case_identities(pf, case):
+            check(False, "%s point-fold: %s" % (name, what))
+    rng = random.Random(11)
+    samples = {}
+
+    def f(p):
+        if p not in samples:
+            samples[p] = F(rng.randint(-1000, 1000), 997)
+        return samples[p]
+
+    n = 12 if quick else 200
+    mismatches = 0
+    for i in range(n):
+        u = rand_point(rng, 3)
+        near = PF.point_near_case_boundary(pf, rng) if i % 2 else None
+        if near is not None:  # put the near-boundary point of R back at a random site and fold
+            site = tuple(F(rng.randint(-3, 3)) + (F(1, 2) if i % 4 == 1 else 0) for _ in range(3))
+            perm = list(range(3))
+            rng.shuffle(perm)
+            d = [F(0)] * 3
+            for k in range(3):
+                d[perm[k]] = near[k] * rng.choice((1, -1))
+            u = tuple(site[j] + d[j] for j in range(3))
+        a = PF.reconstruct(pf, f, u)
+        b = PF.reconstruct_by_neighbours(pc, f, u)
+        mismatches += a != b
+        check(a == b, "%s point-fold at %s: %s, per neighbour %s" % (name, u, a, b))
+    c = pf.counts()
+    print("  %-10s point-fold: %d cases, %d stencil samples, %d-%d non-zeros; identities exact; "
+          "%d points (half near a case boundary) equal to the per-neighbour sum, values and gradients "
+          "(%d mismatches, %.1f s)" % (name, c["cases"], c["stencil"], c["nonzeros_min"], c["nonzeros_max"], n,
+                                       mismatches, time.time() - t0))
+
+
 def main():
     ap = argparse.ArgumentParser(description="checks of scripts/exact")
     ap.add_argument("--quick", action="store_true", help="fewer random points")
@@ -669,6 +712,11 @@ def main():
             pairs = [(os.path.join(tmp, "pieces_%s.json" % name), os.path.join(HERE, "pieces_%s.json" % name))]
             if Q.SPECS[name].header:
                 pairs.append((os.path.join(tmp_headers, header), os.path.join(generate.HEADERS, header)))
+            if name in generate.POINTFOLD:
+                pfh = generate.pointfold_header_name(built[name])
+                pfj = generate.pointfold_json_name(name)
+                pairs.append((os.path.join(tmp, pfj), os.path.join(HERE, pfj)))
+                pairs.append((os.path.join(tmp_headers, pfh), os.path.join(generate.HEADERS, pfh)))
             for a, b in pairs:
                 eq = os.path.exists(b) and filecmp.cmp(a, b, shallow=False)
                 same &= check(eq, "%s differs from a fresh generation (run generate.py)" % os.path.relpath(b))
@@ -676,6 +724,8 @@ def main():
         for name in args.filters:
             if name in built:
                 check_filter(built[name], args, tmp)
+            if name in built and name in generate.POINTFOLD:
+                check_pointfold(built[name], args.quick)
             if name in generate.DATA_FORMS + generate.DATA_ONLY:
                 check_data(name, args.quick)
     finally:

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Generates scripts/exact/pieces_<filter>.json, cl/exact/generated/exact_<ident>.clh and, for the filters
-with a data form, lib/src/exact/generated/exact_data_<ident>.cpp.
+with a data form, lib/src/exact/generated/exact_data_<ident>.cpp, and for the filters with a point-fold form
+scripts/exact/pointfold_<filter>.json and cl/exact/generated/exact_pointfold_<ident>.clh.
 
 usage: python3 scripts/exact/generate.py [--out DIR] [--headers DIR] [--data DIR] [--from-pieces]
                                         [--jobs N] [--checkpoint FILE] [filter ...]
@@ -27,7 +28,9 @@ DATA = os.path.normpath(os.path.join(HERE, "..", "..", "lib", "src", "exact", "g
 
 import emit  # noqa: E402
 import emit_data  # noqa: E402
+import emit_pointfold  # noqa: E402
 import pieces as Q  # noqa: E402
+import pointfold as PF  # noqa: E402
 
 DEFAULT = ["box-linear", "bcc1", "box-cubic"]
 # The filters with a data form (emit_data.py, evaluated by cl/exact/exact_data.clh): bcc2 beside
@@ -35,6 +38,9 @@ DEFAULT = ["box-linear", "bcc1", "box-cubic"]
 # bench), and the data-only filters, which have no generated header.
 DATA_FORMS = ["bcc2"]
 DATA_ONLY = ["bcc3"]
+# The filters with a point-fold form (pointfold.py: f̃ as one polynomial per point, derived from
+# the pieces in seconds): pointfold_<filter>.json and cl/exact/generated/exact_pointfold_<ident>.clh.
+POINTFOLD = ["box-linear", "bcc1", "box-cubic"]
 
 
 def data_name(name):
@@ -53,8 +59,17 @@ def header_name(pc):
     return "exact_%s.clh" % pc.spec.ident
 
 
+def pointfold_header_name(pc):
+    return "exact_pointfold_%s.clh" % pc.spec.ident
+
+
+def pointfold_json_name(name):
+    return "pointfold_%s.json" % name
+
+
 def write(pc, out_dir, header_dir):
-    """Writes pieces_<filter>.json into out_dir and the OpenCL C header into header_dir."""
+    """Writes pieces_<filter>.json into out_dir and the OpenCL C header into header_dir, and for
+    the filters with a point-fold form its JSON and header; returns the PointFold or None."""
     os.makedirs(out_dir, exist_ok=True)
     paths = [os.path.join(out_dir, "pieces_%s.json" % pc.spec.name)]
     texts = [emit.pieces_json(pc)]
@@ -62,9 +77,15 @@ def write(pc, out_dir, header_dir):
         os.makedirs(header_dir, exist_ok=True)
         paths.append(os.path.join(header_dir, header_name(pc)))
         texts.append(emit.opencl_header(pc))
+    pf = None
+    if pc.spec.name in POINTFOLD:
+        pf = PF.PointFold(pc)
+        paths += [os.path.join(out_dir, pointfold_json_name(pc.spec.name)), os.path.join(header_dir, pointfold_header_name(pc))]
+        texts += [emit_pointfold.pointfold_json(pf), emit_pointfold.opencl_header(pf)]
     for path, text in zip(paths, texts):
         with open(path, "w", encoding="utf-8", newline="\n") as f:
             f.write(text)
+    return pf
 
 
 def generate(out_dir, header_dir, names=DEFAULT, log=print, progress=None, data_dir=DATA):

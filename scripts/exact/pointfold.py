@@ -79,10 +79,17 @@ def stencil(pc):
     """The offsets r (sorted by distance, then lexicographically) whose r + supp φ meets R's
     interior."""
     support = full_space_support(pc)
-    reach = max(F(b) for a, b in pc.spec.support if tuple(a) == (1, 0, 0)) if any(
-        tuple(a) == (1, 0, 0) for a, b in pc.spec.support) else max(F(b) for a, b in pc.spec.support)
+    region = Polytope(REGION)
+    body = Polytope(support)  # supp φ in all of space
+    reach = max(max(abs(v) for v in vert) for vert in body.vertices)
     out = []
-    for r in lattice_near(reach + 1):
+    for r in lattice_near(reach + HALF):
+        moved = [tuple(v[i] + r[i] for i in range(3)) for v in body.vertices]
+        # Separated by a facet of either polytope: no common interior (the quick test); else exactly.
+        if any(all(dot(a, v) >= b + dot(a, r) for v in region.vertices) for a, b in support):
+            continue
+        if any(all(dot(a, v) >= b for v in moved) for a, b in region.halfspaces):
+            continue
         hs = REGION + [(a, b + dot(a, r)) for a, b in support]
         if Polytope(hs).full_dimensional():
             out.append(r)
@@ -123,13 +130,11 @@ class PointFold:
         self.degree = pc.spec.degree
         self.stencil = stencil(pc)
         region = Polytope(REGION)
-        planes = []
+        planes = set()
         for a, b in full_space_planes(pc):
             for r in self.stencil:
-                pl = _canon(a, b + dot(a, r))
-                if pl not in planes and region.side(*pl) == 0:
-                    planes.append(pl)
-        planes.sort()
+                planes.add(_canon(a, b + dot(a, r)))
+        planes = sorted(pl for pl in planes if region.side(*pl) == 0)
         cells = [region]
         used = []
         for n, c in planes:
@@ -222,7 +227,8 @@ def nearest_site(u):
 
 
 def reconstruct(pf, f, u):
-    """f̃(u) by the point-fold form, with f a function of lattice points (exact)."""
+    """(f̃(u), ∇f̃(u)) by the point-fold form, with f a function of lattice points (exact; the
+    gradient is that of the case the folded point falls in, unfolded)."""
     s, d = nearest_site(u)
     dp, order, signs = _fold(d)
     case = pf.case_at(dp)
@@ -232,19 +238,67 @@ def reconstruct(pf, f, u):
         for k in range(3):
             q[order[k]] = signs[k] * r[k]  # (g⁻¹ r)_{order[k]} = signs[k] r_k
         samples.append(f(tuple(s[i] + q[i] for i in range(3))))
-    return pf.evaluate(case, dp, samples)
+    poly = {}
+    for e, row in pf.cases[case].items():
+        c = sum(v * x for v, x in zip(row, samples) if v)
+        if c:
+            poly[e] = c
+    folded = [P.evaluate(P.deriv(poly, k), dp) for k in range(3)]
+    gradient = [F(0)] * 3
+    for k in range(3):
+        gradient[order[k]] = signs[k] * folded[k]
+    return P.evaluate(poly, dp), tuple(gradient)
 
 
-def reconstruct_by_neighbours(pc, f, u, reach):
-    """f̃(u) = Σ_p f(p) φ(u − p), neighbour by neighbour (exact)."""
+def reconstruct_by_neighbours(pc, f, u):
+    """(f̃(u), ∇f̃(u)) = Σ_p f(p) (φ, ∇φ)(u − p), neighbour by neighbour (exact)."""
+    reach = max(max(abs(v) for v in vert) for vert in Polytope(full_space_support(pc)).vertices)
     base = tuple(v.__floor__() for v in u)
-    s = F(0)
+    value, gradient = F(0), [F(0)] * 3
     n = int(2 * reach) + 2
     for q in product(range(-n, n + 1), repeat=3):
         if len({v % 2 for v in q}) != 1:
             continue
         p = tuple(base[i] + F(q[i], 2) for i in range(3))
-        w = pc.value(tuple(u[i] - p[i] for i in range(3)))
+        y = tuple(u[i] - p[i] for i in range(3))
+        w = pc.value(y)
         if w:
-            s += f(p) * w
-    return s
+            value += f(p) * w
+            g = pc.gradient(y)
+            for i in range(3):
+                gradient[i] += f(p) * g[i]
+    return value, tuple(gradient)
+
+
+def case_identities(pf, case):
+    """Failures of the exact identities of one case: the partition of unity (f ≡ 1 gives 1) and
+    the reproduction of linear functions (f = r_k gives the folded coordinate k)."""
+    bad = []
+    m = pf.cases[case]
+    for e in set(m) | {(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1)}:
+        row = m.get(e, (F(0),) * len(pf.stencil))
+        if sum(row) != (1 if e == (0, 0, 0) else 0):
+            bad.append("case %d: Σ_r M[%s] = %s (partition of unity)" % (case, e, sum(row)))
+        for k in range(3):
+            want = 1 if e == tuple(int(i == k) for i in range(3)) else 0
+            got = sum(v * r[k] for v, r in zip(row, pf.stencil))
+            if got != want:
+                bad.append("case %d: Σ_r M[%s] r_%d = %s (linear reproduction)" % (case, e, k, got))
+    return bad
+
+
+def point_near_case_boundary(pf, rng, eps=F(1, 4096)):
+    """A rational point of R within eps of a random case plane (either side), or None."""
+    region = Polytope(REGION)
+    if not pf.planes:
+        return None
+    for _ in range(50):
+        n, c = pf.planes[rng.randrange(len(pf.planes))]
+        w = [rng.randint(1, 12) for _ in region.vertices]
+        p = tuple(sum(F(wi) * v[i] for wi, v in zip(w, region.vertices)) / sum(w) for i in range(3))
+        t = (dot(n, p) - c) / dot(n, n)
+        side = eps * rng.choice((-1, 1)) * F(rng.randint(1, 100), 100)
+        q = tuple(p[i] - (t - side) * n[i] for i in range(3))
+        if region.contains(q, strict=True):
+            return q
+    return None
