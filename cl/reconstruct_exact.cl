@@ -2,8 +2,66 @@
 // (x, y, z packed), f̃ with its analytic gradient ∇f̃ = Σ_p f(p) ∇φ((x − p)/h)/h from the same
 // pass over the lattice points, the number of lattice points visited, and the kernel φ itself
 // (and ∇φ) at points y in units of h. origin_h = (origin, h). `exact_data` is the data form's
-// array of a data-driven filter (cl/exact/exact_data.clh); the other filters ignore it.
+// array of a data-driven filter (cl/exact/exact_data.clh); the other filters ignore it. A filter
+// whose point-fold form has lanes takes EXACT_POINTS_PER_ITEM = 8 points per work-item in
+// exact_values, exact_values_gradients and exact_neighbour_counts (the host launches a work-item
+// per eight).
 
+#if EXACT_POINTS_PER_ITEM == 8
+// Eight points per work-item, in the lanes of exact_reconstruct8_at; the last item repeats its
+// last point in the lanes past `count` and stores only its own.
+HOT_INLINE void exact_points8(__global const float* points, float4 origin_h, uint first, uint count, float8* ux,
+                              float8* uy, float8* uz) {
+  float x[8], y[8], z[8];
+  for (int l = 0; l < 8; ++l) {
+    const float3 u = (vload3(min(first + l, count - 1), points) - origin_h.xyz) / origin_h.w;
+    x[l] = u.x;
+    y[l] = u.y;
+    z[l] = u.z;
+  }
+  *ux = vload8(0, x);
+  *uy = vload8(0, y);
+  *uz = vload8(0, z);
+}
+
+__kernel void exact_values(__global const float* volume, int4 dims, float4 origin_h, __global const float* exact_data,
+                           __global const float* points, __global float* values, uint count) {
+  const uint first = 8 * get_global_id(0);
+  if (first >= count) return;
+  float8 ux, uy, uz, unused;
+  exact_points8(points, origin_h, first, count, &ux, &uy, &uz);
+  float v[8];
+  vstore8(exact_reconstruct8_at(volume, dims, ux, uy, uz, false, &unused, &unused, &unused), 0, v);
+  for (int l = 0; l < 8; ++l)
+    if (first + l < count) values[first + l] = v[l];
+}
+
+__kernel void exact_values_gradients(__global const float* volume, int4 dims, float4 origin_h,
+                                     __global const float* exact_data, __global const float* points,
+                                     __global float* out, uint count) {
+  const uint first = 8 * get_global_id(0);
+  if (first >= count) return;
+  float8 ux, uy, uz, gx, gy, gz;
+  exact_points8(points, origin_h, first, count, &ux, &uy, &uz);
+  float v[8], x[8], y[8], z[8];
+  vstore8(exact_reconstruct8_at(volume, dims, ux, uy, uz, true, &gx, &gy, &gz), 0, v);
+  vstore8(gx / origin_h.w, 0, x);
+  vstore8(gy / origin_h.w, 0, y);
+  vstore8(gz / origin_h.w, 0, z);
+  for (int l = 0; l < 8; ++l)
+    if (first + l < count) vstore4((float4)(v[l], x[l], y[l], z[l]), first + l, out);
+}
+
+// Every case of the point-fold form reads the same samples: those of the open support at a
+// generic point.
+__kernel void exact_neighbour_counts(__global const float* volume, int4 dims, float4 origin_h,
+                                     __global const float* exact_data, __global const float* points,
+                                     __global int* counts, uint count) {
+  const uint first = 8 * get_global_id(0);
+  for (int l = 0; l < 8; ++l)
+    if (first + l < count) counts[first + l] = POINTFOLD_SAMPLES;
+}
+#else
 __kernel void exact_values(__global const float* volume, int4 dims, float4 origin_h, __global const float* exact_data,
                            __global const float* points, __global float* values, uint count) {
   uint g = get_global_id(0);
@@ -38,6 +96,7 @@ __kernel void exact_neighbour_counts(__global const float* volume, int4 dims, fl
   exact_reconstruct_at(volume, dims, exact_data, u, false, &unused, &visited);
   counts[g] = visited;
 }
+#endif
 
 __kernel void exact_kernel_values(__global const float* exact_data, __global const float* points,
                                   __global float* values, uint count) {

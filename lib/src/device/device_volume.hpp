@@ -33,9 +33,10 @@ struct DeviceVolume {
 // run non-uniform work-groups (the kernels skip g ≥ count). Throws Error for more points than
 // a kernel's uint count can address.
 inline constexpr std::size_t kPointGroup = 64;
-inline cl::NDRange point_range(std::size_t count) {
+inline cl::NDRange point_range(std::size_t count, std::size_t points_per_item = 1) {
   if (count > 0xffffffffu) throw InvalidArgument("too many points for one reconstruction call");
-  return cl::NDRange(std::max<std::size_t>(kPointGroup, (count + kPointGroup - 1) / kPointGroup * kPointGroup));
+  const std::size_t items = (count + points_per_item - 1) / points_per_item;
+  return cl::NDRange(std::max<std::size_t>(kPointGroup, (items + kPointGroup - 1) / kPointGroup * kPointGroup));
 }
 // The work-group of those kernels, given explicitly: left to PoCL, it picks groups of thousands
 // of work-items, whose private arrays (candidates, lanes; six reconstructions for a gradient) it

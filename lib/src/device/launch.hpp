@@ -90,18 +90,20 @@ struct KernelRef {
   const char* name;
   // The headers between common.clh and the source (Context::Impl::program); null for none.
   const std::vector<const KernelSource*>* headers = nullptr;
+  // Points each work-item takes (the exact method's lane forms take 8).
+  std::size_t points_per_item = 1;
 };
 
 // The launch the point queries share (reconstruct_values and its kin, the analytic gradients,
 // lookup_table): the kernel takes `leading...`, then the points, the results (`components`
-// values of T per point) and the point count as a cl_uint, and runs one work-item per point
-// (point_range). Uploads the points, runs, and returns the results; `results` names them for
+// values of T per point) and the point count as a cl_uint, and runs one work-item per point, or
+// per kernel.points_per_item points (point_range). Uploads the points, runs, and returns the results; `results` names them for
 // messages. Throws InvalidArgument for more points than a uint counts, before any device work.
 // The points are `count` of them from `points` (the caller's array: nothing is copied on the host).
 template <class T, class... Leading>
 std::vector<T> run_over_points(Context::Impl& cl, const KernelRef& kernel, const Point* points, std::size_t count,
                                std::size_t components, const std::string& results, const Leading&... leading) {
-  const cl::NDRange range = point_range(count);
+  const cl::NDRange range = point_range(count, kernel.points_per_item);
   std::vector<T> out(count * components);
   if (count == 0) return out;
   cl::Kernel k = kernel.headers ? cl.kernel(kernel.source, kernel.options, kernel.name, *kernel.headers)

@@ -2,6 +2,7 @@
 // The programs of the exact method (cl/reconstruct_exact.cl, cl/reconstruct_exact_double.cl,
 // cl/raycast.cl with EXACT_METHOD): which headers of cl/exact/ they are built from, with which
 // options, and for a data-driven filter the data array they read (exact/exact_data.hpp).
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,10 @@ struct ExactProgram {
   std::vector<const KernelSource*> headers;
   cl::Buffer data;
   cl::Buffer data_double;
+  // Points per work-item of the point kernels (exact_values, exact_values_gradients,
+  // exact_neighbour_counts): 8 where the point-fold form has lanes (EXACT_POINTS_PER_ITEM,
+  // cl/exact/exact_reconstruct.clh), else 1.
+  std::size_t points_per_item = 1;
 };
 
 // How exact_reconstruct_at sums: by the point-fold form where the filter has one (one
@@ -70,6 +75,8 @@ inline ExactProgram exact_program(Context::Impl& cl, const Filter& filter, bool 
       p.options += " -DEXACT_POINTFOLD=1";
       p.headers.push_back(pointfold);
       p.headers.push_back(&kernels::exact_pointfold_clh);
+      // The generated header says whether it has lanes.
+      if (std::strstr(pointfold->text, "#define POINTFOLD_HAS_LANES 1")) p.points_per_item = 8;
     }
     const double unused = 0.0;
     p.data = cl.buffer(CL_MEM_READ_ONLY, sizeof(float), "a stand-in for the exact pieces", &unused);

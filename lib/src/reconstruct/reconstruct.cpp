@@ -91,7 +91,8 @@ struct Reconstructor::Impl {
                      int components) {
     const auto n = static_cast<std::size_t>(components);
     if (method == KernelMethod::exact)
-      return detail::run_over_points<T>(*cl, {kernels::reconstruct_exact_cl, exact.options, exact_kernel, &exact.headers},
+      return detail::run_over_points<T>(*cl, {kernels::reconstruct_exact_cl, exact.options, exact_kernel, &exact.headers,
+                                                  exact.points_per_item},
                                         points, count, n, "the reconstruction results", volume.samples, volume.dims,
                                         volume.origin_h, exact.data);
     return detail::run_over_points<T>(*cl, {kernels::reconstruct_cl, options, table_kernel}, points, count, n,

@@ -67,7 +67,8 @@ ResidentReconstruction::~ResidentReconstruction() = default;
 double ResidentReconstruction::seconds_once() {
   Impl& m = *impl_;
   const auto start = std::chrono::steady_clock::now();
-  run(*m.cl, m.kernel, cl::NDRange((m.count + kGroup - 1) / kGroup * kGroup), "reconstructing at resident points");
+  const std::size_t items = (m.count + m.exact.points_per_item - 1) / m.exact.points_per_item;
+  run(*m.cl, m.kernel, cl::NDRange((items + kGroup - 1) / kGroup * kGroup), "reconstructing at resident points");
   check(m.cl->queue.finish(), "finishing the reconstruction at resident points");
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
