@@ -6,6 +6,7 @@ add_executable(bccspline_tests
   test_derivatives.cpp
   test_exact.cpp
   test_exact_data.cpp
+  test_exact_pointfold.cpp
   test_filters.cpp
   test_filter_registry.cpp
   test_frequency_response.cpp
