@@ -1,6 +1,8 @@
 add_executable(bccspline_cli
   main.cpp
+  usage.cpp
   arguments.cpp
+  shared_options.cpp
   progress.cpp
   command_devices.cpp
   command_calibrate.cpp
@@ -11,9 +13,11 @@ add_executable(bccspline_cli
   command_downsample.cpp
   volume_options.cpp
   command_error.cpp
+  command_reconstruct.cpp
   command_spectrum.cpp
   command_render.cpp
   command_figures.cpp
+  command_version.cpp
   camera_options.cpp
   image_outputs.cpp
 )

@@ -6,15 +6,40 @@
 #include <cstdlib>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include "bccspline/error.hpp"
+#include "bccspline/lattice.hpp"
 
 namespace bccspline::cli {
 
-Arguments::Arguments(const std::vector<std::string>& tokens, const std::set<std::string>& value_options,
-                     const std::set<std::string>& flag_options) {
+namespace {
+
+// The declared options by long name, and the long name of each short one.
+struct DeclaredOptions {
+  std::map<std::string, const Option*> by_name;
+  std::map<std::string, std::string> long_name_of;  // "-o" → "output"
+};
+
+DeclaredOptions declared_options(const std::vector<OptionGroup>& groups) {
+  DeclaredOptions d;
+  for (const OptionGroup& g : groups)
+    for (const Option& o : g.options) {
+      // Two declarations of one name would leave its help and its value ambiguous.
+      if (!d.by_name.emplace(o.name, &o).second) throw std::logic_error("option --" + o.name + " is declared twice");
+      if (o.short_name) d.long_name_of[std::string("-") + o.short_name] = o.name;
+    }
+  return d;
+}
+
+}  // namespace
+
+Arguments::Arguments(const std::vector<std::string>& tokens, const std::vector<OptionGroup>& options) {
+  const DeclaredOptions declared = declared_options(options);
   for (std::size_t i = 0; i < tokens.size(); ++i) {
-    const std::string& t = tokens[i];
+    // A short option is its long one ("-o FILE" is "--output FILE"), in messages too.
+    auto short_option = declared.long_name_of.find(tokens[i]);
+    const std::string t = short_option == declared.long_name_of.end() ? tokens[i] : "--" + short_option->second;
     // "--" ends the options: what follows is positional even if it starts with "--".
     if (t == "--") {
       positional_.insert(positional_.end(), tokens.begin() + static_cast<std::ptrdiff_t>(i) + 1, tokens.end());
@@ -33,20 +58,19 @@ Arguments::Arguments(const std::vector<std::string>& tokens, const std::set<std:
       name = name.substr(0, eq);
       inline_value = true;
     }
+    auto option = declared.by_name.find(name);
+    if (option == declared.by_name.end()) throw Error("unknown option --" + name);
     // A second value would silently replace the first: the user meant one of them.
-    if ((flag_options.count(name) || value_options.count(name)) && values_.count(name))
-      throw Error("option --" + name + " is given more than once");
-    if (flag_options.count(name)) {
+    if (values_.count(name)) throw Error("option --" + name + " is given more than once");
+    if (option->second->is_flag()) {
       if (inline_value) throw Error("option --" + name + " takes no value");
       values_[name] = "1";
-    } else if (value_options.count(name)) {
+    } else {
       if (!inline_value) {
         if (i + 1 >= tokens.size()) throw Error("option --" + name + " needs a value");
         value = tokens[++i];
       }
       values_[name] = value;
-    } else {
-      throw Error("unknown option --" + name);
     }
   }
 }
@@ -191,6 +215,14 @@ int table_size(const Arguments& arguments) {
   if (arguments.has("table") && arguments.has("table-size"))
     throw Error("--table and --table-size name the same option; give one");
   return arguments.has("table") ? arguments.get_int("table", 256) : arguments.get_int("table-size", 256);
+}
+
+void check_lattice(const Arguments& arguments, const Filter& filter) {
+  if (!arguments.has("lattice")) return;
+  Lattice wanted = parse_lattice(arguments.get("lattice", ""));
+  if (wanted != filter.lattice())
+    throw Error("filter " + filter.name() + " reconstructs " + to_string(filter.lattice()) +
+                " data; --lattice " + to_string(wanted) + " needs a " + to_string(wanted) + " filter");
 }
 
 KernelMethod kernel_method(const Arguments& arguments, KernelMethod fallback) {

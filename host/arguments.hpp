@@ -2,12 +2,13 @@
 #include <array>
 #include <cstdint>
 #include <map>
-#include <set>
 #include <string>
 #include <vector>
 
+#include "bccspline/filter.hpp"
 #include "bccspline/kernel_method.hpp"
 #include "bccspline/table.hpp"
+#include "option.hpp"
 
 namespace bccspline::cli {
 
@@ -15,9 +16,9 @@ namespace bccspline::cli {
 // "--name", and positional arguments. Unknown options and missing values are errors.
 class Arguments {
  public:
-  // value_options take a value; flag_options do not.
-  Arguments(const std::vector<std::string>& tokens, const std::set<std::string>& value_options,
-            const std::set<std::string>& flag_options);
+  // `options`: the command's declared options (Command::options); those with a value placeholder
+  // take a value, the others are flags, and a short name ("-o") is its long name's spelling.
+  Arguments(const std::vector<std::string>& tokens, const std::vector<OptionGroup>& options);
 
   bool has(const std::string& name) const { return values_.count(name) > 0; }
   std::string get(const std::string& name, const std::string& fallback) const;
@@ -42,6 +43,10 @@ int table_size(const Arguments& arguments);
 KernelMethod kernel_method(const Arguments& arguments, KernelMethod fallback = KernelMethod::automatic);
 // --table-method M: how a kernel table is made (default automatic).
 TableMethod table_method(const Arguments& arguments);
+
+// --lattice bcc|cc (error, reconstruct) only confirms what the filter implies, since every filter
+// belongs to one lattice: throws Error when it names the other.
+void check_lattice(const Arguments& arguments, const Filter& filter);
 
 // Parses "x,y,z" into three finite numbers; throws Error naming the bad text.
 std::array<float, 3> parse_point(const std::string& text);

@@ -9,8 +9,19 @@
 
 namespace bccspline::cli {
 
-std::set<std::string> camera_value_options() {
-  return {"projection", "position", "look-at", "up", "azimuth", "elevation", "distance", "fov", "view-height"};
+OptionGroup camera_options() {
+  return {"camera options",
+          "an explicit camera (--position) or an orbit around --look-at (--azimuth, --elevation, --distance); "
+          "without either, azimuth 30, elevation 35 at distance 5, or for a volume the distance that frames it",
+          {{"projection", "perspective|orthographic", "perspective (default) or parallel rays"},
+           {"position", "X,Y,Z", "where an explicit camera is"},
+           {"look-at", "X,Y,Z", "the point looked at (default the origin, or a volume's centre)"},
+           {"up", "X,Y,Z", "the up direction of an explicit camera (default +z)"},
+           {"azimuth", "DEG", "orbit: the angle in the xy plane from +x towards +y (default 30)"},
+           {"elevation", "DEG", "orbit: the angle towards +z, at most 89.9 either way (default 35)"},
+           {"distance", "D", "orbit: the distance from the look-at point"},
+           {"fov", "DEG", "perspective: the vertical field of view (default 35)"},
+           {"view-height", "H", "orthographic: the image's height in world units (default 3.2)"}}};
 }
 
 double parse_number(const std::string& text, const std::string& what) {

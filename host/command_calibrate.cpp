@@ -15,6 +15,7 @@
 #include "bccspline/study.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
+#include "shared_options.hpp"
 
 namespace bccspline::cli {
 namespace {
@@ -44,11 +45,8 @@ void check_recordable(const std::string& file) {
                 std::strerror(errno) + fallback);
 }
 
-}  // namespace
-
-// Usage: kCommands in host/main.cpp.
 int run_calibrate(const std::vector<std::string>& args) {
-  Arguments a(args, {"filter", "device"}, {"quiet"});
+  Arguments a(args, calibrate_command().options);
   if (!a.positional().empty()) throw Error("calibrate takes no positional arguments");
   std::vector<Filter> filters;
   if (a.has("filter")) {
@@ -114,6 +112,21 @@ int run_calibrate(const std::vector<std::string>& args) {
   std::printf("\nRecorded in %s: `automatic` on this device chooses by the figures of %s from now on.\n",
               file.c_str(), measured.substr(2).c_str());
   return 0;
+}
+
+}  // namespace
+
+const Command& calibrate_command() {
+  static const Command command{
+      "calibrate", run_calibrate, "calibrate [--filter F1,F2,...] [--device SEL]",
+      "measure on the device which kernel method is faster for each filter (and in DVR), and\n"
+      "record it in the cache folder: --method automatic then chooses by it on this device",
+      {{"options", "", {{"filter", "F1,F2,...", "the filters measured (default: every filter with an exact method)"}}},
+       common_options({device_option(), quiet_option()})},
+      "without it, PoCL's CPU device chooses by the figures built into the library and any other device "
+      "measures a filter the first time automatic needs it (and records it); BCCSPLINE_METHOD_CHOICE=reference "
+      "uses the built-in figures everywhere (docs/exact.md)"};
+  return command;
 }
 
 }  // namespace bccspline::cli

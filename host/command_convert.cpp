@@ -4,16 +4,10 @@
 #include "volume_options.hpp"
 
 namespace bccspline::cli {
+namespace {
 
-// Usage: kCommands in host/main.cpp.
 int run_convert(const std::vector<std::string>& args) {
-  // Arguments knows only long options; -o is the usual spelling of --output.
-  std::vector<std::string> tokens = args;
-  for (std::string& t : tokens)
-    if (t == "-o") t = "--output";
-  std::set<std::string> options = volume_value_options();
-  options.insert("output");
-  Arguments a(tokens, options, {});
+  Arguments a(args, convert_command().options);
   if (a.positional().size() != 1) throw Error("convert needs exactly one input file");
   if (!a.has("output") || a.get("output", "").empty()) throw Error("convert needs -o OUT.nrrd");
   refuse_output_onto_input(a.positional()[0], a.get("output", ""));
@@ -21,6 +15,16 @@ int run_convert(const std::vector<std::string>& args) {
   Volume v = load_volume(a.positional()[0], a);
   write_volume(v, a.get("output", ""));
   return 0;
+}
+
+}  // namespace
+
+const Command& convert_command() {
+  static const Command command{
+      "convert", run_convert, "convert IN -o OUT.nrrd [raw options]", "read any supported volume, write it as NRRD",
+      {{"options", "", {{"output", "OUT.nrrd", "the NRRD file written", 'o'}}}, raw_volume_options()},
+      ""};
+  return command;
 }
 
 }  // namespace bccspline::cli

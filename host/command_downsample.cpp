@@ -6,6 +6,7 @@
 #include "bccspline/study.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
+#include "shared_options.hpp"
 #include "volume_options.hpp"
 
 namespace bccspline::cli {
@@ -31,17 +32,8 @@ std::string describe(const Volume& v) {
   return to_string(v.lattice) + " " + d + (v.lattice == Lattice::bcc ? "×2" : "");
 }
 
-}  // namespace
-
-// Usage: kCommands in host/main.cpp.
 int run_downsample(const std::vector<std::string>& args) {
-  // Arguments knows only long options; -o is the usual spelling of --output.
-  std::vector<std::string> tokens = args;
-  for (std::string& t : tokens)
-    if (t == "-o") t = "--output";
-  std::set<std::string> options = volume_value_options();
-  options.insert({"output", "to", "factor", "size", "device"});
-  Arguments a(tokens, options, {"quiet"});
+  Arguments a(args, downsample_command().options);
   if (a.positional().size() != 1) throw Error("downsample needs exactly one input file");
   if (!a.has("output") || a.get("output", "").empty()) throw Error("downsample needs -o OUT.nrrd");
   if (!a.has("to")) throw Error("downsample needs --to bcc or --to cc");
@@ -77,6 +69,26 @@ int run_downsample(const std::vector<std::string>& args) {
   std::printf("%s → %s, spacing %.9g → %.9g, %.3f s (of which %.3f s building kernels and FFT plans)\n",
               describe(in).c_str(), describe(out).c_str(), in.spacing, out.spacing, seconds, context.build_seconds());
   return 0;
+}
+
+}  // namespace
+
+const Command& downsample_command() {
+  static const Command command{
+      "downsample", run_downsample,
+      "downsample IN --to bcc [--factor F] -o OUT.nrrd [raw options]\n"
+      "downsample IN --to cc --size X,Y,Z -o OUT.nrrd [raw options]",
+      "--to bcc: ideal FCC low-pass, then the BCC samples of spacing F·H (F even, default 2):\n"
+      "X/F×Y/F×Z/F×2; --to cc: ideal cube low-pass onto a coarser CC grid, same extent",
+      {{"options", "",
+        {{"to", "bcc|cc", "the lattice of the samples written"},
+         {"factor", "F", "--to bcc: the new spacing in units of the old, even (default 2)"},
+         {"size", "X,Y,Z", "--to cc: the samples of the coarser CC grid along x, y and z"},
+         {"output", "OUT.nrrd", "the NRRD file written", 'o'}}},
+       raw_volume_options(),
+       common_options({device_option(), quiet_option()})},
+      ""};
+  return command;
 }
 
 }  // namespace bccspline::cli

@@ -1,25 +1,14 @@
 #include <cstdio>
 #include <optional>
-#include <set>
 
 #include "arguments.hpp"
-#include "camera_options.hpp"
 #include "bccspline/study.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
-#include "volume_options.hpp"
+#include "shared_options.hpp"
 
 namespace bccspline::cli {
 namespace {
-
-// --lattice only confirms what the filter implies (every filter belongs to one lattice).
-void check_lattice(const Arguments& a, const Filter& filter) {
-  if (!a.has("lattice")) return;
-  Lattice wanted = parse_lattice(a.get("lattice", ""));
-  if (wanted != filter.lattice())
-    throw Error("filter " + filter.name() + " reconstructs " + to_string(filter.lattice()) +
-                " data; --lattice " + to_string(wanted) + " needs a " + to_string(wanted) + " filter");
-}
 
 ErrorOptions error_options(const Arguments& a) {
   ErrorOptions o;
@@ -62,14 +51,8 @@ std::vector<ErrorSeries> list_series(const Arguments& a) {
   return series;
 }
 
-}  // namespace
-
-// Usage: kCommands in host/main.cpp.
 int run_error(const std::vector<std::string>& args) {
-  Arguments a(args,
-              {"signal", "filter", "resolution", "lattice", "table-size", "method", "table-method", "points", "seed",
-               "device", "gradient", "prefilter", "neighbours"},
-              {"table", "json", "quiet", "precise"});
+  Arguments a(args, error_command().options);
   if (!a.positional().empty()) throw Error("error takes no positional arguments (got '" + a.positional()[0] + "')");
   Signal signal = Signal::parse(a.get("signal", "ml"));
   TableOptions table_options{a.get_int("table-size", 256), table_method(a)};
@@ -117,123 +100,36 @@ int run_error(const std::vector<std::string>& args) {
   return 0;
 }
 
-// Usage: kCommands in host/main.cpp.
-int run_reconstruct(const std::vector<std::string>& args) {
-  std::set<std::string> values_options{"signal", "filter", "resolution", "lattice", "table-size", "method",
-                                       "table-method", "device", "neighbours", "volume", "prefilter", "gradient",
-                                       "offset"};
-  for (const std::string& o : volume_value_options()) values_options.insert(o);
-  Arguments a(args, values_options, {"quiet", "precise"});
-  if (!a.has("filter")) throw Error("reconstruct needs --filter F");
-  const bool scanned = a.has("volume");
-  if (scanned && (a.has("signal") || a.has("resolution")))
-    throw Error("reconstruct takes either --volume FILE or --signal S --resolution N, not both");
-  if (!scanned && !a.has("resolution")) throw Error("reconstruct needs --resolution N (or --volume FILE)");
-  if (a.positional().empty()) throw Error("reconstruct needs at least one point x,y,z");
-  Filter filter = Filter::parse(a.get("filter", ""));
-  check_lattice(a, filter);
-  TableOptions table_options{a.get_int("table-size", 256), table_method(a)};
-  resolve_table_method(filter, table_options);
-  const Prefilter prefilter_kind = parse_prefilter(a.get("prefilter", "none"));
-  std::optional<Signal> signal;
-  SignalGrid grid;
-  int resolution = 0;
-  Volume volume;  // the samples of a --volume; an analytic signal is sampled below
-  // Where the samples lie: sub-lattice 0 from the origin, the BCC sub-lattice 1 half a spacing on.
-  std::array<double, 3> origin{};
-  std::array<int, 3> counts{};
-  double h = 0.0;
-  if (scanned) {
-    volume = load_volume(a.get("volume", ""), a);
-    if (volume.lattice != filter.lattice())
-      throw Error("--filter " + filter.name() + " reconstructs " + to_string(filter.lattice()) + " data, but '" +
-                  a.get("volume", "") + "' is " + to_string(volume.lattice));
-    h = volume.spacing;
-    origin = volume.origin;
-    counts = volume.dims;
-  } else {
-    signal = Signal::parse(a.get("signal", "ml"));
-    resolution = a.get_int("resolution", 0);
-    if (resolution < 2 || resolution > 1024)
-      throw Error("--resolution " + std::to_string(resolution) + " is out of range (2 … 1024)");
-    grid = signal_grid(filter, resolution);
-    // The wider margin of prefiltered sampling (sample_coefficients), so that the faces' mirror
-    // extension does not reach the sampled cube.
-    grid.margin += prefilter_margin(filter, prefilter_kind);
-    h = grid.spacing();
-    origin = {grid.origin(), grid.origin(), grid.origin()};
-    counts = {grid.points_per_axis(), grid.points_per_axis(), grid.points_per_axis()};
-  }
-  std::array<double, 3> lo{}, hi{};
-  for (int i = 0; i < 3; ++i) {
-    lo[i] = origin[i];
-    hi[i] = origin[i] + h * (counts[i] - 1) + (filter.lattice() == Lattice::bcc ? 0.5 * h : 0.0);
-  }
-  // Points outside the samples are reflected into them in double (the mirror extension keeps
-  // their value) before they become floats, which far out would lose their place within a cell.
-  const QueryPoints query = mirrored_query_points(a.positional(), lo, hi);
-  const std::vector<Point>& points = query.folded;
-  const auto& given = query.given;  // printed as the user wrote them
-  Neighbours neighbours = parse_neighbours(a.get("neighbours", "table"));
-  // --neighbours and --precise choose the table's own paths, so without --method they mean it.
-  const KernelMethod requested =
-      kernel_method(a, a.has("neighbours") || a.has("precise") ? KernelMethod::table : KernelMethod::automatic);
+}  // namespace
 
-  // --gradient adds three columns: ∇f̃ (analytic, by either method) or the central differences
-  // of f̃ with --offset (default h/2, the error figures').
-  const std::string gradient = a.get("gradient", "");
-  if (!gradient.empty() && gradient != "analytic" && gradient != "central")
-    throw Error("unknown gradient '" + gradient + "' (expected analytic or central)");
-  if (a.has("offset") && gradient != "central") throw Error("--offset is the offset of --gradient central");
-  const double offset = a.has("offset") ? parse_number(a.get("offset", ""), "--offset") : 0.5 * h;
-  if (!(offset > 0.0)) throw Error("--offset must be positive");
-  if (gradient == "analytic" && filter.piecewise_constant())
-    throw Error("--gradient analytic: " + filter.name() +
-                " is piecewise constant, its gradient zero wherever it exists: use --gradient central");
-
-  if (a.has("precise")) {
-    if (!gradient.empty()) throw Error("--gradient applies to the device path; --precise prints values only");
-    if (neighbours != Neighbours::table)
-      throw Error("--neighbours applies to the device path; --precise always sums every point with a non-zero weight");
-    if (requested == KernelMethod::exact)
-      throw Error("--method exact applies to the device path; --precise evaluates the kernel in double on the host");
-    // Double precision (precise.hpp): 17 significant digits; on the device from the exact
-    // piecewise polynomials where it has them (box-cubic, bcc2), on the host otherwise.
-    PreciseVolume samples = scanned ? PreciseVolume::from(volume) : sample_signal_precise(*signal, grid);
-    std::vector<double> values;
-    std::optional<Context> context;
-    if ((filter.has_exact_method() && !filter.has_exact_spatial_form()) || prefilter_kind != Prefilter::none)
-      context.emplace(a.get("device", ""));
-    if (prefilter_kind != Prefilter::none) samples = prefilter(*context, samples, PreciseKernel(filter), prefilter_kind);
-    if (context && device_precise_filter(*context, filter))
-      values = PreciseDeviceReconstructor(*context, filter, samples).values(points);
-    else
-      values = PreciseReconstructor(PreciseKernel(filter), std::move(samples)).values(points);
-    for (std::size_t i = 0; i < points.size(); ++i)
-      std::printf("%.9g %.9g %.9g %.17g\n", given[i][0], given[i][1], given[i][2], values[i]);
-    return 0;
-  }
-  if (resolve_kernel_method(filter, requested) == KernelMethod::exact && a.has("neighbours"))
-    throw Error("--neighbours applies to the table method; --method exact visits exactly the support's lattice points");
-  Context context(a.get("device", ""));
-  const KernelMethod method = resolve_kernel_method(context, filter, requested);  // automatic: on this device
-  if (!scanned) volume = sample_signal(context, *signal, grid);
-  std::optional<KernelTable> table;
-  if (method != KernelMethod::exact) table = tabulate(context, filter, table_options);
-  if (prefilter_kind != Prefilter::none)
-    volume = table ? prefilter(context, volume, *table, prefilter_kind) : prefilter(context, volume, filter, prefilter_kind);
-  Reconstructor reconstructor = table ? Reconstructor(context, *table, volume, neighbours)
-                                      : Reconstructor(context, filter, volume, KernelMethod::exact);
-  const std::vector<float> values = reconstructor.values(points);
-  std::vector<Point> gradients;
-  if (gradient == "analytic") gradients = reconstructor.gradients(points);
-  if (gradient == "central") gradients = reconstructor.central_differences(points, offset);
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    std::printf("%.9g %.9g %.9g %.9g", given[i][0], given[i][1], given[i][2], values[i]);
-    if (!gradients.empty()) std::printf(" %.9g %.9g %.9g", gradients[i][0], gradients[i][1], gradients[i][2]);
-    std::printf("\n");
-  }
-  return 0;
+const Command& error_command() {
+  static const Command command{
+      "error", run_error,
+      "error --signal S --filter F --resolution N [--lattice bcc|cc] [--method M] [--json]\n"
+      "error --table [--signal S] [--json]\n"
+      "error --filter F1,F2,... --resolution N1,N2,... [--json]",
+      "error figures of one reconstruction (docs/mathematics.md); with --table the paper's\n"
+      "comparison: bcc1, box-linear, bcc3, box-cubic at N = 32, 64, 96 and cc1, cc3 at equal\n"
+      "sample count; with lists a convergence series: every filter at every N, with orders\n"
+      "(CC filters at M = round(2^(1/3) N), the equal sample count)",
+      {{"options", "",
+        {{"signal", "S", "the signal sampled (names below; default ml)"},
+         {"filter", "F", "the filter (names below), or a list F1,F2,... for a series"},
+         {"resolution", "N", "BCC N³×2 samples, or a list N1,N2,... for a series"},
+         lattice_option(),
+         {"table", "", "the paper's comparison, its own filters and resolutions"},
+         {"points", "P", "the random points (default 200000)"},
+         {"seed", "S", "the random points' seed, from 0 to 2^64 - 1 (default 20081)"},
+         {"gradient", "central|analytic",
+          "∇f̃ by central differences (default) or analytic: from the derivative table, or with --method exact the "
+          "exact gradient from the same pass as f̃"},
+         {"precise", "", "double precision on the host, kernel error < 1e-8"},
+         prefilter_option(),
+         neighbours_option(),
+         json_option()}},
+       common_options(all_common_options())},
+      ""};
+  return command;
 }
 
 }  // namespace bccspline::cli

@@ -10,6 +10,7 @@
 #include "bccspline/study.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
+#include "shared_options.hpp"
 
 namespace bccspline::cli {
 namespace {
@@ -205,13 +206,8 @@ class Figures {
   std::vector<std::string> written_;
 };
 
-}  // namespace
-
-// Usage: kCommands in host/main.cpp.
-int run_figures(const std::vector<std::string>& raw_args) {
-  std::vector<std::string> args;
-  for (const std::string& t : raw_args) args.push_back(t == "-o" ? "--output" : t);
-  Arguments a(args, {"output", "size", "table-size", "table-method", "method", "device", "brain-iso", "points", "prefilter"}, {"quiet", "no-brain"});
+int run_figures(const std::vector<std::string>& args) {
+  Arguments a(args, figures_command().options);
   if (!a.positional().empty()) throw Error("figures takes no positional arguments, got '" + a.positional()[0] + "'");
   if (!a.has("output")) throw Error("figures needs -o DIR");
   int size = a.get_int("size", 512);
@@ -261,6 +257,26 @@ int run_figures(const std::vector<std::string>& raw_args) {
   for (const std::string& f : figures.written()) list += (list.empty() ? "" : ", ") + f;
   std::printf("figures in %s: %s (%.1f s)\n", dir.string().c_str(), list.c_str(), seconds);
   return 0;
+}
+
+}  // namespace
+
+const Command& figures_command() {
+  static const Command command{
+      "figures", run_figures,
+      "figures -o DIR [--size N] [--points P] [--prefilter P] [--brain-iso V] [--no-brain]\n"
+      "        [--method table|exact|automatic]",
+      "the paper's Figures 4-6, the CC sheet, table.md/json",
+      {{"options", "",
+        {{"output", "DIR", "the folder written (made if missing)", 'o'},
+         {"size", "N", "each panel's side in pixels (16 ... 4096; default 512)"},
+         {"points", "P", "the error table's random points (1000 ... 100000000; default 200000)"},
+         prefilter_option(),
+         {"brain-iso", "V", "Figure 6's isovalue (default 70, the skin)"},
+         {"no-brain", "", "no Figure 6 (the brain)"}}},
+       common_options(all_common_options())},
+      "--method exact: the exact method for every filter that has one (all of the paper's)"};
+  return command;
 }
 
 }  // namespace bccspline::cli

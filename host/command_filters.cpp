@@ -9,6 +9,7 @@
 #include "bccspline/study.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
+#include "shared_options.hpp"
 
 namespace bccspline::cli {
 namespace {
@@ -149,12 +150,8 @@ std::string bytes_text(std::size_t b) {
   return text;
 }
 
-}  // namespace
-
-// Usage: kCommands in host/main.cpp.
-// (--table N is accepted as the same option.)
 int run_filters(const std::vector<std::string>& args) {
-  Arguments a(args, {"table-size", "table", "device"}, {"quiet"});
+  Arguments a(args, filters_command().options);
   if (!a.positional().empty()) throw Error("filters takes no positional arguments");
   TableOptions options{table_size(a), TableMethod::automatic};
   // The report times the tabulation itself: a table read back from the disk cache would time the read.
@@ -242,6 +239,19 @@ int run_filters(const std::vector<std::string>& args) {
   std::printf("\nProgram builds and FFT plan baking: %.2f s (not included in the tabulation times).\n",
               context.build_seconds());
   return 0;
+}
+
+}  // namespace
+
+const Command& filters_command() {
+  static const Command command{
+      "filters", run_filters, "filters [--table-size N]",
+      "every filter: support, neighbours, table bytes and time, integral, partition of unity,\n"
+      "table accuracy",
+      {{"options", "", {{"table", "N", "the same as --table-size N"}}},
+       common_options({device_option(), quiet_option(), table_size_option()})},
+      ""};
+  return command;
 }
 
 }  // namespace bccspline::cli

@@ -6,10 +6,10 @@
 #include "volume_options.hpp"
 
 namespace bccspline::cli {
+namespace {
 
-// Usage: kCommands in host/main.cpp.
 int run_info(const std::vector<std::string>& args) {
-  Arguments a(args, volume_value_options(), {});
+  Arguments a(args, info_command().options);
   if (a.positional().size() != 1) throw Error("info needs exactly one input file");
   const std::string& path = a.positional()[0];
   // Read piece by piece: memory does not grow with the file.
@@ -24,6 +24,14 @@ int run_info(const std::vector<std::string>& args) {
   std::printf("max: %.9g\n", v.max);
   std::printf("mean: %.9g\n", v.mean);
   return 0;
+}
+
+}  // namespace
+
+const Command& info_command() {
+  static const Command command{"info", run_info, "info FILE [raw options]",
+                               "lattice, dims, spacing, origin, sample count, min, max, mean", {raw_volume_options()}, ""};
+  return command;
 }
 
 }  // namespace bccspline::cli

@@ -3,12 +3,13 @@
 #include "arguments.hpp"
 #include "bccspline/study.hpp"
 #include "commands.hpp"
+#include "shared_options.hpp"
 
 namespace bccspline::cli {
+namespace {
 
-// Usage: kCommands in host/main.cpp.
 int run_kernel(const std::vector<std::string>& args) {
-  Arguments a(args, {"filter", "table-size", "table", "method", "table-method", "device"}, {"quiet"});
+  Arguments a(args, kernel_command().options);
   if (!a.has("filter")) throw Error("kernel needs --filter F");
   if (a.positional().empty()) throw Error("kernel needs at least one point x,y,z");
   Filter filter = Filter::parse(a.get("filter", ""));
@@ -29,6 +30,20 @@ int run_kernel(const std::vector<std::string>& args) {
   for (std::size_t i = 0; i < points.size(); ++i)
     std::printf("%.9g %.9g %.9g %.9g\n", given[i][0], given[i][1], given[i][2], values[i]);
   return 0;
+}
+
+}  // namespace
+
+const Command& kernel_command() {
+  static const Command command{
+      "kernel", run_kernel,
+      "kernel --filter F [--method table|exact|automatic] [--table-size N] [--table-method M]\n"
+      "       x,y,z [x,y,z ...]",
+      "the filter's value at each point, from its table or its exact form",
+      {{"options", "", {{"filter", "F", "the filter (names below)"}, {"table", "N", "the same as --table-size N"}}},
+       common_options(all_common_options())},
+      ""};
+  return command;
 }
 
 }  // namespace bccspline::cli

@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "image_outputs.hpp"
 #include "progress.hpp"
+#include "shared_options.hpp"
 #include "volume_options.hpp"
 
 namespace bccspline::cli {
@@ -32,19 +33,8 @@ int default_band_rows(int width, int height, bool progress) {
 
 std::string mib(unsigned long long bytes) { return std::to_string((bytes + (1ull << 20) - 1) >> 20) + " MiB"; }
 
-}  // namespace
-
-// Usage: kCommands in host/main.cpp.
-int run_render(const std::vector<std::string>& raw_args) {
-  // "-o FILE" is the short form of --output.
-  std::vector<std::string> args;
-  for (const std::string& t : raw_args) args.push_back(t == "-o" ? "--output" : t);
-  std::set<std::string> values{"signal", "resolution", "volume", "filter", "mode", "iso", "size", "step",
-                               "transfer", "output", "error-image", "depth-image", "table-size", "table-method", "method", "device",
-                               "devices", "prefilter", "gradient", "jitter", "band-rows"};
-  for (const std::string& o : camera_value_options()) values.insert(o);
-  for (const std::string& o : volume_value_options()) values.insert(o);
-  Arguments a(args, values, {"quiet", "no-skipping"});
+int run_render(const std::vector<std::string>& args) {
+  Arguments a(args, render_command().options);
   if (!a.positional().empty()) throw Error("render takes no positional arguments, got '" + a.positional()[0] + "'");
 
   // Everything that can be checked without a device is checked first.
@@ -269,6 +259,54 @@ int run_render(const std::vector<std::string>& raw_args) {
                  options.mode == RenderMode::isosurface ? "the isosurface" : "a visible part of the volume",
                  options.mode == RenderMode::isosurface ? "--iso" : "--transfer");
   return 0;
+}
+
+}  // namespace
+
+const Command& render_command() {
+  static const Command command{
+      "render", run_render,
+      "render (--signal S --resolution N | --volume FILE [raw options]) --filter F\n"
+      "       [--mode iso|dvr] [--iso V] [--size W[xH]] [--step S] [--transfer FILE]\n"
+      "       [camera options] -o IMAGE [--error-image IMAGE] [--depth-image IMAGE.exr]\n"
+      "       [--method M] [--prefilter none|interp|quasi]\n"
+      "       [--gradient automatic|central|analytic|precomputed]\n"
+      "       [--no-skipping] [--jitter SEED] [--devices all] [--band-rows N]",
+      "ray-cast an isosurface or a volume rendering (.png/.exr)",
+      {{"options", "",
+        {{"signal", "S", "an analytic signal (names below), sampled on [−1, 1]³"},
+         {"resolution", "N", "its samples: BCC N³×2 or CC N³ (2 ... 1024)"},
+         {"volume", "FILE", "the samples of a volume file instead (raw options below)"},
+         {"filter", "F", "the filter (names below); its lattice must be the samples'"},
+         {"mode", "iso|dvr", "a shaded isosurface (default) or direct volume rendering"},
+         {"iso", "V", "the isovalue (default: the signal's; a volume needs it)"},
+         {"size", "W[xH]", "the image in pixels, at most 16384 a side (default 512)"},
+         {"step", "S", "the ray's step in units of the lattice spacing h (default 0.5)"},
+         {"transfer", "FILE", "--mode dvr: the transfer function (docs/rendering.md)"},
+         {"output", "IMAGE", "the shaded image: .png 8-bit RGB, .exr RGBA float", 'o'},
+         {"error-image", "IMAGE",
+          "the angular error against the signal's exact gradient (--signal, --mode iso): .png 0° black to 30° "
+          "white, misses blue; .exr the degrees"},
+         {"depth-image", "IMAGE.exr", "the ray distance to the hit, NaN for misses"},
+         prefilter_option(),
+         {"gradient", "automatic|central|analytic|precomputed",
+          "automatic (default): analytic with the exact method (from the value's pass) for the filters of order >= "
+          "2; DVR with a table: precomputed; otherwise central differences. precomputed: the gradients at the "
+          "samples, made once and reconstructed by the filter with the value (about one reconstruction a shaded "
+          "sample instead of seven)"},
+         {"no-skipping", "", "no empty-space skipping"},
+         {"jitter", "SEED",
+          "each ray starts a hashed fraction of a step in (no banding; the same image for the same seed); 0, the "
+          "default, starts every ray at the volume's box"},
+         {"devices", "all", "every OpenCL device, each rendering its tiles (instead of --device)"},
+         {"band-rows", "N",
+          "rows rendered and written at a time (default: about 2^19 pixels' worth); memory grows with N times the "
+          "width, not with the image; the pixels do not depend on N"}}},
+       camera_options(),
+       raw_volume_options(),
+       common_options(all_common_options())},
+      ""};
+  return command;
 }
 
 }  // namespace bccspline::cli

@@ -6,6 +6,7 @@
 #include "bccspline/study.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
+#include "shared_options.hpp"
 
 namespace bccspline::cli {
 namespace {
@@ -64,11 +65,8 @@ void print_plane(const Filter& filter, double extent, int samples) {
   }
 }
 
-}  // namespace
-
-// Usage: kCommands in host/main.cpp.
 int run_spectrum(const std::vector<std::string>& args) {
-  Arguments a(args, {"filter", "profile", "extent", "samples", "device"}, {"table", "json", "no-error", "plane", "quiet"});
+  Arguments a(args, spectrum_command().options);
   if (!a.positional().empty()) throw Error("spectrum takes no positional arguments (got '" + a.positional()[0] + "')");
   const bool curve = a.has("profile") || a.has("plane");
   if (a.has("table")) {
@@ -111,6 +109,32 @@ int run_spectrum(const std::vector<std::string>& args) {
     std::fputs(to_markdown({{response, std::nullopt, 0, 0}}).c_str(), stdout);
   }
   return 0;
+}
+
+}  // namespace
+
+const Command& spectrum_command() {
+  static const Command command{
+      "spectrum", run_spectrum,
+      "spectrum --filter F [--json]\n"
+      "spectrum --table [--json] [--no-error]\n"
+      "spectrum --filter F --profile 100|110|111 | --plane [--extent X] [--samples N]",
+      "smoothing S and postaliasing P of the filter's frequency response H = d·φ̂\n"
+      "(docs/frequency-response.md); with --table every filter, with the ML rms error of the\n"
+      "error table's filters at its middle resolution; --profile and --plane print H along a\n"
+      "direction to X (default 3) times the pass band's edge, or on ω_z = 0, as columns for plotting",
+      {{"options", "",
+        {{"filter", "F", "the filter (names below)"},
+         {"table", "", "every filter"},
+         {"no-error", "", "--table without the ML rms column (no OpenCL device)"},
+         json_option(),
+         {"profile", "100|110|111", "H along the direction [100], [110] or [111], as columns"},
+         {"plane", "", "H on ω_z = 0 as columns, a row of them per ω_y"},
+         {"extent", "X", "how far --profile and --plane reach, in pass band edges (default 3)"},
+         {"samples", "N", "the points of --profile (default 601) or along each axis of --plane (default 241)"}}},
+       common_options({device_option(), quiet_option()})},
+      ""};
+  return command;
 }
 
 }  // namespace bccspline::cli

@@ -1,21 +1,23 @@
 #pragma once
-#include <string>
-#include <vector>
+#include "command.hpp"
 
 namespace bccspline::cli {
 
-// Each subcommand takes its own arguments (after the command name) and returns the exit code.
-int run_devices(const std::vector<std::string>& args);
-int run_calibrate(const std::vector<std::string>& args);
-int run_filters(const std::vector<std::string>& args);
-int run_kernel(const std::vector<std::string>& args);
-int run_info(const std::vector<std::string>& args);
-int run_convert(const std::vector<std::string>& args);
-int run_downsample(const std::vector<std::string>& args);
-int run_error(const std::vector<std::string>& args);
-int run_reconstruct(const std::vector<std::string>& args);
-int run_render(const std::vector<std::string>& args);
-int run_figures(const std::vector<std::string>& args);
-int run_spectrum(const std::vector<std::string>& args);
+// Each subcommand, as its file (host/command_<name>.cpp) describes it; built on first use, so
+// that a description may ask the library (the filters with an exact method) without depending
+// on the order of static initialisation.
+const Command& devices_command();
+const Command& filters_command();
+const Command& calibrate_command();
+const Command& kernel_command();
+const Command& error_command();
+const Command& spectrum_command();
+const Command& reconstruct_command();
+const Command& info_command();
+const Command& convert_command();
+const Command& downsample_command();
+const Command& render_command();
+const Command& figures_command();
+const Command& version_command();
 
 }  // namespace bccspline::cli

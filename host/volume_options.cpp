@@ -37,7 +37,15 @@ double parse_spacing(const std::string& text) {
 
 }  // namespace
 
-std::set<std::string> volume_value_options() { return {"dims", "type", "endian", "spacing"}; }
+OptionGroup raw_volume_options() {
+  return {"raw options",
+          "volume files: .nii, .nii.gz (NIfTI-1), .nrrd, .nhdr, each read by its header, or a headerless raw "
+          "file described by these:",
+          {{"dims", "X,Y,Z", "the samples along x, y and z: the input is a raw file"},
+           {"type", "uint8|uint16|int16|float32", "the raw file's sample type (needed with --dims)"},
+           {"endian", "little|big", "the raw file's byte order (default little)"},
+           {"spacing", "H", "the raw file's sample spacing (default 1)"}}};
+}
 
 namespace {
 

@@ -1,19 +1,19 @@
 #pragma once
-#include <set>
 #include <string>
 
 #include "arguments.hpp"
 #include "bccspline/volume.hpp"
 #include "bccspline/volume_io.hpp"
+#include "option.hpp"
 
 namespace bccspline::cli {
 
-// The options that describe an input volume:
-//   --dims X,Y,Z --type uint8|uint16|int16|float32 --endian little|big --spacing H
+// The options that describe an input volume, the group "raw options" of a command's --help
+// (--dims, --type, --endian, --spacing, each declared with its help in volume_options.cpp).
 // --dims makes the input a headerless raw file (--type is then required; --endian defaults to
 // little, --spacing to 1); without it the file is read by its extension (.nii, .nii.gz, .nrrd,
 // .nhdr), and the raw-only options are refused.
-std::set<std::string> volume_value_options();
+OptionGroup raw_volume_options();
 
 // Reads the volume at `path` as the options in `args` say; throws Error naming the problem.
 bccspline::Volume load_volume(const std::string& path, const Arguments& args);

@@ -368,8 +368,9 @@ add_test(NAME cli.kernel.double_dash COMMAND ${expect} --matches "^0 0 0 1\n-0.5
 
 # `bccspline <command> --help` prints that command's usage and succeeds.
 add_test(NAME cli.help.render COMMAND ${expect} --matches "^usage:\n  bccspline render .*--error-image" -- ${cli} render --help)
-# The exact method's filters, from the library; every common option a --help lists is taken.
-add_test(NAME cli.help.exact_filters COMMAND ${expect} --matches "no table, for\n +bcc0, bcc1, bcc2, bcc3, box-linear, box-cubic, cc0, cc1, cc2, cc3\n" -- ${cli} kernel --help)
+# The exact method's filters, from the library (wrapped as the help's lines fall); every common
+# option a --help lists is taken.
+add_test(NAME cli.help.exact_filters COMMAND ${expect} --matches "no table, for\\s+bcc0,\\s+bcc1,\\s+bcc2,\\s+bcc3,\\s+box-linear,\\s+box-cubic,\\s+cc0,\\s+cc1,\\s+cc2,\\s+cc3\n" -- ${cli} kernel --help)
 # Every option a --help lists is described in the docs.
 add_test(NAME cli.help.options_documented COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/options_documented.sh ${cli}
          ${PROJECT_SOURCE_DIR}/docs)
