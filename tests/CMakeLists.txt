@@ -368,13 +368,16 @@ add_test(NAME cli.kernel.double_dash COMMAND ${expect} --matches "^0 0 0 1\n-0.5
 
 # `bccspline <command> --help` prints that command's usage and succeeds.
 add_test(NAME cli.help.render COMMAND ${expect} --matches "^usage:\n  bccspline render .*--error-image" -- ${cli} render --help)
-# The exact method's filters, from the library (wrapped as the help's lines fall); every common
-# option a --help lists is taken.
+# The exact method's filters, from the library (wrapped as the help's lines fall).
 add_test(NAME cli.help.exact_filters COMMAND ${expect} --matches "no table, for\\s+bcc0,\\s+bcc1,\\s+bcc2,\\s+bcc3,\\s+box-linear,\\s+box-cubic,\\s+cc0,\\s+cc1,\\s+cc2,\\s+cc3\n" -- ${cli} kernel --help)
-# Every option a --help lists is described in the docs.
+# docs/cli.md's table lists every command's declared options, each described in the docs; the
+# check fails where the table falls behind.
 add_test(NAME cli.help.options_documented COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/options_documented.sh ${cli}
          ${PROJECT_SOURCE_DIR}/docs)
-add_test(NAME cli.help.common_options COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/help_options.sh ${cli})
+add_test(NAME cli.help.options_documented_fails COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/options_documented_fails.sh ${cli}
+         ${PROJECT_SOURCE_DIR}/docs)
+# Every option a --help lists is taken, and the usage lines name only those.
+add_test(NAME cli.help.options_accepted COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/options_accepted.sh ${cli})
 add_test(NAME cli.help.overview COMMAND ${expect} --matches "bccspline <command> --help.*\n  downsample IN --to bcc" -- ${cli} --help)
 
 # scripts/exact: the exact piecewise forms regenerated and compared byte for byte with the
