@@ -149,7 +149,7 @@ const Command& reconstruct_command() {
          {"precise", "", "double precision on the host: the values with 17 significant digits"},
          neighbours_option(),
          prefilter_option(),
-         {"gradient", "analytic|central", "three more columns: ∇f̃, or its central differences"},
+         {"gradient", "analytic|central", "three more columns: ∇f̃ (analytic), or the central differences of f̃"},
          {"offset", "S", "the offset of --gradient central, in world units (default h/2)"}}},
        raw_volume_options(),
        common_options(all_common_options())},
