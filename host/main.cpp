@@ -18,7 +18,7 @@
 
 #include "bccspline/advanced/cleanup.hpp"
 #include "bccspline/advanced/method_figures.hpp"
-#include "bccspline/study.hpp"
+#include "bccspline/error.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
 #include "usage.hpp"

@@ -10,8 +10,8 @@ namespace {
 
 // The usage text's lines hold at most this many characters (help is wrapped to fit).
 constexpr std::size_t kWidth = 100;
-// An option's help starts in the column after its group's longest label, but no further right
-// than this: a longer label puts its help on the next line.
+// An option's help starts in one column for the whole --help, after the command's longest label
+// but no further right than this: a longer label puts its help on the next line.
 constexpr std::size_t kMaxLabel = 26;
 
 const char* const kNames =
