@@ -130,6 +130,15 @@ def _tree_expr(t, lane):
     return "(%s ? %s : %s)" % (test, below, above)
 
 
+# A lane form evaluates every case in every lane: written only while that costs at most this many
+# coefficient terms (bcc1: 541; bcc2's 7 cases, 12950, would double a 600 kB header).
+LANE_NONZEROS = 4000
+
+
+def has_lanes(pf):
+    return sum(pf.nonzeros(k) for k in range(len(pf.cases))) <= LANE_NONZEROS
+
+
 def opencl_header(pf):
     spec = pf.pc.spec
     ident = spec.ident
@@ -151,8 +160,9 @@ def opencl_header(pf):
     w("//   POINTFOLD_REACH2                           the largest |2r_i|")
     w("//   POINTFOLD_SAMPLES                          the samples every case reads")
     w("//   int  pointfold_case(float x, float y, float z)           (int8 pointfold_case8 for float8)")
-    w("//   void pointfold_evaluate(int k, x, y, z, const float* f, bool with_gradient,")
-    w("//                           float* value, float* gx, float* gy, float* gz)  (pointfold_evaluate8)")
+    w("//   POINTFOLD_HAS_LANES                        whether the lane forms (…8, float8) are written")
+    w("//   void pointfold_case_value(int k, x, y, z, const float* f, bool with_gradient,")
+    w("//                             float* value, float* gx, float* gy, float* gz)  (pointfold_case_value8)")
     w("#ifndef %s" % guard)
     w("#define %s" % guard)
     w("")
@@ -160,10 +170,11 @@ def opencl_header(pf):
     w("#define POINTFOLD_REACH2 %d" % int(2 * reach))
     w("#define POINTFOLD_SAMPLES %d" % c["samples_per_case_max"])
     w("#define POINTFOLD_CASES %d" % len(pf.cases))
+    w("#define POINTFOLD_HAS_LANES %d" % int(has_lanes(pf)))
     flat = ", ".join("%d, %d, %d" % tuple(int(2 * v) for v in r) for r in pf.stencil)
     w("#define POINTFOLD_STENCIL_LIST %s" % flat)
     w("")
-    for lane in (False, True):
+    for lane in (False, True) if has_lanes(pf) else (False,):
         T, I = ("float8", "int8") if lane else ("float", "int")
         sfx = "8" if lane else ""
         w("// The case of the folded point (x, y, z) in R.")
@@ -203,7 +214,7 @@ def opencl_header(pf):
             w("  if (with_gradient) { *gx = dx; *gy = dy; *gz = dz; }")
         w("}")
         w("")
-        if not lane and len(pf.cases) > 1:
+        if not lane and len(pf.cases) > 1 and has_lanes(pf):
             # The lane form evaluates every case: one function per case, of float8.
             for k in range(len(pf.cases)):
                 w("HOT_INLINE void pointfold_case_value_%d(float8 x, float8 y, float8 z, const float8* f, "

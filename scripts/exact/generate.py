@@ -40,7 +40,7 @@ DATA_FORMS = ["bcc2"]
 DATA_ONLY = ["bcc3"]
 # The filters with a point-fold form (pointfold.py: f̃ as one polynomial per point, derived from
 # the pieces in seconds): pointfold_<filter>.json and cl/exact/generated/exact_pointfold_<ident>.clh.
-POINTFOLD = ["box-linear", "bcc1", "box-cubic"]
+POINTFOLD = ["box-linear", "bcc1", "box-cubic", "bcc2"]
 
 
 def data_name(name):

@@ -68,7 +68,8 @@ double ResidentReconstruction::seconds_once() {
   Impl& m = *impl_;
   const auto start = std::chrono::steady_clock::now();
   const std::size_t items = (m.count + m.exact.points_per_item - 1) / m.exact.points_per_item;
-  run(*m.cl, m.kernel, cl::NDRange((items + kGroup - 1) / kGroup * kGroup), "reconstructing at resident points");
+  run(*m.cl, m.kernel, cl::NDRange((items + kGroup - 1) / kGroup * kGroup), cl::NDRange(kGroup),
+      "reconstructing at resident points");
   check(m.cl->queue.finish(), "finishing the reconstruction at resident points");
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
