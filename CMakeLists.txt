@@ -17,6 +17,11 @@ option(BCCSPLINE_BUILD_BENCH "Build bccspline-bench (needs FFTW and OpenMP)" ON)
 option(BCCSPLINE_SANITIZE "Build everything with -fsanitize=address,undefined (host code; kernels run on PoCL as usual)" OFF)
 option(BCCSPLINE_FUZZ "Build the libFuzzer targets of the volume readers in fuzz/ (clang)" OFF)
 option(BCCSPLINE_BUILD_PYTHON "Build the Python extension in python/ (pip install . turns it on; needs pybind11)" OFF)
+option(BCCSPLINE_WITH_IMAGE_IO "Image files (PNG, EXR) and contact sheets through OpenImageIO (the Python package builds without)" ON)
+if(NOT BCCSPLINE_WITH_IMAGE_IO AND (BCCSPLINE_BUILD_TOOLS OR BCCSPLINE_BUILD_TESTS OR BCCSPLINE_BUILD_BENCH))
+  message(FATAL_ERROR "BCCSPLINE_WITH_IMAGE_IO=OFF builds the library and the Python extension only: "
+                      "set BCCSPLINE_BUILD_TOOLS, BCCSPLINE_BUILD_TESTS and BCCSPLINE_BUILD_BENCH to OFF too")
+endif()
 if(BCCSPLINE_SANITIZE)
   # -fno-sanitize-recover: undefined behaviour fails the test that triggers it instead of
   # only printing a line nobody reads.
@@ -30,8 +35,14 @@ find_package(clFFT REQUIRED)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 # Debian's OpenImageIOConfig.cmake is broken (docs/testing.md): use its pkg-config file.
+# Without image files nothing links it: OpenImageIO brings some 250 shared libraries (OpenCV,
+# ffmpeg, GDAL, HDF5, ...) that a portable wheel could not carry.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+set(BCCSPLINE_IMAGE_IO_LIBRARIES)
+if(BCCSPLINE_WITH_IMAGE_IO)
+  pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+  set(BCCSPLINE_IMAGE_IO_LIBRARIES PkgConfig::OIIO)
+endif()
 
 add_subdirectory(cl)
 add_subdirectory(lib)

@@ -88,8 +88,9 @@ function(bccspline_objects target)
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_include_directories(${target} SYSTEM PRIVATE ${BCCSPLINE_VOLUME_IO_INCLUDE_DIRS})
   target_link_libraries(${target} PRIVATE OpenCL::OpenCL clFFT Threads::Threads nlohmann_json::nlohmann_json
-                        PkgConfig::OIIO bccspline_kernels)
-  target_compile_definitions(${target} PRIVATE BCCSPLINE_VERSION="${PROJECT_VERSION}")
+                        ${BCCSPLINE_IMAGE_IO_LIBRARIES} bccspline_kernels)
+  target_compile_definitions(${target} PRIVATE BCCSPLINE_VERSION="${PROJECT_VERSION}"
+                             BCCSPLINE_WITH_IMAGE_IO=$<BOOL:${BCCSPLINE_WITH_IMAGE_IO}>)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
   set_target_properties(${target} PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
                         POSITION_INDEPENDENT_CODE ON)
@@ -126,10 +127,11 @@ foreach(target bccspline bccspline_study)
 endforeach()
 set_target_properties(bccspline_study PROPERTIES EXPORT_NAME study)
 # Private: no public header includes OpenCL, clFFT, JSON, an image or a volume-file library.
-target_link_libraries(bccspline PRIVATE OpenCL::OpenCL clFFT Threads::Threads PkgConfig::OIIO
+target_link_libraries(bccspline PRIVATE OpenCL::OpenCL clFFT Threads::Threads ${BCCSPLINE_IMAGE_IO_LIBRARIES}
                       ${BCCSPLINE_VOLUME_IO_LIBRARIES})
 # The study library runs its own kernels on a Context's native handles: OpenCL privately too.
-target_link_libraries(bccspline_study PUBLIC bccspline PRIVATE OpenCL::OpenCL Threads::Threads PkgConfig::OIIO)
+target_link_libraries(bccspline_study PUBLIC bccspline PRIVATE OpenCL::OpenCL Threads::Threads
+                      ${BCCSPLINE_IMAGE_IO_LIBRARIES})
 
 # For the tests and the bench: everything in one static library, lib/src on the include path.
 add_library(bccspline_internal STATIC EXCLUDE_FROM_ALL
@@ -140,7 +142,7 @@ target_include_directories(bccspline_internal PUBLIC
   $<TARGET_PROPERTY:bccspline_kernels,INTERFACE_INCLUDE_DIRECTORIES>
   $<TARGET_PROPERTY:bccspline_study_kernels,INTERFACE_INCLUDE_DIRECTORIES>)
 target_include_directories(bccspline_internal SYSTEM PUBLIC ${BCCSPLINE_VOLUME_IO_INCLUDE_DIRS})
-target_link_libraries(bccspline_internal PUBLIC OpenCL::OpenCL clFFT Threads::Threads PkgConfig::OIIO
+target_link_libraries(bccspline_internal PUBLIC OpenCL::OpenCL clFFT Threads::Threads ${BCCSPLINE_IMAGE_IO_LIBRARIES}
                       nlohmann_json::nlohmann_json ${BCCSPLINE_VOLUME_IO_LIBRARIES})
 target_compile_definitions(bccspline_internal PUBLIC BCCSPLINE_STATIC_DEFINE BCCSPLINE_STUDY_STATIC_DEFINE)
 

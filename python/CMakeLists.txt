@@ -17,6 +17,9 @@ pybind11_add_module(bccspline_python MODULE
 set_target_properties(bccspline_python PROPERTIES OUTPUT_NAME _core)
 target_link_libraries(bccspline_python PRIVATE bccspline::study bccspline::bccspline)
 target_compile_options(bccspline_python PRIVATE -Wall -Wextra)
+# Without OpenImageIO (pyproject.toml sets BCCSPLINE_WITH_IMAGE_IO=OFF) the package reads and
+# writes PNG and EXR in Python (bccspline/_image_files.py); _core.image_files says which.
+target_compile_definitions(bccspline_python PRIVATE BCCSPLINE_WITH_IMAGE_IO=$<BOOL:${BCCSPLINE_WITH_IMAGE_IO}>)
 
 # The package's only installed file besides the pure-Python ones that scikit-build-core copies.
 install(TARGETS bccspline_python LIBRARY DESTINATION bccspline COMPONENT python)

@@ -4,7 +4,7 @@ import os
 
 import numpy as np
 
-from . import _core
+from . import _core, _image_files
 from ._arrays import as_float32
 from ._camera import camera_from
 from ._context import handle_of
@@ -101,12 +101,20 @@ def error_statistics(angles):
 
 
 def read_image(path):
-    """An image file (PNG, EXR, anything OpenImageIO reads) as float32 ``(h, w)`` or
-    ``(h, w, channels)``; 8-bit files are scaled to [0, 1]."""
-    return _core.read_image(os.fspath(path))
+    """An image file as float32 ``(h, w)`` or ``(h, w, channels)``; 8-bit files are scaled to
+    [0, 1]. PNG and EXR files (the package's own extension reads them in Python, as its wheel is
+    built without OpenImageIO); any format OpenImageIO reads where the extension was built with
+    it (``bccspline._core.image_files``)."""
+    if _core.image_files:
+        return _core.read_image(os.fspath(path))
+    return _image_files.read_image(os.fspath(path))
 
 
 def write_image(path, image):
     """Writes ``(h, w)`` or ``(h, w, 1…4)`` values: ``.png`` (8 bits, clamped to [0, 1]) or
     ``.exr`` (32-bit float, NaN kept), through a temporary file renamed when complete."""
-    _core.write_image(os.fspath(path), as_float32(image, "image"))
+    pixels = as_float32(image, "image")
+    if _core.image_files:
+        _core.write_image(os.fspath(path), pixels)
+    else:
+        _image_files.write_image(os.fspath(path), pixels)

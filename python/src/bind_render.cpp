@@ -199,6 +199,8 @@ void bind_render(py::module_& m) {
         return d;
       },
       py::arg("angles").noconvert());
+  m.attr("image_files") = py::bool_(BCCSPLINE_WITH_IMAGE_IO != 0);
+#if BCCSPLINE_WITH_IMAGE_IO
   m.def("read_image", [](const std::string& path) {
     Image image;
     {
@@ -215,6 +217,7 @@ void bind_render(py::module_& m) {
         write_image(path, image);
       },
       py::arg("path"), py::arg("pixels").noconvert());
+#endif
 }
 
 }  // namespace bccspline::python

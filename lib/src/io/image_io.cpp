@@ -1,6 +1,14 @@
 #include "bccspline/image_io.hpp"
 
+// BCCSPLINE_WITH_IMAGE_IO=0 (the CMake option BCCSPLINE_WITH_IMAGE_IO=OFF, as the Python
+// package builds it): no OpenImageIO; writing or reading an image throws Error, text files and
+// the rest of OutputFiles work as before.
+#ifndef BCCSPLINE_WITH_IMAGE_IO
+#define BCCSPLINE_WITH_IMAGE_IO 1
+#endif
+#if BCCSPLINE_WITH_IMAGE_IO
 #include <OpenImageIO/imageio.h>
+#endif
 
 #include <fcntl.h>
 #include <sys/resource.h>
@@ -32,9 +40,18 @@ std::string extension(const std::string& path) {
   return e;
 }
 
+#if !BCCSPLINE_WITH_IMAGE_IO
+[[noreturn]] void no_image_io(const std::string& what) {
+  throw Error("cannot " + what + ": this build of bccspline has no image files (built with BCCSPLINE_WITH_IMAGE_IO=OFF, "
+              "without OpenImageIO)");
+}
+#endif
+
 // An image file being encoded, a band of rows at a time, by OpenImageIO.
 struct ImageStream {
+#if BCCSPLINE_WITH_IMAGE_IO
   std::unique_ptr<OIIO::ImageOutput> out;
+#endif
   int width = 0, height = 0, channels = 0, rows_written = 0;
   bool png = false;
 };
@@ -68,6 +85,10 @@ std::unique_ptr<ImageStream> open_image(const std::string& target, const std::st
   const bool png = image_extension(target) == ".png";
   if (width <= 0 || height <= 0 || channels < 1 || channels > 4)
     throw InvalidArgument("cannot write image '" + target + "': the image is empty or malformed");
+#if !BCCSPLINE_WITH_IMAGE_IO
+  (void)temp;
+  no_image_io("write image '" + target + "'");
+#else
   OIIO::ImageSpec spec(width, height, channels, png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
   if (!png) spec.attribute("compression", "zip");
   auto stream = std::make_unique<ImageStream>();
@@ -79,8 +100,10 @@ std::unique_ptr<ImageStream> open_image(const std::string& target, const std::st
   stream->channels = channels;
   stream->png = png;
   return stream;
+#endif
 }
 
+#if BCCSPLINE_WITH_IMAGE_IO
 // OpenImageIO's reasons for a failed write name no system error. A file that has come within
 // reach of the file-size limit (ulimit -f; the program ignores SIGXFSZ, so a write past it
 // fails with EFBIG instead of killing it) was most likely stopped by it: say so.
@@ -93,6 +116,7 @@ std::string file_size_note(const std::string& temp, std::size_t pending) {
   if (reach < limit.rlim_cur) return "";
   return " (File too large: the file-size limit, ulimit -f, is " + std::to_string(limit.rlim_cur >> 10) + " KiB)";
 }
+#endif
 
 // Encodes the next rows; after the last one closes the encoder and syncs the file.
 void encode_rows(ImageStream& s, const std::string& target, const std::string& temp, const Image& rows) {
@@ -103,6 +127,10 @@ void encode_rows(ImageStream& s, const std::string& target, const std::string& t
                           " × " + std::to_string(s.channels));
   if (s.rows_written + rows.height > s.height)
     throw InvalidArgument("cannot write image '" + target + "': more rows than its " + std::to_string(s.height));
+#if !BCCSPLINE_WITH_IMAGE_IO
+  (void)temp;
+  no_image_io("write image '" + target + "'");
+#else
   const int y0 = s.rows_written, y1 = y0 + rows.height;
   bool ok;
   if (s.png) {
@@ -124,6 +152,7 @@ void encode_rows(ImageStream& s, const std::string& target, const std::string& t
   if (!ok) throw FileError("cannot write image '" + target + "': " + s.out->geterror() + file_size_note(temp, pending));
   s.out.reset();
   sync_file(temp, target);
+#endif
 }
 
 }  // namespace
@@ -322,6 +351,9 @@ void write_image(const std::string& path, const Image& image) {
 }
 
 Image read_image(const std::string& path) {
+#if !BCCSPLINE_WITH_IMAGE_IO
+  no_image_io("read image '" + path + "'");
+#else
   auto in = OIIO::ImageInput::open(path);
   if (!in) throw FileError("cannot read image '" + path + "': " + OIIO::geterror());
   const OIIO::ImageSpec& spec = in->spec();
@@ -331,6 +363,7 @@ Image read_image(const std::string& path) {
   in->close();
   if (!ok) throw FileError("cannot read image '" + path + "': " + why);
   return image;
+#endif
 }
 
 }  // namespace bccspline

@@ -1,7 +1,12 @@
 #include "bccspline/study/contact_sheet.hpp"
 
+#ifndef BCCSPLINE_WITH_IMAGE_IO
+#define BCCSPLINE_WITH_IMAGE_IO 1
+#endif
+#if BCCSPLINE_WITH_IMAGE_IO
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
+#endif
 
 #include <algorithm>
 #include <fstream>
@@ -9,6 +14,13 @@
 #include "bccspline/error.hpp"
 
 namespace bccspline {
+#if !BCCSPLINE_WITH_IMAGE_IO
+// Labels are drawn by OpenImageIO: without it (BCCSPLINE_WITH_IMAGE_IO=OFF) there are no sheets.
+Image contact_sheet(const std::vector<Panel>&, const SheetOptions&) {
+  throw Error("cannot draw a contact sheet: this build of bccspline has no image files (built with "
+              "BCCSPLINE_WITH_IMAGE_IO=OFF, without OpenImageIO)");
+}
+#else
 namespace {
 
 int text_width(const std::string& text, int font_size, const std::string& font) {
@@ -84,4 +96,5 @@ Image contact_sheet(const std::vector<Panel>& panels, const SheetOptions& o) {
   return out;
 }
 
+#endif
 }  // namespace bccspline
