@@ -8,7 +8,17 @@ OSError), OutOfMemory (a MemoryError) and DeviceError, all bccspline.Error, with
 message.
 """
 
-from . import _core
+try:
+    from . import _core
+except ImportError as e:
+    if "libOpenCL" not in str(e):
+        raise
+    # The wheel bundles every library it links except the OpenCL ICD loader, which has to be the
+    # system's: it is what finds the system's OpenCL drivers.
+    raise ImportError(
+        f"{e}: bccspline needs the system's OpenCL ICD loader, libOpenCL.so.1, and an OpenCL driver; on Debian or "
+        "Ubuntu `apt install ocl-icd-libopencl1 pocl-opencl-icd` (PoCL, for the CPU), on Fedora "
+        "`dnf install ocl-icd pocl`") from e
 from ._camera import Camera
 from ._context import Context, DeviceInfo, default_context, devices
 from ._reconstruct import Reconstructor, resample

@@ -48,13 +48,34 @@ def check_process():
         raise error
 
 
+# CL_PLATFORM_NOT_FOUND_KHR: the ICD loader found no driver.
+_NO_PLATFORM = -1001
+NO_PLATFORM_HELP = (
+    "bccspline runs on an OpenCL driver (an ICD) that the system's OpenCL ICD loader finds through "
+    "/etc/OpenCL/vendors (or $OCL_ICD_VENDORS); none is installed. For the CPU install PoCL: on Debian or "
+    "Ubuntu `apt install pocl-opencl-icd`, on Fedora `dnf install pocl`; for a GPU, its vendor's OpenCL driver")
+
+
+def _opencl(call, *args):
+    """call(*args), with the library's "no OpenCL platform found" told as what to install."""
+    try:
+        return call(*args)
+    except _core.DeviceError as e:
+        if getattr(e, "status", None) != _NO_PLATFORM:
+            raise
+        error = _core.DeviceError(f"no OpenCL platform found: {NO_PLATFORM_HELP}")
+        error.status = _NO_PLATFORM
+        error.build_log = ""
+        raise error from None
+
+
 def devices():
     """Every OpenCL device of every platform present, as a list of DeviceInfo (name, platform,
     device_index, opencl_version, compute_units, global_memory, max_allocation,
     double_precision, selector). Raises DeviceError when there is no OpenCL platform."""
     check_process()
     _note_opencl_use()
-    return _core.list_devices()
+    return _opencl(_core.list_devices)
 
 
 class Context:
@@ -82,7 +103,7 @@ class Context:
             raise TypeError(f"device must be None, a selector string or a DeviceInfo, got {type(device).__name__}")
         check_process()
         _note_opencl_use()
-        self._handle = _core.Context(selector)
+        self._handle = _opencl(_core.Context, selector)
 
     def __reduce__(self):
         # Re-created on the other side on the same device, by its selector: programs and tables

@@ -1,7 +1,10 @@
 """The package as a whole: version, devices, contexts, filters as data, exceptions."""
 
+import os
 import pathlib
 import re
+import subprocess
+import sys
 
 import pytest
 
@@ -41,6 +44,22 @@ def test_unknown_device_is_an_error_naming_it():
         bccspline.Context("no-such-platform")
     with pytest.raises(TypeError, match="device must be"):
         bccspline.Context(3)
+
+
+def test_no_opencl_driver_says_what_to_install(tmp_path):
+    # The ICD loader looks for drivers in $OCL_ICD_VENDORS: an empty folder is a system without one.
+    env = dict(os.environ, OCL_ICD_VENDORS=str(tmp_path))
+    script = ("import bccspline\n"
+              "for call in (bccspline.devices, bccspline.Context):\n"
+              "    try:\n"
+              "        call()\n"
+              "    except bccspline.DeviceError as e:\n"
+              "        print(e.status, e)\n")
+    done = subprocess.run([sys.executable, "-c", script], env=env, capture_output=True, text=True, timeout=120)
+    lines = done.stdout.splitlines()
+    assert done.returncode == 0 and len(lines) == 2, done.stderr
+    for line in lines:
+        assert line.startswith("-1001 no OpenCL platform found: ") and "apt install pocl-opencl-icd" in line
 
 
 def test_filters_as_data_agree_with_the_filter_report(cli):
