@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, and runs the whole test suite through ctest; then the Python
-# package's tests (scripts/test-python.sh: pip install . into build/python-venv/, pytest); then
+# package's tests (scripts/test-python.sh: pip install . into build/python-venv/, pytest); the
+# wheel's (scripts/test-wheel.sh: the wheel repaired by auditwheel, installed into a fresh
+# build/wheel-test-venv/, pytest again); then
 #   (a) the same suite built with AddressSanitizer and UBSan (build-asan/, BCCSPLINE_SANITIZE=ON),
 #   (b) each volume reader's libFuzzer target for a bounded time (build-fuzz/, clang,
 #       BCCSPLINE_FUZZ=ON), failing on any crash, leak or sanitizer report.
-# Arguments go to the first ctest run. BCCSPLINE_SKIP_HARDENING=1 stops after the Python stage;
+# Arguments go to the first ctest run. BCCSPLINE_SKIP_HARDENING=1 stops after the Python stages;
 # BCCSPLINE_FUZZ_SECONDS (default 30) is each fuzzer's time; the three run side by side.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -18,6 +20,8 @@ stage "ctest (build/)"
 (cd "$root/build" && ctest --output-on-failure -j"$jobs" "$@")
 stage "python package (pip install . into build/python-venv/, pytest python/tests)"
 bash "$root/scripts/test-python.sh"
+stage "wheel (scripts/build-wheel.sh, auditwheel repair; installed into a fresh build/wheel-test-venv/, pytest python/tests)"
+bash "$root/scripts/test-wheel.sh"
 
 if [ "${BCCSPLINE_SKIP_HARDENING:-0}" = 1 ]; then
   stage "done (sanitizer and fuzz stages skipped: BCCSPLINE_SKIP_HARDENING=1)"
