@@ -87,6 +87,7 @@ std::unique_ptr<ImageStream> open_image(const std::string& target, const std::st
     throw InvalidArgument("cannot write image '" + target + "': the image is empty or malformed");
 #if !BCCSPLINE_WITH_IMAGE_IO
   (void)temp;
+  (void)png;
   no_image_io("write image '" + target + "'");
 #else
   OIIO::ImageSpec spec(width, height, channels, png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
