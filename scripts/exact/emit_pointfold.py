@@ -132,7 +132,7 @@ def _tree_expr(t, lane):
 
 # A lane form evaluates every case in every lane: written only while that costs at most this many
 # coefficient terms (bcc1: 541; bcc2's 7 cases, 12950, would double a 600 kB header).
-LANE_NONZEROS = 4000
+LANE_NONZEROS = 16000
 
 
 def has_lanes(pf):
