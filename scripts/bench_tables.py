@@ -375,6 +375,7 @@ def exact_targets(run):
                                   ("`exact/box-linear`", "exact/box-linear", 1.0),
                                   ("`exact/bcc1`", "exact/bcc1", 0.5),
                                   ("`exact/box-cubic`", "exact/box-cubic", 0.5),
+                                  ("`exact/bcc2`", "exact/bcc2", 0.25),
                                   ("`bcc3` by its default method (the table: `vs-closed-cpp/bcc3`)",
                                    "vs-closed-cpp/bcc3", 0.15)):
         measured = {p: run.value(f"{prefix}/{p}", "ratio") for p in PATTERNS}

@@ -16,11 +16,10 @@ using Family = Filter::Family;
 
 // The reference figures, exact over table: the benchmark's exact-vs-table/<filter>/<pattern>
 // rows, ML 64³×2 or 81³, 4 M resident points, in alternating passes, on PoCL's CPU device
-// (pthread-skylake-avx512, 2 cores of an Intel Xeon), 2026-12-16, the run of docs/benchmarks.md,
-// "The exact kernel method" (docs/bench-exact.json). The indicators run the same loop either way
-// (the exact method only skips the table), so 1 by construction. bcc3 (its data form's lane
-// evaluator, 235 pieces of degree 9) from the same rows of a later run the same day: 1 M points,
-// on a loaded machine, the ratio from alternating passes.
+// (pthread, 2 cores of an AMD EPYC), 2026-12-25, the run of docs/benchmarks.md, "The exact
+// kernel method" (docs/bench-exact.json): box-linear, bcc1, box-cubic and bcc2 by their
+// point-fold forms, bcc3 by its data form. The indicators run the same loop either way (the
+// exact method only skips the table), so 1 by construction.
 //
 // DVR, table over exact: the bench's render-table/ and render-exact/<filter>/dvr rows (the
 // brain, 512², the same device, 2026-12-16, docs/benchmarks.md), cc2 from two pairs of 256² CLI
@@ -30,19 +29,19 @@ using Family = Filter::Family;
 const std::vector<FilterEntry>& registry() {
   // clang-format off
   static const std::vector<FilterEntry> entries = {
-  // name          family                  n  interp spatial exact form            ident         header                          point-fold                                data              exact/table     DVR
-    {"bcc0",       Family::bcc_spline,     0, true,  true,  ExactForm::indicator, "",           nullptr,                        nullptr,                                  nullptr,          {1.0, 1.0},     0},
-    {"bcc1",       Family::bcc_spline,     1, true,  true,  ExactForm::header,    "bcc1",       &kernels::exact_bcc1_clh,       &kernels::exact_pointfold_bcc1_clh,       nullptr,          {0.89, 1.22},   0},
-    {"bcc2",       Family::bcc_spline,     2, false, false, ExactForm::header,    "bcc2",       &kernels::exact_bcc2_clh,       &kernels::exact_pointfold_bcc2_clh,       &exact_data_bcc2, {0.34, 0.38},   0},
-    {"bcc3",       Family::bcc_spline,     3, false, false, ExactForm::data,      "",           nullptr,                        nullptr,                                  &exact_data_bcc3, {0.116, 0.117}, 0},
-    {"bcc4",       Family::bcc_spline,     4, false, false, ExactForm::none,      "",           nullptr,                        nullptr,                                  nullptr,          {0, 0},         0},
-    {"bcc5",       Family::bcc_spline,     5, false, false, ExactForm::none,      "",           nullptr,                        nullptr,                                  nullptr,          {0, 0},         0},
-    {"box-linear", Family::box_spline,     1, true,  true,  ExactForm::header,    "box_linear", &kernels::exact_box_linear_clh, &kernels::exact_pointfold_box_linear_clh, nullptr,          {1.89, 2.37},   0},
-    {"box-cubic",  Family::box_spline,     2, false, false, ExactForm::header,    "box_cubic",  &kernels::exact_box_cubic_clh,  &kernels::exact_pointfold_box_cubic_clh,  nullptr,          {0.91, 1.10},   0.76},
-    {"cc0",        Family::tensor_bspline, 0, true,  true,  ExactForm::indicator, "cc0",        &kernels::exact_cc_clh,         nullptr,                                  nullptr,          {1.0, 1.0},     0},
-    {"cc1",        Family::tensor_bspline, 1, true,  true,  ExactForm::header,    "cc1",        &kernels::exact_cc_clh,         nullptr,                                  nullptr,          {3.58, 4.47},   0},
-    {"cc2",        Family::tensor_bspline, 2, false, true,  ExactForm::header,    "cc2",        &kernels::exact_cc_clh,         nullptr,                                  nullptr,          {10.33, 10.17}, 2.1},
-    {"cc3",        Family::tensor_bspline, 3, false, true,  ExactForm::header,    "cc3",        &kernels::exact_cc_clh,         nullptr,                                  nullptr,          {5.47, 5.11},   2.32},
+  // name          family                  n  interp spatial exact form            ident         header                          point-fold                                data              exact/table       DVR
+    {"bcc0",       Family::bcc_spline,     0, true,  true,  ExactForm::indicator, "",           nullptr,                        nullptr,                                  nullptr,          {1.0, 1.0},       0},
+    {"bcc1",       Family::bcc_spline,     1, true,  true,  ExactForm::header,    "bcc1",       &kernels::exact_bcc1_clh,       &kernels::exact_pointfold_bcc1_clh,       nullptr,          {5.02, 6.1},      0},
+    {"bcc2",       Family::bcc_spline,     2, false, false, ExactForm::header,    "bcc2",       &kernels::exact_bcc2_clh,       &kernels::exact_pointfold_bcc2_clh,       &exact_data_bcc2, {1.06, 1.13},     0},
+    {"bcc3",       Family::bcc_spline,     3, false, false, ExactForm::data,      "",           nullptr,                        nullptr,                                  &exact_data_bcc3, {0.0727, 0.0928}, 0},
+    {"bcc4",       Family::bcc_spline,     4, false, false, ExactForm::none,      "",           nullptr,                        nullptr,                                  nullptr,          {0, 0},           0},
+    {"bcc5",       Family::bcc_spline,     5, false, false, ExactForm::none,      "",           nullptr,                        nullptr,                                  nullptr,          {0, 0},           0},
+    {"box-linear", Family::box_spline,     1, true,  true,  ExactForm::header,    "box_linear", &kernels::exact_box_linear_clh, &kernels::exact_pointfold_box_linear_clh, nullptr,          {6.37, 8.15},     0},
+    {"box-cubic",  Family::box_spline,     2, false, false, ExactForm::header,    "box_cubic",  &kernels::exact_box_cubic_clh,  &kernels::exact_pointfold_box_cubic_clh,  nullptr,          {5.83, 7.1},      0.76},
+    {"cc0",        Family::tensor_bspline, 0, true,  true,  ExactForm::indicator, "cc0",        &kernels::exact_cc_clh,         nullptr,                                  nullptr,          {1.0, 1.0},       0},
+    {"cc1",        Family::tensor_bspline, 1, true,  true,  ExactForm::header,    "cc1",        &kernels::exact_cc_clh,         nullptr,                                  nullptr,          {3.6, 3.57},      0},
+    {"cc2",        Family::tensor_bspline, 2, false, true,  ExactForm::header,    "cc2",        &kernels::exact_cc_clh,         nullptr,                                  nullptr,          {7.75, 9.28},     2.1},
+    {"cc3",        Family::tensor_bspline, 3, false, true,  ExactForm::header,    "cc3",        &kernels::exact_cc_clh,         nullptr,                                  nullptr,          {7.45, 8.09},     2.32},
   };
   // clang-format on
   return entries;
