@@ -226,7 +226,12 @@ void check_lattice(const Arguments& arguments, const Filter& filter) {
 }
 
 KernelMethod kernel_method(const Arguments& arguments, KernelMethod fallback) {
-  if (!arguments.has("method")) return fallback;
+  if (!arguments.has("method")) {
+    // Saying how a table is made asks for the table: automatic would not read it where it picks
+    // the exact method.
+    if (fallback == KernelMethod::automatic && arguments.has("table-method")) return KernelMethod::table;
+    return fallback;
+  }
   const std::string name = arguments.get("method", "");
   if (name == "fft")
     throw InvalidArgument("unknown kernel method 'fft' (expected automatic, exact or table); how a table is made "

@@ -49,7 +49,7 @@ set(fails ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_failure.sh)
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 set(expect ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_output.py)
 add_test(NAME cli.kernel.values COMMAND ${expect} --matches "^0 0 0 1\n0.5 0.5 0.5 0\n0.25 0 0 0.[0-9]+\n$" -- ${cli} kernel --filter bcc1 0,0,0 0.5,0.5,0.5 0.25,0,0)
-add_test(NAME cli.error.json COMMAND ${expect} --matches "^{\"signal\":\"ml\",\"lattice\":\"bcc\",\"filter\":\"bcc1\",\"resolution\":16,\"samples\":8192,\"rms\":0\\.[0-9]+,\"max\":0\\.[0-9]+,\"grad_mean_deg\":[0-9.]+,\"grad_p95_deg\":[0-9.]+}\n$" -- ${cli} error --signal ml --filter bcc1 --resolution 16 --json --points 2000)
+add_test(NAME cli.error.json COMMAND ${expect} --matches "^{\"signal\":\"ml\",\"lattice\":\"bcc\",\"filter\":\"bcc1\",\"resolution\":16,\"samples\":8192,\"rms\":0\\.[0-9]+,\"max\":0\\.[0-9]+,\"grad_mean_deg\":[0-9.]+,\"grad_p95_deg\":[0-9.]+(,\"method\":\"exact\")?}\n$" -- ${cli} error --signal ml --filter bcc1 --resolution 16 --json --points 2000)
 # bcc1 interpolates, and the origin is a lattice point of every grid: f̃(0) = f(0) = 0.6.
 add_test(NAME cli.reconstruct COMMAND ${expect} --matches "^0 0 0 0\\.(6|6000000[0-9]+|59999[0-9]+)\n0.1[0-9]* 0.2[0-9]* 0.3[0-9]* 0\\.[0-9]+\n$" -- ${cli} reconstruct --signal ml --resolution 16 --filter bcc1 0,0,0 0.1,0.2,0.3)
 # The exact method (tests/test_exact.cpp): bcc1 is 1 at the origin, 0 on the support's vertices and

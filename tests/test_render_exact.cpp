@@ -217,9 +217,10 @@ TEST_CASE("resolve_render_method: DVR by the exact method where its one pass mea
     const Filter f = Filter::parse(name);
     CAPTURE(name);
     // automatic: the exact method where its one-pass DVR measured faster than the table's
-    // gradient volume (cc2, cc3); otherwise, the C⁰ filters (central differences by the exact
-    // method) among them, the choice by values.
-    const bool measured_faster = std::string(name) == "cc2" || std::string(name) == "cc3";
+    // gradient volume (cc2, cc3, box-cubic); otherwise, the C⁰ filters (central differences by
+    // the exact method) among them, the choice by values.
+    const std::string n = name;
+    const bool measured_faster = n == "cc2" || n == "cc3" || n == "box-cubic";
     CHECK(resolve_render_method(f, KernelMethod::automatic, dvr) ==
           (measured_faster ? KernelMethod::exact : resolve_kernel_method(f, KernelMethod::automatic)));
     CHECK(resolve_render_method(f, KernelMethod::automatic, dvr, ShadingGradient::analytic) == KernelMethod::exact);

@@ -235,11 +235,12 @@ case $case_name in
     echo "old image" >old.exr
     head -c 8192 /dev/zero >v.raw
     before=$(snapshot)
-    # A 1000 KiB limit: OpenCL's compiler writes smaller files of its own each run; the 800²
-    # float image (about 1.9 MB) and the 32 KiB volume (with a 4 KiB limit) are larger. No
-    # trap here: the program itself must not die of SIGXFSZ.
+    # A 1300 KiB limit: OpenCL's compiler writes smaller files of its own each run (PoCL's
+    # preprocessed source, over 1000 KiB for the exact method's ray caster); the 800² float
+    # image (about 1.8 MB) and the 32 KiB volume (with a 4 KiB limit) are larger. No trap here:
+    # the program itself must not die of SIGXFSZ.
     for out in new.exr old.exr; do
-      (ulimit -f 1000; exec "$cli" render --signal ml --resolution 8 --filter bcc1 --size 800 --quiet -o "$out") 2>err
+      (ulimit -f 1300; exec "$cli" render --signal ml --resolution 8 --filter bcc1 --size 800 --quiet -o "$out") 2>err
       status=$?
       [ "$status" -eq 1 ] || fail "render -o $out: exit status $status, expected 1 ($(cat err))"
       grep -q "cannot write image '$out'.*[Ff]ile too large" err || fail "render stderr: $(cat err)"

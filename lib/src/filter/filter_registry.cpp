@@ -23,8 +23,10 @@ using Family = Filter::Family;
 //
 // DVR, table over exact: the bench's render-table/ and render-exact/<filter>/dvr rows (the
 // brain, 512², the same device, 2026-12-16, docs/benchmarks.md), cc2 from two pairs of 256² CLI
-// frames of the same brain. bcc2 and bcc3 have none (not measured since the gradient volume):
-// they keep the choice by values.
+// frames of the same brain; box-cubic from the same rows on 2026-12-25 (`bccspline-bench --only
+// render-table/box-cubic/dvr,render-exact/box-cubic/dvr`, 2 cores of an AMD EPYC), after its
+// point-fold form. bcc2 and bcc3 have none (not measured since the gradient volume): they keep
+// the choice by values.
 // In a function, so that it exists before any static initialiser elsewhere asks for it.
 const std::vector<FilterEntry>& registry() {
   // clang-format off
@@ -37,7 +39,7 @@ const std::vector<FilterEntry>& registry() {
     {"bcc4",       Family::bcc_spline,     4, false, false, ExactForm::none,      "",           nullptr,                        nullptr,                                  nullptr,          {0, 0},           0},
     {"bcc5",       Family::bcc_spline,     5, false, false, ExactForm::none,      "",           nullptr,                        nullptr,                                  nullptr,          {0, 0},           0},
     {"box-linear", Family::box_spline,     1, true,  true,  ExactForm::header,    "box_linear", &kernels::exact_box_linear_clh, &kernels::exact_pointfold_box_linear_clh, nullptr,          {6.37, 8.15},     0},
-    {"box-cubic",  Family::box_spline,     2, false, false, ExactForm::header,    "box_cubic",  &kernels::exact_box_cubic_clh,  &kernels::exact_pointfold_box_cubic_clh,  nullptr,          {5.83, 7.1},      0.76},
+    {"box-cubic",  Family::box_spline,     2, false, false, ExactForm::header,    "box_cubic",  &kernels::exact_box_cubic_clh,  &kernels::exact_pointfold_box_cubic_clh,  nullptr,          {5.83, 7.1},      1.64},
     {"cc0",        Family::tensor_bspline, 0, true,  true,  ExactForm::indicator, "cc0",        &kernels::exact_cc_clh,         nullptr,                                  nullptr,          {1.0, 1.0},       0},
     {"cc1",        Family::tensor_bspline, 1, true,  true,  ExactForm::header,    "cc1",        &kernels::exact_cc_clh,         nullptr,                                  nullptr,          {3.6, 3.57},      0},
     {"cc2",        Family::tensor_bspline, 2, false, true,  ExactForm::header,    "cc2",        &kernels::exact_cc_clh,         nullptr,                                  nullptr,          {7.75, 9.28},     2.1},
