@@ -33,17 +33,17 @@ const std::vector<FilterEntry>& registry() {
   static const std::vector<FilterEntry> entries = {
   // name          family                  n  interp spatial exact form            ident         header                          point-fold                                data              exact/table       DVR
     {"bcc0",       Family::bcc_spline,     0, true,  true,  ExactForm::indicator, "",           nullptr,                        nullptr,                                  nullptr,          {1.0, 1.0},       0},
-    {"bcc1",       Family::bcc_spline,     1, true,  true,  ExactForm::header,    "bcc1",       &kernels::exact_bcc1_clh,       &kernels::exact_pointfold_bcc1_clh,       nullptr,          {5.02, 6.1},      0},
-    {"bcc2",       Family::bcc_spline,     2, false, false, ExactForm::header,    "bcc2",       &kernels::exact_bcc2_clh,       &kernels::exact_pointfold_bcc2_clh,       &exact_data_bcc2, {1.06, 1.13},     0},
-    {"bcc3",       Family::bcc_spline,     3, false, false, ExactForm::data,      "",           nullptr,                        nullptr,                                  &exact_data_bcc3, {0.0727, 0.0928}, 0},
+    {"bcc1",       Family::bcc_spline,     1, true,  true,  ExactForm::header,    "bcc1",       &kernels::exact_bcc1_clh,       &kernels::exact_pointfold_bcc1_clh,       nullptr,          {5.72, 8.64},      0},
+    {"bcc2",       Family::bcc_spline,     2, false, false, ExactForm::header,    "bcc2",       &kernels::exact_bcc2_clh,       &kernels::exact_pointfold_bcc2_clh,       &exact_data_bcc2, {1.3, 1.2},     0},
+    {"bcc3",       Family::bcc_spline,     3, false, false, ExactForm::data,      "",           nullptr,                        nullptr,                                  &exact_data_bcc3, {0.0831, 0.0911}, 0},
     {"bcc4",       Family::bcc_spline,     4, false, false, ExactForm::none,      "",           nullptr,                        nullptr,                                  nullptr,          {0, 0},           0},
     {"bcc5",       Family::bcc_spline,     5, false, false, ExactForm::none,      "",           nullptr,                        nullptr,                                  nullptr,          {0, 0},           0},
-    {"box-linear", Family::box_spline,     1, true,  true,  ExactForm::header,    "box_linear", &kernels::exact_box_linear_clh, &kernels::exact_pointfold_box_linear_clh, nullptr,          {6.37, 8.15},     0},
-    {"box-cubic",  Family::box_spline,     2, false, false, ExactForm::header,    "box_cubic",  &kernels::exact_box_cubic_clh,  &kernels::exact_pointfold_box_cubic_clh,  nullptr,          {5.83, 7.1},      1.64},
+    {"box-linear", Family::box_spline,     1, true,  true,  ExactForm::header,    "box_linear", &kernels::exact_box_linear_clh, &kernels::exact_pointfold_box_linear_clh, nullptr,          {6.29, 9.57},     0},
+    {"box-cubic",  Family::box_spline,     2, false, false, ExactForm::header,    "box_cubic",  &kernels::exact_box_cubic_clh,  &kernels::exact_pointfold_box_cubic_clh,  nullptr,          {7.59, 10.8},      1.64},
     {"cc0",        Family::tensor_bspline, 0, true,  true,  ExactForm::indicator, "cc0",        &kernels::exact_cc_clh,         nullptr,                                  nullptr,          {1.0, 1.0},       0},
-    {"cc1",        Family::tensor_bspline, 1, true,  true,  ExactForm::header,    "cc1",        &kernels::exact_cc_clh,         nullptr,                                  nullptr,          {3.6, 3.57},      0},
-    {"cc2",        Family::tensor_bspline, 2, false, true,  ExactForm::header,    "cc2",        &kernels::exact_cc_clh,         nullptr,                                  nullptr,          {7.75, 9.28},     2.1},
-    {"cc3",        Family::tensor_bspline, 3, false, true,  ExactForm::header,    "cc3",        &kernels::exact_cc_clh,         nullptr,                                  nullptr,          {7.45, 8.09},     2.32},
+    {"cc1",        Family::tensor_bspline, 1, true,  true,  ExactForm::header,    "cc1",        &kernels::exact_cc_clh,         nullptr,                                  nullptr,          {3.75, 3.44},      0},
+    {"cc2",        Family::tensor_bspline, 2, false, true,  ExactForm::header,    "cc2",        &kernels::exact_cc_clh,         nullptr,                                  nullptr,          {9.59, 9.4},     2.1},
+    {"cc3",        Family::tensor_bspline, 3, false, true,  ExactForm::header,    "cc3",        &kernels::exact_cc_clh,         nullptr,                                  nullptr,          {6.47, 8.43},     2.32},
   };
   // clang-format on
   return entries;
