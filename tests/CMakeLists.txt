@@ -218,11 +218,11 @@ add_test(NAME cli.render.exact COMMAND ${expect} --matches "32x32 isosurface box
 add_test(NAME cli.render.exact_dvr_devices_all COMMAND ${expect} --matches "32x32 dvr bcc1, gauss 16\\^3x2.*\\(exact method, [0-9]+ devices" -- ${cli} render --signal gauss --resolution 16 --filter bcc1
          --size 32 --mode dvr --method exact --devices all --quiet -o ${render_out}/exact_dvr.png)
 # DVR by default: the exact method where its one-pass gradient measured faster (cc3), jittered;
-# elsewhere the table shaded from its gradient volume (box-cubic).
+# elsewhere the table shaded from its gradient volume (bcc3).
 add_test(NAME cli.render.dvr_default_jitter COMMAND ${expect} --matches "32x32 dvr cc3, gauss 16\\^3.*\\(exact method" -- ${cli} render --signal gauss --resolution 16 --filter cc3
          --size 32 --mode dvr --jitter 7 --quiet -o ${render_out}/dvr_jitter.png)
-add_test(NAME cli.render.dvr_default_gradient_volume COMMAND ${expect} --matches "32x32 dvr box-cubic, gauss 16\\^3x2, [0-9.]+ s \\+ [0-9.]+ s gradient volume \\(table method" -- ${cli} render --signal gauss --resolution 16
-         --filter box-cubic --size 32 --mode dvr --quiet -o ${render_out}/dvr_gradient_volume.png)
+add_test(NAME cli.render.dvr_default_gradient_volume COMMAND ${expect} --matches "32x32 dvr bcc3, gauss 16\\^3x2, [0-9.]+ s \\+ [0-9.]+ s gradient volume \\(table method" -- ${cli} render --signal gauss --resolution 16
+         --filter bcc3 --size 32 --mode dvr --quiet -o ${render_out}/dvr_gradient_volume.png)
 add_test(NAME cli.render.dvr_devices_all COMMAND ${expect} --matches "32x32 dvr bcc1, gauss 16\\^3x2.*devices" -- ${cli} render --signal gauss --resolution 16 --filter bcc1 --size 32
          --mode dvr --transfer ${CMAKE_CURRENT_SOURCE_DIR}/data/golden_dvr.tf --devices all --quiet -o ${render_out}/gauss.exr)
 # Analytic gradients from the derivative table: exact for a linear signal, so the error image is black.
