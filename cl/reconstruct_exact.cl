@@ -3,7 +3,8 @@
 // pass over the lattice points, the number of lattice points visited, and the kernel φ itself
 // (and ∇φ) at points y in units of h. origin_h = (origin, h). `exact_data` is the data form's
 // array of a data-driven filter (cl/exact/exact_data.clh); the other filters ignore it. A filter
-// whose point-fold form has lanes takes EXACT_POINTS_PER_ITEM = 8 points per work-item in
+// with lanes (a point-fold form that has them, the separable cc<n>) takes EXACT_POINTS_PER_ITEM = 8
+// points per work-item in
 // exact_values, exact_values_gradients and exact_neighbour_counts (the host launches a work-item
 // per eight).
 
@@ -52,14 +53,18 @@ __kernel void exact_values_gradients(__global const float* volume, int4 dims, fl
     if (first + l < count) vstore4((float4)(v[l], x[l], y[l], z[l]), first + l, out);
 }
 
-// Every case of the point-fold form reads the same samples: those of the open support at a
-// generic point.
+// The counts one point at a time (exact_reconstruct_at), for the eight points of the work-item.
 __kernel void exact_neighbour_counts(__global const float* volume, int4 dims, float4 origin_h,
                                      __global const float* exact_data, __global const float* points,
                                      __global int* counts, uint count) {
   const uint first = 8 * get_global_id(0);
-  for (int l = 0; l < 8; ++l)
-    if (first + l < count) counts[first + l] = POINTFOLD_SAMPLES;
+  for (uint g = first; g < min(first + 8, count); ++g) {
+    const float3 u = (vload3(g, points) - origin_h.xyz) / origin_h.w;
+    float3 unused;
+    int visited;
+    exact_reconstruct_at(volume, dims, exact_data, u, false, &unused, &visited);
+    counts[g] = visited;
+  }
 }
 #else
 __kernel void exact_values(__global const float* volume, int4 dims, float4 origin_h, __global const float* exact_data,

@@ -2,7 +2,8 @@
 // cl/exact/generated/exact_pointfold_<ident>.clh): f̃ as one polynomial per point after folding
 // the point by the lattice's symmetry, against the per-neighbour sum over the kernel's pieces
 // (the same program without the point-fold header, ExactSum::per_neighbour), which shares none
-// of its fold, stencil, cases or coefficients.
+// of its fold, stencil, cases or coefficients; and the lane forms (eight points per work-item) of
+// the separable cc<n> against their one-point sums.
 #include <catch2/catch.hpp>
 #include <algorithm>
 #include <cmath>
@@ -172,5 +173,29 @@ TEST_CASE("exact point-fold form: partition of unity and the linear signal", "[e
     CHECK(flat <= 1e-6 * 8 / h);
     CHECK(value <= 2e-6);
     CHECK(slope <= 1e-5 * 8 / h);
+  }
+}
+
+TEST_CASE("exact lanes: the separable cc<n>, eight points per work-item, equal one at a time", "[exact][pointfold]") {
+  Context::Impl& cl = detail::impl_of(context());
+  for (const char* name : {"cc1", "cc2", "cc3"}) {
+    const Filter f = Filter::parse(name);
+    INFO(f.name());
+    const detail::ExactProgram lanes = detail::exact_program(cl, f);
+    const detail::ExactProgram single = detail::exact_program(cl, f, false, nullptr, detail::ExactSum::per_neighbour);
+    CHECK(lanes.points_per_item == 8);
+    CHECK(single.points_per_item == 1);
+    std::mt19937 rng(44);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const double h = 0.5;
+    const Volume volume =
+        Volume::sample(Lattice::cc, {9, 8, 10}, h, {-1.0, 0.5, 2.0}, [&](double, double, double) { return unit(rng); });
+    const detail::DeviceVolume dv(cl, volume, f);
+    // 20 001 points: the last work-item holds a single one.
+    std::vector<Point> points = test_points(10000, volume, 2 * h, 45);
+    points.push_back(points.front());
+    const Worst w = worst_difference(values_gradients(lanes, dv, points), values_gradients(single, dv, points));
+    CHECK(w.value <= 1e-6);
+    CHECK(w.gradient <= 1e-6 * 8 / h);
   }
 }

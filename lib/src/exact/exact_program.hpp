@@ -45,7 +45,8 @@ struct ExactProgram {
 };
 
 // How exact_reconstruct_at sums: by the point-fold form where the filter has one (one
-// polynomial per point), or neighbour by neighbour over the kernel's pieces (the tests' oracle).
+// polynomial per point) and eight points per work-item where there are lanes for it, or
+// neighbour by neighbour over the kernel's pieces, one point per work-item (the tests' oracle).
 enum class ExactSum { fastest, per_neighbour };
 
 // The exact program of `filter`, evaluated from `data` (by default the filter's own data form
@@ -82,6 +83,13 @@ inline ExactProgram exact_program(Context::Impl& cl, const Filter& filter, bool 
     p.data = cl.buffer(CL_MEM_READ_ONLY, sizeof(float), "a stand-in for the exact pieces", &unused);
     if (with_double)
       p.data_double = cl.buffer(CL_MEM_READ_ONLY, sizeof(double), "a stand-in for the exact pieces", &unused);
+  }
+  // The separable sums of cc1 … cc3 take eight points per work-item in lanes too.
+  const FilterEntry& entry = registry_entry(filter);
+  if (entry.family == Filter::Family::tensor_bspline && entry.exact == ExactForm::header && entry.order >= 1 &&
+      sum == ExactSum::fastest) {
+    p.options += " -DEXACT_SEPARABLE_LANES=1";
+    p.points_per_item = 8;
   }
   p.headers.push_back(&kernels::exact_reconstruct_clh);
   return p;
