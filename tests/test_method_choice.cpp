@@ -231,10 +231,11 @@ TEST_CASE("DVR chooses by the device's DVR figure, and the analytic gradient by 
   const Filter cc2 = Filter::parse("cc2"), bcc2 = Filter::parse("bcc2"), bcc1 = Filter::parse("bcc1"),
                bcc3 = Filter::parse("bcc3");
   REQUIRE(resolve_render_method(cc2, KernelMethod::automatic, RenderMode::dvr) == KernelMethod::exact);
-  // No DVR figure: by values, the reference exact / table (bcc2 about 1.1, bcc3 about 0.08).
+  // No DVR figure: by values, the reference exact / table (bcc2 about 1, bcc3 about 0.08).
   CHECK_FALSE(DvrSpeedRatio::reference(bcc2).table_over_exact);
   CHECK_FALSE(DvrSpeedRatio::reference(bcc3).table_over_exact);
-  REQUIRE(resolve_render_method(bcc2, KernelMethod::automatic, RenderMode::dvr) == KernelMethod::exact);
+  REQUIRE(resolve_render_method(bcc2, KernelMethod::automatic, RenderMode::dvr) ==
+          resolve_kernel_method(bcc2, KernelMethod::automatic));
   REQUIRE(resolve_render_method(bcc3, KernelMethod::automatic, RenderMode::dvr) == KernelMethod::table);
   CHECK_THROWS_AS(DvrSpeedRatio::reference(bcc1), InvalidArgument);  // C⁰: not shaded analytically
   detail::record_measurement(c.device(), "dvr-table-over-exact/cc2", 0.9);
@@ -250,7 +251,7 @@ TEST_CASE("DVR chooses by the device's DVR figure, and the analytic gradient by 
   CHECK(resolve_render_method(c, bcc2, KernelMethod::automatic, RenderMode::dvr, ShadingGradient::analytic) ==
         KernelMethod::table);
   CHECK(resolve_render_method(bcc2, KernelMethod::automatic, RenderMode::dvr, ShadingGradient::analytic) ==
-        KernelMethod::exact);  // the reference, about 1.1
+        KernelMethod::exact);  // the reference, about 1
   CHECK(resolve_render_method(c, cc2, KernelMethod::exact, RenderMode::dvr) == KernelMethod::exact);
 }
 
