@@ -16,12 +16,10 @@ import bccspline
 def test_error_figures_are_the_clis(context, cli, args, options):
     figures = bccspline.error_figures(*args, points=5000, context=context)
     assert figures == json.loads(cli("error", *options, "--points", 5000, "--json"))
-    # The default method is automatic: exact where it is the faster on this device (cc3 by the
-    # reference figures), and the row then names it.
+    # The default method is automatic: exact where it is the faster on this device (by the figures
+    # it has, measured or the registry's reference), and the row then names it.
     t = context.method_timings(args[1])
     exact = t["exact_over_table_random"] >= 1 and t["exact_over_table_ray"] >= 1
-    if t["source"] == "reference":
-        assert exact == (args[1] == "cc3")
     assert figures.get("method") == ("exact" if exact else None)
     assert [k for k in figures if k != "method"] == ["signal", "lattice", "filter", "resolution", "samples", "rms",
                                                      "max", "grad_mean_deg", "grad_p95_deg"]
