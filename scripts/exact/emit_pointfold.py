@@ -16,19 +16,10 @@ import poly as P
 NAMES = ("x", "y", "z")
 
 
-def _num(v):
-    v = F(v)
-    return int(v) if v.denominator == 1 else P.frac_str(v)
-
-
-def _plane_json(n, c):
-    return {"normal": [_num(v) for v in n], "offset": P.frac_str(F(c))}
-
-
 def _tree_json(t):
     if "piece" in t:
         return {"case": t["piece"]}
-    return {"test": _plane_json(*t["plane"]), "below": _tree_json(t["below"]), "above": _tree_json(t["above"])}
+    return {"test": emit._plane_json(*t["plane"]), "below": _tree_json(t["below"]), "above": _tree_json(t["above"])}
 
 
 def pointfold_json(pf):
@@ -52,8 +43,8 @@ def pointfold_json(pf):
         },
         "counts": pf.counts(),
         "stencil": [[P.frac_str(v) for v in r] for r in pf.stencil],
-        "planes": [_plane_json(n, c) for n, c in pf.planes],
-        "cells": [{"id": i, "case": lab, "halfspaces": [_plane_json(a, b) for a, b in cell.halfspaces]}
+        "planes": [emit._plane_json(n, c) for n, c in pf.planes],
+        "cells": [{"id": i, "case": lab, "halfspaces": [emit._plane_json(a, b) for a, b in cell.halfspaces]}
                   for i, (cell, lab) in enumerate(zip(pf.cells, pf.labels))],
         "cases": cases,
         "tree": _tree_json(pf.tree),

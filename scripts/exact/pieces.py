@@ -241,11 +241,12 @@ def _fit_all_bcc3(cells, verify, log):
 SPECS["bcc3"].fit_all = _fit_all_bcc3
 
 
-def arrangement(spec):
-    """Cells of the wedge ∩ support cut by all candidate planes, in a canonical order."""
-    cells = [Polytope(_wedge(spec.support))]
+def split_by_planes(region, planes):
+    """(cells, used): the region cut by every plane (n, c) that cuts it, in a canonical order,
+    and the planes that cut something."""
+    cells = [region]
     used = []
-    for n, c in spec.planes:
+    for n, c in planes:
         nxt, cut = [], False
         for cell in cells:
             pieces = cell.split(n, c)
@@ -259,6 +260,11 @@ def arrangement(spec):
             used.append((n, c))
     cells.sort(key=lambda cl: cl.centroid())
     return cells, used
+
+
+def arrangement(spec):
+    """Cells of the wedge ∩ support cut by all candidate planes, in a canonical order."""
+    return split_by_planes(Polytope(_wedge(spec.support)), spec.planes)
 
 
 class Pieces:

@@ -32,11 +32,6 @@ HALF = F(1, 2)
 REGION = [((0, 0, -1), F(0)), ((0, -1, 1), F(0)), ((-1, 1, 0), F(0)), ((1, 0, 0), HALF), ((1, 1, 1), F(3, 4))]
 
 
-def _image(g, a):
-    """The normal g·a of the plane a·x = b mapped by the signed permutation g (orthogonal)."""
-    return Q.apply(g, a)
-
-
 def _canon(a, b):
     """A plane a·x = b with a fixed orientation: first non-zero normal component positive."""
     for v in a:
@@ -50,7 +45,7 @@ def full_space_support(pc):
     hs = set()
     for a, b in pc.spec.support:
         for g in Q.symmetries():
-            hs.add((tuple(F(v) for v in _image(g, a)), F(b)))
+            hs.add((tuple(F(v) for v in Q.apply(g, a)), F(b)))  # g is orthogonal: the normal maps by g
     return sorted(hs)
 
 
@@ -61,8 +56,13 @@ def full_space_planes(pc):
     for cell in pc.cells:
         for a, b in cell.halfspaces:
             for g in Q.symmetries():
-                planes.add(_canon(tuple(F(v) for v in _image(g, a)), F(b)))
+                planes.add(_canon(tuple(F(v) for v in Q.apply(g, a)), F(b)))
     return sorted(planes)
+
+
+def support_reach(pc):
+    """The largest coordinate of a point of supp φ."""
+    return max(max(abs(v) for v in vert) for vert in Polytope(full_space_support(pc)).vertices)
 
 
 def lattice_near(reach):
@@ -81,9 +81,8 @@ def stencil(pc):
     support = full_space_support(pc)
     region = Polytope(REGION)
     body = Polytope(support)  # supp φ in all of space
-    reach = max(max(abs(v) for v in vert) for vert in body.vertices)
     out = []
-    for r in lattice_near(reach + HALF):
+    for r in lattice_near(support_reach(pc) + HALF):
         moved = [tuple(v[i] + r[i] for i in range(3)) for v in body.vertices]
         # Separated by a facet of either polytope: no common interior (the quick test); else exactly.
         if any(all(dot(a, v) >= b + dot(a, r) for v in region.vertices) for a, b in support):
@@ -135,25 +134,10 @@ class PointFold:
             for r in self.stencil:
                 planes.add(_canon(a, b + dot(a, r)))
         planes = sorted(pl for pl in planes if region.side(*pl) == 0)
-        cells = [region]
-        used = []
-        for n, c in planes:
-            nxt, cut = [], False
-            for cell in cells:
-                parts = cell.split(n, c)
-                if parts is None:
-                    nxt.append(cell)
-                else:
-                    nxt.extend(p for p in parts if p.full_dimensional())
-                    cut = True
-            cells = nxt
-            if cut:
-                used.append((n, c))
-        cells.sort(key=lambda cl: cl.centroid())
-        self.cells, self.planes = cells, used
-        self.monomials = P.monomials(self.degree)
+        # Splitting only where a plane cuts a cell, both parts are full-dimensional.
+        self.cells, self.planes = Q.split_by_planes(region, planes)
         self.cases, self.labels, index = [], [], {}
-        for cell in cells:
+        for cell in self.cells:
             m = self._matrix_at(cell.centroid())
             k = tuple(sorted((e, v) for e, v in m.items()))
             if k not in index:
@@ -252,7 +236,7 @@ def reconstruct(pf, f, u):
 
 def reconstruct_by_neighbours(pc, f, u):
     """(f̃(u), ∇f̃(u)) = Σ_p f(p) (φ, ∇φ)(u − p), neighbour by neighbour (exact)."""
-    reach = max(max(abs(v) for v in vert) for vert in Polytope(full_space_support(pc)).vertices)
+    reach = support_reach(pc)
     base = tuple(v.__floor__() for v in u)
     value, gradient = F(0), [F(0)] * 3
     n = int(2 * reach) + 2
