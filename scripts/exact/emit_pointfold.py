@@ -126,8 +126,19 @@ def _tree_expr(t, lane):
 LANE_NONZEROS = 16000
 
 
+# Above this many terms over all cases, the lane form evaluates a case only where some lane lies
+# in it (one test of eight lanes a case). That pays for bcc2 (12950 terms over 7 cases); for bcc1
+# (541 terms) the tests cost more than the cases they save (docs/benchmarks.md, "The exact kernel
+# method").
+LANE_SKIP_NONZEROS = 4000
+
+
 def has_lanes(pf):
     return sum(pf.nonzeros(k) for k in range(len(pf.cases))) <= LANE_NONZEROS
+
+
+def skips_absent_cases(pf):
+    return sum(pf.nonzeros(k) for k in range(len(pf.cases))) > LANE_SKIP_NONZEROS
 
 
 def opencl_header(pf):
@@ -194,7 +205,10 @@ def opencl_header(pf):
         else:
             w("  %s v = (%s)(0.0f), dx = v, dy = v, dz = v;" % (T, T))
             for k in range(len(pf.cases)):
-                w("  {")
+                if skips_absent_cases(pf):
+                    w("  if (any(k == %d)) {  // only the cases some lane lies in" % k)
+                else:
+                    w("  {")
                 w("    %s vk, xk, yk, zk;" % T)
                 w("    pointfold_case_value_%d(x, y, z, f, with_gradient, &vk, &xk, &yk, &zk);" % k)
                 w("    const %s on = k == %d;" % (I, k))
