@@ -11,12 +11,15 @@
 // to the tables' accuracy, so f̃ lies between their minimum and maximum):
 //   isosurface: +1 f̃ > iso everywhere in the block, −1 f̃ < iso, 0 evaluate
 //   dvr:        1 the transfer function is transparent over the block's range, 0 evaluate
+// coarse_blocks[] holds the same per coarse block of coarse_dims.w³ cells (4³ blocks): the blocks'
+// common state where all of them have it, 0 otherwise (render/block_range.hpp).
 // A skipped sample is given the block's sign without a lookup, and the march jumps to the last
 // sample inside the block; the samples are the same t_k as without skipping, so is the image.
 // A block is tested once, at the first sample of the ray inside it: the march then knows the last
-// sample before the block's exit and tests again only past it. A sample that rounding puts one
-// block too far is evaluated rather than skipped, which changes nothing (evaluating is always
-// right; skipping only saves the work).
+// sample before the block's exit and tests again only past it. The coarse block is tested first,
+// and where it is 0 the block; inside a coarse block of state 0 only the blocks are tested, up
+// to its exit. A sample that rounding puts one block too far is evaluated rather than skipped,
+// which changes nothing (evaluating is always right; skipping only saves the work).
 //
 // Profile counters (-DSAMPLE_COUNTERS=1, RenderOptions::count_samples): each work-item counts in
 // private integers and adds them once, at its end, into counters[] (64-bit atomics):
@@ -177,7 +180,9 @@ typedef struct {
   int g;          // the pixel's index in the band of rows
   float3 d;       // the world direction (unit)
   float3 uo, ud;  // origin and direction in lattice units
+  float3 inv_ud;  // 1/ud (±inf on the axes the ray does not move along): block exits by products
   float t0, dt;   // entry distance and step, world units
+  float inv_dt;   // 1/dt
   int n;
 } Ray;
 
@@ -200,7 +205,9 @@ inline bool begin_ray(size_t id, int width, int height, int row0, int rows, floa
   float h = origin_h.w;
   r->uo = (o - origin_h.xyz) / h;
   r->ud = r->d / h;
+  r->inv_ud = 1.0f / r->ud;
   r->dt = step * h;
+  r->inv_dt = 1.0f / r->dt;
   if (jitter_seed != 0u) r->t0 += jitter_fraction(jitter_seed, px, py) * r->dt;
   r->n = (int)floor((t1 - r->t0) / r->dt);  // negative when the jitter steps past a short chord
   return true;
@@ -238,16 +245,43 @@ inline int block_state(__global const char *blocks, int4 bdims, float3 u) {
 }
 
 // Where the ray uo + t·ud leaves the block holding u.
-inline float block_exit(int4 bdims, float3 u, float3 uo, float3 ud) {
+inline float block_exit(int4 bdims, float3 u, const Ray *r) {
   float3 lo = floor(u / (float)bdims.w) * (float)bdims.w;
   float3 bound = lo + (float3)((float)bdims.w);
+  float3 ud = r->ud;
   float3 exit_bound = (float3)(ud.x > 0.0f ? bound.x : lo.x, ud.y > 0.0f ? bound.y : lo.y, ud.z > 0.0f ? bound.z : lo.z);
-  float3 t = (exit_bound - uo) / ud;  // +inf or NaN on axes the ray does not move along
+  float3 t = (exit_bound - r->uo) * r->inv_ud;  // ±inf or NaN on axes the ray does not move along
   float e = INFINITY;
   if (ud.x != 0.0f) e = fmin(e, t.x);
   if (ud.y != 0.0f) e = fmin(e, t.y);
   if (ud.z != 0.0f) e = fmin(e, t.z);
   return e;
+}
+
+// The state of the block of `bdims` holding u (sample k's position), and into *last the last
+// sample before the block's exit (kept clear of it by 1e-3 of a step against rounding).
+inline int block_span(__global const char *states, int4 bdims, float3 u, const Ray *r, int *last) {
+  *last = (int)floor((block_exit(bdims, u, r) - r->t0) * r->inv_dt - 1e-3f);
+  return block_state(states, bdims, u);
+}
+
+// The skipping test at sample k (position u), past *block_last: the coarse block's state if it is
+// not 0, else the block's; *block_last becomes the last sample inside the block that state holds
+// for, and *coarse_last the last one inside the coarse block tested (not tested again up to it).
+inline int skip_state(__global const char *blocks, int4 block_dims, __global const char *coarse_blocks,
+                      int4 coarse_dims, float3 u, const Ray *r, int k, int *block_last, int *coarse_last) {
+  int last, state;
+  if (k > *coarse_last) {
+    state = block_span(coarse_blocks, coarse_dims, u, r, &last);
+    *coarse_last = last;
+    if (state != 0) {
+      *block_last = last;
+      return state;
+    }
+  }
+  state = block_span(blocks, block_dims, u, r, &last);
+  *block_last = last;
+  return state;
 }
 
 // x^e for the specular term, x in [0, 1]. An integer exponent (the default shininess, 40) by
@@ -276,7 +310,7 @@ inline float3 shade(float3 base, float3 normal, float3 d, float4 shading) {
 // lib/src/device/kernel_arguments.hpp, which checks each name and type against the kernel):
 // renaming a parameter here means renaming it there; the order is free.
 __kernel void raycast_iso(VOLUME_PARAMS, float4 origin_h, __global const char *blocks, int4 block_dims,
-                          int skipping, float4 box_lo, float4 box_hi, float4 cam_position, float4 cam_forward,
+                          __global const char *coarse_blocks, int4 coarse_dims, int skipping, float4 box_lo, float4 box_hi, float4 cam_position, float4 cam_forward,
                           float4 cam_right, float4 cam_up, int perspective, int width, int height, int row0,
                           int rows, uint jitter_seed, float iso, float step, float tolerance, int surface_outputs, float4 surface,
                           float4 shading, float4 background, __global float4 *color, __global float *depth,
@@ -304,17 +338,15 @@ __kernel void raycast_iso(VOLUME_PARAMS, float4 origin_h, __global const char *b
   int hit_k = -1;
   float cur_value = 0.0f;
   bool cur_known = false;
-  int block_last = -1;  // the last sample inside the block tested last (no test up to it)
+  int block_last = -1;   // the last sample inside the block tested last (no test up to it)
+  int coarse_last = -1;  // the same for the coarse block
   for (int k = 0; k <= n; ++k) {
     float t = t0 + (float)k * dt;
     float3 u = uo + t * ud;
     int state = 0, last = k;
     if (skipping && k > block_last) {
-      state = block_state(blocks, block_dims, u);
-      // The last sample before the block's exit (kept clear of it by 1e-3 of a step against
-      // rounding).
-      last = (int)floor((block_exit(block_dims, u, uo, ud) - t0) / dt - 1e-3f);
-      block_last = last;
+      state = skip_state(blocks, block_dims, coarse_blocks, coarse_dims, u, &r, k, &block_last, &coarse_last);
+      last = block_last;
     }
     COUNT(marched, 1);
     int sign;
@@ -411,7 +443,7 @@ __kernel void raycast_iso(VOLUME_PARAMS, float4 origin_h, __global const char *b
 // entries the corrected opacity is interpolated instead of the per-h one, a difference of order
 // the square of one entry's change in α (1024 entries), far below a grey level.
 __kernel void raycast_dvr(VOLUME_PARAMS, float4 origin_h, __global const char *blocks, int4 block_dims,
-                          int skipping, float4 box_lo, float4 box_hi, float4 cam_position, float4 cam_forward,
+                          __global const char *coarse_blocks, int4 coarse_dims, int skipping, float4 box_lo, float4 box_hi, float4 cam_position, float4 cam_forward,
                           float4 cam_right, float4 cam_up, int perspective, int width, int height, int row0,
                           int rows, uint jitter_seed, float step, __global const float4 *tf, int tf_size, float2 tf_range,
                           float termination, float4 shading, float4 background, __global float4 *color,
@@ -431,18 +463,15 @@ __kernel void raycast_dvr(VOLUME_PARAMS, float4 origin_h, __global const char *b
   float alpha_sum = 0.0f;
   float first = NAN;
   float scale = (float)(tf_size - 1) / (tf_range.y - tf_range.x);
-  int block_last = -1;  // the last sample inside the block tested last (no test up to it)
+  int block_last = -1;   // the last sample inside the block tested last (no test up to it)
+  int coarse_last = -1;  // the same for the coarse block
   for (int k = 0; k <= n; ++k) {
     float t = t0 + (float)k * dt;
     float3 u = uo + t * ud;
     if (skipping && k > block_last) {
-      // The last sample before the block's exit (kept clear of it by 1e-3 of a step against
-      // rounding).
-      int last = (int)floor((block_exit(block_dims, u, uo, ud) - t0) / dt - 1e-3f);
-      block_last = last;
-      if (block_state(blocks, block_dims, u) != 0) {
+      if (skip_state(blocks, block_dims, coarse_blocks, coarse_dims, u, &r, k, &block_last, &coarse_last) != 0) {
         // Transparent up to the exit: on past the block's last sample.
-        int to = max(k, min(last, n));
+        int to = max(k, min(block_last, n));
         COUNT(marched, to - k + 1);
         COUNT(skipped, to - k + 1);
         k = to;

@@ -38,6 +38,11 @@ using detail::kPi;
 constexpr double kMaxSamplesPerRay = 65536.0;
 constexpr int kMaxImageSide = 16384;
 constexpr int kTransferEntries = 1024;  // the transfer function's resolution on the device
+// Empty-space skipping on two levels (cl/raycast.cl): blocks of kBlockCells³ lattice cells, and
+// coarse blocks of kCoarseBlockFactor³ of them, so that a ray through empty space tests a coarse
+// block where it would test four blocks (docs/rendering.md, "Empty-space skipping").
+constexpr int kBlockCells = 2;
+constexpr int kCoarseBlockFactor = 4;
 
 cl_float4 f4(const Vec3& v, double w = 0.0) {
   return {{static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]), static_cast<float>(w)}};
@@ -281,8 +286,8 @@ struct Renderer::Impl {
   Box extent() const { return volume_box(volume); }
 
   // The per-block states of raycast.cl for this frame.
-  std::vector<cl_char> block_states(const RenderOptions& o) const {
-    std::vector<cl_char> s(ranges.count(), 0);
+  std::vector<std::int8_t> block_states(const RenderOptions& o) const {
+    std::vector<std::int8_t> s(ranges.count(), 0);
     for (std::size_t b = 0; b < s.size(); ++b) {
       double lo = ranges.min[b] - ranges.margin, hi = ranges.max[b] + ranges.margin;
       if (o.mode == RenderMode::isosurface) {
@@ -309,7 +314,7 @@ Renderer::Renderer(Context& context, const KernelTable& table, const Volume& vol
                          "the kernel table of " + table.filter.name(), table.values.data());
   m.inv_spacing = static_cast<float>(1.0 / table.layout.spacing());
   m.half_res = table.layout.resolution() / 2;
-  m.ranges = detail::block_ranges(volume, table.filter, 2);
+  m.ranges = detail::block_ranges(volume, table.filter, kBlockCells);
 }
 
 Renderer::Renderer(Context& context, const Filter& filter, const Volume& volume, KernelMethod method,
@@ -334,7 +339,7 @@ Renderer::Renderer(Context& context, const Filter& filter, const Volume& volume,
   m.options = exact.options + " -DEXACT_METHOD=1";
   m.headers = exact.headers;
   m.table = exact.data;
-  m.ranges = detail::block_ranges(volume, filter, 2);
+  m.ranges = detail::block_ranges(volume, filter, kBlockCells);
 }
 
 Renderer::~Renderer() = default;
@@ -486,8 +491,11 @@ RenderResult Renderer::render_rows(const Camera& camera, const RenderOptions& op
   const ImagePlane plane = image_plane(camera, frame, options);
   const Box box = options.bounds ? *options.bounds : self.extent();
   check_samples_per_ray(box, options.step, self.volume.spacing);
-  const std::vector<cl_char> states = self.block_states(options);
+  const std::vector<std::int8_t> states = self.block_states(options);
+  const detail::CoarseBlocks coarse = detail::coarse_blocks(states, self.ranges, kCoarseBlockFactor);
   cl::Buffer blocks = self.cl->buffer(CL_MEM_READ_ONLY, states.size(), "the empty-space blocks", states.data());
+  cl::Buffer coarse_blocks = self.cl->buffer(CL_MEM_READ_ONLY, coarse.states.size(), "the coarse empty-space blocks",
+                                             coarse.states.data());
 
   // How the shading gradient is had: the exact method of a continuous filter has the analytic
   // gradient with the value; the table method has it from the derivative table, only when asked
@@ -521,6 +529,8 @@ RenderResult Renderer::render_rows(const Camera& camera, const RenderOptions& op
       .set("origin_h", self.samples.origin_h)
       .set("blocks", blocks)
       .set("block_dims", cl_int4{{self.ranges.blocks[0], self.ranges.blocks[1], self.ranges.blocks[2], self.ranges.size}})
+      .set("coarse_blocks", coarse_blocks)
+      .set("coarse_dims", cl_int4{{coarse.blocks[0], coarse.blocks[1], coarse.blocks[2], coarse.size}})
       .set("skipping", static_cast<cl_int>(options.empty_space_skipping ? 1 : 0))
       .set("box_lo", f4(box.lo))
       .set("box_hi", f4(box.hi))
