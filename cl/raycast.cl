@@ -85,15 +85,29 @@ inline float3 gradient_at(VOLUME_PARAMS, float3 u) {
 // indicators reconstruct the channels as three more values.
 
 #if GRADIENT_VOLUME
+// CHANNELS_WITH_VALUE: whether the value's weights serve G's channels too (the table method, the
+// exact method of cc<n>). Otherwise G is three more reconstructions, which DVR takes only for the
+// samples it composites (gradient_volume_at).
+#if (EXACT_METHOD && defined(EXACT_HAS_CHANNELS)) || (!EXACT_METHOD && !PIECEWISE_CONSTANT)
+#define CHANNELS_WITH_VALUE 1
+#else
+#define CHANNELS_WITH_VALUE 0
+#endif
+
+// G at u (lattice units), as three reconstructions of its channels.
+inline float3 gradient_volume_at(VOLUME_PARAMS, float3 u) {
+  const int total = SUBLATTICES * dims.x * dims.y * dims.z;
+  return (float3)(reconstruct_samples_at(gradient_volume, VOLUME_ARGS, u),
+                  reconstruct_samples_at(gradient_volume + total, VOLUME_ARGS, u),
+                  reconstruct_samples_at(gradient_volume + 2 * total, VOLUME_ARGS, u));
+}
+
 // f̃ and G at u (lattice units).
 inline float value_gradient_at(VOLUME_PARAMS, float3 u, float3 *gradient) {
 #if EXACT_METHOD && defined(EXACT_HAS_CHANNELS)
   return exact_reconstruct_channels_at(volume, dims, u, gradient_volume, gradient);
-#elif EXACT_METHOD || PIECEWISE_CONSTANT
-  const int total = SUBLATTICES * dims.x * dims.y * dims.z;
-  *gradient = (float3)(reconstruct_samples_at(gradient_volume, VOLUME_ARGS, u),
-                       reconstruct_samples_at(gradient_volume + total, VOLUME_ARGS, u),
-                       reconstruct_samples_at(gradient_volume + 2 * total, VOLUME_ARGS, u));
+#elif !CHANNELS_WITH_VALUE
+  *gradient = gradient_volume_at(VOLUME_ARGS, u);
   return value_at(VOLUME_ARGS, u);
 #else
   int visited;
@@ -480,7 +494,7 @@ __kernel void raycast_dvr(VOLUME_PARAMS, float4 origin_h, __global const char *b
     }
     COUNT(marched, 1);
     COUNT(reconstructed, 1);
-#if ONE_PASS_GRADIENT || GRADIENT_VOLUME
+#if ONE_PASS_GRADIENT || (GRADIENT_VOLUME && CHANNELS_WITH_VALUE)
     float3 grad;
     float v = value_gradient_at(VOLUME_ARGS, u, &grad);
 #else
@@ -492,7 +506,9 @@ __kernel void raycast_dvr(VOLUME_PARAMS, float4 origin_h, __global const char *b
     float a = c.w;  // corrected for the step on the host
     if (a <= 1e-5f) continue;
     COUNT(composited, 1);
-#if !ONE_PASS_GRADIENT && !GRADIENT_VOLUME
+#if GRADIENT_VOLUME && !CHANNELS_WITH_VALUE
+    float3 grad = gradient_volume_at(VOLUME_ARGS, u);  // three more reconstructions, for opaque samples only
+#elif !ONE_PASS_GRADIENT && !GRADIENT_VOLUME
     float3 grad = gradient_at(VOLUME_ARGS, u);  // six more reconstructions, for opaque samples only
 #endif
     float3 lit = length(grad) > 0.0f ? shade(c.xyz, normalize(grad), d, shading) : c.xyz * shading.x;

@@ -291,7 +291,7 @@ const Command& render_command() {
          prefilter_option(),
          {"gradient", "automatic|central|analytic|precomputed",
           "automatic (default): analytic with the exact method (from the value's pass) for the filters of order >= "
-          "2; DVR with a table: precomputed; otherwise central differences. precomputed: the gradients at the "
+          "2; otherwise DVR: precomputed, isosurfaces: central differences. precomputed: the gradients at the "
           "samples, made once and reconstructed by the filter with the value (about one reconstruction a shaded "
           "sample instead of seven)"},
          {"no-skipping", "", "no empty-space skipping"},

@@ -278,3 +278,37 @@ TEST_CASE("precomputed gradients: made once by prepare(), and apart from the fra
   CHECK(tiled.render(default_camera(), o).gradient_volume_seconds == 0.0);
   CHECK_THROWS_AS(renderer.prepare(RenderOptions{0}), InvalidArgument);  // validated like a frame
 }
+
+TEST_CASE("precomputed gradients: DVR's automatic shading wherever no one-pass analytic gradient is",
+          "[render][gradient-volume]") {
+  struct Case {
+    const char* filter;
+    KernelMethod method;
+    bool volume;  // whether automatic DVR shades from the gradient volume
+  };
+  // The C⁰ filters by the exact method (cc1's channels share the value's weights, bcc1's and
+  // box-linear's are three more reconstructions of the composited samples), a table, and cc3,
+  // whose exact method has the analytic gradient from the value's pass.
+  for (const Case c : {Case{"cc1", KernelMethod::exact, true}, Case{"bcc1", KernelMethod::exact, true},
+                       Case{"box-linear", KernelMethod::exact, true}, Case{"bcc1", KernelMethod::table, true},
+                       Case{"cc3", KernelMethod::exact, false}}) {
+    INFO(c.filter << " by " << to_string(c.method));
+    const Volume v = signal_volume("ml", c.filter, 12);
+    RenderOptions o;
+    o.width = o.height = 32;
+    o.mode = RenderMode::dvr;
+    o.bounds = Box{};
+    o.transfer = TransferFunction::ramp(0.4, 1.0);
+    Renderer renderer(context(), Filter::parse(c.filter), v, c.method);
+    CHECK((renderer.prepare(o) > 0.0) == c.volume);
+    const RenderResult automatic = renderer.render(default_camera(), o);
+    RenderOptions precomputed = o;
+    precomputed.gradient = ShadingGradient::precomputed;
+    CHECK((renderer.render(default_camera(), precomputed).color.pixels == automatic.color.pixels) == c.volume);
+    // Isosurfaces shade one hit a ray: automatic makes no volume for them.
+    RenderOptions iso = o;
+    iso.mode = RenderMode::isosurface;
+    iso.iso_value = 0.5;
+    CHECK(Renderer(context(), Filter::parse(c.filter), v, c.method).prepare(iso) == 0.0);
+  }
+}

@@ -68,7 +68,7 @@ def render(context, volume, filter, size=(512, 512), mode="iso", iso=None, camer
       [−1, 1]³ for an analytic signal and the view that frames the volume's box for data.
     - ``step`` (units of h), ``skipping`` (empty-space skipping; the image is the same),
       ``gradient`` (``"automatic"``: analytic where it comes with the value, the exact method's
-      one pass, for filters of order ≥ 2; in DVR by the table method ``"precomputed"``; central
+      one pass, for filters of order ≥ 2; otherwise in DVR ``"precomputed"``; central
       differences otherwise; ``"central"``; ``"analytic"``: by the table method from the
       derivative table; ``"precomputed"``: the gradients at the samples, made once per render
       and reconstructed by the filter with the value), ``method`` (how the kernel is evaluated: ``None`` or

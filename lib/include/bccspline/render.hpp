@@ -42,8 +42,8 @@ Camera framing_camera(const Box& box, double azimuth_deg = 30.0, double elevatio
 // The gradient of f̃ that shades a sample (the normal) and RenderResult::gradients holds.
 enum class ShadingGradient {
   automatic,  // analytic where it comes with the value (the exact method) and the filter's gradient
-              //   is continuous (analytic_shading); in DVR by the table method the precomputed
-              //   gradient volume (below); central differences otherwise
+              //   is continuous (analytic_shading); otherwise in DVR the precomputed gradient
+              //   volume (below), for isosurfaces central differences
   central,    // central differences of f̃ with offset h/2: six more reconstructions
   analytic,   // the exact ∇f̃: by the exact method from the same pass over the lattice points as f̃,
               //   by the table method from the filter's derivative table (derivative_table.hpp).

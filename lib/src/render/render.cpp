@@ -261,13 +261,15 @@ struct Renderer::Impl {
     gradient_volume = detail::make_gradient_volume(*cl, filter, samples, volume, options, lattice_gradients);
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
-  // The gradient volume where asked, and by default for DVR by the table method: the table's
-  // central differences cost six reconstructions a composited sample, the volume's G none
-  // (render-brain/<filter>/dvr-precomputed against …/dvr, docs/benchmarks.md).
+  // The gradient volume where asked, and by default for DVR wherever the shading is not the exact
+  // method's one-pass analytic gradient (the table method; the exact method of the C⁰ filters):
+  // central differences cost six reconstructions a composited sample, the volume's G none with
+  // the table's weights or three without (render-brain/<filter>/dvr-precomputed against
+  // …/dvr-central, docs/benchmarks.md).
   bool uses_gradient_volume(const RenderOptions& o) const {
-    return o.gradient == ShadingGradient::precomputed ||
-           (o.gradient == ShadingGradient::automatic && o.mode == RenderMode::dvr && method == KernelMethod::table &&
-            !filter.piecewise_constant());
+    if (o.gradient == ShadingGradient::precomputed) return true;
+    if (o.gradient != ShadingGradient::automatic || o.mode != RenderMode::dvr || filter.piecewise_constant()) return false;
+    return method == KernelMethod::table || !analytic_shading(filter, o.gradient);
   }
   // Renderer::prepare: the derivative table (an analytic gradient by the table method) and the
   // gradient volume that frames of `o` need, made once; the seconds of the gradient volume.
