@@ -16,7 +16,9 @@
 // A skipped sample is given the block's sign without a lookup, and the march jumps to the last
 // sample inside the block; the samples are the same t_k as without skipping, so is the image.
 // A block is tested once, at the first sample of the ray inside it: the march then knows the last
-// sample before the block's exit and tests again only past it. The coarse block is tested first,
+// sample before the block's exit and tests again only past it. Each level's blocks are walked as
+// a 3D DDA (BlockWalk): the next block and its exit come from comparisons and one product per
+// face crossed, not from a floor and a division per axis at every test. The coarse block is tested first,
 // and where it is 0 the block; inside a coarse block of state 0 only the blocks are tested, up
 // to its exit. A sample that rounding puts one block too far is evaluated rather than skipped,
 // which changes nothing (evaluating is always right; skipping only saves the work).
@@ -252,50 +254,85 @@ inline void add_counts(volatile __global ulong *counters, Counts counts) {
 #define END_COUNTS
 #endif
 
-inline int block_state(__global const char *blocks, int4 bdims, float3 u) {
-  int3 b = convert_int3(floor(u / (float)bdims.w));
+// A ray's walk through the blocks of one level (3D DDA): the block holding it and where it
+// crosses that block's far face on each axis. Placed once from a position (one floor per axis),
+// it then moves from block to block by comparisons and one product per face crossed, where
+// finding the block of every new position would take a division and a floor per axis.
+typedef struct {
+  int3 cell;      // the block, in blocks (x, y, z)
+  float3 t_next;  // the ray parameter (world) at the block's far face per axis; INFINITY where ud is 0
+  int3 step;      // −1, 0 or +1: the ray's direction per axis
+  bool placed;
+} BlockWalk;
+
+// The far face's t on one axis of a block, for the ray's direction on that axis.
+inline float walk_face(int cell, int step, float size, float uo, float inv_ud) {
+  return step == 0 ? INFINITY : ((float)(step > 0 ? cell + 1 : cell) * size - uo) * inv_ud;
+}
+
+inline void walk_place(BlockWalk *w, float size, float3 u, const Ray *r) {
+  const float3 ud = r->ud;
+  w->step = (int3)(ud.x > 0.0f ? 1 : (ud.x < 0.0f ? -1 : 0), ud.y > 0.0f ? 1 : (ud.y < 0.0f ? -1 : 0),
+                   ud.z > 0.0f ? 1 : (ud.z < 0.0f ? -1 : 0));
+  w->cell = convert_int3(clamp(floor(u / size), -1.0e9f, 1.0e9f));
+  w->t_next = (float3)(walk_face(w->cell.x, w->step.x, size, r->uo.x, r->inv_ud.x),
+                       walk_face(w->cell.y, w->step.y, size, r->uo.y, r->inv_ud.y),
+                       walk_face(w->cell.z, w->step.z, size, r->uo.z, r->inv_ud.z));
+  w->placed = true;
+}
+
+// Moves the walk on to the block holding the ray at t (at or past its last position) and returns
+// the t where the ray leaves that block.
+inline float walk_to(BlockWalk *w, float size, float t, const Ray *r) {
+  for (;;) {
+    const float3 n = w->t_next;
+    const float e = n.x < n.y ? (n.x < n.z ? n.x : n.z) : (n.y < n.z ? n.y : n.z);
+    if (!(e <= t)) return e;
+    if (n.x == e) {
+      w->cell.x += w->step.x;
+      w->t_next.x = walk_face(w->cell.x, w->step.x, size, r->uo.x, r->inv_ud.x);
+    } else if (n.y == e) {
+      w->cell.y += w->step.y;
+      w->t_next.y = walk_face(w->cell.y, w->step.y, size, r->uo.y, r->inv_ud.y);
+    } else {
+      w->cell.z += w->step.z;
+      w->t_next.z = walk_face(w->cell.z, w->step.z, size, r->uo.z, r->inv_ud.z);
+    }
+  }
+}
+
+// The state of the walk's block (0 outside the grid).
+inline int walk_state(__global const char *states, int4 bdims, const BlockWalk *w) {
+  const int3 b = w->cell;
   if (b.x < 0 || b.y < 0 || b.z < 0 || b.x >= bdims.x || b.y >= bdims.y || b.z >= bdims.z) return 0;
-  return blocks[(b.z * bdims.y + b.y) * bdims.x + b.x];
+  return states[(b.z * bdims.y + b.y) * bdims.x + b.x];
 }
 
-// Where the ray uo + t·ud leaves the block holding u.
-inline float block_exit(int4 bdims, float3 u, const Ray *r) {
-  float3 lo = floor(u / (float)bdims.w) * (float)bdims.w;
-  float3 bound = lo + (float3)((float)bdims.w);
-  float3 ud = r->ud;
-  float3 exit_bound = (float3)(ud.x > 0.0f ? bound.x : lo.x, ud.y > 0.0f ? bound.y : lo.y, ud.z > 0.0f ? bound.z : lo.z);
-  float3 t = (exit_bound - r->uo) * r->inv_ud;  // ±inf or NaN on axes the ray does not move along
-  float e = INFINITY;
-  if (ud.x != 0.0f) e = fmin(e, t.x);
-  if (ud.y != 0.0f) e = fmin(e, t.y);
-  if (ud.z != 0.0f) e = fmin(e, t.z);
-  return e;
-}
+// The last sample before the ray leaves a block at t = exit (kept clear of it by 1e-3 of a step
+// against rounding).
+inline int last_sample_before(float exit, const Ray *r) { return (int)floor((exit - r->t0) * r->inv_dt - 1e-3f); }
 
-// The state of the block of `bdims` holding u (sample k's position), and into *last the last
-// sample before the block's exit (kept clear of it by 1e-3 of a step against rounding).
-inline int block_span(__global const char *states, int4 bdims, float3 u, const Ray *r, int *last) {
-  *last = (int)floor((block_exit(bdims, u, r) - r->t0) * r->inv_dt - 1e-3f);
-  return block_state(states, bdims, u);
-}
-
-// The skipping test at sample k (position u), past *block_last: the coarse block's state if it is
-// not 0, else the block's; *block_last becomes the last sample inside the block that state holds
-// for, and *coarse_last the last one inside the coarse block tested (not tested again up to it).
+// The skipping test at sample k (position u, parameter t), past *block_last: the coarse block's
+// state if it is not 0, else the block's; *block_last becomes the last sample inside the block
+// that state holds for, and *coarse_last the last one inside the coarse block tested (not tested
+// again up to it). After a coarse block is skipped the fine walk is placed again, at the next
+// position it is asked for, rather than walked through the coarse block's blocks.
 inline int skip_state(__global const char *blocks, int4 block_dims, __global const char *coarse_blocks,
-                      int4 coarse_dims, float3 u, const Ray *r, int k, int *block_last, int *coarse_last) {
-  int last, state;
+                      int4 coarse_dims, float3 u, float t, const Ray *r, int k, BlockWalk *fine, BlockWalk *coarse,
+                      int *block_last, int *coarse_last) {
   if (k > *coarse_last) {
-    state = block_span(coarse_blocks, coarse_dims, u, r, &last);
-    *coarse_last = last;
+    if (!coarse->placed) walk_place(coarse, (float)coarse_dims.w, u, r);
+    *coarse_last = last_sample_before(walk_to(coarse, (float)coarse_dims.w, t, r), r);
+    const int state = walk_state(coarse_blocks, coarse_dims, coarse);
     if (state != 0) {
-      *block_last = last;
+      *block_last = *coarse_last;
+      fine->placed = false;
       return state;
     }
   }
-  state = block_span(blocks, block_dims, u, r, &last);
-  *block_last = last;
-  return state;
+  if (!fine->placed) walk_place(fine, (float)block_dims.w, u, r);
+  *block_last = last_sample_before(walk_to(fine, (float)block_dims.w, t, r), r);
+  return walk_state(blocks, block_dims, fine);
 }
 
 // x^e for the specular term, x in [0, 1]. An integer exponent (the default shininess, 40) by
@@ -354,12 +391,15 @@ __kernel void raycast_iso(VOLUME_PARAMS, float4 origin_h, __global const char *b
   bool cur_known = false;
   int block_last = -1;   // the last sample inside the block tested last (no test up to it)
   int coarse_last = -1;  // the same for the coarse block
+  BlockWalk fine, coarse;  // the ray's walks through the blocks and the coarse blocks
+  fine.placed = coarse.placed = false;
   for (int k = 0; k <= n; ++k) {
     float t = t0 + (float)k * dt;
     float3 u = uo + t * ud;
     int state = 0, last = k;
     if (skipping && k > block_last) {
-      state = skip_state(blocks, block_dims, coarse_blocks, coarse_dims, u, &r, k, &block_last, &coarse_last);
+      state = skip_state(blocks, block_dims, coarse_blocks, coarse_dims, u, t, &r, k, &fine, &coarse, &block_last,
+                         &coarse_last);
       last = block_last;
     }
     COUNT(marched, 1);
@@ -479,11 +519,14 @@ __kernel void raycast_dvr(VOLUME_PARAMS, float4 origin_h, __global const char *b
   float scale = (float)(tf_size - 1) / (tf_range.y - tf_range.x);
   int block_last = -1;   // the last sample inside the block tested last (no test up to it)
   int coarse_last = -1;  // the same for the coarse block
+  BlockWalk fine, coarse;  // the ray's walks through the blocks and the coarse blocks
+  fine.placed = coarse.placed = false;
   for (int k = 0; k <= n; ++k) {
     float t = t0 + (float)k * dt;
     float3 u = uo + t * ud;
     if (skipping && k > block_last) {
-      if (skip_state(blocks, block_dims, coarse_blocks, coarse_dims, u, &r, k, &block_last, &coarse_last) != 0) {
+      if (skip_state(blocks, block_dims, coarse_blocks, coarse_dims, u, t, &r, k, &fine, &coarse, &block_last,
+                     &coarse_last) != 0) {
         // Transparent up to the exit: on past the block's last sample.
         int to = max(k, min(block_last, n));
         COUNT(marched, to - k + 1);
