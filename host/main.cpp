@@ -13,6 +13,7 @@
 #include <cstring>
 #include <new>
 #include <string>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -117,19 +118,26 @@ void remove_temporary_files_on_signals() {
   pthread_sigmask(SIG_BLOCK, &termination, &mask_at_start);
   pthread_atfork(nullptr, nullptr, restore_signal_mask_in_child);
   if (!any_watched) return;
-  std::thread([watched] {
-    int sig = 0;
-    if (sigwait(&watched, &sig) != 0) return;  // only for an invalid set, which this is not
-    bccspline::remove_temporary_files();
-    // The default action, in this thread, the only one where the signal is then unblocked.
-    ::signal(sig, SIG_DFL);
-    sigset_t just_this;
-    sigemptyset(&just_this);
-    sigaddset(&just_this, sig);
-    pthread_sigmask(SIG_UNBLOCK, &just_this, nullptr);
-    ::raise(sig);
-    ::_exit(128 + sig);  // not reached: the signal ends the program
-  }).detach();
+  try {
+    std::thread([watched] {
+      int sig = 0;
+      if (sigwait(&watched, &sig) != 0) return;  // only for an invalid set, which this is not
+      bccspline::remove_temporary_files();
+      // The default action, in this thread, the only one where the signal is then unblocked.
+      ::signal(sig, SIG_DFL);
+      sigset_t just_this;
+      sigemptyset(&just_this);
+      sigaddset(&just_this, sig);
+      pthread_sigmask(SIG_UNBLOCK, &just_this, nullptr);
+      ::raise(sig);
+      ::_exit(128 + sig);  // not reached: the signal ends the program
+    }).detach();
+  } catch (const std::system_error&) {
+    // No thread to be had (too little memory under a limit): the signals keep their default
+    // course, unblocked, rather than being blocked with no one to take them; the command goes
+    // on, and whatever it cannot allocate next says so.
+    pthread_sigmask(SIG_SETMASK, &mask_at_start, nullptr);
+  }
 }
 
 }  // namespace

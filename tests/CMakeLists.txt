@@ -302,7 +302,7 @@ endforeach()
 # info reads piece by piece (a 2 GiB file under a 600 MB limit); out of memory says how much.
 # Label memory-limit: under AddressSanitizer, whose shadow memory needs terabytes of address
 # space, a `ulimit -v` run cannot start, so the sanitizer stage leaves them out.
-foreach(case info_raw_sparse info_nrrd_sparse out_of_memory out_of_memory_render render_bands)
+foreach(case info_raw_sparse info_nrrd_sparse out_of_memory out_of_memory_render render_bands driver_out_of_memory)
   add_test(NAME cli.memory.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/memory.sh ${case} ${cli})
   set_tests_properties(cli.memory.${case} PROPERTIES LABELS memory-limit)
 endforeach()

@@ -1,8 +1,10 @@
 #include <catch2/catch.hpp>
+#include <atomic>
 #include <cstdlib>
 #include <stdexcept>
 #include <vector>
 
+#include "core/parallel_for.hpp"
 #include "device/context_impl.hpp"
 #include "device/kernel_arguments.hpp"
 #include "support.hpp"
@@ -171,4 +173,22 @@ TEST_CASE("kernel arguments by name: checked against the kernel's own declaratio
   CHECK_THROWS_MATCHES(args.set("step", 2.0f), Error, testing::Says(Catch::Contains("'step' is set twice")));
   CHECK_THROWS_MATCHES(args.check_complete(), Error,
                        testing::Says(Catch::Contains("arguments not set: out, dims, seed")));
+}
+
+TEST_CASE("parallel_for runs every item once, and a failing item's exception reaches the caller", "[core]") {
+  std::vector<std::atomic<int>> runs(1000);
+  detail::parallel_for(1000, [&](int i) { ++runs[i]; });
+  bool once = true;
+  for (const auto& r : runs) once = once && r == 1;
+  CHECK(once);
+  // Thrown in a worker thread (a std::bad_alloc under a memory limit, say): rethrown here once
+  // every worker has ended, not std::terminate.
+  std::atomic<int> done{0};
+  CHECK_THROWS_WITH(detail::parallel_for(1000,
+                                         [&](int i) {
+                                           if (i == 37) throw std::runtime_error("item 37");
+                                           ++done;
+                                         }),
+                    "item 37");
+  CHECK(done < 1000);
 }

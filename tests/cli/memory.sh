@@ -12,6 +12,8 @@
 #                     writes nothing); in bands of 64 rows the same frame's memory fits
 #   out_of_memory_render  render at resolution 512 under the same limit: one line with the size
 #                     and the step it was at, where the allocation has no message of its own
+#   driver_out_of_memory  a small reconstruct under a limit too small for the OpenCL driver to
+#                     start: one line that says memory was short, not that no driver is installed
 set -u
 case_name=$1
 cli=$2
@@ -91,6 +93,17 @@ $out"
     fi
     grep -q -E "^bccspline render: error: cannot allocate [0-9]+ [KM]iB (for|while) [a-z].*: out of memory$" "$dir/err" ||
       fail "stderr: $(cat "$dir/err")"
+    [ "$(wc -l <"$dir/err")" -eq 1 ] || fail "more than one line: $(cat "$dir/err")"
+    [ -s "$dir/out" ] && fail "stdout: $(cat "$dir/out")"
+    ;;
+  driver_out_of_memory)
+    # About 460 MB of address space start the program; PoCL's compiler needs more than 540.
+    if (ulimit -v 540000; exec "$cli" reconstruct --signal ml --resolution 8 --filter cc1 0,0,0) >"$dir/out" 2>"$dir/err"; then
+      fail "reconstruct succeeded under the limit"
+    fi
+    grep -q -E "^bccspline reconstruct: error: .*(address-space limit of [0-9]+ MiB|ran out of memory|out of memory)" "$dir/err" ||
+      fail "stderr: $(cat "$dir/err")"
+    grep -q "is an ICD such as" "$dir/err" && fail "says no driver is installed: $(cat "$dir/err")"
     [ "$(wc -l <"$dir/err")" -eq 1 ] || fail "more than one line: $(cat "$dir/err")"
     [ -s "$dir/out" ] && fail "stdout: $(cat "$dir/out")"
     ;;

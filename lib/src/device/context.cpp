@@ -2,7 +2,10 @@
 #include <cctype>
 #include <chrono>
 #include <cstdlib>
+#include <filesystem>
 #include <sstream>
+
+#include <sys/resource.h>
 
 #include "bccspline/error.hpp"
 #include "device/buffer.hpp"
@@ -22,11 +25,43 @@ bool contains(const std::string& haystack, const std::string& needle) {
   return lower(haystack).find(lower(needle)) != std::string::npos;
 }
 
+// The ICD files the OpenCL loader reads (OCL_ICD_VENDORS, a folder or one file, else
+// /etc/OpenCL/vendors): the drivers installed, whether or not they load.
+std::vector<std::string> installed_icds() {
+  namespace fs = std::filesystem;
+  const char* vendors = std::getenv("OCL_ICD_VENDORS");
+  const fs::path where = vendors && *vendors ? fs::path(vendors) : fs::path("/etc/OpenCL/vendors");
+  std::vector<std::string> found;
+  std::error_code ec;
+  if (fs::is_regular_file(where, ec)) return {where.filename().string()};
+  for (fs::directory_iterator it(where, ec), end; !ec && it != end; it.increment(ec))
+    if (it->path().extension() == ".icd") found.push_back(it->path().filename().string());
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
+// No platform: none installed, or an installed driver that failed to start, which under an
+// address-space limit (ulimit -v) is most often too little memory for its compiler.
+std::string no_platform_message() {
+  const std::vector<std::string> icds = installed_icds();
+  if (icds.empty()) return "no OpenCL platform found (is an ICD such as pocl-opencl-icd installed?)";
+  std::string names;
+  for (const std::string& n : icds) names += (names.empty() ? "" : ", ") + n;
+  std::string message = "no OpenCL platform could be started, though " + names + " is installed";
+  struct rlimit limit {};
+  if (getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY)
+    message += ": under this process's address-space limit of " + std::to_string(limit.rlim_cur >> 20) +
+               " MiB (ulimit -v) the driver has too little memory to start";
+  else
+    message += ": the driver failed to start (out of memory, or a broken installation)";
+  return message;
+}
+
 std::vector<cl::Platform> platforms() {
   std::vector<cl::Platform> found;
   cl_int status = cl::Platform::get(&found);
   if (status == CL_PLATFORM_NOT_FOUND_KHR || (status == CL_SUCCESS && found.empty()))
-    throw DeviceError("no OpenCL platform found (is an ICD such as pocl-opencl-icd installed?)", CL_PLATFORM_NOT_FOUND_KHR);
+    throw DeviceError(no_platform_message(), CL_PLATFORM_NOT_FOUND_KHR);
   detail::check(status, "listing OpenCL platforms");
   return found;
 }

@@ -55,11 +55,13 @@ inline const char* status_name(cl_int status) {
   }
 }
 
-// Throws DeviceError("<what>: <status name> (<code>)") unless status is CL_SUCCESS.
+// Throws DeviceError("<what>: <status name> (<code>)") unless status is CL_SUCCESS; the statuses
+// that mean the driver ran out of memory say so in words.
 inline void check(cl_int status, const std::string& what) {
   if (status == CL_SUCCESS) return;
   std::ostringstream message;
   message << what << ": " << status_name(status) << " (" << status << ")";
+  if (status == CL_OUT_OF_HOST_MEMORY) message << ": the OpenCL driver ran out of memory";
   throw DeviceError(message.str(), status);
 }
 
