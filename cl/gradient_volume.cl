@@ -8,10 +8,13 @@
 // taps[t] = (di, dj, dk, s'): sample p = (s, i, j, k) reads sample (s', i + di, j + dj, k + dk),
 // each index read through the mirror extension as reconstruct_at reads it, with the weights
 // weights[t].xyz. The taps of output sub-lattice s are [first[s], first[s + 1]). The output is
-// three planar volumes of the samples' layout, one after another (x, y, z).
+// three planar volumes of the samples' layout, one after another (x, y, z), or with interleaved
+// one float4 a sample, (f, g.x, g.y, g.z): the sample's value beside its gradient, so that a
+// reconstruction taking both with the same weights reads one 16-byte element a lattice point
+// where the planar layout has it read four floats from four arrays.
 __kernel void stencil_gradients(__global const float* volume, int4 dims, int sublattices,
                                 __global const int4* taps, __global const float4* weights,
-                                __global const int* first, __global float* gradients) {
+                                __global const int* first, int interleaved, __global float* gradients) {
   const int sub_size = dims.x * dims.y * dims.z, total = sublattices * sub_size;
   const int n = (int)get_global_id(0);
   if (n >= total) return;
@@ -27,7 +30,11 @@ __kernel void stencil_gradients(__global const float* volume, int4 dims, int sub
               z = mirror_index_top(k + tap.z, tap.w, dims.z, tops.z);
     g += weights[t].xyz * volume[tap.w * sub_size + (z * dims.y + y) * dims.x + x];
   }
-  gradients[n] = g.x;
-  gradients[total + n] = g.y;
-  gradients[2 * total + n] = g.z;
+  if (interleaved) {
+    vstore4((float4)(volume[n], g), n, gradients);
+  } else {
+    gradients[n] = g.x;
+    gradients[total + n] = g.y;
+    gradients[2 * total + n] = g.z;
+  }
 }

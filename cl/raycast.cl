@@ -90,10 +90,19 @@ inline float3 gradient_at(VOLUME_PARAMS, float3 u) {
 // CHANNELS_WITH_VALUE: whether the value's weights serve G's channels too (the table method, the
 // exact method of cc<n>). Otherwise G is three more reconstructions, which DVR takes only for the
 // samples it composites (gradient_volume_at).
+// Its gradient volume is then interleaved, one float4 (f, ∂f̃/∂u) a sample
+// (GRADIENT_VOLUME_INTERLEAVED, which the host decides by the same rule, render.cpp), and planar
+// otherwise.
 #if (EXACT_METHOD && defined(EXACT_HAS_CHANNELS)) || (!EXACT_METHOD && !PIECEWISE_CONSTANT)
 #define CHANNELS_WITH_VALUE 1
 #else
 #define CHANNELS_WITH_VALUE 0
+#endif
+#ifndef GRADIENT_VOLUME_INTERLEAVED
+#define GRADIENT_VOLUME_INTERLEAVED 0
+#endif
+#if GRADIENT_VOLUME_INTERLEAVED != CHANNELS_WITH_VALUE
+#error "the host's layout of the gradient volume disagrees with CHANNELS_WITH_VALUE"
 #endif
 
 // G at u (lattice units), as three reconstructions of its channels.

@@ -13,7 +13,8 @@ namespace bccspline::detail {
 
 cl::Buffer make_gradient_volume(Context::Impl& cl, const Filter& filter, const DeviceVolume& samples,
                                 const Volume& volume, const std::string& build_options,
-                                const std::function<std::vector<float>(const Volume& impulse)>& lattice_gradients) {
+                                const std::function<std::vector<float>(const Volume& impulse)>& lattice_gradients,
+                                bool interleaved) {
   // An impulse's response reaches the filter's half width, plus ½ for the central differences'
   // offset and one more for a table's band: R lattice units each way, and the impulse at the
   // centre of a volume of 2R + 1 samples a side, whose edges the response never reaches (so the
@@ -89,10 +90,10 @@ cl::Buffer make_gradient_volume(Context::Impl& cl, const Filter& filter, const D
                                        "the gradient stencil's weights", all_weights.data());
   cl::Buffer first_buffer =
       cl.buffer(CL_MEM_READ_ONLY, first.size() * sizeof(cl_int), "the gradient stencil's ranges", first.data());
-  cl::Buffer out = cl.buffer(CL_MEM_READ_WRITE, 3 * total * sizeof(float), "the gradient volume");
+  cl::Buffer out = cl.buffer(CL_MEM_READ_WRITE, (interleaved ? 4 : 3) * total * sizeof(float), "the gradient volume");
   cl::Kernel k = cl.kernel(kernels::gradient_volume_cl, build_options, "stencil_gradients");
   set_args(k, samples.samples, samples.dims, static_cast<cl_int>(sublattices), tap_buffer, weight_buffer, first_buffer,
-           out);
+           static_cast<cl_int>(interleaved ? 1 : 0), out);
   run(cl, k, point_range(total), point_group(), "making the gradient volume");
   check(cl.queue.finish(), "making the gradient volume");
   return out;

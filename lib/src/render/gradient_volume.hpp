@@ -11,7 +11,9 @@ namespace bccspline::detail {
 
 // The gradient volume of RenderOptions::gradient precomputed: at every sample p, the gradient
 // g(p) the ray caster shades with there, three planar volumes of the samples' layout one after
-// another (x, y, z), lattice units.
+// another (x, y, z), lattice units; with `interleaved` one float4 a sample instead, (f(p), g(p)),
+// for the reconstructions that take the value and the gradient with the same weights
+// (cl/gradient_volume.cl).
 //
 // g is linear in the samples and the same function of the neighbourhood at every sample, so it is
 // the samples convolved with a fixed stencil. The stencil is taken from `lattice_gradients`, the
@@ -26,6 +28,7 @@ namespace bccspline::detail {
 // indices clamped per axis, as reconstruct_at does.
 cl::Buffer make_gradient_volume(Context::Impl& cl, const Filter& filter, const DeviceVolume& samples,
                                 const Volume& volume, const std::string& build_options,
-                                const std::function<std::vector<float>(const Volume& impulse)>& lattice_gradients);
+                                const std::function<std::vector<float>(const Volume& impulse)>& lattice_gradients,
+                                bool interleaved);
 
 }  // namespace bccspline::detail

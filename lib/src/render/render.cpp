@@ -258,7 +258,8 @@ struct Renderer::Impl {
       detail::read(*cl, out, g, "the gradients of an impulse");
       return g;
     };
-    gradient_volume = detail::make_gradient_volume(*cl, filter, samples, volume, options, lattice_gradients);
+    gradient_volume =
+        detail::make_gradient_volume(*cl, filter, samples, volume, options, lattice_gradients, channels_with_value());
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   // The gradient volume where asked, and by default for DVR wherever the shading is not the exact
@@ -266,6 +267,13 @@ struct Renderer::Impl {
   // central differences cost six reconstructions a composited sample, the volume's G none with
   // the table's weights or three without (render-brain/<filter>/dvr-precomputed against
   // …/dvr-central, docs/benchmarks.md).
+  // Whether the reconstruction takes the gradient volume's channels with the value's weights (the
+  // table method; the exact method of cc<n>, whose separable weights serve both): its volume is
+  // then interleaved, the value beside the gradient (cl/raycast.cl, CHANNELS_WITH_VALUE).
+  bool channels_with_value() const {
+    return !filter.piecewise_constant() &&
+           (method == KernelMethod::table || filter.family() == Filter::Family::tensor_bspline);
+  }
   bool uses_gradient_volume(const RenderOptions& o) const {
     if (o.gradient == ShadingGradient::precomputed) return true;
     if (o.gradient != ShadingGradient::automatic || o.mode != RenderMode::dvr || filter.piecewise_constant()) return false;
@@ -511,6 +519,7 @@ RenderResult Renderer::render_rows(const Camera& camera, const RenderOptions& op
                         : self.options + " -DANALYTIC_GRADIENT=0") +
       (one_pass ? " -DONE_PASS_GRADIENT=1" : " -DONE_PASS_GRADIENT=0") +
       (gradient_volume ? " -DGRADIENT_VOLUME=1" : " -DGRADIENT_VOLUME=0") +
+      (gradient_volume && self.channels_with_value() ? " -DGRADIENT_VOLUME_INTERLEAVED=1" : "") +
       (options.count_samples ? " -DSAMPLE_COUNTERS=1" : "") + detail::kKernelArgInfoOption;
   cl::Kernel kernel = self.cl->kernel(kernels::raycast_cl, build_options, iso ? "raycast_iso" : "raycast_dvr", self.headers);
   FrameBuffers out = frame_buffers(*self.cl, pixels, surface);
