@@ -18,7 +18,8 @@ const char* usage =
     "  --repeats N     repetitions per measurement, the median is reported (default 3)\n"
     "  --smoke         every row family at toy sizes, a few filters each, one repetition (for CI)\n"
     "  --only PREFIX   only rows whose name starts with PREFIX (e.g. reconstruct/bcc3);\n"
-    "                  several prefixes separated by commas (tabulate/bcc3,render/)\n"
+    "                  several prefixes separated by commas (tabulate/bcc3,render/); a prefix\n"
+    "                  ending in $ is a whole row name (render-brain/cc1/dvr$)\n"
     "  --points N      reconstruction points per measurement (default 4194304)\n";
 
 int whole_number(const std::string& option, const std::string& text) {

@@ -62,12 +62,16 @@ std::vector<const char*> two_form_filters() {
 bool Run::wants(const std::string& prefix) const {
   if (options.only.empty()) return true;
   // A comma-separated list of prefixes: a row is wanted when any of them is a prefix of it, or
-  // (for the families that produce it) it is a prefix of one of them.
+  // (for the families that produce it) it is a prefix of one of them. A prefix ending in '$' is
+  // one row's whole name (render-brain/cc1/dvr$, without …/dvr-central).
   std::size_t start = 0;
   while (start <= options.only.size()) {
     std::size_t comma = options.only.find(',', start);
     std::string only = options.only.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    if (!only.empty() && (prefix.rfind(only, 0) == 0 || only.rfind(prefix, 0) == 0)) return true;
+    const bool whole = !only.empty() && only.back() == '$';
+    if (whole) only.pop_back();
+    if (!only.empty() && ((whole ? prefix == only : prefix.rfind(only, 0) == 0) || only.rfind(prefix, 0) == 0))
+      return true;
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
