@@ -183,6 +183,9 @@ endif()
 add_test(NAME docs.readme_example COMMAND bash -c
   "diff <(sed -n '/^```cpp$/,/^```$/p' '${PROJECT_SOURCE_DIR}/README.md' | sed '1d;/^```$/,$d') '${PROJECT_SOURCE_DIR}/examples/cpp/reconstruct.cpp'")
 set_tests_properties(docs.readme_example PROPERTIES LABELS docs)
+# The README stays an overview: at most 200 lines, its opening paragraph at most ten.
+add_test(NAME docs.readme_length COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_readme.sh ${PROJECT_SOURCE_DIR}/README.md)
+set_tests_properties(docs.readme_length PROPERTIES LABELS docs)
 
 # The shared libraries export their public API only (symbols are hidden by default).
 if(BUILD_SHARED_LIBS)
