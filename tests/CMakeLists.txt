@@ -53,7 +53,8 @@ set(colin_bcc ${CMAKE_CURRENT_BINARY_DIR}/colin27_bcc.nrrd)
 # The command cases: each [name] of a file in tests/cli/cases/ is a test, a command with what it
 # must print or how it must fail; tests/cli/run_case.py runs one and, when it fails, prints the
 # command, what was expected and what came. A case's labels, timeout and fixture lines become its
-# test's properties here. {tests} and {build} are this folder and its build folder.
+# test's properties here. In the cases {tests} and {build} are this folder and its build folder,
+# {colin} the brain, {version} the project's version.
 set(cli_case_files program kernel reconstruct error filters spectrum volumes render)
 set(run_case ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_case.py --set cli=${cli}
     --set tests=${CMAKE_CURRENT_SOURCE_DIR} --set build=${CMAKE_CURRENT_BINARY_DIR} --set colin=${colin}
