@@ -49,9 +49,9 @@ class Context {
   double build_seconds() const;
 
   // Compilation a call may wait on: the programs a call needs are built on their first use in a
-  // context (from a fraction of a second to minutes for the largest exact forms on a CPU device)
-  // and clFFT plans are baked. A listener, when set, hears of each such build as it starts and
-  // again when it has ended, in the thread that waits for it; an exception it throws is ignored.
+  // context (the largest exact forms take longest: docs/api.md) and clFFT plans are baked. A
+  // listener, when set, hears of each such build as it starts and again when it has ended, in
+  // the thread that waits for it; an exception it throws is ignored.
   struct BuildEvent {
     std::string what;   // "OpenCL program <its sources>" or "clFFT plan 256x256x256"
     bool finished;      // false: it starts now; true: it has ended

@@ -74,7 +74,8 @@ PoissonSum poisson_sum(const std::function<double(const Frequency&)>& spectrum, 
 //               convolution), 2/5 for box-linear;
 //   bcc0        1 (Σ_{ξ∈L*} χ̂(ω + ξ)² = Ω² for the indicator of a Voronoi cell).
 // bcc1 … bcc5: poisson_sum of φ̂² with period n + 1 (φ*φ = Ω·bcc_{2n+1}, supported in
-// [−(n+1), n+1]³ and zero on its boundary); bcc1 needs 256 shells (about a second).
+// [−(n+1), n+1]³ and zero on its boundary); how many shells each needs, and how long:
+// docs/frequency-response.md, "How they are computed".
 struct TotalEnergy {
   double value = 0.0;
   double error = 0.0;  // 0 for the closed forms, else the Poisson sum's tail

@@ -9,9 +9,10 @@ namespace bccspline BCCSPLINE_EXPORT {
 //           non-zero: the support plus a band up to one table cell wide where a face of the
 //           support cuts table cells obliquely. Σ_p φ(x − p) = 1 to rounding. The default.
 //   filter  only the points inside the filter's support: exactly Filter::neighbours() lookups,
-//           the paper's cost, but the band's weights are lost (a partition-of-unity error up
-//           to 1e-3 for bcc1 and 2e-3 for box-linear at 256³; below 1e-6 for the smoother
-//           filters). cc<n> and the indicators visit the same points either way.
+//           the paper's cost, but the band's weights are lost: a partition-of-unity error,
+//           largest for the filters that vanish only linearly at the support's faces (measured
+//           in docs/tables.md, "The filter report"). cc<n> and the indicators visit the same
+//           points either way.
 enum class Neighbours { table, filter };
 
 std::string to_string(Neighbours neighbours);

@@ -19,8 +19,8 @@ class Context;
 struct PreciseOptions {
   // Resolution R of the double-precision tables of the filters without an exact spatial form
   // (bcc2…bcc5, box-cubic): the grid of TableLayout (even, 16 … 512). The others are
-  // evaluated exactly. At 128, bcc3 on gauss at N = 16 differs from R = 256 by at most 3.4e-9
-  // (RMS 1.9e-10); the table's cost grows as R³ (docs/prefilters.md has measured times).
+  // evaluated exactly. The table's cost grows as R³; what 128 gives against 256, and the
+  // measured times: docs/prefilters.md, "Precise mode".
   int table_resolution = 128;
   // Also tabulate ∂φ/∂y₀ (needed for PreciseKernel::gradient and analytic gradients).
   bool derivatives = false;

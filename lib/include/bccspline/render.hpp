@@ -70,16 +70,15 @@ std::string to_string(ShadingGradient gradient);
 // InvalidArgument, as for resolve_kernel_method). automatic, for a continuous filter with an
 // exact form in DVR:
 //   gradient analytic: exact where its values run at ≥ ¼ of the table's (method_speed_ratios:
-//     the table's analytic gradient reads three derivative tables besides the value's); on
-//     PoCL's CPU device all but bcc3, whose data form runs at well under a quarter of its
-//     table's rate (the figures: docs/benchmarks.md, "The exact kernel method").
+//     the table's analytic gradient reads three derivative tables besides the value's).
 //   gradient automatic, for the filters shaded analytically (order ≥ 2): the faster DVR frame
-//     by dvr_speed_ratio; where no DVR figure is known (bcc2 and bcc3 on PoCL's CPU device),
-//     the choice by values.
+//     by dvr_speed_ratio; where no DVR figure is known for the filter, the choice by values.
 // Otherwise, and for isosurfaces (whose march is values; the one gradient per ray at the hit
 // hardly counts): resolve_kernel_method's choice, by the speed of values. The
 // Renderer(…, KernelMethod::automatic) constructor cannot know the mode and takes
-// resolve_kernel_method's choice; the CLI and the Python package render with this one.
+// resolve_kernel_method's choice; the CLI and the Python package render with this one. Which
+// filters these rules give the exact method on PoCL's CPU device: docs/exact.md, "Choosing the
+// method on each device"; the figures: docs/benchmarks.md.
 KernelMethod resolve_render_method(Context& context, const Filter& filter, KernelMethod method, RenderMode mode,
                                    ShadingGradient gradient = ShadingGradient::automatic);
 // The same choice by the reference figures (as resolve_kernel_method(filter, method)): checks a
