@@ -45,10 +45,9 @@ catch_discover_tests(bccspline_tests PROPERTIES TIMEOUT 600 ENVIRONMENT "${BCCSP
 # The command-line program: output format and clear failures.
 set(cli $<TARGET_FILE:bccspline_cli>)
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
-# The Colin27 brain (MRIcron's template, which scripts/build.sh installs), and the downsample
-# case's BCC output from it (fixture colin_bcc).
+# The Colin27 brain (Debian's mricron-data, from scripts/install-deps.sh). The downsample case
+# puts it on BCC in {build}/colin27_bcc.nrrd (fixture colin_bcc), which other cases read.
 set(colin /usr/share/mricron/templates/ch2.nii.gz)
-set(colin_bcc ${CMAKE_CURRENT_BINARY_DIR}/colin27_bcc.nrrd)
 
 # The command cases: each [name] of a file in tests/cli/cases/ is a test, a command with what it
 # must print or how it must fail; tests/cli/run_case.py runs one and, when it fails, prints the
@@ -56,6 +55,14 @@ set(colin_bcc ${CMAKE_CURRENT_BINARY_DIR}/colin27_bcc.nrrd)
 # test's properties here. In the cases {tests} and {build} are this folder and its build folder,
 # {colin} the brain, {version} the project's version.
 set(cli_case_files program kernel reconstruct error filters spectrum volumes render)
+# A case file missing from the list would be no test at all.
+file(GLOB _case_files RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/cli/cases ${CMAKE_CURRENT_SOURCE_DIR}/cli/cases/*.cases)
+foreach(_found IN LISTS _case_files)
+  string(REGEX REPLACE "\\.cases$" "" _found ${_found})
+  if(NOT _found IN_LIST cli_case_files)
+    message(FATAL_ERROR "tests/cli/cases/${_found}.cases is not in cli_case_files")
+  endif()
+endforeach()
 set(run_case ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_case.py --set cli=${cli}
     --set tests=${CMAKE_CURRENT_SOURCE_DIR} --set build=${CMAKE_CURRENT_BINARY_DIR} --set colin=${colin}
     --set version=${PROJECT_VERSION})
