@@ -68,6 +68,15 @@ class Reconstructor:
                                            "automatic" if method is None else method, prefilter, int(table_size))
         self._lo, self._hi = mirror_planes(volume)
 
+    @classmethod
+    def _from_tables(cls, context, tables, volume, prefilter="none"):
+        """The table method with kernel tables made beforehand (``_core.KernelTables``), which
+        many reconstructors may share: the chunks of a volume reconstructed task by task."""
+        r = object.__new__(cls)
+        r._handle = _core.Reconstructor(handle_of(context), tables, check_volume(volume), prefilter)
+        r._lo, r._hi = mirror_planes(volume)
+        return r
+
     def __reduce__(self):
         raise TypeError("a Reconstructor holds its volume and kernel in an OpenCL context, which cannot travel to "
                         "another process: pickle the Volume (and the filter's name) and make a Reconstructor there")

@@ -55,6 +55,47 @@ std::shared_ptr<ReconstructorHandle> make_reconstructor(SharedContext context, p
   return handle;
 }
 
+// A kernel table, and its derivative table where gradients are wanted, made once and lent to the
+// reconstructors of many volumes: bccspline.dask keeps these per worker process, so that the
+// tasks over a volume's chunks do not each tabulate the filter again. Host memory only, so one
+// serves every context.
+struct TablesHandle {
+  Filter filter;
+  int table_size;
+  KernelTable table;
+  std::optional<DerivativeTable> derivative;
+};
+
+std::shared_ptr<TablesHandle> make_tables(SharedContext context, py::handle filter_arg, int table_size,
+                                          bool derivative) {
+  const Filter filter = filter_from(filter_arg);
+  const TableOptions options = table_options_of(table_size);
+  resolve_table_method(filter, options);  // bad input before any device work
+  if (derivative && filter.piecewise_constant())
+    throw InvalidArgument("filter " + filter.name() + " has no derivative table: its gradient is zero wherever it exists");
+  DeviceWork work(*context);
+  Context& c = context->context;
+  auto handle = std::make_shared<TablesHandle>(TablesHandle{filter, table_size, tabulate(c, filter, options), {}});
+  if (derivative) handle->derivative = tabulate_derivative(c, filter, {table_size, TableMethod::automatic});
+  return handle;
+}
+
+std::shared_ptr<ReconstructorHandle> reconstructor_from_tables(SharedContext context, const TablesHandle& tables,
+                                                               const VolumeHandle& volume,
+                                                               const std::string& prefilter_name) {
+  const Prefilter prefilter_kind = parse_prefilter(prefilter_name);
+  check_lattice(tables.filter, volume.volume);
+  auto handle = std::make_shared<ReconstructorHandle>(ReconstructorHandle{context, tables.filter, prefilter_kind, {}});
+  DeviceWork work(*context);
+  Context& c = context->context;
+  if (prefilter_kind == Prefilter::none)
+    handle->reconstructor.emplace(c, tables.table, volume.volume);
+  else
+    handle->reconstructor.emplace(c, tables.table, prefilter(c, volume.volume, tables.table, prefilter_kind));
+  if (tables.derivative) handle->reconstructor->use_derivative_table(*tables.derivative);
+  return handle;
+}
+
 // One of the reconstructor's per-point calls on the device (GIL released), the points read in
 // place from the numpy array (float32, C order: (n, 3) floats are n Points), the result handed to
 // numpy as (n,) or (n, 3) float32 without a copy.
@@ -126,9 +167,22 @@ py::dict method_timings(SharedContext context, py::handle filter_arg, bool measu
 
 void bind_reconstruct(py::module_& m) {
   m.def("method_timings", &method_timings, py::arg("context"), py::arg("filter"), py::arg("measure"));
+  m.def("resolve_kernel_method", [](SharedContext context, py::handle filter, const std::string& method) {
+    return to_string(resolve_kernel_method(context->context, filter_from(filter), parse_kernel_method(method)));
+  }, py::arg("context"), py::arg("filter"), py::arg("method"));
+  py::class_<TablesHandle, std::shared_ptr<TablesHandle>>(m, "KernelTables")
+      .def(py::init(&make_tables), py::arg("context"), py::arg("filter"), py::arg("table_size"), py::arg("derivative"))
+      .def_property_readonly("filter", [](const TablesHandle& h) { return h.filter; })
+      .def_property_readonly("table_size", [](const TablesHandle& h) { return h.table_size; })
+      .def_property_readonly("has_derivative", [](const TablesHandle& h) { return h.derivative.has_value(); })
+      .def_property_readonly("bytes", [](const TablesHandle& h) {
+        return h.table.bytes() + (h.derivative ? h.derivative->bytes() : 0);
+      });
   py::class_<ReconstructorHandle, std::shared_ptr<ReconstructorHandle>>(m, "Reconstructor")
       .def(py::init(&make_reconstructor), py::arg("context"), py::arg("filter"), py::arg("volume"),
            py::arg("method"), py::arg("prefilter"), py::arg("table_size"))
+      .def(py::init(&reconstructor_from_tables), py::arg("context"), py::arg("tables"), py::arg("volume"),
+           py::arg("prefilter"))
       .def_property_readonly("method", [](const ReconstructorHandle& h) { return to_string(h.reconstructor->method()); })
       .def_property_readonly("filter", [](const ReconstructorHandle& h) { return h.filter; })
       .def_property_readonly("prefilter", [](const ReconstructorHandle& h) { return to_string(h.prefilter); })

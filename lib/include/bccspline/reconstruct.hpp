@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "bccspline/derivative_table.hpp"
 #include "bccspline/kernel_method.hpp"
 #include "bccspline/neighbours.hpp"
 #include "bccspline/table.hpp"
@@ -58,6 +59,11 @@ class Reconstructor {
   // disk): exact up to that table's accuracy.
   std::vector<Point> gradients(const std::vector<Point>& points);
   std::vector<Point> gradients(const Point* points, std::size_t count);
+  // Serves gradients() from `table` instead of tabulating ∂φ/∂y₀ on the first call, so that
+  // reconstructors of many volumes (the chunks of one) share one tabulation. The table method
+  // only; the table must be of the reconstructor's filter at its kernel table's resolution
+  // (InvalidArgument otherwise).
+  void use_derivative_table(const DerivativeTable& table);
   // f̃ and ∇f̃ together: by the exact method from one pass (one kernel launch), by the table
   // values() and gradients().
   std::pair<std::vector<float>, std::vector<Point>> values_and_gradients(const std::vector<Point>& points);

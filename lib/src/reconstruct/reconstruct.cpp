@@ -75,7 +75,10 @@ struct Reconstructor::Impl {
     if (has_derivative) return;
     // automatic: the exact derivative where the filter has one on the host, FFT otherwise; the
     // error figures' analytic gradients (error_figures.cpp) use the same table.
-    const DerivativeTable d = tabulate_derivative(*context, filter, {table_resolution, TableMethod::automatic});
+    use_derivative(tabulate_derivative(*context, filter, {table_resolution, TableMethod::automatic}));
+  }
+
+  void use_derivative(const DerivativeTable& d) {
     derivative_options = detail::gradient_build_options(filter);
     derivative = cl->buffer(CL_MEM_READ_ONLY, d.bytes(), "the derivative table of " + filter.name(), d.values.data());
     derivative_inv_spacing = static_cast<float>(1.0 / d.layout.spacing());
@@ -147,6 +150,17 @@ std::vector<float> Reconstructor::values(const std::vector<Point>& points) { ret
 
 std::vector<float> Reconstructor::values(const Point* points, std::size_t count) {
   return impl_->run<float>("reconstruct_values", "exact_values", points, count, 1);
+}
+
+void Reconstructor::use_derivative_table(const DerivativeTable& table) {
+  Impl& m = *impl_;
+  if (m.method != KernelMethod::table)
+    throw InvalidArgument("use_derivative_table: the reconstructor uses the exact method, which needs no derivative table");
+  if (!(table.filter == m.filter) || table.layout.resolution() != m.table_resolution)
+    throw InvalidArgument("use_derivative_table: a derivative table of " + table.filter.name() + " at resolution " +
+                          std::to_string(table.layout.resolution()) + " does not serve a reconstructor of " +
+                          m.filter.name() + " at resolution " + std::to_string(m.table_resolution));
+  m.use_derivative(table);
 }
 
 std::vector<Point> Reconstructor::gradients(const std::vector<Point>& points) {
