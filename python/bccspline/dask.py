@@ -20,6 +20,7 @@ and 3 are read, and either is written (3 by default).
 import math
 import os
 import shutil
+import threading
 
 import numpy as np
 
@@ -32,6 +33,8 @@ except ImportError as missing:  # pragma: no cover - the message is the point
         f"bccspline.dask needs Dask and Zarr ({missing.name} is missing): pip install 'bccspline[dask]' "
         "(or dask[array] and zarr)") from missing
 
+from . import _core
+from ._context import handle_of
 from ._reconstruct import Reconstructor, check_mode, reflect_points, resample_grid
 from ._volume import Volume, mirror_planes
 
@@ -230,10 +233,57 @@ def _mirror_signs(points, lo, hi):
     return np.where(beyond & odd & (length > 0.0), -1.0, 1.0).astype(np.float32)
 
 
+# The kernel tables of this process, made by the first task that needs them and lent to every
+# later one: a task then costs its own samples' upload and reconstruction, not a tabulation (or a
+# read of the on-disk cache) of its filter. Keyed by what a table depends on, the filter and the
+# table size; the prefilter is not in the key, as its coefficients come from the chunk's samples
+# and the same table. One lock: two threads of a worker that both miss make the table once.
+_tables = {}
+_tables_lock = threading.Lock()
+_table_counts = {"made": 0, "reused": 0}
+
+
+def _kernel_tables(filter, table_size, derivative):
+    """The process's tables of ``filter`` at ``table_size`` (with the derivative table when
+    ``derivative``), made on the first call."""
+    key = (filter, int(table_size))
+    with _tables_lock:
+        tables = _tables.get(key)
+        if tables is None or (derivative and not tables.has_derivative):
+            tables = _core.KernelTables(handle_of(None), filter, int(table_size), bool(derivative))
+            _tables[key] = tables
+            _table_counts["made"] += 1
+        else:
+            _table_counts["reused"] += 1
+        return tables
+
+
+def table_cache_info():
+    """This process's kernel-table cache: ``{"tables": [(filter, table_size, with_derivative), …],
+    "made": n, "reused": n, "bytes": n}``, how many tasks made a table and how many reused one.
+    On a cluster, ``client.run(bccspline.dask.table_cache_info)`` asks every worker."""
+    with _tables_lock:
+        return {"tables": sorted((k[0], k[1], t.has_derivative) for k, t in _tables.items()),
+                "made": _table_counts["made"], "reused": _table_counts["reused"],
+                "bytes": sum(t.bytes for t in _tables.values())}
+
+
+def clear_table_cache():
+    """Drops this process's kernel tables (and zeroes the counts of table_cache_info)."""
+    with _tables_lock:
+        _tables.clear()
+        _table_counts.update(made=0, reused=0)
+
+
 def _evaluate(samples, lattice, spacing, origin, filter, method, prefilter, table_size, points, what):
-    """One task: the cut volume's f̃ (or ∇f̃) at points inside it."""
+    """One task: the cut volume's f̃ (or ∇f̃) at points inside it, with this process's kernel
+    table where the table method is the one in use."""
     cut = Volume.from_array(np.asarray(samples), lattice, spacing, origin)
-    r = Reconstructor(None, filter, cut, method, prefilter, table_size=table_size)
+    if _core.resolve_kernel_method(handle_of(None), filter, "automatic" if method is None else method) == "table":
+        tables = _kernel_tables(filter, table_size, what == "gradients")
+        r = Reconstructor._from_tables(None, tables, cut, prefilter)
+    else:
+        r = Reconstructor(None, filter, cut, method, prefilter, table_size=table_size)
     if what == "gradients":
         return r.gradients(points)
     return r.values(points)
@@ -243,6 +293,31 @@ def _index_range(points, volume, halo):
     """Per axis, the sample indices (inclusive) a set of points needs."""
     t = (points - np.asarray(volume.origin)) / volume.spacing
     return np.floor(t.min(axis=0)).astype(np.int64) - halo, np.ceil(t.max(axis=0)).astype(np.int64) + halo
+
+
+def _axis_inside(coords, axis, lo, hi, mode):
+    """One axis of _points_inside for a tensor grid: the coordinates reconstruction evaluates
+    along ``axis`` and the mask of those beyond the volume (both elementwise, so the grid's points
+    are the products of these)."""
+    points = np.tile(lo, (len(coords), 1))
+    points[:, axis] = coords
+    inside, _ = _points_inside(points, lo, hi, mode)
+    return inside[:, axis], (coords < lo[axis]) | (coords > hi[axis])
+
+
+def _resample_block(samples, lattice, spacing, origin, filter, method, prefilter, table_size, axes, mode, cval):
+    """One task of resample: the block of grid points given per axis (``axes``: for x, y, z the
+    coordinates to evaluate and the mask of those beyond the volume), made here so that the
+    graph carries three short vectors per block instead of its points."""
+    (x, out_x), (y, out_y), (z, out_z) = axes
+    zz, yy, xx = np.meshgrid(z, y, x, indexing="ij")
+    points = np.stack([xx.ravel(), yy.ravel(), zz.ravel()], axis=1).astype(np.float32)
+    values = _evaluate(samples, lattice, spacing, origin, filter, method, prefilter, table_size, points, "values")
+    block = values.reshape(len(z), len(y), len(x))
+    if mode == "constant":
+        outside = out_z[:, None, None] | out_y[None, :, None] | out_x[None, None, :]
+        block = np.where(outside, cval, block).astype(np.float32)
+    return block
 
 
 def resample(volume, filter, shape=None, *, spacing=None, origin=None, chunks=64, method=None, prefilter="none",
@@ -257,7 +332,7 @@ def resample(volume, filter, shape=None, *, spacing=None, origin=None, chunks=64
     shape, h, o = resample_grid(volume, shape, spacing, origin)
     spec = _chunk_spec("cc", chunks)
     lo, hi = mirror_planes(volume)
-    evaluate = dask.delayed(_evaluate, pure=True)
+    task = dask.delayed(_resample_block, pure=True)
     blocks = []
     for z0 in range(0, shape[0], spec[0]):
         plane = []
@@ -265,19 +340,13 @@ def resample(volume, filter, shape=None, *, spacing=None, origin=None, chunks=64
             row = []
             for x0 in range(0, shape[2], spec[2]):
                 nz, ny, nx = min(spec[0], shape[0] - z0), min(spec[1], shape[1] - y0), min(spec[2], shape[2] - x0)
-                z = o[2] + h * np.arange(z0, z0 + nz)
-                y = o[1] + h * np.arange(y0, y0 + ny)
-                x = o[0] + h * np.arange(x0, x0 + nx)
-                zz, yy, xx = np.meshgrid(z, y, x, indexing="ij")
-                grid = np.stack([xx.ravel(), yy.ravel(), zz.ravel()], axis=1)
-                inside, outside = _points_inside(grid, lo, hi, mode)
-                samples, cut_origin = _cut(volume, *_index_range(inside, volume, halo))
-                values = evaluate(samples, volume.lattice, volume.spacing, cut_origin, f.name, method, prefilter,
-                                  table_size, inside.astype(np.float32), "values")
-                block = da.from_delayed(values, shape=(nz * ny * nx,), dtype=np.float32).reshape(nz, ny, nx)
-                if mode == "constant" and outside.any():
-                    block = da.where(outside.reshape(nz, ny, nx), np.float32(cval), block)
-                row.append(block)
+                axes = [_axis_inside(o[a] + h * np.arange(s, s + n), a, lo, hi, mode)
+                        for a, (s, n) in enumerate(((x0, nx), (y0, ny), (z0, nz)))]
+                corners = np.array([[ax[0].min() for ax in axes], [ax[0].max() for ax in axes]])
+                samples, cut_origin = _cut(volume, *_index_range(corners, volume, halo))
+                block = task(samples, volume.lattice, volume.spacing, cut_origin, f.name, method, prefilter,
+                             table_size, axes, mode, np.float32(cval))
+                row.append(da.from_delayed(block, shape=(nz, ny, nx), dtype=np.float32))
             plane.append(row)
         blocks.append(plane)
     return da.block(blocks)
@@ -332,3 +401,161 @@ def reconstruct(volume, filter, points, *, gradients=False, method=None, prefilt
         if gradients:
             grads[outside] = cval
     return (values, grads) if gradients else values
+
+
+# CC → BCC by the FCC low-pass, chunk by chunk -------------------------------------------------
+
+def _fft_length_at_least(n):
+    """The smallest length ≥ n whose prime factors are among 2, 3, 5, 7, 11, 13: the lengths the
+    library's FFT transforms as they are (it pads any other length, by mirroring, to this)."""
+    m = max(int(n), 1)
+    while True:
+        r = m
+        for p in (2, 3, 5, 7, 11, 13):
+            while r % p == 0:
+                r //= p
+        if r == 1:
+            return m
+        m += 1
+
+
+def _runs(indices):
+    """Consecutive runs of an index array (step +1 or −1) as slices, in order."""
+    runs, start, n = [], 0, len(indices)
+    while start < n:
+        step = int(indices[start + 1] - indices[start]) if start + 1 < n else 1
+        step = step if abs(step) == 1 else 1
+        end = start + 1
+        while end < n and indices[end] - indices[end - 1] == step:
+            end += 1
+        a, b = int(indices[start]), int(indices[end - 1])
+        runs.append(slice(a, b + 1) if step == 1 else slice(a, b - 1 if b > 0 else None, -1))
+        start = end
+    return runs
+
+
+def _take(array, axis, indices):
+    """array[..., indices, ...] along ``axis`` as a concatenation of slices (a Dask graph that
+    reads only the input chunks those slices touch)."""
+    parts = []
+    for s in _runs(indices):
+        key = [slice(None)] * array.ndim
+        key[axis] = s
+        parts.append(array[tuple(key)])
+    return parts[0] if len(parts) == 1 else da.concatenate(parts, axis=axis)
+
+
+def _lowpass_cut(samples, spacing, origin, factor, taper, keep):
+    """One task: the library's FCC low-pass of a cut (periodic over the cut: its lengths are ones
+    the FFT transforms unpadded), optionally tapered towards the cut's faces, and the BCC samples
+    of the output chunk, ``keep`` a slice per axis (Z, Y, X) of the cut's BCC output."""
+    from ._volume import downsample_to_bcc as whole
+    cut = np.asarray(samples, dtype=np.float32)
+    if taper is not None:
+        cut = cut * taper[0][:, None, None] * taper[1][None, :, None] * taper[2][None, None, :]
+    out = whole(Volume.from_array(cut, "cc", spacing, origin), factor).array
+    return np.ascontiguousarray(out[(slice(None),) + tuple(keep)])
+
+
+def _taper(length, left, right, width):
+    """1 over the middle of a cut, a raised-cosine fall to 0 over the ``width`` samples at each
+    face that lie beyond the margin's inner part (left/right: the margin samples on each side)."""
+    w = np.ones(length, dtype=np.float32)
+    for side, margin in ((0, left), (1, right)):
+        n = min(width, margin)
+        if n <= 0:
+            continue
+        ramp = 0.5 - 0.5 * np.cos(np.pi * (np.arange(n) + 0.5) / n)
+        if side == 0:
+            w[:n] = ramp
+        else:
+            w[length - n:] = ramp[::-1]
+    return w
+
+
+def downsample_to_bcc(volume, factor=2, *, margin=16, chunks=64, taper=None):
+    """A CC volume of spacing H put on a BCC lattice of spacing factor·H, chunk by chunk: the
+    chunked form of ``bccspline.downsample_to_bcc`` (the ideal FCC low-pass, a global FFT), as a
+    lazy ChunkedVolume of ⌊X/factor⌋ × ⌊Y/factor⌋ × ⌊Z/factor⌋ × 2 samples with the input's origin.
+
+    Each output chunk of ``chunks`` samples (per sub-lattice, Z, Y, X) is one task: the low-pass
+    of its input region and ``margin`` input samples more on each side (rounded up to whole
+    output spacings and to a length the FFT transforms), cut from the same periodic extension the
+    global FFT sees, so that the result differs from the global one only by the ideal kernel's
+    tail beyond the margin. Along an axis where the cut would reach the whole period the whole
+    period is used, and there the result is the global one. ``taper`` (input samples, at most
+    the margin; None: half the margin) fades the cut to 0 over that many samples at its faces
+    with a raised cosine, which keeps the cut's periodic wrap from folding its far face onto
+    its near one. How the error falls with the margin, measured: docs/scaling.md; the cost of a
+    task grows as ((chunk + 2·margin) / chunk)³."""
+    volume = _as_chunked(volume)
+    if volume.lattice != "cc":
+        raise ValueError("downsample_to_bcc takes a CC volume (the volume is bcc)")
+    if isinstance(factor, bool) or int(factor) != factor or factor < 2 or factor % 2:
+        raise ValueError(f"factor must be an even whole number ≥ 2, got {factor!r}")
+    factor = int(factor)
+    if isinstance(margin, bool) or int(margin) != margin or margin < 0:
+        raise ValueError(f"margin must be a whole number of input samples ≥ 0, got {margin!r}")
+    if taper is None:
+        taper = int(margin) // 2
+    if isinstance(taper, bool) or int(taper) != taper or not 0 <= taper <= margin:
+        raise ValueError(f"taper must be a whole number of input samples from 0 to the margin ({margin}), got {taper!r}")
+    margin, taper = int(margin), int(taper)
+    dims_zyx = volume.array.shape
+    out_zyx = tuple(n // factor for n in dims_zyx)
+    for axis, n in zip("zyx", out_zyx):
+        if n < 2:
+            raise ValueError(f"factor {factor} leaves {n} sample(s) along {axis} (the volume has "
+                             f"{dims_zyx['zyx'.index(axis)]}); at least 2 per axis are needed")
+    spec = _chunk_spec("cc", chunks)
+    period = tuple(_fft_length_at_least(n) for n in dims_zyx)
+    reach = factor * -(-margin // factor)  # the margin in whole output spacings
+
+    def axis_plan(axis, o0, count):
+        """(input indices of the cut, the cut's first index, what of its output to keep)."""
+        n, p = dims_zyx[axis], period[axis]
+        # One cut length per axis, that of a whole chunk (a last, smaller chunk takes more on its
+        # far side), so that the tasks share one FFT plan.
+        length = _fft_length_at_least(factor * spec[axis] + 2 * reach)
+        if length >= p:
+            start, length = 0, p
+        else:
+            start = factor * o0 - reach
+        wrapped = np.mod(np.arange(start, start + length), p)
+        source = np.where(wrapped < n, wrapped, 2 * (n - 1) - wrapped)  # the global padding's mirror
+        first = (factor * o0 - start) // factor
+        return source, start, slice(first, first + count), length
+
+    taper_cache = {}
+    blocks = []
+    task = dask.delayed(_lowpass_cut, pure=True)
+    for z0 in range(0, out_zyx[0], spec[0]):
+        plane = []
+        for y0 in range(0, out_zyx[1], spec[1]):
+            row = []
+            for x0 in range(0, out_zyx[2], spec[2]):
+                counts = [min(spec[a], out_zyx[a] - o) for a, o in enumerate((z0, y0, x0))]
+                plans = [axis_plan(a, o, c) for a, (o, c) in enumerate(zip((z0, y0, x0), counts))]
+                cut = volume.array
+                for a, (source, _, _, _) in enumerate(plans):
+                    cut = _take(cut, a, source)
+                starts = [p[1] for p in plans]
+                origin = tuple(volume.origin[i] + volume.spacing * starts[2 - i] for i in range(3))
+                windows = None
+                if taper:
+                    windows = []
+                    for a, (source, start, keep, length) in enumerate(plans):
+                        whole_period = length == period[a] and start == 0
+                        key = (length, 0 if whole_period else taper, factor * keep.start,
+                               length - factor * keep.stop)
+                        if key not in taper_cache:
+                            taper_cache[key] = (np.ones(length, np.float32) if whole_period else
+                                                _taper(length, key[2], key[3], taper))
+                        windows.append(taper_cache[key])
+                values = task(cut, volume.spacing, origin, factor, windows, [p[2] for p in plans])
+                row.append(da.from_delayed(values, shape=(2,) + tuple(counts), dtype=np.float32))
+            plane.append(row)
+        blocks.append(plane)
+    array = da.concatenate([da.concatenate([da.concatenate(row, axis=3) for row in plane], axis=2)
+                            for plane in blocks], axis=1)
+    return ChunkedVolume(array, "bcc", volume.spacing * factor, volume.origin)

@@ -136,8 +136,105 @@ def test_distributed_processes_give_the_threaded_bytes():
     distributed = pytest.importorskip("distributed")
     volume = random_volume("bcc", dims=(12, 10, 9))
     lazy = bd.resample(bd.from_volume(volume, chunks=5), "bcc3", chunks=8, table_size=64)
+    by_table = bd.resample(bd.from_volume(volume, chunks=5), "bcc3", chunks=5, method="table", table_size=64)
     threaded = lazy.compute(scheduler="threads")
+    threaded_table = by_table.compute(scheduler="threads")
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
                                   host="127.0.0.1") as cluster, distributed.Client(cluster) as client:
         on_cluster = client.compute(lazy).result()
+        client.run(bd.clear_table_cache)
+        table_on_cluster = client.compute(by_table).result()
+        caches = client.run(bd.table_cache_info)
     assert on_cluster.tobytes() == threaded.tobytes()
+    assert table_on_cluster.tobytes() == threaded_table.tobytes()
+    # Each worker process tabulated bcc3 at most once and lent it to its other tasks.
+    assert len(caches) == 2
+    assert all(c["made"] <= 1 and c["tables"] in ([], [("bcc3", 64, False)]) for c in caches.values())
+    assert sum(c["made"] + c["reused"] for c in caches.values()) == by_table.npartitions
+
+
+def test_tasks_reuse_the_kernel_table_of_their_process():
+    volume = random_volume("bcc", dims=(12, 10, 9))
+    bd.clear_table_cache()
+    lazy = bd.resample(bd.from_volume(volume, chunks=5), "bcc3", chunks=(6, 5, 7), method="table", table_size=64)
+    got = lazy.compute(scheduler="threads")
+    info = bd.table_cache_info()
+    assert lazy.npartitions > 1
+    assert (info["made"], info["reused"]) == (1, lazy.npartitions - 1)
+    assert info["tables"] == [("bcc3", 64, False)] and info["bytes"] > 0
+    expected = bccspline.resample(volume, "bcc3", method="table", table_size=64)
+    np.testing.assert_allclose(got, expected, rtol=0, atol=1e-6)
+    # A prefilter reuses the same table (its coefficients are the chunk's), and gradients add the
+    # derivative table once; both still equal one machine's table method.
+    got = bd.resample(bd.from_volume(volume, chunks=5), "bcc3", chunks=6, method="table", prefilter="quasi",
+                      table_size=64).compute(scheduler="sync")
+    expected = bccspline.resample(volume, "bcc3", method="table", prefilter="quasi", table_size=64)
+    np.testing.assert_allclose(got, expected, rtol=0, atol=1e-6)
+    assert bd.table_cache_info()["made"] == 1
+    lo, hi = (np.asarray(b) for b in volume.box)
+    points = lo + (hi - lo) * np.random.default_rng(2).random((500, 3))
+    values, gradients = bd.reconstruct(volume, "bcc3", points, gradients=True, method="table", table_size=64,
+                                       chunks=4, scheduler="sync")
+    r = bccspline.Reconstructor(None, "bcc3", volume, "table", table_size=64)
+    np.testing.assert_allclose(values, r.values(points), rtol=0, atol=1e-6)
+    np.testing.assert_allclose(gradients, r.gradients(points), rtol=0, atol=2e-5)
+    info = bd.table_cache_info()
+    assert info["made"] == 2 and info["tables"] == [("bcc3", 64, True)]
+    bd.clear_table_cache()
+    assert bd.table_cache_info() == {"tables": [], "made": 0, "reused": 0, "bytes": 0}
+    with pytest.raises(ValueError, match="no derivative table"):
+        bd.reconstruct(volume, "bcc0", points, gradients=True, method="table", table_size=64)
+
+
+# CC → BCC, chunk by chunk -----------------------------------------------------------------------
+
+def white_noise_cc(shape=(45, 38, 52), seed=5):
+    """White noise: a flat spectrum puts the most weight on the pass band's faces, where the
+    ideal kernel's slow tail is, so it is the case the margin serves worst."""
+    rng = np.random.default_rng(seed)
+    return bccspline.Volume.from_array(rng.standard_normal(shape).astype(np.float32), "cc", 0.5, (0.1, -0.2, 0.3))
+
+
+def test_downsample_with_a_cut_of_the_whole_period_is_the_global_one():
+    volume = white_noise_cc()
+    expected = bccspline.downsample_to_bcc(volume, 2)
+    # A margin that reaches the whole period on every axis: each task transforms the global
+    # FFT's padded grid itself.
+    got = bd.downsample_to_bcc(bd.from_volume(volume, chunks=(7, 9, 11)), 2, margin=64, chunks=(5, 6, 7))
+    assert (got.lattice, got.spacing, got.origin, got.dims) == ("bcc", 1.0, volume.origin, expected.dims)
+    assert got.array.chunksize == (2, 5, 6, 7)
+    np.testing.assert_array_equal(got.array.compute(scheduler="threads"), expected.array)
+
+
+def test_downsample_error_falls_with_the_margin_within_the_measured_bound():
+    # White noise 96³ in output chunks of 16³: rows of the table in docs/scaling.md (made by
+    # bench/python/dask_downsample_error.py, the same volume), whose figures set the bounds.
+    rng = np.random.default_rng(5)
+    volume = bccspline.Volume.from_array(rng.standard_normal((96,) * 3).astype(np.float32), "cc")
+    expected = bccspline.downsample_to_bcc(volume, 2).array.astype(np.float64)
+    chunked = bd.from_volume(volume, chunks=32)
+
+    def rms_error(margin):
+        got = bd.downsample_to_bcc(chunked, 2, margin=margin, chunks=16).array.compute(scheduler="threads")
+        return np.sqrt(np.mean((got - expected) ** 2) / np.mean(expected ** 2))
+
+    at4, at8 = rms_error(4), rms_error(8)
+    assert at4 > at8 > 0.0
+    # Measured there (taper half the margin): MEASURED4 of the result's rms at margin 4, MEASURED8
+    # at 8. The same computation, so only the device's rounding could move them: 2% slack.
+    assert at4 < 1.02 * MEASURED4 and at8 < 1.02 * MEASURED8
+
+
+def test_downsample_refuses_bad_input():
+    cc = bd.from_volume(white_noise_cc((8, 8, 8)))
+    with pytest.raises(ValueError, match="takes a CC volume"):
+        bd.downsample_to_bcc(bd.from_volume(random_volume("bcc")))
+    for factor in (3, 0, 2.5, True):
+        with pytest.raises(ValueError, match="factor must be an even whole number"):
+            bd.downsample_to_bcc(cc, factor)
+    with pytest.raises(ValueError, match="leaves 1 sample"):
+        bd.downsample_to_bcc(cc, 6)
+    with pytest.raises(ValueError, match="margin must be"):
+        bd.downsample_to_bcc(cc, margin=-1)
+    with pytest.raises(ValueError, match="taper must be"):
+        bd.downsample_to_bcc(cc, margin=4, taper=5)
