@@ -9,7 +9,11 @@ from the whole volume: the same values to float32 rounding (the cut volume's ori
 number), and for the interpolating prefilter to its truncation at 1e-7 of its response. The
 mirror extension beyond the faces is applied to the points against the whole volume before they
 are cut. Tasks take their samples as arguments, so they run on any Dask scheduler (threads,
-processes, ``dask.distributed``); each worker process uses its own default OpenCL context.
+processes, ``dask.distributed``); each worker process uses its own default OpenCL context and
+keeps the kernel tables its tasks made (:func:`table_cache_info`). :func:`downsample_to_bcc`
+puts a CC volume on BCC by the FCC low-pass chunk by chunk, each output chunk from its input
+region and a margin: there the result differs from the global FFT's by the ideal kernel's tail
+beyond the margin (measured in docs/scaling.md).
 
 Storage: :func:`to_zarr` writes a volume as one Zarr array, chunked along Z, Y and X with both
 BCC sub-lattices in each chunk, and its attributes ``{"bccspline": {"version": 1, "lattice":

@@ -220,9 +220,9 @@ def test_downsample_error_falls_with_the_margin_within_the_measured_bound():
 
     at4, at8 = rms_error(4), rms_error(8)
     assert at4 > at8 > 0.0
-    # Measured there (taper half the margin): MEASURED4 of the result's rms at margin 4, MEASURED8
-    # at 8. The same computation, so only the device's rounding could move them: 2% slack.
-    assert at4 < 1.02 * MEASURED4 and at8 < 1.02 * MEASURED8
+    # Measured there (taper half the margin): an rms error of 0.227 of the result's rms at margin 4,
+    # 0.178 at 8. The same computation, so only the device's rounding could move them: 2% slack.
+    assert at4 < 1.02 * 0.227 and at8 < 1.02 * 0.178
 
 
 def test_downsample_refuses_bad_input():
