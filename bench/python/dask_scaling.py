@@ -9,6 +9,7 @@ docs/scaling.md.
 
 import argparse
 import os
+import tempfile
 import time
 
 os.environ.setdefault("POCL_MAX_PTHREAD_COUNT", "1")  # before any OpenCL use: one core per process
@@ -26,22 +27,24 @@ from bccspline import dask as bd  # noqa: E402
 
 def halo_table():
     """Per filter and output chunk edge (at the volume's spacing): the samples a task reads per
-    output point (its cut, both sub-lattices for BCC, over the chunk's points) and the bytes one
-    task moves (its cut in, its block out), from the cut resample makes for an interior chunk of
-    a lazy 1024³ volume (nothing computed)."""
-    print("| filter | halo (spacings) | chunk | samples read per output point | MiB in per task | MiB out per task |")
-    print("|---|---|---|---|---|---|")
+    output point (its cut, both sub-lattices for BCC, over the chunk's points) and the MiB one
+    task reads, from the cut resample makes for an interior chunk of a lazy 1024³ volume
+    (nothing computed). Its block out is 4·chunk³ bytes whatever the filter."""
+    edges = (64, 128, 256)
+    print("| filter | halo (spacings) | " + " | ".join(f"read per point at {c}³" for c in edges) + " | " +
+          " | ".join(f"MiB in per task at {c}³" for c in edges) + " |")
+    print("|---|---|" + "---|" * (2 * len(edges)))
     for f in bccspline.filters():
         shape = ((2,) if f.lattice == "bcc" else ()) + (1024,) * 3
         volume = bd.from_array(da.zeros(shape, dtype=np.float32, chunks=256), f.lattice)
         _, halo = bd._checked(volume, f.name, "none", "mirror")
-        for c in (64, 128, 256):
-            lazy = bd.resample(volume, f.name, shape=(c,) * 3, origin=(c, c, c), chunks=c)
-            assert lazy.npartitions == 1
-            corners = np.array([[c, c, c], [2 * c - 1] * 3], dtype=np.float64)
+        read, mib = [], []
+        for c in edges:
+            corners = np.array([[c, c, c], [2 * c - 1] * 3], dtype=np.float64)  # an interior chunk's points
             cut, _ = bd._cut(volume, *bd._index_range(corners, volume, halo))
-            print(f"| {f.name} | {halo} | {c}³ | {cut.size / c ** 3:.2f} | {cut.nbytes / 2 ** 20:.1f} | "
-                  f"{4 * c ** 3 / 2 ** 20:.1f} |", flush=True)
+            read.append(f"{cut.size / c ** 3:.2f}")
+            mib.append(f"{cut.nbytes / 2 ** 20:.1f}")
+        print(f"| {f.name} | {halo} | " + " | ".join(read) + " | " + " | ".join(mib) + " |", flush=True)
 
 
 def timed(function, repeats):
@@ -53,10 +56,12 @@ def timed(function, repeats):
     return best
 
 
-def timing_table(size, filters, repeats):
+def timing_table(size, filters, repeats, folder):
+    """Wall time of resample onto the volume's own grid (size³ points) from a Zarr store on disk,
+    as a volume larger than memory would be read: the workers read the chunks themselves."""
     rng = np.random.default_rng(1)
-    print(f"| filter | chunk | tasks | one process, bccspline.resample (s) | 1 worker (s) | 2 workers (s) | "
-          f"2 workers' speed-up |")
+    print("| filter | chunk | tasks | one process, bccspline.resample (s) | 1 worker (s) | 2 workers (s) | "
+          "2 workers' speed-up |")
     print("|---|---|---|---|---|---|---|")
     for name in filters:
         f = bccspline.Filter(name)
@@ -64,7 +69,9 @@ def timing_table(size, filters, repeats):
         volume = bccspline.Volume.from_array(rng.random(shape, dtype=np.float32), f.lattice)
         one = timed(lambda: bccspline.resample(volume, name, method="table"), repeats)
         for c in (32, 64):
-            lazy = bd.resample(bd.from_volume(volume, chunks=c), name, chunks=c, method="table")
+            path = os.path.join(folder, f"{name}-{c}.zarr")
+            bd.to_zarr(volume, path, chunks=c, overwrite=True)
+            lazy = bd.resample(bd.open_volume(path), name, chunks=c, method="table")
             seconds = {}
             for workers in (1, 2):
                 with distributed.LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
@@ -86,7 +93,8 @@ def main():
     if not args.skip_halo:
         halo_table()
         print()
-    timing_table(args.size, args.filters.split(","), args.repeats)
+    with tempfile.TemporaryDirectory(prefix="bccspline-scaling-") as folder:
+        timing_table(args.size, args.filters.split(","), args.repeats, folder)
 
 
 if __name__ == "__main__":

@@ -50,7 +50,7 @@ class ChunkedVolume:
     """Samples on a BCC or CC lattice held as a Dask array (``array``), laid out as
     ``bccspline.Volume.array``: ``(2, Z, Y, X)`` for ``"bcc"``, ``(Z, Y, X)`` for ``"cc"``."""
 
-    __slots__ = ("array", "lattice", "spacing", "origin")
+    __slots__ = ("array", "lattice", "spacing", "origin", "_store")
 
     def __init__(self, array, lattice, spacing=1.0, origin=(0.0, 0.0, 0.0)):
         if lattice not in ("bcc", "cc"):
@@ -74,6 +74,7 @@ class ChunkedVolume:
             array = array.rechunk({0: 2})  # both sub-lattices of a region in one chunk
         self.array = array.astype(np.float32) if array.dtype != np.float32 else array
         self.lattice, self.spacing, self.origin = lattice, spacing, origin
+        self._store = None  # (the Zarr array, the Dask array read from it): open_volume's
 
     @property
     def dims(self):
@@ -185,9 +186,18 @@ def open_volume(path):
     if missing:
         raise ValueError(f"{path!r}: the '{FORMAT_KEY}' attributes lack {', '.join(missing)}")
     try:
-        return ChunkedVolume(da.from_zarr(store), meta["lattice"], meta["spacing"], meta["origin"])
+        volume = ChunkedVolume(da.from_zarr(store), meta["lattice"], meta["spacing"], meta["origin"])
     except (ValueError, TypeError) as error:
         raise ValueError(f"{path!r}: {error}") from None
+    if store.dtype == np.float32:
+        volume._store = (store, volume.array)
+    return volume
+
+
+def _read_region(store, region):
+    """One task: a region of a Zarr array, read in one call (Zarr reads and decodes the chunks it
+    spans together)."""
+    return np.asarray(store[region], dtype=np.float32)
 
 
 # Reconstruction -------------------------------------------------------------------------------
@@ -215,6 +225,12 @@ def _cut(volume, lo_index, hi_index):
     if volume.lattice == "bcc":
         region = (slice(None),) + region
     origin = tuple(np.asarray(volume.origin) + volume.spacing * lo)
+    if volume._store is not None and volume._store[1] is volume.array:
+        # Straight from the store: one read per task instead of one per input chunk its halo
+        # reaches (up to 27), each of which costs Zarr a round trip through its I/O thread.
+        shape = tuple(s.stop - s.start if s.start is not None else volume.array.shape[0] for s in region)
+        read = dask.delayed(_read_region, pure=True)(volume._store[0], region)
+        return da.from_delayed(read, shape=shape, dtype=np.float32), origin
     return volume.array[region], origin
 
 
