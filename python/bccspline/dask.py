@@ -217,7 +217,8 @@ def _checked(volume, filter, prefilter, mode):
 
 def _cut(volume, lo_index, hi_index):
     """The samples with index lo_index … hi_index (inclusive, per axis x, y, z, clamped to the
-    volume) as a Dask array, and the origin of the cut."""
+    volume) as a Dask array (or a Delayed read of the volume's store), and the origin of the
+    cut."""
     dims = np.asarray(volume.dims)
     lo = np.clip(lo_index, 0, dims - 1)
     hi = np.clip(hi_index, 0, dims - 1)
@@ -228,9 +229,9 @@ def _cut(volume, lo_index, hi_index):
     if volume._store is not None and volume._store[1] is volume.array:
         # Straight from the store: one read per task instead of one per input chunk its halo
         # reaches (up to 27), each of which costs Zarr a round trip through its I/O thread.
-        shape = tuple(s.stop - s.start if s.start is not None else volume.array.shape[0] for s in region)
-        read = dask.delayed(_read_region, pure=True)(volume._store[0], region)
-        return da.from_delayed(read, shape=shape, dtype=np.float32), origin
+        # A Delayed, which the task that takes it receives as its array (a Dask array would be
+        # assembled by tasks of its own first).
+        return dask.delayed(_read_region, pure=True)(volume._store[0], region), origin
     return volume.array[region], origin
 
 
@@ -506,8 +507,8 @@ def downsample_to_bcc(volume, factor=2, *, margin=16, chunks=64, taper=None):
     period is used, and there the result is the global one. ``taper`` (input samples, at most
     the margin; None: half the margin) fades the cut to 0 over that many samples at its faces
     with a raised cosine, which keeps the cut's periodic wrap from folding its far face onto
-    its near one. How the error falls with the margin, measured: docs/scaling.md; the cost of a
-    task grows as ((chunk + 2·margin) / chunk)³."""
+    its near one. How the error falls with the margin, measured: docs/scaling.md; the input a
+    task transforms grows as ((factor·chunk + 2·margin) / (factor·chunk))³."""
     volume = _as_chunked(volume)
     if volume.lattice != "cc":
         raise ValueError("downsample_to_bcc takes a CC volume (the volume is bcc)")

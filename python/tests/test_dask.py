@@ -96,6 +96,16 @@ def test_zarr_round_trip_keeps_samples_and_attributes(tmp_path, lattice, zarr_fo
                                                                    volume.dims)
     np.testing.assert_array_equal(back.compute().array, volume.array)
     assert not os.path.exists(str(path) + ".partial")
+    # Tasks over a store read their cuts from it, one read each, and compute the same bytes as
+    # from the Dask array; a volume whose array was replaced reads through the array.
+    name = "bcc3" if lattice == "bcc" else "cc3"
+    lazy = bd.resample(back, name, chunks=(5, 6, 7), table_size=64)
+    reads = [k for k in dict(lazy.__dask_graph__()) if str(k[0] if isinstance(k, tuple) else k).startswith("_read_region")]
+    assert len(reads) == lazy.npartitions
+    expected = bd.resample(bd.from_volume(volume, chunks=4), name, chunks=(5, 6, 7), table_size=64).compute()
+    assert lazy.compute().tobytes() == expected.tobytes()
+    back.array = back.array.rechunk(((2,) if lattice == "bcc" else ()) + (3, 3, 3))
+    assert bd.resample(back, name, chunks=(5, 6, 7), table_size=64).compute().tobytes() == expected.tobytes()
 
 
 def test_bad_stores_and_writes_are_refused_clearly(tmp_path):
