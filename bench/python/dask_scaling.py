@@ -1,7 +1,7 @@
 """How bccspline.dask.resample scales on this machine: wall time with 1 and 2 worker processes
 (one thread each, PoCL held to one core per worker) against one process's bccspline.resample;
 the halo's overhead at output chunks of 64³, 128³ and 256³ for each filter (samples read per
-output point, from the task graph itself); bytes moved per chunk. Prints Markdown tables for
+output point, from the cut resample makes); bytes moved per chunk. Prints Markdown tables for
 docs/scaling.md.
 
     python bench/python/dask_scaling.py [--size 128] [--filters bcc1,bcc3,cc3] [--repeats 2]
