@@ -194,6 +194,34 @@ TEST_CASE("device analytic gradients match a brute-force sum over the derivative
   }
 }
 
+TEST_CASE("a lent derivative table gives the gradients a reconstructor tabulates itself", "[derivative]") {
+  // Reconstructors of the chunks of one volume share one tabulation (the Python package's Dask
+  // tasks do): the gradients must be those of a reconstructor that made its own table.
+  std::vector<Point> points = random_points(300, -0.3f, 0.6f, 41);
+  for (const char* name : {"bcc3", "cc3"}) {
+    INFO(name);
+    Filter f = Filter::parse(name);
+    Volume volume = random_volume(f.lattice(), 6);
+    KernelTable table = tabulate(context(), f, {64, TableMethod::automatic, false});
+    Reconstructor own(context(), table, volume);
+    Reconstructor lent(context(), table, volume);
+    lent.use_derivative_table(tabulate_derivative(context(), f, {64, TableMethod::automatic, false}));
+    std::vector<Point> a = own.gradients(points), b = lent.gradients(points);
+    REQUIRE(a.size() == b.size());
+    for (std::size_t i = 0; i < a.size(); ++i)
+      for (int d = 0; d < 3; ++d) CHECK(a[i][d] == b[i][d]);
+    // Another filter's or another resolution's table is refused, and the exact method needs none.
+    CHECK_THROWS_AS(own.use_derivative_table(tabulate_derivative(context(), f, {32, TableMethod::automatic, false})),
+                    InvalidArgument);
+    Filter other = Filter::parse(f.lattice() == Lattice::bcc ? "bcc1" : "cc1");
+    CHECK_THROWS_AS(own.use_derivative_table(tabulate_derivative(context(), other, {64, TableMethod::automatic, false})),
+                    InvalidArgument);
+    Reconstructor exact(context(), f, volume, KernelMethod::exact);
+    CHECK_THROWS_AS(exact.use_derivative_table(tabulate_derivative(context(), f, {64, TableMethod::automatic, false})),
+                    InvalidArgument);
+  }
+}
+
 TEST_CASE("analytic gradients improve the angular error of a smooth filter", "[derivative]") {
   Filter f = Filter::parse("bcc3");
   KernelTable table = tabulate(context(), f, {64, TableMethod::automatic, false});
