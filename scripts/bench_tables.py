@@ -176,13 +176,18 @@ def render_brain(run):
                   "gradient volume s", "iso s", "ratio", "method (DVR, iso)"], rows)
 
 
+# The ray caster's targets: VTK's time over ours on the brain, each filter by its default method.
+RAYCAST_TARGETS = [("cc1", "dvr", 1.0), ("cc3", "dvr", 0.5), ("bcc1", "dvr", 0.7), ("box-linear", "dvr", 0.7),
+                   ("box-cubic", "dvr", 0.35), ("bcc3", "dvr", 0.15)] + \
+                  [(name, "iso", 1.0) for name in FILTERS_BRAIN]
+
+
 def render_targets(run):
     rows = []
-    for name, target in (("render-brain/cc1/dvr", 0.5), ("render-brain/bcc1/dvr", 0.5),
-                         ("render-brain/bcc3/dvr", 0.125), ("render-brain/bcc1/iso", 1.0),
-                         ("render-brain/bcc3/iso", 0.33)):
-        measured = run.value(name, "ratio")
-        rows.append([f"`{name}`, VTK's time / ours", f"≥ {target}", sig(measured), verdict(measured, target)])
+    for name, mode, target in RAYCAST_TARGETS:
+        row = f"render-brain/{name}/{mode}"
+        measured = run.value(row, "ratio")
+        rows.append([f"`{row}`, VTK's time / ours", f"≥ {target}", sig(measured), verdict(measured, target)])
     speedup = run.value("render-brain/bcc3/dvr-central") / run.value("render-brain/bcc3/dvr")
     rows.append(["`render-brain/bcc3/dvr-central` / `…/dvr`", "≥ 3", sig(speedup), verdict(speedup, 3.0)])
     for name, limit in (("render/bcc1/iso", 0.5), ("render/bcc3/iso", 2.0)):
@@ -248,12 +253,7 @@ def render_levers(passes):
                  [f"{label} ×" for _, label in BUILDS[1:]] + ["all ×"], rows)
 
 
-# The ray caster's targets: VTK's time over ours, the best of the passes.
-RAYCAST_TARGETS = [("cc1", "dvr", 1.0), ("cc3", "dvr", 0.5), ("bcc1", "dvr", 0.7), ("box-linear", "dvr", 0.7),
-                   ("box-cubic", "dvr", 0.35), ("bcc3", "dvr", 0.15)] + \
-                  [(name, "iso", 1.0) for name in FILTERS_BRAIN]
-
-
+# The levers' run: the same targets, the best of the passes.
 def render_raycast_targets(passes):
     rows = []
     for name, mode, target in RAYCAST_TARGETS:
@@ -262,28 +262,38 @@ def render_raycast_targets(passes):
     return table(["row, VTK's time / ours", "target", "measured", ""], rows)
 
 
-def render_profile(passes):
-    # The counts of the last build (the same in every pass); its time the faster of the passes,
-    # the less disturbed by the machine's other work.
-    last = passes.passes[0]["blocks"]
+def profile_table(row_of, seconds_of, vtk_seconds):
+    """The counts per ray and the time per sample of each brain row (row_of(name) its counts,
+    seconds_of(name) its frame), and VTK's frame over cc1's marched samples: VTK samples the CC
+    brain's rays at the same 0.5 mm as cc1."""
     rows = []
     for name in FILTERS_BRAIN:
         for mode in MODES_LEVERS:
-            row = last[f"render-brain/{name}/{mode}"]
-            seconds = min(passes.over("blocks", f"render-brain/{name}/{mode}"))
+            row = row_of(f"render-brain/{name}/{mode}")
+            seconds = seconds_of(f"render-brain/{name}/{mode}")
             rays, marched = row["rays"], row["samples_marched"]
             reconstructed = row["samples_reconstructed"]
             rows.append([f"`{name}` {'DVR' if mode == 'dvr' else 'iso'}", rate(rays), sig(marched / rays),
                          f"{sig(100 * row['samples_skipped'] / marched)} %", sig(reconstructed / rays),
                          sig(row["samples_composited"] / rays),
                          sig(1e9 * seconds / marched), sig(1e9 * seconds / reconstructed)])
-    # VTK samples the CC brain's rays at the same 0.5 mm as cc1: its frame over cc1's marched count.
-    cc1 = last["render-brain/cc1/dvr"]
-    vtk = min(passes.over("blocks", "peer/vtk-fixedpoint/dvr"))
+    cc1 = row_of("render-brain/cc1/dvr")
     rows.append(["VTK FixedPoint DVR, at cc1's samples", rate(cc1["rays"]), sig(cc1["samples_marched"] / cc1["rays"]),
-                 "", "", "", sig(1e9 * vtk / cc1["samples_marched"]), ""])
+                 "", "", "", sig(1e9 * vtk_seconds / cc1["samples_marched"]), ""])
     return table(["row", "rays", "marched / ray", "skipped", "reconstructed / ray", "composited / ray",
                   "ns / marched", "ns / reconstructed"], rows)
+
+
+def render_profile(passes):
+    # The counts of the last build (the same in every pass); its time the faster of the passes,
+    # the less disturbed by the machine's other work.
+    last = passes.passes[0]["blocks"]
+    return profile_table(lambda name: last[name], lambda name: min(passes.over("blocks", name)),
+                         min(passes.over("blocks", "peer/vtk-fixedpoint/dvr")))
+
+
+def render_run_profile(run):
+    return profile_table(lambda name: run[name], run.value, run.value("peer/vtk-fixedpoint/dvr"))
 
 
 # --- bench-exact.json --------------------------------------------------------------------------
@@ -397,6 +407,7 @@ BLOCKS = {
     "render-brain": ("bench-render.json", render_brain),
     "render-targets": ("bench-render.json", render_targets),
     "render-methods": ("bench-render.json", render_methods),
+    "render-run-profile": ("bench-render.json", render_run_profile),
     "render-levers": ("bench-raycast.json", render_levers),
     "render-profile": ("bench-raycast.json", render_profile),
     "render-raycast-targets": ("bench-raycast.json", render_raycast_targets),
