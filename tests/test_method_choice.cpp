@@ -231,12 +231,17 @@ TEST_CASE("DVR chooses by the device's DVR figure, and the analytic gradient by 
   const Filter cc2 = Filter::parse("cc2"), bcc2 = Filter::parse("bcc2"), bcc1 = Filter::parse("bcc1"),
                bcc3 = Filter::parse("bcc3");
   REQUIRE(resolve_render_method(cc2, KernelMethod::automatic, RenderMode::dvr) == KernelMethod::exact);
-  // No DVR figure: by values, the reference exact / table (bcc2 about 1, bcc3 about 0.08).
-  CHECK_FALSE(DvrSpeedRatio::reference(bcc2).table_over_exact);
+  // No DVR figure: by values, the reference exact / table (bcc3 about 0.08).
   CHECK_FALSE(DvrSpeedRatio::reference(bcc3).table_over_exact);
-  REQUIRE(resolve_render_method(bcc2, KernelMethod::automatic, RenderMode::dvr) ==
-          resolve_kernel_method(bcc2, KernelMethod::automatic));
+  REQUIRE(resolve_render_method(bcc3, KernelMethod::automatic, RenderMode::dvr) ==
+          resolve_kernel_method(bcc3, KernelMethod::automatic));
   REQUIRE(resolve_render_method(bcc3, KernelMethod::automatic, RenderMode::dvr) == KernelMethod::table);
+  // A DVR figure against the values' choice: bcc2's values are faster by the exact method, its
+  // DVR frame by the table.
+  REQUIRE(DvrSpeedRatio::reference(bcc2).table_over_exact);
+  CHECK(*DvrSpeedRatio::reference(bcc2).table_over_exact < 1.0);
+  CHECK(resolve_kernel_method(bcc2, KernelMethod::automatic) == KernelMethod::exact);
+  CHECK(resolve_render_method(bcc2, KernelMethod::automatic, RenderMode::dvr) == KernelMethod::table);
   CHECK_THROWS_AS(DvrSpeedRatio::reference(bcc1), InvalidArgument);  // C⁰: not shaded analytically
   detail::record_measurement(c.device(), "dvr-table-over-exact/cc2", 0.9);
   detail::record_measurement(c.device(), "dvr-table-over-exact/bcc2", 1.4);

@@ -217,8 +217,8 @@ TEST_CASE("resolve_render_method: DVR by the exact method where its one pass mea
     const Filter f = Filter::parse(name);
     CAPTURE(name);
     // automatic: the exact method where its one-pass DVR measured faster than the table's
-    // gradient volume (cc2, cc3, box-cubic); otherwise, the C⁰ filters (central differences by
-    // the exact method) among them, the choice by values.
+    // gradient volume (cc2, cc3, box-cubic); otherwise, the C⁰ filters (the gradient volume by
+    // either method) among them, the choice by values.
     const std::string n = name;
     const bool measured_faster = n == "cc2" || n == "cc3" || n == "box-cubic";
     CHECK(resolve_render_method(f, KernelMethod::automatic, dvr) ==
@@ -230,9 +230,11 @@ TEST_CASE("resolve_render_method: DVR by the exact method where its one pass mea
     CHECK(resolve_render_method(f, KernelMethod::automatic, iso) == resolve_kernel_method(f, KernelMethod::automatic));
     CHECK(resolve_render_method(f, KernelMethod::table, dvr) == KernelMethod::table);
   }
-  // bcc2 came out even, bcc3's exact method is far slower than its table, bcc0 and cc0 have no
-  // gradient pass to gain.
-  for (const char* name : {"bcc2", "bcc3", "bcc0", "cc0"}) {
+  // bcc2's DVR frame measured faster by its table, its values by the exact method.
+  CHECK(resolve_kernel_method(Filter::parse("bcc2"), KernelMethod::automatic) == KernelMethod::exact);
+  CHECK(resolve_render_method(Filter::parse("bcc2"), KernelMethod::automatic, dvr) == KernelMethod::table);
+  // bcc3's exact method is far slower than its table, bcc0 and cc0 have no gradient pass to gain.
+  for (const char* name : {"bcc3", "bcc0", "cc0"}) {
     const Filter f = Filter::parse(name);
     CAPTURE(name);
     CHECK(resolve_render_method(f, KernelMethod::automatic, dvr) == resolve_kernel_method(f, KernelMethod::automatic));
