@@ -321,27 +321,38 @@ inline int walk_state(__global const char *states, int4 bdims, const BlockWalk *
 // against rounding).
 inline int last_sample_before(float exit, const Ray *r) { return (int)floor((exit - r->t0) * r->inv_dt - 1e-3f); }
 
-// The skipping test at sample k (position u, parameter t), past *block_last: the coarse block's
-// state if it is not 0, else the block's; *block_last becomes the last sample inside the block
-// that state holds for, and *coarse_last the last one inside the coarse block tested (not tested
-// again up to it). After a coarse block is skipped the fine walk is placed again, at the next
-// position it is asked for, rather than walked through the coarse block's blocks.
+// A ray's empty-space skipping: its walks through both levels and how far each test holds.
+typedef struct {
+  BlockWalk fine, coarse;
+  int block_last;   // the last sample inside the block tested last (no test up to it)
+  int coarse_last;  // the same for the coarse block
+} Skipping;
+
+inline void skipping_begin(Skipping *s) {
+  s->fine.placed = s->coarse.placed = false;
+  s->block_last = s->coarse_last = -1;
+}
+
+// The skipping test at sample k (position u, parameter t), past s->block_last: the coarse block's
+// state if it is not 0, else the block's; s->block_last becomes the last sample inside the block
+// that state holds for, and s->coarse_last the last one inside the coarse block tested (not
+// tested again up to it). After a coarse block is skipped the fine walk is placed again, at the
+// next position it is asked for, rather than walked through the coarse block's blocks.
 inline int skip_state(__global const char *blocks, int4 block_dims, __global const char *coarse_blocks,
-                      int4 coarse_dims, float3 u, float t, const Ray *r, int k, BlockWalk *fine, BlockWalk *coarse,
-                      int *block_last, int *coarse_last) {
-  if (k > *coarse_last) {
-    if (!coarse->placed) walk_place(coarse, (float)coarse_dims.w, u, r);
-    *coarse_last = last_sample_before(walk_to(coarse, (float)coarse_dims.w, t, r), r);
-    const int state = walk_state(coarse_blocks, coarse_dims, coarse);
+                      int4 coarse_dims, float3 u, float t, const Ray *r, int k, Skipping *s) {
+  if (k > s->coarse_last) {
+    if (!s->coarse.placed) walk_place(&s->coarse, (float)coarse_dims.w, u, r);
+    s->coarse_last = last_sample_before(walk_to(&s->coarse, (float)coarse_dims.w, t, r), r);
+    const int state = walk_state(coarse_blocks, coarse_dims, &s->coarse);
     if (state != 0) {
-      *block_last = *coarse_last;
-      fine->placed = false;
+      s->block_last = s->coarse_last;
+      s->fine.placed = false;
       return state;
     }
   }
-  if (!fine->placed) walk_place(fine, (float)block_dims.w, u, r);
-  *block_last = last_sample_before(walk_to(fine, (float)block_dims.w, t, r), r);
-  return walk_state(blocks, block_dims, fine);
+  if (!s->fine.placed) walk_place(&s->fine, (float)block_dims.w, u, r);
+  s->block_last = last_sample_before(walk_to(&s->fine, (float)block_dims.w, t, r), r);
+  return walk_state(blocks, block_dims, &s->fine);
 }
 
 // x^e for the specular term, x in [0, 1]. An integer exponent (the default shininess, 40) by
@@ -398,18 +409,15 @@ __kernel void raycast_iso(VOLUME_PARAMS, float4 origin_h, __global const char *b
   int hit_k = -1;
   float cur_value = 0.0f;
   bool cur_known = false;
-  int block_last = -1;   // the last sample inside the block tested last (no test up to it)
-  int coarse_last = -1;  // the same for the coarse block
-  BlockWalk fine, coarse;  // the ray's walks through the blocks and the coarse blocks
-  fine.placed = coarse.placed = false;
+  Skipping skip;
+  skipping_begin(&skip);
   for (int k = 0; k <= n; ++k) {
     float t = t0 + (float)k * dt;
     float3 u = uo + t * ud;
     int state = 0, last = k;
-    if (skipping && k > block_last) {
-      state = skip_state(blocks, block_dims, coarse_blocks, coarse_dims, u, t, &r, k, &fine, &coarse, &block_last,
-                         &coarse_last);
-      last = block_last;
+    if (skipping && k > skip.block_last) {
+      state = skip_state(blocks, block_dims, coarse_blocks, coarse_dims, u, t, &r, k, &skip);
+      last = skip.block_last;
     }
     COUNT(marched, 1);
     int sign;
@@ -526,18 +534,15 @@ __kernel void raycast_dvr(VOLUME_PARAMS, float4 origin_h, __global const char *b
   float alpha_sum = 0.0f;
   float first = NAN;
   float scale = (float)(tf_size - 1) / (tf_range.y - tf_range.x);
-  int block_last = -1;   // the last sample inside the block tested last (no test up to it)
-  int coarse_last = -1;  // the same for the coarse block
-  BlockWalk fine, coarse;  // the ray's walks through the blocks and the coarse blocks
-  fine.placed = coarse.placed = false;
+  Skipping skip;
+  skipping_begin(&skip);
   for (int k = 0; k <= n; ++k) {
     float t = t0 + (float)k * dt;
     float3 u = uo + t * ud;
-    if (skipping && k > block_last) {
-      if (skip_state(blocks, block_dims, coarse_blocks, coarse_dims, u, t, &r, k, &fine, &coarse, &block_last,
-                     &coarse_last) != 0) {
+    if (skipping && k > skip.block_last) {
+      if (skip_state(blocks, block_dims, coarse_blocks, coarse_dims, u, t, &r, k, &skip) != 0) {
         // Transparent up to the exit: on past the block's last sample.
-        int to = max(k, min(block_last, n));
+        int to = max(k, min(skip.block_last, n));
         COUNT(marched, to - k + 1);
         COUNT(skipped, to - k + 1);
         k = to;
