@@ -72,6 +72,14 @@ inline std::vector<Point> random_points(std::size_t n, float lo, float hi, unsig
 
 inline std::array<double, 3> to_double(const Point& p) { return {p[0], p[1], p[2]}; }
 
+// Samples uniform in [0, 1) on a small volume of `lattice` (12×10×11, h = 0.25), the same for
+// the same seed.
+inline Volume random_volume(Lattice lattice, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  return Volume::sample(lattice, {12, 10, 11}, 0.25, {-1.2, -1.0, -0.8}, [&](double, double, double) { return u(rng); });
+}
+
 // The sample index that index i of sub-lattice s reads beyond the faces of an axis of n samples:
 // the mirror extension (docs/mathematics.md, "Beyond the faces"), written independently of the
 // library's as repeated reflections of the half position q = 2i + s about 0 and the top plane.

@@ -6,6 +6,7 @@
 using namespace bccspline;
 using bccspline::testing::context;
 using bccspline::testing::random_points;
+using bccspline::testing::random_volume;
 using bccspline::testing::to_double;
 
 namespace {
@@ -45,12 +46,6 @@ Vec3 brute_force_gradient(const Volume& v, const Filter& f, const Vec3& x, Grad 
           for (int d = 0; d < 3; ++d) sum[d] += v.samples[v.index(s, i, j, k)] * g[d] / v.spacing;
         }
   return sum;
-}
-
-Volume random_volume(Lattice lattice, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  return Volume::sample(lattice, {12, 10, 11}, 0.25, {-1.2, -1.0, -0.8}, [&](double, double, double) { return u(rng); });
 }
 
 }  // namespace

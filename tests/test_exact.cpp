@@ -10,18 +10,13 @@ using namespace bccspline;
 using bccspline::testing::context;
 using bccspline::testing::mirrored;
 using bccspline::testing::random_points;
+using bccspline::testing::random_volume;
 using bccspline::testing::Says;
 using bccspline::testing::to_double;
 
 namespace {
 
 std::vector<Filter> exact_filters() { return exact_method_filters(); }
-
-Volume random_volume(Lattice lattice, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  return Volume::sample(lattice, {12, 10, 11}, 0.25, {-1.2, -1.0, -0.8}, [&](double, double, double) { return u(rng); });
-}
 
 // A volume of `lattice` with spacing h covering [−1, 1]³ with a margin of 4 spacings, sampled from f.
 Volume covering_volume(Lattice lattice, double h, const std::function<double(double, double, double)>& f) {

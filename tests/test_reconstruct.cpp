@@ -8,15 +8,10 @@
 using namespace bccspline;
 using bccspline::testing::context;
 using bccspline::testing::random_points;
+using bccspline::testing::random_volume;
 using bccspline::testing::to_double;
 
 namespace {
-
-Volume random_volume(Lattice lattice, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  return Volume::sample(lattice, {12, 10, 11}, 0.25, {-1.2, -1.0, -0.8}, [&](double, double, double) { return u(rng); });
-}
 
 // Central differences of r's values at offset s, computed here from values() at x ± s·e_d,
 // each divided by the step the float points actually take (`exact_step`) or by 2s.

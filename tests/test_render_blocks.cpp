@@ -13,29 +13,14 @@
 
 using namespace bccspline;
 using bccspline::testing::context;
+using bccspline::testing::random_volume;
 
-namespace {
-
-Volume random_volume(Lattice lattice, std::array<int, 3> dims, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> u(0.0f, 1.0f);
-  Volume v;
-  v.lattice = lattice;
-  v.dims = dims;
-  v.spacing = 0.5;
-  v.origin = {-1.0, 0.25, 2.0};
-  v.samples.resize(v.size());
-  for (float& s : v.samples) s = u(rng);
-  return v;
-}
-
-}  // namespace
 
 TEST_CASE("block ranges hold every value of f̃ in their block, beyond the faces too", "[render][blocks]") {
   for (const char* name : {"cc1", "cc3", "bcc1", "bcc3"}) {
     INFO(name);
     const Filter filter = Filter::parse(name);
-    const Volume v = random_volume(filter.lattice(), {9, 7, 8}, 11);
+    const Volume v = random_volume(filter.lattice(), 11);
     const detail::BlockRanges r = detail::block_ranges(v, filter, 2);
     Reconstructor reconstructor(context(), filter, v, KernelMethod::exact);
     // Points in every block, the blocks past the last samples included, at lattice coordinates
