@@ -40,9 +40,15 @@ struct ExactProgram {
   cl::Buffer data_double;
   // Points per work-item of the point kernels (exact_values, exact_values_gradients,
   // exact_neighbour_counts): 8 where the point-fold form has lanes (EXACT_POINTS_PER_ITEM,
-  // cl/exact/exact_reconstruct.clh), else 1.
+  // cl/exact/exact_reconstruct.clh), kCaseSortedPoints where they skip cases, else 1.
   std::size_t points_per_item = 1;
 };
+
+// Points per work-item where the point-fold form's lanes skip the cases no lane lies in (bcc2):
+// the work-item sorts them by case before it fills its lanes, eight at a time
+// (cl/reconstruct_exact.cl), so that more points give groups of fewer cases, against private
+// arrays that grow with them.
+constexpr std::size_t kCaseSortedPoints = 128;
 
 // How exact_reconstruct_at sums: by the point-fold form where the filter has one (one
 // polynomial per point) and eight points per work-item where there are lanes for it, or
@@ -78,6 +84,10 @@ inline ExactProgram exact_program(Context::Impl& cl, const Filter& filter, bool 
       p.headers.push_back(&kernels::exact_pointfold_clh);
       // The generated header says whether it has lanes.
       if (std::strstr(pointfold->text, "#define POINTFOLD_HAS_LANES 1")) p.points_per_item = 8;
+      if (std::strstr(pointfold->text, "#define POINTFOLD_SKIPS_CASES 1")) {
+        p.points_per_item = kCaseSortedPoints;
+        p.options += " -DEXACT_CASE_SORTED_POINTS=" + std::to_string(kCaseSortedPoints);
+      }
     }
     const double unused = 0.0;
     p.data = cl.buffer(CL_MEM_READ_ONLY, sizeof(float), "a stand-in for the exact pieces", &unused);
