@@ -2,8 +2,9 @@
 // cl/exact/generated/exact_pointfold_<ident>.clh): f̃ as one polynomial per point after folding
 // the point by the lattice's symmetry, against the per-neighbour sum over the kernel's pieces
 // (the same program without the point-fold header, ExactSum::per_neighbour), which shares none
-// of its fold, stencil, cases or coefficients; and the lane forms (eight points per work-item) of
-// the separable cc<n> against their one-point sums.
+// of its fold, stencil, cases or coefficients (bcc2's in work-items of many points, sorted by
+// case into lanes of eight); and the lane forms (eight points per work-item) of the separable
+// cc<n> against their one-point sums.
 #include <catch2/catch.hpp>
 #include <algorithm>
 #include <cmath>
@@ -140,6 +141,16 @@ TEST_CASE("exact point-fold form: equals the per-neighbour sum, values and gradi
     CHECK(w.gradient <= 1e-6 * 8 / h);
     WARN(f.name() << ": point-fold against per-neighbour over " << points.size() << " points: value "
                   << w.value << ", gradient " << w.gradient);
+    // Work-items of several lane groups (bcc2's, sorted by case) that the point count leaves
+    // partly filled: each point's result still lands at its own index.
+    CHECK(fold.points_per_item == (f.name() == "bcc2" ? detail::kCaseSortedPoints : 8));
+    for (std::size_t n : {std::size_t{1}, std::size_t{7}, std::size_t{9}, fold.points_per_item + 2}) {
+      INFO(n << " points");
+      const std::vector<Point> few(points.begin(), points.begin() + n);
+      const Worst wf = worst_difference(values_gradients(fold, dv, few), values_gradients(oracle, dv, few));
+      CHECK(wf.value <= 1e-6);
+      CHECK(wf.gradient <= 1e-6 * 8 / h);
+    }
   }
   CHECK(with_form >= 4);  // box-linear, bcc1, box-cubic, bcc2
 }
