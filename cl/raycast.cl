@@ -83,13 +83,15 @@ inline float3 gradient_at(VOLUME_PARAMS, float3 u) {
 // gradient volume, three planar volumes of ∂f̃/∂u at the samples (lattice_gradients below, once
 // per renderer, quasi-interpolated), reconstructed by the filter at u: G(u) = Σ_p (Q ∗ g)(p) φ(u − p). The table method
 // and the exact method of cc<n> take their weights once for f̃ and the three channels
-// (reconstruct_channels_at, exact_reconstruct_channels_at); the other exact filters and the
-// indicators reconstruct the channels as three more values.
+// (reconstruct_channels_at, exact_reconstruct_channels_at), the point-fold forms with a channels
+// form their polynomial once for all four in float4; the other exact filters and the indicators
+// reconstruct the channels as three more values.
 
 #if GRADIENT_VOLUME
-// CHANNELS_WITH_VALUE: whether the value's weights serve G's channels too (the table method, the
-// exact method of cc<n>). Otherwise G is three more reconstructions, which DVR takes only for the
-// samples it composites (gradient_volume_at).
+// CHANNELS_WITH_VALUE: whether one pass reconstructs G's channels with the value (the table
+// method; the exact method where it has exact_reconstruct_channels_at: cc<n>, box-linear, bcc1,
+// box-cubic). Otherwise G is three more reconstructions, which DVR takes only for the samples it
+// composites (gradient_volume_at).
 // Its gradient volume is then interleaved, one float4 (f, ∂f̃/∂u) a sample
 // (GRADIENT_VOLUME_INTERLEAVED, which the host decides by the same rule, render.cpp), and planar
 // otherwise.

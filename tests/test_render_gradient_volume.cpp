@@ -116,9 +116,12 @@ TEST_CASE("precomputed gradients: the filter's reconstruction of the shading gra
     KernelMethod method;
   };
   // The table method (its channels share the value's weights), the exact method with analytic
-  // (cc3) and with central-difference (box-linear) lattice gradients.
+  // (cc3) and with central-difference (box-linear, bcc1) lattice gradients; box-linear's and
+  // bcc1's channels come with the value from their point-fold polynomial in float4 (one case and
+  // five).
   for (const Case c : {Case{"bcc1", KernelMethod::table}, Case{"cc3", KernelMethod::exact},
-                       Case{"box-linear", KernelMethod::exact}, Case{"bcc3", KernelMethod::table}}) {
+                       Case{"box-linear", KernelMethod::exact}, Case{"bcc1", KernelMethod::exact},
+                       Case{"bcc3", KernelMethod::table}}) {
     INFO(c.filter);
     const Filter filter = Filter::parse(c.filter);
     const Volume v = signal_volume("ml", c.filter, 12);

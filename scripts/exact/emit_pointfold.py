@@ -87,9 +87,9 @@ def _horner(terms, names):
     return out
 
 
-def _case_body(pf, k, T, indent):
+def _case_body(pf, k, T, indent, gradient=True):
     """Statements for case k: the coefficients c_e, then *value and, with_gradient, the folded
-    gradient into gx, gy, gz."""
+    gradient into gx, gy, gz (without `gradient`, the value only)."""
     m = pf.cases[k]
     exps = sorted(m, key=lambda e: (sum(e), tuple(-v for v in e)))
     lines = []
@@ -97,6 +97,8 @@ def _case_body(pf, k, T, indent):
         lines.append("const %s c%d%d%d = %s;" % (T, e[0], e[1], e[2], _coefficient(m[e], "f")))
     value = {e: "c%d%d%d" % e for e in exps}
     lines.append("*value = %s;" % _horner(value, NAMES))
+    if not gradient:
+        return [indent + ln for ln in lines]
     lines.append("if (with_gradient) {")
     for a, g in enumerate(("gx", "gy", "gz")):
         d = {}
@@ -141,6 +143,32 @@ def skips_absent_cases(pf):
     return sum(pf.nonzeros(k) for k in range(len(pf.cases))) > LANE_SKIP_NONZEROS
 
 
+def has_channels(pf):
+    """Whether the channels form is written: the filters whose lanes evaluate every case (not
+    bcc2, whose header it would grow by a third)."""
+    return has_lanes(pf) and not skips_absent_cases(pf)
+
+
+def _channels_form(pf, w, out):
+    """pointfold_case_channels: f̃ of four channels at once, the samples float4 (the ray caster's
+    interleaved gradient volume: the value and ∂f̃/∂u at each sample), the coefficients' fixed
+    combinations the same in each channel."""
+    w("// f̃ of case k at the folded point (x, y, z) from four channels of samples at once.")
+    w("HOT_INLINE void pointfold_case_channels(int k, float x, float y, float z, const float4* f, float4* value) {")
+    if len(pf.cases) == 1:
+        out.extend(_case_body(pf, 0, "float4", "  ", gradient=False))
+    else:
+        w("  switch (k) {")
+        for k in range(len(pf.cases)):
+            w("    %s {" % ("default:" if k == len(pf.cases) - 1 else "case %d:" % k))
+            out.extend(_case_body(pf, k, "float4", "      ", gradient=False))
+            w("      break;")
+            w("    }")
+        w("  }")
+    w("}")
+    w("")
+
+
 def opencl_header(pf):
     spec = pf.pc.spec
     ident = spec.ident
@@ -164,6 +192,7 @@ def opencl_header(pf):
     w("//   int  pointfold_case(float x, float y, float z)           (int8 pointfold_case8 for float8)")
     w("//   POINTFOLD_HAS_LANES                        whether the lane forms (…8, float8) are written")
     w("//   POINTFOLD_SKIPS_CASES                      whether the lane form skips the cases no lane lies in")
+    w("//   POINTFOLD_HAS_CHANNELS                     whether pointfold_case_channels (float4 samples) is written")
     w("//   void pointfold_case_value(int k, x, y, z, const float* f, bool with_gradient,")
     w("//                             float* value, float* gx, float* gy, float* gz)  (pointfold_case_value8)")
     w("#ifndef %s" % guard)
@@ -175,6 +204,7 @@ def opencl_header(pf):
     w("#define POINTFOLD_CASES %d" % len(pf.cases))
     w("#define POINTFOLD_HAS_LANES %d" % int(has_lanes(pf)))
     w("#define POINTFOLD_SKIPS_CASES %d" % int(has_lanes(pf) and skips_absent_cases(pf)))
+    w("#define POINTFOLD_HAS_CHANNELS %d" % int(has_channels(pf)))
     flat = ", ".join("%d, %d, %d" % tuple(int(2 * v) for v in r) for r in pf.stencil)
     w("#define POINTFOLD_STENCIL_LIST %s" % flat)
     w("")
@@ -229,5 +259,7 @@ def opencl_header(pf):
                 out.extend(_case_body(pf, k, "float8", "  "))
                 w("}")
                 w("")
+    if has_channels(pf):
+        _channels_form(pf, w, out)
     w("#endif  // %s" % guard)
     return "\n".join(out) + "\n"

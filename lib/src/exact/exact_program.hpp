@@ -55,6 +55,17 @@ constexpr std::size_t kCaseSortedPoints = 128;
 // neighbour by neighbour over the kernel's pieces, one point per work-item (the tests' oracle).
 enum class ExactSum { fastest, per_neighbour };
 
+// Whether the exact method reconstructs three more channels with the value in one pass
+// (exact_reconstruct_channels_at, EXACT_HAS_CHANNELS in cl/exact/exact_reconstruct.clh): cc<n>
+// by its separable weights, the point-fold forms that have a channels form
+// (POINTFOLD_HAS_CHANNELS: box-linear, bcc1, box-cubic). The ray caster then interleaves its
+// gradient volume with the value (cl/raycast.cl, CHANNELS_WITH_VALUE).
+inline bool exact_reconstructs_channels(const Filter& filter) {
+  const FilterEntry& entry = registry_entry(filter);
+  if (entry.family == Filter::Family::tensor_bspline) return entry.exact == ExactForm::header && entry.order >= 1;
+  return entry.pointfold_header && std::strstr(entry.pointfold_header->text, "#define POINTFOLD_HAS_CHANNELS 1");
+}
+
 // The exact program of `filter`, evaluated from `data` (by default the filter's own data form
 // when it is data-driven, exact_data(filter); the tests pass bcc2's to compare the two forms).
 inline ExactProgram exact_program(Context::Impl& cl, const Filter& filter, bool with_double = false,

@@ -267,12 +267,13 @@ struct Renderer::Impl {
   // central differences cost six reconstructions a composited sample, the volume's G none with
   // the table's weights or three without (render-brain/<filter>/dvr-precomputed against
   // …/dvr-central, docs/benchmarks.md).
-  // Whether the reconstruction takes the gradient volume's channels with the value's weights (the
-  // table method; the exact method of cc<n>, whose separable weights serve both): its volume is
-  // then interleaved, the value beside the gradient (cl/raycast.cl, CHANNELS_WITH_VALUE).
+  // Whether the reconstruction takes the gradient volume's channels with the value in one pass
+  // (the table method; the exact method of cc<n>, whose separable weights serve both, and of the
+  // point-fold forms with a channels form, exact_reconstructs_channels): its volume is then
+  // interleaved, the value beside the gradient (cl/raycast.cl, CHANNELS_WITH_VALUE).
   bool channels_with_value() const {
     return !filter.piecewise_constant() &&
-           (method == KernelMethod::table || filter.family() == Filter::Family::tensor_bspline);
+           (method == KernelMethod::table || detail::exact_reconstructs_channels(filter));
   }
   bool uses_gradient_volume(const RenderOptions& o) const {
     if (o.gradient == ShadingGradient::precomputed) return true;
