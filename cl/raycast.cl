@@ -4,7 +4,9 @@
 //
 // Positions are marched in lattice units u = (x − origin)/h, where the volume is indexed; the ray
 // parameter t stays in world units, so depth is a world distance. Samples sit at
-// t_k = t_enter + k·step·h; a hit is the first sign change of f̃ − iso between t_{k−1} and t_k.
+// t_k = t_enter + k·step·h, t_enter the entry of the sample box (RenderOptions::sample_box; by
+// default the box that clips), and a ray casts the k whose t_k lies in the box that clips; a hit
+// is the first sign change of f̃ − iso between t_{k−1} and t_k.
 //
 // Empty-space skipping: blocks[] holds, per block of block_dims.w³ lattice cells (2³), what the
 // host found from the samples under the filter's support (every filter here is non-negative, up
@@ -198,26 +200,37 @@ inline float jitter_fraction(uint seed, int px, int py) {
 }
 
 // A pixel's primary ray, clipped to the box and in lattice units: u(t) = uo + t·ud, sampled at
-// t0 + k·dt for k = 0…n. With jitter, t0 is the box's entry plus the pixel's jitter fraction of a
-// step: neighbouring rays sample at different depths, which turns the wood-grain banding of a
-// fixed step into fine noise.
+// t0 + k·dt for k = first…last. t0 is the sample box's entry (with jitter, plus the pixel's jitter
+// fraction of a step: neighbouring rays sample at different depths, which turns the wood-grain
+// banding of a fixed step into fine noise); first…last are the k whose t_k lies in the box that
+// clips. Without a sample box the two boxes are one, and first = 0.
 typedef struct {
   int g;          // the pixel's index in the band of rows
   float3 d;       // the world direction (unit)
   float3 uo, ud;  // origin and direction in lattice units
   float3 inv_ud;  // 1/ud (±inf on the axes the ray does not move along): block exits by products
-  float t0, dt;   // entry distance and step, world units
+  float t0, dt;   // the samples' anchor and step, world units
   float inv_dt;   // 1/dt
-  int n;
+  int first, last;
 } Ray;
+
+// The samples of the sample box's chord [t0 − jitter, t_exit] that lie in the clipping box's
+// chord [ta, tb]: from the first at or past ta, to the last before tb. Parts of a frame whose
+// boxes share a face compute its t bit for bit alike (clip_ray), so of two neighbours along a ray
+// one ends where the other begins and no sample is cast twice or missed. The part that ends
+// where the sample box does keeps its last sample even on the exit, as the whole frame does.
+inline void sample_range(float ta, float tb, float t_exit, Ray *r) {
+  r->first = max(0, (int)ceil((ta - r->t0) / r->dt));
+  r->last = tb < t_exit ? (int)ceil((tb - r->t0) / r->dt) - 1 : (int)floor((t_exit - r->t0) / r->dt);
+}
 
 // The set-up both ray casters share: the pixel of work-item `id`, written as a miss (background,
 // NaN depth) until the caster finds better, and its ray. False when the work-item has
 // no pixel (r->g is then −1) or the ray misses the box.
 inline bool begin_ray(size_t id, int width, int height, int row0, int rows, float4 cam_position,
                       float4 cam_forward, float4 cam_right, float4 cam_up, int perspective, float4 box_lo,
-                      float4 box_hi, float4 origin_h, float step, uint jitter_seed, float4 background,
-                      __global float4 *color, __global float *depth, Ray *r) {
+                      float4 box_hi, float4 sample_lo, float4 sample_hi, float4 origin_h, float step,
+                      uint jitter_seed, float4 background, __global float4 *color, __global float *depth, Ray *r) {
   int px, py;
   r->g = -1;
   if (!tile_pixel(id, width, rows, row0, &px, &py, &r->g)) return false;
@@ -225,8 +238,10 @@ inline bool begin_ray(size_t id, int width, int height, int row0, int rows, floa
   camera_ray(px, py, width, height, cam_position, cam_forward, cam_right, cam_up, perspective, &o, &r->d);
   color[r->g] = (float4)(background.xyz, 0.0f);
   depth[r->g] = NAN;
-  float t1;
-  if (!clip_ray(o, r->d, box_lo.xyz, box_hi.xyz, &r->t0, &t1)) return false;
+  float ta, tb, t_exit;
+  if (!clip_ray(o, r->d, box_lo.xyz, box_hi.xyz, &ta, &tb)) return false;
+  // The sample box holds the box that clips (the host checks), so the ray enters it too.
+  clip_ray(o, r->d, sample_lo.xyz, sample_hi.xyz, &r->t0, &t_exit);
   float h = origin_h.w;
   r->uo = (o - origin_h.xyz) / h;
   r->ud = r->d / h;
@@ -234,7 +249,7 @@ inline bool begin_ray(size_t id, int width, int height, int row0, int rows, floa
   r->dt = step * h;
   r->inv_dt = 1.0f / r->dt;
   if (jitter_seed != 0u) r->t0 += jitter_fraction(jitter_seed, px, py) * r->dt;
-  r->n = (int)floor((t1 - r->t0) / r->dt);  // negative when the jitter steps past a short chord
+  sample_range(ta, tb, t_exit, r);  // last < first when the jitter steps past a short chord
   return true;
 }
 
@@ -381,7 +396,7 @@ inline float3 shade(float3 base, float3 normal, float3 d, float4 shading) {
 // lib/src/device/kernel_arguments.hpp, which checks each name and type against the kernel):
 // renaming a parameter here means renaming it there; the order is free.
 __kernel void raycast_iso(VOLUME_PARAMS, float4 origin_h, __global const char *blocks, int4 block_dims,
-                          __global const char *coarse_blocks, int4 coarse_dims, int skipping, float4 box_lo, float4 box_hi, float4 cam_position, float4 cam_forward,
+                          __global const char *coarse_blocks, int4 coarse_dims, int skipping, float4 box_lo, float4 box_hi, float4 sample_lo, float4 sample_hi, float4 cam_position, float4 cam_forward,
                           float4 cam_right, float4 cam_up, int perspective, int width, int height, int row0,
                           int rows, uint jitter_seed, float iso, float step, float tolerance, int surface_outputs, float4 surface,
                           float4 shading, float4 background, __global float4 *color, __global float *depth,
@@ -389,7 +404,7 @@ __kernel void raycast_iso(VOLUME_PARAMS, float4 origin_h, __global const char *b
   BEGIN_COUNTS;
   Ray r;
   bool traced = begin_ray(get_global_id(0), width, height, row0, rows, cam_position, cam_forward, cam_right, cam_up,
-                          perspective, box_lo, box_hi, origin_h, step, jitter_seed, background, color, depth, &r);
+                          perspective, box_lo, box_hi, sample_lo, sample_hi, origin_h, step, jitter_seed, background, color, depth, &r);
   // The surface outputs (render.hpp): three floats a pixel, NaN for a miss.
   if (surface_outputs && r.g >= 0) {
     vstore3((float3)(NAN), r.g, hits);
@@ -400,9 +415,14 @@ __kernel void raycast_iso(VOLUME_PARAMS, float4 origin_h, __global const char *b
     return;
   }
   COUNT(rays, 1);
-  int g = r.g, n = r.n;
+  int g = r.g, last_k = r.last;
   float h = origin_h.w, t0 = r.t0, dt = r.dt;
   float3 d = r.d, uo = r.uo, ud = r.ud;
+  // A crossing at k lies between t_{k−1} and t_k, so the march begins a sample before the ray's
+  // first, where there is one: a part of a frame then finds the crossing that begins in the part
+  // in front of it, and accepts only crossings at its own k (each crossing belongs to one part).
+  // The whole frame's k = 0 has no sample before it and no crossing at it.
+  const int begin = max(r.first - 1, 0);
   int prev_sign = 0;
   float prev_value = 0.0f;
   bool prev_known = false;
@@ -411,7 +431,7 @@ __kernel void raycast_iso(VOLUME_PARAMS, float4 origin_h, __global const char *b
   bool cur_known = false;
   Skipping skip;
   skipping_begin(&skip);
-  for (int k = 0; k <= n; ++k) {
+  for (int k = begin; k <= last_k; ++k) {
     float t = t0 + (float)k * dt;
     float3 u = uo + t * ud;
     int state = 0, last = k;
@@ -430,7 +450,7 @@ __kernel void raycast_iso(VOLUME_PARAMS, float4 origin_h, __global const char *b
       sign = state;
       COUNT(skipped, 1);
     }
-    if (k > 0 && sign != prev_sign) {
+    if (k > begin && sign != prev_sign) {
       hit_k = k;
       cur_value = v;
       cur_known = state == 0;
@@ -441,9 +461,9 @@ __kernel void raycast_iso(VOLUME_PARAMS, float4 origin_h, __global const char *b
     prev_known = state == 0;
     if (state != 0 && last > k) {
       // Every sample up to the block's exit has the block's sign: jump to the last of them.
-      COUNT(marched, min(last, n) - k);
-      COUNT(skipped, min(last, n) - k);
-      k = min(last, n);
+      COUNT(marched, min(last, last_k) - k);
+      COUNT(skipped, min(last, last_k) - k);
+      k = min(last, last_k);
     }
   }
   if (hit_k < 0) {
@@ -514,20 +534,20 @@ __kernel void raycast_iso(VOLUME_PARAMS, float4 origin_h, __global const char *b
 // entries the corrected opacity is interpolated instead of the per-h one, a difference of order
 // the square of one entry's change in α (1024 entries), far below a grey level.
 __kernel void raycast_dvr(VOLUME_PARAMS, float4 origin_h, __global const char *blocks, int4 block_dims,
-                          __global const char *coarse_blocks, int4 coarse_dims, int skipping, float4 box_lo, float4 box_hi, float4 cam_position, float4 cam_forward,
+                          __global const char *coarse_blocks, int4 coarse_dims, int skipping, float4 box_lo, float4 box_hi, float4 sample_lo, float4 sample_hi, float4 cam_position, float4 cam_forward,
                           float4 cam_right, float4 cam_up, int perspective, int width, int height, int row0,
                           int rows, uint jitter_seed, float step, __global const float4 *tf, int tf_size, float2 tf_range,
-                          float termination, float4 shading, float4 background, __global float4 *color,
+                          float termination, int clamp_color, float4 shading, float4 background, __global float4 *color,
                           __global float *depth, volatile __global ulong *counters) {
   BEGIN_COUNTS;
   Ray r;
   if (!begin_ray(get_global_id(0), width, height, row0, rows, cam_position, cam_forward, cam_right, cam_up,
-                 perspective, box_lo, box_hi, origin_h, step, jitter_seed, background, color, depth, &r)) {
+                 perspective, box_lo, box_hi, sample_lo, sample_hi, origin_h, step, jitter_seed, background, color, depth, &r)) {
     END_COUNTS;
     return;
   }
   COUNT(rays, 1);
-  int g = r.g, n = r.n;
+  int g = r.g, last_k = r.last;
   float h = origin_h.w, t0 = r.t0, dt = r.dt;
   float3 d = r.d, uo = r.uo, ud = r.ud;
   float3 sum = (float3)(0.0f);
@@ -536,13 +556,13 @@ __kernel void raycast_dvr(VOLUME_PARAMS, float4 origin_h, __global const char *b
   float scale = (float)(tf_size - 1) / (tf_range.y - tf_range.x);
   Skipping skip;
   skipping_begin(&skip);
-  for (int k = 0; k <= n; ++k) {
+  for (int k = r.first; k <= last_k; ++k) {
     float t = t0 + (float)k * dt;
     float3 u = uo + t * ud;
     if (skipping && k > skip.block_last) {
       if (skip_state(blocks, block_dims, coarse_blocks, coarse_dims, u, t, &r, k, &skip) != 0) {
         // Transparent up to the exit: on past the block's last sample.
-        int to = max(k, min(skip.block_last, n));
+        int to = max(k, min(skip.block_last, last_k));
         COUNT(marched, to - k + 1);
         COUNT(skipped, to - k + 1);
         k = to;
@@ -574,7 +594,9 @@ __kernel void raycast_dvr(VOLUME_PARAMS, float4 origin_h, __global const char *b
     alpha_sum += (1.0f - alpha_sum) * a;
     if (alpha_sum >= termination) break;
   }
-  color[g] = (float4)(clamp(sum + (1.0f - alpha_sum) * background.xyz, 0.0f, 1.0f), alpha_sum);
+  // Unclamped for a part of a frame that is composited with others (RenderOptions::clamp_color).
+  const float3 rgb = sum + (1.0f - alpha_sum) * background.xyz;
+  color[g] = (float4)(clamp_color ? clamp(rgb, 0.0f, 1.0f) : rgb, alpha_sum);
   depth[g] = first;
   END_COUNTS;
 }

@@ -18,6 +18,7 @@ add_executable(bccspline_tests
   test_render_gradient_volume.cpp
   test_render_raycast.cpp
   test_render_blocks.cpp
+  test_render_parts.cpp
   test_resample.cpp
   test_signals.cpp
   test_method_choice.cpp

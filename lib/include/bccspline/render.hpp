@@ -110,6 +110,16 @@ struct RenderOptions {
   double refine_tolerance = 1e-4;
   // Where rays are cast (world coordinates): by default the box of the volume's samples.
   std::optional<Box> bounds;
+  // The box whose entry anchors the samples: a ray is sampled at t0 + k·dt, t0 this box's entry
+  // (plus the jitter), and casts only the k whose t_k lies inside bounds. By default bounds
+  // itself, so that t0 is the entry of the box that clips. A part of a frame (one chunk of a
+  // sort-last render) sets it to the whole frame's bounds and bounds to its part, so that its
+  // samples are the whole frame's: parts of disjoint boxes that tile the whole take each sample
+  // of a ray once (a part owns [entry, exit) of its chord, the last part its exit too), and an
+  // isosurface part marches from the sample before its first one, so that it also finds the
+  // crossing that begins in the part in front of it (the volume must hold the samples that one
+  // reconstructs). Must hold bounds (or, without them, the volume's box).
+  std::optional<Box> sample_box;
   // The surface outputs of RenderResult (isosurface mode): where each ray hit and ∇f̃ there, for
   // measurements of one's own on the surface (the study library's angular error, for one).
   bool surface_outputs = false;
@@ -122,8 +132,17 @@ struct RenderOptions {
   Shading shading;
   std::array<float, 3> background{0.0f, 0.0f, 0.0f};
   TransferFunction transfer;  // DVR mode
-  // DVR: a ray stops once its accumulated opacity exceeds this.
+  // DVR: a ray stops once its accumulated opacity exceeds this. A part of a frame (sample_box)
+  // stops at its own opacity: composited front to back, the parts then give at least the whole
+  // ray's colour and opacity and exceed them by at most (1 − termination_opacity) times the
+  // largest shaded colour (1 − termination_opacity in opacity), the light behind the point where
+  // the whole ray stops; with 1 they are the whole ray's to float rounding.
   double termination_opacity = 0.99;
+  // DVR: the colour is clamped to [0, 1] (the specular term adds past 1 where the diffuse one is
+  // bright). A part of a frame that is composited with others leaves it unclamped, with a black
+  // background: the clamp of a sum is not the sum of the clamped parts, so the compositor
+  // clamps once, after the background.
+  bool clamp_color = true;
   // Jittered ray starts: with a seed other than 0, each ray's first sample is moved into the
   // volume by a fraction in [0, 1) of a step, hashed from the seed and the pixel, so the banding
   // of a fixed step (DVR's wood grain, an isosurface's terraces) becomes fine noise. The same
@@ -141,7 +160,8 @@ struct RenderOptions {
   // a frame without it does not pay.
   bool count_samples = false;
 
-  // Throws Error naming the bad option (size, step, tolerance, iso value, bounds, transfer function).
+  // Throws Error naming the bad option (size, step, tolerance, iso value, bounds, sample box (and
+  // bounds outside it), transfer function).
   void validate() const;
 };
 

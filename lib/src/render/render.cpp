@@ -49,6 +49,24 @@ cl_float4 f4(const Vec3& v, double w = 0.0) {
 }
 cl_float4 f4(const std::array<float, 3>& v, float w = 0.0f) { return {{v[0], v[1], v[2], w}}; }
 
+// An InvalidArgument unless the box is finite and not empty on every axis; `subject` names it
+// with its verb ("render bounds are").
+void check_box(const Box& box, const std::string& subject) {
+  for (int a = 0; a < 3; ++a)
+    if (!(box.lo[a] < box.hi[a]) || !std::isfinite(box.lo[a]) || !std::isfinite(box.hi[a]))
+      throw InvalidArgument(subject + " empty or not finite on axis " + std::string(1, "xyz"[a]));
+}
+
+// An InvalidArgument unless the box that clips (`what`) lies inside the sample box: a part of a
+// frame casts the frame's samples and cannot reach beyond it.
+void check_inside(const Box& box, const Box& sample_box, const std::string& what) {
+  auto range = [](double lo, double hi) { return "[" + detail::format_number(lo) + ", " + detail::format_number(hi) + "]"; };
+  for (int a = 0; a < 3; ++a)
+    if (box.lo[a] < sample_box.lo[a] || box.hi[a] > sample_box.hi[a])
+      throw InvalidArgument("the sample box " + range(sample_box.lo[a], sample_box.hi[a]) + " on axis " +
+                            std::string(1, "xyz"[a]) + " does not hold " + what + " " + range(box.lo[a], box.hi[a]));
+}
+
 // The largest opacity of a piecewise-linear transfer function over [lo, hi]: at the ends or at
 // a control point in between.
 double max_opacity(const TransferFunction& tf, double lo, double hi) {
@@ -202,10 +220,10 @@ void RenderOptions::validate() const {
   if (!(refine_tolerance > 0.0 && refine_tolerance < 1.0))
     throw InvalidArgument("refinement tolerance " + detail::format_number(refine_tolerance) + " must lie in (0, 1) (units of h)");
   if (!std::isfinite(iso_value)) throw InvalidArgument("iso value must be a finite number");
-  if (bounds) {
-    for (int a = 0; a < 3; ++a)
-      if (!(bounds->lo[a] < bounds->hi[a]) || !std::isfinite(bounds->lo[a]) || !std::isfinite(bounds->hi[a]))
-        throw InvalidArgument("render bounds are empty or not finite on axis " + std::string(1, "xyz"[a]));
+  if (bounds) check_box(*bounds, "render bounds are");
+  if (sample_box) {
+    check_box(*sample_box, "the sample box is");
+    if (bounds) check_inside(*bounds, *sample_box, "render bounds");
   }
   if (!(termination_opacity > 0.0 && termination_opacity <= 1.0))
     throw InvalidArgument("termination opacity " + detail::format_number(termination_opacity) + " must lie in (0, 1]");
@@ -500,6 +518,10 @@ RenderResult Renderer::render_rows(const Camera& camera, const RenderOptions& op
   // Where rays march, and the empty-space blocks they may skip.
   const ImagePlane plane = image_plane(camera, frame, options);
   const Box box = options.bounds ? *options.bounds : self.extent();
+  if (options.sample_box && !options.bounds) check_inside(box, *options.sample_box, "the volume's box (the default bounds)");
+  // Without a sample box the box that clips anchors the samples too (the kernel then marches as
+  // it always has).
+  const Box sample_box = options.sample_box ? *options.sample_box : box;
   check_samples_per_ray(box, options.step, self.volume.spacing);
   const std::vector<std::int8_t> states = self.block_states(options);
   const detail::CoarseBlocks coarse = detail::coarse_blocks(states, self.ranges, kCoarseBlockFactor);
@@ -545,6 +567,8 @@ RenderResult Renderer::render_rows(const Camera& camera, const RenderOptions& op
       .set("skipping", static_cast<cl_int>(options.empty_space_skipping ? 1 : 0))
       .set("box_lo", f4(box.lo))
       .set("box_hi", f4(box.hi))
+      .set("sample_lo", f4(sample_box.lo))
+      .set("sample_hi", f4(sample_box.hi))
       .set("cam_position", f4(camera.position))
       .set("cam_forward", f4(frame.forward))
       .set("cam_right", f4(plane.right))
@@ -577,7 +601,8 @@ RenderResult Renderer::render_rows(const Camera& camera, const RenderOptions& op
     args.set("tf", transfer)
         .set("tf_size", static_cast<cl_int>(kTransferEntries))
         .set("tf_range", table.range)
-        .set("termination", static_cast<float>(options.termination_opacity));
+        .set("termination", static_cast<float>(options.termination_opacity))
+        .set("clamp_color", static_cast<cl_int>(options.clamp_color ? 1 : 0));
   }
   args.check_complete();
 
