@@ -166,6 +166,8 @@ class Camera:
 
 _Transfer = Union[None, _Path, npt.ArrayLike]
 
+_Box = Tuple[Sequence[float], Sequence[float]]  # (lo, hi)
+
 @overload
 def render(context: Context, volume: Volume, filter: _FilterName, size: Union[int, Tuple[int, int]] = (512, 512),
            mode: Literal["iso", "dvr"] = "iso", iso: Optional[float] = None, camera: Optional[Camera] = None, *,
@@ -177,7 +179,9 @@ def render(context: Context, volume: Volume, filter: _FilterName, size: Union[in
            gradient: Literal["automatic", "central", "analytic", "precomputed"] = "automatic",
            method: Optional[Literal["automatic", "exact", "table"]] = None,
            prefilter: Literal["none", "interp", "quasi"] = "none", table_size: int = 256,
-           error_image: Literal[False] = False, jitter: int = 0) -> npt.NDArray[np.float32]: ...
+           error_image: Literal[False] = False, jitter: int = 0, bounds: Optional[_Box] = None,
+           sample_box: Optional[_Box] = None, termination: float = 0.99,
+           background: Sequence[float] = (0.0, 0.0, 0.0), depth: Literal[False] = False) -> npt.NDArray[np.float32]: ...
 @overload
 def render(context: Context, volume: Volume, filter: _FilterName, size: Union[int, Tuple[int, int]] = (512, 512),
            mode: Literal["iso", "dvr"] = "iso", iso: Optional[float] = None, camera: Optional[Camera] = None, *,
@@ -189,7 +193,37 @@ def render(context: Context, volume: Volume, filter: _FilterName, size: Union[in
            gradient: Literal["automatic", "central", "analytic", "precomputed"] = "automatic",
            method: Optional[Literal["automatic", "exact", "table"]] = None,
            prefilter: Literal["none", "interp", "quasi"] = "none", table_size: int = 256,
-           error_image: Literal[True] = ..., jitter: int = 0) -> Tuple[npt.NDArray[np.float32], npt.NDArray[np.float32]]: ...
+           error_image: Literal[True] = ..., jitter: int = 0, bounds: Optional[_Box] = None,
+           sample_box: Optional[_Box] = None, termination: float = 0.99,
+           background: Sequence[float] = (0.0, 0.0, 0.0), depth: Literal[False] = False) -> Tuple[npt.NDArray[np.float32], npt.NDArray[np.float32]]: ...
+@overload
+def render(context: Context, volume: Volume, filter: _FilterName, size: Union[int, Tuple[int, int]] = (512, 512),
+           mode: Literal["iso", "dvr"] = "iso", iso: Optional[float] = None, camera: Optional[Camera] = None, *,
+           projection: Optional[str] = None, position: Optional[Sequence[float]] = None,
+           look_at: Optional[Sequence[float]] = None, up: Optional[Sequence[float]] = None,
+           azimuth: Optional[float] = None, elevation: Optional[float] = None, distance: Optional[float] = None,
+           fov: Optional[float] = None, view_height: Optional[float] = None, step: float = 0.5,
+           transfer: _Transfer = None, skipping: bool = True,
+           gradient: Literal["automatic", "central", "analytic", "precomputed"] = "automatic",
+           method: Optional[Literal["automatic", "exact", "table"]] = None,
+           prefilter: Literal["none", "interp", "quasi"] = "none", table_size: int = 256,
+           error_image: Literal[False] = False, jitter: int = 0, bounds: Optional[_Box] = None,
+           sample_box: Optional[_Box] = None, termination: float = 0.99,
+           background: Sequence[float] = (0.0, 0.0, 0.0), depth: Literal[True] = ...) -> Tuple[npt.NDArray[np.float32], npt.NDArray[np.float32]]: ...
+@overload
+def render(context: Context, volume: Volume, filter: _FilterName, size: Union[int, Tuple[int, int]] = (512, 512),
+           mode: Literal["iso", "dvr"] = "iso", iso: Optional[float] = None, camera: Optional[Camera] = None, *,
+           projection: Optional[str] = None, position: Optional[Sequence[float]] = None,
+           look_at: Optional[Sequence[float]] = None, up: Optional[Sequence[float]] = None,
+           azimuth: Optional[float] = None, elevation: Optional[float] = None, distance: Optional[float] = None,
+           fov: Optional[float] = None, view_height: Optional[float] = None, step: float = 0.5,
+           transfer: _Transfer = None, skipping: bool = True,
+           gradient: Literal["automatic", "central", "analytic", "precomputed"] = "automatic",
+           method: Optional[Literal["automatic", "exact", "table"]] = None,
+           prefilter: Literal["none", "interp", "quasi"] = "none", table_size: int = 256,
+           error_image: Literal[True] = ..., jitter: int = 0, bounds: Optional[_Box] = None,
+           sample_box: Optional[_Box] = None, termination: float = 0.99,
+           background: Sequence[float] = (0.0, 0.0, 0.0), depth: Literal[True] = ...) -> Tuple[npt.NDArray[np.float32], npt.NDArray[np.float32], npt.NDArray[np.float32]]: ...
 
 def error_statistics(angles: npt.ArrayLike) -> dict[str, Any]: ...
 def read_image(path: _Path) -> npt.NDArray[np.float32]: ...

@@ -13,7 +13,11 @@ processes, ``dask.distributed``); each worker process uses its own default OpenC
 keeps the kernel tables its tasks made (:func:`table_cache_info`). :func:`downsample_to_bcc`
 puts a CC volume on BCC by the FCC low-pass chunk by chunk, each output chunk from its input
 region and a margin: there the result differs from the global FFT's by the ideal kernel's tail
-beyond the margin (measured in docs/scaling.md).
+beyond the margin (measured in docs/scaling.md). :func:`render` casts a frame sort-last: each
+chunk renders the rays through its own box, with the whole frame's samples, from its samples
+and a halo, into premultiplied RGBA and depth, and a last task composites the parts per pixel in
+depth order; the image is the one machine's ``bccspline.render`` to float rounding (DVR within
+the documented bound of its early ray termination, exactly with ``termination=1``).
 
 Storage: :func:`to_zarr` writes a volume as one Zarr array, chunked along Z, Y and X with both
 BCC sub-lattices in each chunk, and its attributes ``{"bccspline": {"version": 1, "lattice":
@@ -21,6 +25,7 @@ BCC sub-lattices in each chunk, and its attributes ``{"bccspline": {"version": 1
 and 3 are read, and either is written (3 by default).
 """
 
+import itertools
 import math
 import os
 import shutil
@@ -38,9 +43,11 @@ except ImportError as missing:  # pragma: no cover - the message is the point
         "(or dask[array] and zarr)") from missing
 
 from . import _core
+from ._camera import camera_from
 from ._context import handle_of
 from ._reconstruct import Reconstructor, check_mode, reflect_points, resample_grid
-from ._volume import Volume, mirror_planes
+from ._render import _cast, _frame_arguments
+from ._volume import Volume, check_volume, mirror_planes
 
 FORMAT_KEY = "bccspline"
 FORMAT_VERSION = 1
@@ -207,8 +214,13 @@ def _checked(volume, filter, prefilter, mode):
     Filter and the halo: the spacings of samples a point needs beyond its own cell (the support,
     the prefilter's reach, and two spacings for the table's band and the sub-lattices' half
     offset)."""
-    from . import Filter
     check_mode(mode)
+    return _filter_and_halo(volume, filter, prefilter)
+
+
+def _filter_and_halo(volume, filter, prefilter):
+    """_checked's filter and halo, for a task of any kind."""
+    from . import Filter
     f = Filter(filter) if isinstance(filter, str) else filter
     if f.lattice != volume.lattice:
         raise ValueError(f"filter {f.name} reconstructs {f.lattice} data, the volume is {volume.lattice}")
@@ -580,3 +592,151 @@ def downsample_to_bcc(volume, factor=2, *, margin=16, chunks=64, taper=None):
     array = da.concatenate([da.concatenate([da.concatenate(row, axis=3) for row in plane], axis=2)
                             for plane in blocks], axis=1)
     return ChunkedVolume(array, "bcc", volume.spacing * factor, volume.origin)
+
+
+# Rendering sort-last ----------------------------------------------------------------------------
+
+def _render_halo(halo, f, step, mode, gradient):
+    """The spacings of samples a part of a frame needs beyond its box: reconstruction's ``halo``
+    (_filter_and_halo), one step more (an isosurface part marches from the sample before its
+    box, and refines a crossing between the two), and the shading gradient's reach: ½ for
+    central differences (rounded up), or for the precomputed gradient volume (DVR's default, and
+    gradient="precomputed") its stencil's: the support, two spacings for the table's band and
+    the half offset, and the quasi-interpolation taps that sharpen it."""
+    precomputed = gradient == "precomputed" or (gradient == "automatic" and mode == "dvr")
+    reach = int(math.ceil(f.support)) + 2 + f.prefilter_margin("quasi") if precomputed else 1
+    return halo + int(math.ceil(step)) + reach
+
+
+def _part_faces(chunk_starts, n, halo, axis):
+    """Per axis, the sample indices of the faces between parts: each chunk's first sample, the
+    last sample closing the last part (a chunk of one sample there spans no cells). A last part
+    thinner than ``halo`` cells joins the one before it; any other is refused."""
+    faces = [int(i) for i in chunk_starts if i < n - 1] + [n - 1]
+    if len(faces) > 2 and faces[-1] - faces[-2] < halo:
+        del faces[-2]
+    widths = np.diff(faces)
+    if len(faces) > 2 and widths.min() < halo:
+        raise ValueError(f"a chunk of {int(widths.min())} cells along {axis} is smaller than the halo of {halo} "
+                         f"samples a part of the frame reads beyond its box (each part casts a whole image and "
+                         f"reads its halo): chunk the volume in at least {halo} samples per axis")
+    return faces
+
+
+def _render_part(samples, lattice, spacing, origin, filter, camera, arguments):
+    """One task: the part of the frame inside its box (``arguments["bounds"]``), sampled on the
+    whole frame's steps, as premultiplied RGBA over black, unclamped, and its depth; with this
+    process's kernel table where the render's method is the table."""
+    cut = Volume.from_array(np.asarray(samples), lattice, spacing, origin)
+    method = _core.resolve_render_method(handle_of(None), filter, arguments["method"], arguments["mode"],
+                                         arguments["gradient"])
+    tables = _kernel_tables(filter, arguments["table_size"], False) if method == "table" else None
+    rgba, _, depth = _cast(None, check_volume(cut), filter, camera, arguments, clamp=False, tables=tables)
+    return rgba, depth
+
+
+def _composite(parts, mode, background, with_depth):
+    """The final task: the parts composited per pixel in the order of their depths (NaN, nothing
+    there, last): DVR front to back, C = C + (1 − A)·c and A likewise, then the background behind
+    and the colour clamped to [0, 1]; isosurfaces take the nearest hit, the background where none
+    is. Returns the RGBA image, and the nearest depth with ``with_depth``."""
+    rgba = np.stack([p[0] for p in parts])
+    depth = np.stack([p[1] for p in parts])
+    nearest = np.fmin.reduce(depth, axis=0)
+    order = np.argsort(np.where(np.isnan(depth), np.inf, depth), axis=0, kind="stable")
+    ordered = np.take_along_axis(rgba, order[..., None], axis=0)
+    background = np.asarray(background, dtype=np.float64)
+    if mode == "iso":
+        out = ordered[0].astype(np.float64)
+        miss = np.isnan(nearest)
+        out[miss, :3] = background
+        out[miss, 3] = 0.0
+    else:
+        out = np.zeros(rgba.shape[1:], dtype=np.float64)
+        for part in ordered:
+            out += (1.0 - out[..., 3:]) * part
+        out[..., :3] = np.clip(out[..., :3] + (1.0 - out[..., 3:]) * background, 0.0, 1.0)
+    image = out.astype(np.float32)
+    return (image, nearest) if with_depth else image
+
+
+def render(volume, filter, size=(512, 512), mode="iso", iso=None, camera=None, *, projection=None, position=None,
+           look_at=None, up=None, azimuth=None, elevation=None, distance=None, fov=None, view_height=None, step=0.5,
+           transfer=None, skipping=True, gradient="automatic", method=None, prefilter="none", table_size=256,
+           jitter=0, bounds=None, termination=0.99, background=(0.0, 0.0, 0.0), depth=False, chunks=None,
+           scheduler=None, compute=True):
+    """One frame of ``volume`` reconstructed with ``filter``, rendered sort-last: the chunked form
+    of ``bccspline.render``, with its arguments (``mode``, ``iso``, the camera and its keywords,
+    ``step``, ``transfer``, ``skipping``, ``gradient``, ``method``, ``prefilter``,
+    ``table_size``, ``jitter``, ``bounds``, ``termination``, ``background``, ``depth``) and its
+    default camera, the view that frames the volume's box (or ``bounds``, which must lie inside
+    it). Returns the ``(h, w, 4)`` float32 RGBA image, with ``depth=True`` the pair ``(rgba,
+    depth)``; with ``compute=False`` a Dask Delayed of it instead (for ``client.compute`` and
+    ``distributed.progress``), otherwise computed now (``scheduler`` goes to ``dask.compute``;
+    ``dask.diagnostics.ProgressBar`` shows the tasks).
+
+    Each part is one task: a chunk of the volume's samples (``chunks`` samples per axis, Z, Y, X,
+    or by default the volume's own chunks) casts the rays through its box, its cells clipped to
+    ``bounds``, with the whole frame's samples (the ``sample_box`` of ``bccspline.render``), from
+    the samples of its box and a halo (the filter's support, the prefilter's reach, a step, the
+    shading gradient's reach), into premultiplied RGBA over black and depth. A last task
+    composites the parts per pixel by their depths (DVR front to back, isosurfaces the nearest
+    hit) and puts ``background`` behind. An isosurface is the one machine's frame to float
+    rounding; so is DVR with ``termination=1``. Each part stops its rays at ``termination`` of its
+    own opacity, so with termination below 1 the composite has the whole ray's light and up to
+    (1 − termination) × the brightest shaded colour more per channel (1 − termination in alpha):
+    the light behind the point where the one-machine ray stops (about 0.012 at the default
+    0.99). A volume of data needs ``iso`` in mode iso and ``transfer`` in mode dvr (the one
+    machine's default transfer function comes from the histogram of the whole volume). A chunk
+    (but the last of an axis, which joins the one before it) smaller than the halo is refused."""
+    volume = _as_chunked(volume)
+    if mode not in ("iso", "dvr"):
+        raise ValueError(f"mode must be 'iso' or 'dvr', got {mode!r}")
+    if mode == "iso" and iso is None:
+        raise ValueError("mode='iso' needs iso= (the isovalue) for a chunked volume, as for any volume of data")
+    if mode == "dvr" and transfer is None:
+        raise ValueError("mode='dvr' on a chunked volume needs transfer=: the one-machine default comes from the "
+                         "histogram of the whole volume in memory")
+    step = float(step)
+    if not (step > 0.0 and math.isfinite(step)):
+        raise ValueError(f"step must be a positive number of spacings, got {step!r}")
+    f, halo = _filter_and_halo(volume, filter, prefilter)
+    halo = _render_halo(halo, f, step, mode, gradient)
+    arguments = _frame_arguments(size, mode, iso, step, transfer, skipping, gradient, method, prefilter, table_size,
+                                 jitter, bounds, None, termination, background)
+    # The parts over black, the background behind their composite.
+    background, arguments["background"] = arguments["background"], (0.0, 0.0, 0.0)
+    box_lo, box_hi = (np.asarray(b, dtype=np.float64) for b in volume.box)
+    whole = arguments["bounds"] or volume.box
+    lo, hi = (np.asarray(b, dtype=np.float64) for b in whole)
+    if (lo < box_lo).any() or (hi > box_hi).any():
+        raise ValueError(f"bounds {whole} reach beyond the volume's box {volume.box}: a chunked render casts rays "
+                         "only where it has samples")
+    arguments["sample_box"] = (tuple(lo), tuple(hi))
+    cam = camera_from(camera, whole, projection=projection, position=position, look_at=look_at, up=up,
+                      azimuth=azimuth, elevation=elevation, distance=distance, fov=fov, view_height=view_height)
+
+    # The parts' faces per axis (x, y, z), in world coordinates: both neighbours of a face take
+    # the same number, so that the ray caster splits their samples exactly.
+    dims = volume.dims
+    if chunks is None:
+        starts = [np.cumsum((0,) + c[:-1]) for c in reversed(volume.array.chunks[-3:])]
+    else:
+        starts = [np.arange(0, n, c) for n, c in zip(dims, reversed(_chunk_spec("cc", chunks)))]
+    faces = [_part_faces(starts[a], dims[a], halo, "xyz"[a]) for a in range(3)]
+    coordinates = [volume.origin[a] + volume.spacing * np.asarray(faces[a], dtype=np.float64) for a in range(3)]
+    task = dask.delayed(_render_part, pure=True)
+    parts = []
+    for index in itertools.product(*(range(len(axis) - 1) for axis in faces)):  # x, y, z
+        part_lo = np.maximum(lo, [coordinates[a][index[a]] for a in range(3)])
+        part_hi = np.minimum(hi, [coordinates[a][index[a] + 1] for a in range(3)])
+        if (part_lo >= part_hi).any():
+            continue  # outside the bounds
+        samples, cut_origin = _cut(volume, *_index_range(np.array([part_lo, part_hi]), volume, halo))
+        part = dict(arguments, bounds=(tuple(part_lo), tuple(part_hi)))
+        parts.append(task(samples, volume.lattice, volume.spacing, cut_origin, f.name, cam, part))
+    image = dask.delayed(_composite, pure=True)(parts, mode, background, bool(depth))
+    if not compute:
+        return image
+    (result,) = dask.compute(image, scheduler=scheduler)
+    return result

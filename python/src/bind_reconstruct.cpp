@@ -55,17 +55,6 @@ std::shared_ptr<ReconstructorHandle> make_reconstructor(SharedContext context, p
   return handle;
 }
 
-// A kernel table, and its derivative table where gradients are wanted, made once and lent to the
-// reconstructors of many volumes: bccspline.dask keeps these per worker process, so that the
-// tasks over a volume's chunks do not each tabulate the filter again. Host memory only, so one
-// serves every context.
-struct TablesHandle {
-  Filter filter;
-  int table_size;
-  KernelTable table;
-  std::optional<DerivativeTable> derivative;
-};
-
 std::shared_ptr<TablesHandle> make_tables(SharedContext context, py::handle filter_arg, int table_size,
                                           bool derivative) {
   const Filter filter = filter_from(filter_arg);

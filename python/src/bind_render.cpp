@@ -34,17 +34,28 @@ Projection parse_projection(const std::string& name) {
   throw InvalidArgument("projection expects perspective or orthographic, got '" + name + "'");
 }
 
-// One frame, as bccspline render makes it: tabulate, prefilter, cast; for an analytic signal in
-// isosurface mode also the angular error of the gradients against the signal's exact ones.
+using BoxCorners = std::pair<Vec3, Vec3>;  // (lo, hi)
+
+// One frame, as bccspline render makes it: tabulate (or take `tables`, made beforehand for this
+// filter and table size), prefilter, cast; for an analytic signal in isosurface mode also the
+// angular error of the gradients against the signal's exact ones. `bounds`, `sample_box`,
+// `termination`, `background` and `clamp` are those of RenderOptions (a part of a frame for a
+// compositor: bccspline.dask.render).
 py::tuple render_frame(SharedContext context, const VolumeHandle& volume, py::handle filter_arg, const Camera& camera,
                        int width, int height, const std::string& mode, std::optional<double> iso, double step,
                        std::optional<std::vector<std::array<double, 5>>> transfer,
                        std::optional<std::string> transfer_file, bool skipping, const std::string& gradient,
                        const std::string& method_name, const std::string& prefilter_name, int table_size,
-                       bool error_image, std::uint32_t jitter) {
+                       bool error_image, std::uint32_t jitter, std::optional<BoxCorners> bounds,
+                       std::optional<BoxCorners> sample_box, double termination, std::array<float, 3> background,
+                       bool clamp, const TablesHandle* tables) {
   const Filter filter = filter_from(filter_arg);
   check_lattice(filter, volume.volume);
   const TableOptions table_options = table_options_of(table_size);
+  if (tables && (tables->filter.name() != filter.name() || tables->table_size != table_size))
+    throw InvalidArgument("the kernel tables lent to render are of " + tables->filter.name() + " at " +
+                          std::to_string(tables->table_size) + ", the frame's of " + filter.name() + " at " +
+                          std::to_string(table_size));
   const Prefilter prefilter_kind = parse_prefilter(prefilter_name);
   const bool analytic = !volume.signal.empty();
   RenderOptions options;
@@ -79,6 +90,11 @@ py::tuple render_frame(SharedContext context, const VolumeHandle& volume, py::ha
     throw InvalidArgument("the angular-error image needs mode='iso'");
   options.surface_outputs = error_image;
   options.jitter_seed = jitter;
+  if (bounds) options.bounds = Box{bounds->first, bounds->second};  // the signal's [−1, 1]³ otherwise
+  if (sample_box) options.sample_box = Box{sample_box->first, sample_box->second};
+  options.termination_opacity = termination;
+  options.background = background;
+  options.clamp_color = clamp;
   // The frame is cast in bands of rows (about 20; the same rays, so the same image), and between
   // two bands the interpreter's pending signals are handled: Ctrl-C raises KeyboardInterrupt
   // within a band instead of at the end of the frame.
@@ -95,8 +111,9 @@ py::tuple render_frame(SharedContext context, const VolumeHandle& volume, py::ha
     DeviceWork work(*context);
     Context& c = context->context;
     const KernelMethod method = resolve_render_method(c, filter, requested, options.mode, options.gradient);
-    std::optional<KernelTable> table;
-    if (method == KernelMethod::table) table.emplace(tabulate(c, filter, table_options));
+    std::optional<KernelTable> made;
+    if (method == KernelMethod::table && !tables) made.emplace(tabulate(c, filter, table_options));
+    const KernelTable* table = method != KernelMethod::table ? nullptr : tables ? &tables->table : &*made;
     // The samples are prefiltered as they are given (bccspline render --signal widens an analytic
     // signal's grid by the prefilter's margin first; here the caller chose the volume).
     Volume coefficients = prefilter_kind == Prefilter::none ? Volume{}
@@ -108,7 +125,7 @@ py::tuple render_frame(SharedContext context, const VolumeHandle& volume, py::ha
     if (error_image) angles = angular_error_image(c, frame, *signal);
   }
   py::object angle_array = error_image ? py::object(image_array(std::move(angles))) : py::none();
-  return py::make_tuple(image_array(std::move(frame.color)), angle_array);
+  return py::make_tuple(image_array(std::move(frame.color)), angle_array, image_array(std::move(frame.depth)));
 }
 
 }  // namespace
@@ -186,7 +203,24 @@ void bind_render(py::module_& m) {
   m.def("render", &render_frame, py::arg("context"), py::arg("volume"), py::arg("filter"), py::arg("camera"),
         py::arg("width"), py::arg("height"), py::arg("mode"), py::arg("iso"), py::arg("step"), py::arg("transfer"),
         py::arg("transfer_file"), py::arg("skipping"), py::arg("gradient"), py::arg("method"), py::arg("prefilter"),
-        py::arg("table_size"), py::arg("error_image"), py::arg("jitter"));
+        py::arg("table_size"), py::arg("error_image"), py::arg("jitter"), py::arg("bounds"), py::arg("sample_box"),
+        py::arg("termination"), py::arg("background"), py::arg("clamp"), py::arg("tables").none(true));
+
+  // The kernel method render() takes for this filter, mode and gradient on the context's device
+  // (resolve_render_method): bccspline.dask lends its tasks' renders a kernel table only where
+  // it is the table method.
+  m.def(
+      "resolve_render_method",
+      [](SharedContext context, py::handle filter_arg, const std::string& method, const std::string& mode,
+         const std::string& gradient) {
+        const Filter filter = filter_from(filter_arg);
+        const KernelMethod requested = parse_kernel_method(method);
+        const RenderMode render_mode = parse_render_mode(mode);
+        const ShadingGradient shading = parse_shading_gradient(gradient);
+        DeviceWork work(*context);  // the choice may measure the methods on the device
+        return to_string(resolve_render_method(context->context, filter, requested, render_mode, shading));
+      },
+      py::arg("context"), py::arg("filter"), py::arg("method"), py::arg("mode"), py::arg("gradient"));
 
   m.def(
       "error_statistics",

@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -56,6 +57,17 @@ struct VolumeHandle {
   std::string signal;
 };
 using SharedVolume = std::shared_ptr<VolumeHandle>;
+
+// A kernel table, and its derivative table where gradients are wanted, made once and lent to the
+// reconstructors and renderers of many volumes: bccspline.dask keeps these per worker process,
+// so that the tasks over a volume's chunks do not each tabulate the filter again. Host memory
+// only, so one serves every context.
+struct TablesHandle {
+  Filter filter;
+  int table_size;
+  KernelTable table;
+  std::optional<DerivativeTable> derivative;
+};
 
 // The vector's storage, moved (not copied) into a numpy array of the given shape (C order): the
 // array owns it through a capsule and frees it when the last view goes.

@@ -149,14 +149,19 @@ def test_distributed_processes_give_the_threaded_bytes():
     by_table = bd.resample(bd.from_volume(volume, chunks=5), "bcc3", chunks=5, method="table", table_size=64)
     threaded = lazy.compute(scheduler="threads")
     threaded_table = by_table.compute(scheduler="threads")
+    frame = bd.render(bd.from_volume(signal_data("bcc"), chunks=13), "bcc3", size=64, mode="dvr", transfer=TRANSFER,
+                      table_size=64, jitter=3, compute=False)
+    threaded_frame = frame.compute(scheduler="threads")
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
                                   host="127.0.0.1") as cluster, distributed.Client(cluster) as client:
         on_cluster = client.compute(lazy).result()
         client.run(bd.clear_table_cache)
         table_on_cluster = client.compute(by_table).result()
         caches = client.run(bd.table_cache_info)
+        frame_on_cluster = client.compute(frame).result()  # the parts' tables made as they go
     assert on_cluster.tobytes() == threaded.tobytes()
     assert table_on_cluster.tobytes() == threaded_table.tobytes()
+    assert frame_on_cluster.tobytes() == threaded_frame.tobytes()
     # Each worker process tabulated bcc3 at most once and lent it to its other tasks.
     assert len(caches) == 2
     assert all(c["made"] <= 1 and c["tables"] in ([], [("bcc3", 64, False)]) for c in caches.values())
@@ -194,6 +199,100 @@ def test_tasks_reuse_the_kernel_table_of_their_process():
     assert bd.table_cache_info() == {"tables": [], "made": 0, "reused": 0, "bytes": 0}
     with pytest.raises(ValueError, match="no derivative table"):
         bd.reconstruct(volume, "bcc0", points, gradients=True, method="table", table_size=64)
+
+
+# Rendering sort-last ---------------------------------------------------------------------------
+
+# Colour and opacity ramp up through the signal's range, white at the top: shaded colours reach
+# past 1 there (the specular term), where a part's clamp would show.
+TRANSFER = [(0.25, 0.2, 0.3, 1.0, 0.0), (0.5, 1.0, 0.6, 0.2, 0.12), (0.8, 1.0, 1.0, 1.0, 0.6)]
+
+
+def signal_data(lattice, resolution=24, origin=(-1.3, -0.9, -1.1)):
+    """The Marschner–Lobb signal's samples as a volume of data (no signal attached, so both
+    renders frame its box), moved to an awkward origin."""
+    signal = bccspline.sample_signal("ml", lattice, resolution)
+    return bccspline.Volume.from_array(signal.array, lattice, signal.spacing, origin)
+
+
+@pytest.mark.parametrize("mode", ["iso", "dvr"])
+@pytest.mark.parametrize("name, chunks, jitter", [
+    ("cc1", (7, 9, 8), 0), ("bcc1", (13, 12, 14), 5), ("bcc3", (12, 14, 13), 0), ("box-cubic", (13, 15, 12), 9)])
+def test_render_equals_one_machine(name, chunks, jitter, mode):
+    f = bccspline.Filter(name)
+    volume = signal_data(f.lattice)
+    # Termination 1: each part's rays then run to their box's end, and the composite is the
+    # whole ray's to float rounding (with termination below 1 it may exceed it, by the bound the
+    # next test checks).
+    keywords = dict(size=64, mode=mode, iso=0.5, transfer=TRANSFER if mode == "dvr" else None, termination=1,
+                    jitter=jitter, table_size=64)
+    expected = bccspline.render(None, volume, name, **keywords)
+    if name == "cc1" and mode == "dvr":
+        chunks = (11, 12, 13)  # the precomputed gradient volume's halo
+    chunked = bd.from_volume(volume, chunks=chunks)
+    got = bd.render(chunked, name, **keywords, scheduler="threads")
+    assert got.shape == (64, 64, 4) and got.dtype == np.float32
+    assert expected[..., 3].mean() > 0.1  # something is seen
+    np.testing.assert_allclose(got, expected, rtol=0, atol=1 / 255)
+    if mode == "iso":
+        assert ((got[..., 3] > 0) == (expected[..., 3] > 0)).all()  # the same hits
+
+
+def test_render_with_termination_within_its_bound_and_by_the_given_chunks():
+    volume = signal_data("bcc")
+    keywords = dict(size=64, mode="dvr", transfer=TRANSFER, table_size=64, background=(0.2, 0.3, 0.4))
+    expected = bccspline.render(None, volume, "bcc1", **keywords)  # termination 0.99
+    got, depth = bd.render(bd.from_volume(volume, chunks=32), "bcc1", chunks=(11, 13, 12), depth=True, **keywords)
+    _, expected_depth = bccspline.render(None, volume, "bcc1", **keywords, depth=True)
+    # Each part stops at 0.99 of its own opacity, at or after the point where the whole ray
+    # stops: the composite exceeds the whole by at most (1 − 0.99) × the brightest shaded colour
+    # (white: ambient 0.12 + diffuse 0.75 + specular 0.35) in colour, 0.01 in opacity; with the
+    # background behind, by 0.01 times the larger of that colour and the background's.
+    bound = 0.01 * 1.22
+    difference = got.astype(np.float64) - expected
+    assert np.abs(difference).max() <= bound + 1e-5
+    assert difference[..., 3].min() >= -1e-5 and difference[..., 3].max() <= 0.01 + 1e-5
+    np.testing.assert_allclose(depth, expected_depth, rtol=0, atol=1e-4)  # the first composited sample
+    # Misses show the background.
+    missed = expected[..., 3] == 0
+    assert missed.any()
+    np.testing.assert_allclose(got[missed], np.tile([0.2, 0.3, 0.4, 0.0], (int(missed.sum()), 1)), atol=1e-7)
+
+
+def test_render_with_a_prefilter_and_bounds_equals_one_machine():
+    volume = signal_data("bcc")
+    lo, hi = (np.asarray(b) for b in volume.box)
+    bounds = (tuple(lo + 0.21 * (hi - lo)), tuple(hi - 0.13 * (hi - lo)))
+    keywords = dict(size=64, iso=0.5, prefilter="quasi", bounds=bounds, table_size=64)
+    expected = bccspline.render(None, volume, "bcc3", **keywords)
+    got = bd.render(bd.from_volume(volume, chunks=(12, 13, 11)), "bcc3", **keywords)
+    np.testing.assert_allclose(got, expected, rtol=0, atol=1 / 255)
+    lazy = bd.render(bd.from_volume(volume, chunks=12), "bcc3", compute=False, **keywords)
+    assert lazy.compute(scheduler="sync").tobytes() == bd.render(bd.from_volume(volume, chunks=12), "bcc3",
+                                                                  **keywords).tobytes()
+
+
+def test_render_refuses_small_chunks_and_bad_input():
+    volume = signal_data("bcc", resolution=12)
+    chunked = bd.from_volume(volume, chunks=5)
+    with pytest.raises(ValueError, match="a chunk of 5 cells along x is smaller than the halo of 6 samples"):
+        bd.render(chunked, "bcc3", size=8, iso=0.5)
+    with pytest.raises(ValueError, match="a chunk of 9 cells along y is smaller than the halo of 11 samples"):
+        bd.render(chunked, "bcc3", size=8, iso=0.5, chunks=(8, 9, 10), mode="dvr", transfer=TRANSFER)
+    with pytest.raises(ValueError, match="needs iso="):
+        bd.render(volume, "bcc3", size=8)
+    with pytest.raises(ValueError, match="needs transfer="):
+        bd.render(volume, "bcc3", size=8, mode="dvr")
+    with pytest.raises(ValueError, match="mode must be 'iso' or 'dvr'"):
+        bd.render(volume, "bcc3", size=8, mode="mip")
+    with pytest.raises(ValueError, match="reconstructs cc data"):
+        bd.render(volume, "cc3", size=8, iso=0.5)
+    with pytest.raises(ValueError, match="reach beyond the volume's box"):
+        bd.render(volume, "bcc3", size=8, iso=0.5, bounds=((-5, -1, -1), (0, 0, 0)))
+    with pytest.raises(ValueError, match="step must be a positive number"):
+        bd.render(volume, "bcc3", size=8, iso=0.5, step=0)
+    with pytest.raises(ValueError, match="image size 0x8"):
+        bd.render(volume, "bcc3", size=(0, 8), iso=0.5, chunks=8)
 
 
 # CC → BCC, chunk by chunk -----------------------------------------------------------------------

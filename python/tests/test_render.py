@@ -72,6 +72,52 @@ def test_dvr_of_data_is_the_clis(context, cli, tmp_path):
         bccspline.render(context, volume, "box-cubic", size=16, mode="dvr", jitter=-1)
 
 
+def test_bounds_sample_box_termination_background_and_depth(context):
+    volume = bccspline.sample_signal("ml", "bcc", 16, filter="bcc1", context=context)
+    rgba = bccspline.render(context, volume, "bcc1", size=32)
+    # A signal's bounds are [−1, 1]³, which anchor its samples too: given, the same bytes.
+    cube = ((-1.0, -1.0, -1.0), (1.0, 1.0, 1.0))
+    same, depth = bccspline.render(context, volume, "bcc1", size=32, bounds=cube, sample_box=cube, depth=True)
+    np.testing.assert_array_equal(same, rgba)
+    assert depth.shape == (32, 32) and depth.dtype == np.float32
+    assert (np.isnan(depth) == (rgba[..., 3] == 0)).all() and (depth[rgba[..., 3] > 0] > 0).all()
+    rgba2, angles, depth2 = bccspline.render(context, volume, "bcc1", size=32, error_image=True, depth=True)
+    np.testing.assert_array_equal(depth2, depth)
+    assert angles.shape == (32, 32)
+    # The background shows where rays miss, with alpha 0.
+    red = bccspline.render(context, volume, "bcc1", size=32, background=(1, 0, 0))
+    missed = rgba[..., 3] == 0
+    assert missed.any()
+    np.testing.assert_array_equal(red[missed], np.tile([1, 0, 0, 0], (int(missed.sum()), 1)))
+    np.testing.assert_array_equal(red[~missed], rgba[~missed])
+    # A part of the frame, the half z ≥ 0, cast on the frame's samples: its DVR is the frame's
+    # over the samples it holds, so composited in front of the other half it is the frame.
+    halves = [((-1, -1, 0), (1, 1, 1)), ((-1, -1, -1), (1, 1, 0))]
+    whole = bccspline.render(context, volume, "bcc1", size=32, mode="dvr", termination=1)
+    parts = [bccspline.render(context, volume, "bcc1", size=32, mode="dvr", termination=1, bounds=b,
+                              sample_box=cube, depth=True) for b in halves]
+    order = np.where(np.nan_to_num(parts[0][1], nan=np.inf) <= np.nan_to_num(parts[1][1], nan=np.inf), 0, 1)
+    front = np.where(order[..., None] == 0, parts[0][0], parts[1][0])
+    back = np.where(order[..., None] == 0, parts[1][0], parts[0][0])
+    composite = front + (1 - front[..., 3:]) * back
+    assert whole[..., 3].max() > 0.5
+    np.testing.assert_allclose(np.clip(composite, 0, 1), whole, rtol=0, atol=1e-5)
+    # Early termination stops a ray sooner: less light behind.
+    assert bccspline.render(context, volume, "bcc1", size=32, mode="dvr", termination=0.3)[..., 3].max() < 0.5
+    with pytest.raises(ValueError, match="does not hold render bounds"):
+        bccspline.render(context, volume, "bcc1", size=8, bounds=cube, sample_box=((0, -1, -1), (1, 1, 1)))
+    with pytest.raises(ValueError, match="the sample box is empty or not finite on axis y"):
+        bccspline.render(context, volume, "bcc1", size=8, sample_box=((-1, 1, -1), (1, 1, 1)))
+    with pytest.raises(ValueError, match=r"bounds must be a box \(lo, hi\)"):
+        bccspline.render(context, volume, "bcc1", size=8, bounds=5)
+    with pytest.raises(ValueError, match=r"sample_box\[1\] \(hi\) must be three numbers"):
+        bccspline.render(context, volume, "bcc1", size=8, sample_box=((0, 0, 0), (1, 1)))
+    with pytest.raises(ValueError, match="termination opacity 0 must lie in"):
+        bccspline.render(context, volume, "bcc1", size=8, mode="dvr", termination=0)
+    with pytest.raises(ValueError, match="background must be three numbers"):
+        bccspline.render(context, volume, "bcc1", size=8, background=(1, 0))
+
+
 def test_bad_render_input(context, tmp_path):
     signal = bccspline.sample_signal("ml", "bcc", 8, filter="bcc1", context=context)
     data = bccspline.Volume.from_array(np.zeros((2, 6, 6, 6), np.float32), "bcc")
