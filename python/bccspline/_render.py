@@ -67,12 +67,13 @@ def _frame_arguments(size, mode, iso, step, transfer, skipping, gradient, method
                 termination=float(termination), background=as_triple(background, "background"))
 
 
-def _cast(context, handle, filter, camera, arguments, error_image=False, clamp=True, tables=None):
-    """The compiled frame: ``(rgba, angles or None, depth)``. ``arguments`` from _frame_arguments;
-    ``clamp`` False leaves DVR's colour unclamped (a part of a frame, for a compositor);
-    ``tables`` a ``_core.KernelTables`` of the filter and table size, lent instead of tabulating."""
-    return _core.render(handle_of(context), handle, filter, camera, error_image=bool(error_image), clamp=clamp,
-                        tables=tables, **arguments)
+def _cast(context, handle, filter, camera, arguments, error_image=False, part=False, tables=None):
+    """The compiled frame: ``(rgba, angles or None, depth)``. ``arguments`` from _frame_arguments.
+    A ``part`` of a frame, for a compositor in a Dask task, leaves DVR's colour unclamped and is
+    cast in one launch (Ctrl-C does not reach a task); ``tables`` a ``_core.KernelTables`` of the
+    filter and table size, lent instead of tabulating."""
+    return _core.render(handle_of(context), handle, filter, camera, error_image=bool(error_image), clamp=not part,
+                        tables=tables, interruptible=not part, **arguments)
 
 
 def render(context, volume, filter, size=(512, 512), mode="iso", iso=None, camera=None, *, projection=None,

@@ -631,7 +631,7 @@ def _render_part(samples, lattice, spacing, origin, filter, camera, arguments):
     method = _core.resolve_render_method(handle_of(None), filter, arguments["method"], arguments["mode"],
                                          arguments["gradient"])
     tables = _kernel_tables(filter, arguments["table_size"], False) if method == "table" else None
-    rgba, _, depth = _cast(None, check_volume(cut), filter, camera, arguments, clamp=False, tables=tables)
+    rgba, _, depth = _cast(None, check_volume(cut), filter, camera, arguments, part=True, tables=tables)
     return rgba, depth
 
 

@@ -40,7 +40,7 @@ using BoxCorners = std::pair<Vec3, Vec3>;  // (lo, hi)
 // filter and table size), prefilter, cast; for an analytic signal in isosurface mode also the
 // angular error of the gradients against the signal's exact ones. `bounds`, `sample_box`,
 // `termination`, `background` and `clamp` are those of RenderOptions (a part of a frame for a
-// compositor: bccspline.dask.render).
+// compositor: bccspline.dask.render); `interruptible` below.
 py::tuple render_frame(SharedContext context, const VolumeHandle& volume, py::handle filter_arg, const Camera& camera,
                        int width, int height, const std::string& mode, std::optional<double> iso, double step,
                        std::optional<std::vector<std::array<double, 5>>> transfer,
@@ -48,7 +48,7 @@ py::tuple render_frame(SharedContext context, const VolumeHandle& volume, py::ha
                        const std::string& method_name, const std::string& prefilter_name, int table_size,
                        bool error_image, std::uint32_t jitter, std::optional<BoxCorners> bounds,
                        std::optional<BoxCorners> sample_box, double termination, std::array<float, 3> background,
-                       bool clamp, const TablesHandle* tables) {
+                       bool clamp, const TablesHandle* tables, bool interruptible) {
   const Filter filter = filter_from(filter_arg);
   check_lattice(filter, volume.volume);
   const TableOptions table_options = table_options_of(table_size);
@@ -95,13 +95,15 @@ py::tuple render_frame(SharedContext context, const VolumeHandle& volume, py::ha
   options.termination_opacity = termination;
   options.background = background;
   options.clamp_color = clamp;
-  // The frame is cast in bands of rows (about 20; the same rays, so the same image), and between
-  // two bands the interpreter's pending signals are handled: Ctrl-C raises KeyboardInterrupt
-  // within a band instead of at the end of the frame.
-  options.progress = [](double) {
-    py::gil_scoped_acquire gil;
-    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
-  };
+  // With `interruptible`, the frame is cast in bands of rows (about 20; the same rays, so the same
+  // image), and between two bands the interpreter's pending signals are handled: Ctrl-C raises
+  // KeyboardInterrupt within a band instead of at the end of the frame. A part of a frame cast by
+  // a Dask task, where no signal arrives, takes one launch instead of twenty.
+  if (interruptible)
+    options.progress = [](double) {
+      py::gil_scoped_acquire gil;
+      if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+    };
   options.validate();
   camera.validate();
 
@@ -204,7 +206,8 @@ void bind_render(py::module_& m) {
         py::arg("width"), py::arg("height"), py::arg("mode"), py::arg("iso"), py::arg("step"), py::arg("transfer"),
         py::arg("transfer_file"), py::arg("skipping"), py::arg("gradient"), py::arg("method"), py::arg("prefilter"),
         py::arg("table_size"), py::arg("error_image"), py::arg("jitter"), py::arg("bounds"), py::arg("sample_box"),
-        py::arg("termination"), py::arg("background"), py::arg("clamp"), py::arg("tables").none(true));
+        py::arg("termination"), py::arg("background"), py::arg("clamp"), py::arg("tables").none(true),
+        py::arg("interruptible"));
 
   // The kernel method render() takes for this filter, mode and gradient on the context's device
   // (resolve_render_method): bccspline.dask lends its tasks' renders a kernel table only where
