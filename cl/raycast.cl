@@ -396,7 +396,8 @@ inline float3 shade(float3 base, float3 normal, float3 d, float4 shading) {
 // lib/src/device/kernel_arguments.hpp, which checks each name and type against the kernel):
 // renaming a parameter here means renaming it there; the order is free.
 __kernel void raycast_iso(VOLUME_PARAMS, float4 origin_h, __global const char *blocks, int4 block_dims,
-                          __global const char *coarse_blocks, int4 coarse_dims, int skipping, float4 box_lo, float4 box_hi, float4 sample_lo, float4 sample_hi, float4 cam_position, float4 cam_forward,
+                          __global const char *coarse_blocks, int4 coarse_dims, int skipping, float4 box_lo,
+                          float4 box_hi, float4 sample_lo, float4 sample_hi, float4 cam_position, float4 cam_forward,
                           float4 cam_right, float4 cam_up, int perspective, int width, int height, int row0,
                           int rows, uint jitter_seed, float iso, float step, float tolerance, int surface_outputs, float4 surface,
                           float4 shading, float4 background, __global float4 *color, __global float *depth,
@@ -404,7 +405,8 @@ __kernel void raycast_iso(VOLUME_PARAMS, float4 origin_h, __global const char *b
   BEGIN_COUNTS;
   Ray r;
   bool traced = begin_ray(get_global_id(0), width, height, row0, rows, cam_position, cam_forward, cam_right, cam_up,
-                          perspective, box_lo, box_hi, sample_lo, sample_hi, origin_h, step, jitter_seed, background, color, depth, &r);
+                          perspective, box_lo, box_hi, sample_lo, sample_hi, origin_h, step, jitter_seed, background,
+                          color, depth, &r);
   // The surface outputs (render.hpp): three floats a pixel, NaN for a miss.
   if (surface_outputs && r.g >= 0) {
     vstore3((float3)(NAN), r.g, hits);
@@ -534,7 +536,8 @@ __kernel void raycast_iso(VOLUME_PARAMS, float4 origin_h, __global const char *b
 // entries the corrected opacity is interpolated instead of the per-h one, a difference of order
 // the square of one entry's change in α (1024 entries), far below a grey level.
 __kernel void raycast_dvr(VOLUME_PARAMS, float4 origin_h, __global const char *blocks, int4 block_dims,
-                          __global const char *coarse_blocks, int4 coarse_dims, int skipping, float4 box_lo, float4 box_hi, float4 sample_lo, float4 sample_hi, float4 cam_position, float4 cam_forward,
+                          __global const char *coarse_blocks, int4 coarse_dims, int skipping, float4 box_lo,
+                          float4 box_hi, float4 sample_lo, float4 sample_hi, float4 cam_position, float4 cam_forward,
                           float4 cam_right, float4 cam_up, int perspective, int width, int height, int row0,
                           int rows, uint jitter_seed, float step, __global const float4 *tf, int tf_size, float2 tf_range,
                           float termination, int clamp_color, float4 shading, float4 background, __global float4 *color,
@@ -542,7 +545,8 @@ __kernel void raycast_dvr(VOLUME_PARAMS, float4 origin_h, __global const char *b
   BEGIN_COUNTS;
   Ray r;
   if (!begin_ray(get_global_id(0), width, height, row0, rows, cam_position, cam_forward, cam_right, cam_up,
-                 perspective, box_lo, box_hi, sample_lo, sample_hi, origin_h, step, jitter_seed, background, color, depth, &r)) {
+                 perspective, box_lo, box_hi, sample_lo, sample_hi, origin_h, step, jitter_seed, background, color,
+                 depth, &r)) {
     END_COUNTS;
     return;
   }

@@ -85,7 +85,8 @@ RenderResult composite(const std::vector<RenderResult>& parts, RenderMode mode) 
         const double t = 1.0 - rgba[3];
         for (int c = 0; c < 4; ++c) rgba[c] += t * parts[p].color.at(x, y, c);
       }
-      for (int c = 0; c < 4; ++c) out.color.at(x, y, c) = static_cast<float>(c < 3 ? std::clamp(rgba[c], 0.0, 1.0) : rgba[c]);
+      for (int c = 0; c < 4; ++c)
+        out.color.at(x, y, c) = static_cast<float>(c < 3 ? std::clamp(rgba[c], 0.0, 1.0) : rgba[c]);
     }
   return out;
 }
@@ -139,7 +140,7 @@ const std::array<std::vector<double>, 3> kUneven = {{{-1.0, 0.13, 1.0}, {-1.0, -
 
 }  // namespace
 
-TEST_CASE("a frame in parts composited in depth order is the whole frame: DVR with termination 1", "[render][parts]") {
+TEST_CASE("render in parts: DVR composited in depth order is the whole frame with termination 1", "[render][parts]") {
   for (const char* name : {"cc1", "bcc1", "bcc3"}) {
     for (std::uint32_t jitter : {0u, 11u}) {
       INFO(name << ", jitter " << jitter);
@@ -163,7 +164,7 @@ TEST_CASE("a frame in parts composited in depth order is the whole frame: DVR wi
   }
 }
 
-TEST_CASE("parts whose faces fall on samples take each sample once", "[render][parts]") {
+TEST_CASE("render in parts: faces that fall on samples take each sample once", "[render][parts]") {
   // An orthographic view down −z: a ray enters [−1, 1]³ at t = 2 and samples every 1/16 (h = 1/8,
   // step ½), so the face z = 0.5 (t = 2.5) falls exactly on sample 8. Taken by both parts it
   // would be composited twice.
@@ -184,7 +185,7 @@ TEST_CASE("parts whose faces fall on samples take each sample once", "[render][p
   CHECK(difference(parts.color, whole.color).largest() < 1e-5);
 }
 
-TEST_CASE("a frame in parts with early termination exceeds the whole by at most the documented bound",
+TEST_CASE("render in parts: early termination exceeds the whole frame by at most the documented bound",
           "[render][parts]") {
   for (const char* name : {"cc1", "bcc1", "bcc3"}) {
     INFO(name);
@@ -209,7 +210,7 @@ TEST_CASE("a frame in parts with early termination exceeds the whole by at most 
   }
 }
 
-TEST_CASE("an isosurface in parts: the nearest part's hit is the whole frame's", "[render][parts]") {
+TEST_CASE("render in parts: the nearest part's isosurface hit is the whole frame's", "[render][parts]") {
   for (const char* name : {"cc1", "bcc1", "bcc3"}) {
     for (std::uint32_t jitter : {0u, 5u}) {
       INFO(name << ", jitter " << jitter);
@@ -256,7 +257,7 @@ TEST_CASE("an isosurface in parts: the nearest part's hit is the whole frame's",
   }
 }
 
-TEST_CASE("bad sample boxes fail clearly", "[render][parts][errors]") {
+TEST_CASE("render in parts: bad sample boxes fail clearly", "[render][parts][errors]") {
   RenderOptions o = frame_options(RenderMode::isosurface);
   o.sample_box = Box{{-1.0, -1.0, -1.0}, {1.0, -1.0, 1.0}};
   CHECK_THROWS_MATCHES(o.validate(), InvalidArgument,
@@ -268,7 +269,8 @@ TEST_CASE("bad sample boxes fail clearly", "[render][parts][errors]") {
   CHECK_THROWS_MATCHES(o.validate(), InvalidArgument, testing::Says(Catch::Contains("on axis x")));
   o.sample_box = Box{{-0.5, -1.0, -1.0}, {1.0, 1.0, 1.0}};  // bounds [−1, 1]³ reach past it
   CHECK_THROWS_MATCHES(o.validate(), InvalidArgument,
-                       testing::Says(Catch::Contains("the sample box [-0.5, 1] on axis x does not hold render bounds [-1, 1]")));
+                       testing::Says(Catch::Contains(
+                           "the sample box [-0.5, 1] on axis x does not hold render bounds [-1, 1]")));
   // Without bounds, the volume's box is cast: the sample box must hold it.
   Volume v = signal_volume("bcc1", 8);
   Renderer r(context(), Filter::parse("bcc1"), v);
