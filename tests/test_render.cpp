@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <map>
 
 #include "support.hpp"
@@ -724,6 +725,28 @@ TEST_CASE("TransferFunction::from_histogram: transparent background, a faint vei
   CHECK_THROWS_AS(TransferFunction::from_histogram(nullptr, 0), InvalidArgument);
   const std::vector<float> nan{0.0f, std::nanf("")};
   CHECK_THROWS_AS(TransferFunction::from_histogram(nan.data(), nan.size()), InvalidArgument);
+
+  // From the histogram alone, counted in two pieces as a chunked volume's would be: the same
+  // function, point for point.
+  const double lo = *std::min_element(samples.begin(), samples.end());
+  const double hi = *std::max_element(samples.begin(), samples.end());
+  const std::size_t bins = TransferFunction::kHistogramBins;
+  std::vector<double> counts(bins, 0.0);
+  for (std::size_t half : {0, 1})
+    for (std::size_t i = half * samples.size() / 2; i < (half + 1) * samples.size() / 2; ++i)
+      counts[std::min(bins - 1, static_cast<std::size_t>((samples[i] - lo) * (bins / (hi - lo))))] += 1.0;
+  const TransferFunction counted = TransferFunction::from_histogram(counts, lo, hi);
+  REQUIRE(counted.points.size() == tf.points.size());
+  for (std::size_t p = 0; p < tf.points.size(); ++p) {
+    CHECK(counted.points[p].value == tf.points[p].value);
+    CHECK(counted.points[p].opacity == tf.points[p].opacity);
+  }
+  CHECK_THROWS_MATCHES(TransferFunction::from_histogram(std::vector<double>(10, 1.0), lo, hi), InvalidArgument,
+                       testing::Says(Catch::Contains("has 256 bins, got 10")));
+  CHECK_THROWS_MATCHES(TransferFunction::from_histogram(counts, 4.0, 4.0), InvalidArgument,
+                       testing::Says(Catch::Contains("the volume is constant")));
+  CHECK_THROWS_AS(TransferFunction::from_histogram(counts, 0.0, std::numeric_limits<double>::infinity()),
+                  InvalidArgument);
 }
 
 TEST_CASE("place_camera: the rules of render's camera options, for the CLI and Python alike", "[render][camera]") {

@@ -635,6 +635,27 @@ def _render_part(samples, lattice, spacing, origin, filter, camera, arguments):
     return rgba, depth
 
 
+def _bin_counts(block, lo, hi, bins):
+    """One task: the histogram of a chunk's samples in the bins TransferFunction::from_histogram
+    counts over [lo, hi], the whole volume's extremes (none where those are not a finite range:
+    the library refuses such a volume itself)."""
+    counts = np.zeros(bins)
+    if math.isfinite(lo) and math.isfinite(hi) and lo < hi:
+        index = ((np.asarray(block, dtype=np.float64) - lo) * (bins / (hi - lo))).astype(np.int64)
+        counts += np.bincount(np.minimum(index, bins - 1).ravel(), minlength=bins)
+    return counts
+
+
+def _histogram_transfer(array):
+    """The one-machine default transfer function of a volume of data, the control points of
+    TransferFunction::from_histogram over all its samples, from a histogram counted chunk by
+    chunk (a Delayed)."""
+    lo, hi = (dask.delayed(float)(extreme) for extreme in (array.min(), array.max()))
+    bins = _core.histogram_bins
+    counts = [dask.delayed(_bin_counts, pure=True)(block, lo, hi, bins) for block in array.to_delayed().ravel()]
+    return dask.delayed(_core.transfer_from_histogram, pure=True)(dask.delayed(sum)(counts), lo, hi)
+
+
 def _composite(parts, mode, background, with_depth):
     """The final task: the parts composited per pixel in the order of their depths (NaN, nothing
     there, last): DVR front to back, C = C + (1 − A)·c and A likewise, then the background behind
@@ -686,17 +707,15 @@ def render(volume, filter, size=(512, 512), mode="iso", iso=None, camera=None, *
     own opacity, so with termination below 1 the composite has the whole ray's light and up to
     (1 − termination) × the brightest shaded colour more per channel (1 − termination in alpha):
     the light behind the point where the one-machine ray stops (about 0.012 at the default
-    0.99). A volume of data needs ``iso`` in mode iso and ``transfer`` in mode dvr (the one
-    machine's default transfer function comes from the histogram of the whole volume). A chunk
-    (but the last of an axis, which joins the one before it) smaller than the halo is refused."""
+    0.99). A volume of data needs ``iso`` in mode iso; in mode dvr the default transfer function
+    is the one machine's, from the histogram of the whole volume, counted chunk by chunk first.
+    A chunk (but the last of an axis, which joins the one before it) smaller than the halo is
+    refused."""
     volume = _as_chunked(volume)
     if mode not in ("iso", "dvr"):
         raise ValueError(f"mode must be 'iso' or 'dvr', got {mode!r}")
     if mode == "iso" and iso is None:
         raise ValueError("mode='iso' needs iso= (the isovalue) for a chunked volume, as for any volume of data")
-    if mode == "dvr" and transfer is None:
-        raise ValueError("mode='dvr' on a chunked volume needs transfer=: the one-machine default comes from the "
-                         "histogram of the whole volume in memory")
     step = float(step)
     if not (step > 0.0 and math.isfinite(step)):
         raise ValueError(f"step must be a positive number of spacings, got {step!r}")
@@ -704,6 +723,8 @@ def render(volume, filter, size=(512, 512), mode="iso", iso=None, camera=None, *
     halo = _render_halo(halo, f, step, mode, gradient)
     arguments = _frame_arguments(size, mode, iso, step, transfer, skipping, gradient, method, prefilter, table_size,
                                  jitter, bounds, None, termination, background)
+    if mode == "dvr" and transfer is None:
+        arguments["transfer"] = _histogram_transfer(volume.array)
     # The parts over black, the background behind their composite.
     background, arguments["background"] = arguments["background"], (0.0, 0.0, 0.0)
     box_lo, box_hi = (np.asarray(b, dtype=np.float64) for b in volume.box)

@@ -209,6 +209,19 @@ void bind_render(py::module_& m) {
         py::arg("termination"), py::arg("background"), py::arg("clamp"), py::arg("tables").none(true),
         py::arg("interruptible"));
 
+  // TransferFunction::from_histogram of counts made elsewhere (bccspline.dask counts a chunked
+  // volume's chunk by chunk), as the control points render() takes.
+  m.attr("histogram_bins") = TransferFunction::kHistogramBins;
+  m.def(
+      "transfer_from_histogram",
+      [](const std::vector<double>& counts, double min, double max) {
+        std::vector<std::array<double, 5>> rows;
+        for (const auto& p : TransferFunction::from_histogram(counts, min, max).points)
+          rows.push_back({p.value, p.color[0], p.color[1], p.color[2], p.opacity});
+        return rows;
+      },
+      py::arg("counts"), py::arg("min"), py::arg("max"));
+
   // The kernel method render() takes for this filter, mode and gradient on the context's device
   // (resolve_render_method): bccspline.dask lends its tasks' renders a kernel table only where
   // it is the table method.

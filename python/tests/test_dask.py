@@ -272,6 +272,20 @@ def test_render_with_a_prefilter_and_bounds_equals_one_machine():
                                                                   **keywords).tobytes()
 
 
+def test_render_dvr_takes_the_one_machine_default_transfer_function():
+    # The default is TransferFunction::from_histogram of the whole volume: its histogram is
+    # counted chunk by chunk (here over chunks other than the parts'), then the same function.
+    volume = signal_data("bcc")
+    keywords = dict(size=64, mode="dvr", termination=1, table_size=64)
+    expected = bccspline.render(None, volume, "box-cubic", **keywords)
+    got = bd.render(bd.from_volume(volume, chunks=(9, 10, 11)), "box-cubic", chunks=(12, 13, 14), **keywords)
+    assert expected[..., 3].mean() > 0.05
+    np.testing.assert_allclose(got, expected, rtol=0, atol=1 / 255)
+    constant = bccspline.Volume.from_array(np.ones((2, 20, 20, 20), np.float32), "bcc")
+    with pytest.raises(ValueError, match="the volume is constant"):
+        bd.render(constant, "bcc1", size=8, mode="dvr")
+
+
 def test_render_refuses_small_chunks_and_bad_input():
     volume = signal_data("bcc", resolution=12)
     chunked = bd.from_volume(volume, chunks=5)
@@ -281,8 +295,6 @@ def test_render_refuses_small_chunks_and_bad_input():
         bd.render(chunked, "bcc3", size=8, iso=0.5, chunks=(8, 9, 10), mode="dvr", transfer=TRANSFER)
     with pytest.raises(ValueError, match="needs iso="):
         bd.render(volume, "bcc3", size=8)
-    with pytest.raises(ValueError, match="needs transfer="):
-        bd.render(volume, "bcc3", size=8, mode="dvr")
     with pytest.raises(ValueError, match="mode must be 'iso' or 'dvr'"):
         bd.render(volume, "bcc3", size=8, mode="mip")
     with pytest.raises(ValueError, match="reconstructs cc data"):

@@ -49,6 +49,13 @@ struct TransferFunction {
   // thresholds do not separate (fewer than three distinct levels); a constant volume is an
   // InvalidArgument, as for ramp.
   static TransferFunction from_histogram(const float* samples, std::size_t count);
+  // The same from the histogram alone, for samples counted in pieces (the chunks of a volume
+  // larger than memory, bccspline.dask): min and max the samples' extremes (finite, min < max)
+  // and counts[b] the samples in bin b of kHistogramBins, where a value v falls in bin
+  // min(⌊(v − min)·s⌋, kHistogramBins − 1), s = kHistogramBins / (max − min) (in double
+  // precision, as the overload above counts them).
+  static constexpr std::size_t kHistogramBins = 256;
+  static TransferFunction from_histogram(const std::vector<double>& counts, double min, double max);
   // The same function with its opacities, given for a slab `from` thick, converted to a slab `to`
   // thick: α' = 1 − (1 − α)^(to / from). The library's opacities are per lattice spacing h, so a
   // transfer function specified per millimetre (as VTK's unit distance) becomes, for a volume of

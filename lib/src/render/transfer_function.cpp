@@ -206,11 +206,21 @@ TransferFunction TransferFunction::from_histogram(const float* samples, std::siz
     hi = std::max<double>(hi, samples[i]);
   }
   if (!(lo < hi)) return ramp(lo, hi);  // the constant volume's clear error
-  constexpr std::size_t bins = 256;
-  std::vector<double> counts(bins, 0.0);
-  const double scale = bins / (hi - lo);
+  std::vector<double> counts(kHistogramBins, 0.0);
+  const double scale = kHistogramBins / (hi - lo);
   for (std::size_t i = 0; i < count; ++i)
-    ++counts[std::min(bins - 1, static_cast<std::size_t>((samples[i] - lo) * scale))];
+    ++counts[std::min(kHistogramBins - 1, static_cast<std::size_t>((samples[i] - lo) * scale))];
+  return from_histogram(counts, lo, hi);
+}
+
+TransferFunction TransferFunction::from_histogram(const std::vector<double>& counts, double lo, double hi) {
+  if (!std::isfinite(lo) || !std::isfinite(hi)) throw InvalidArgument("a default transfer function needs finite samples");
+  if (!(lo < hi)) return ramp(lo, hi);  // the constant volume's clear error
+  if (counts.size() != kHistogramBins)
+    throw InvalidArgument("a histogram for the default transfer function has " + std::to_string(kHistogramBins) +
+                          " bins, got " + std::to_string(counts.size()));
+  constexpr std::size_t bins = kHistogramBins;
+  const double scale = bins / (hi - lo);
   auto value_of = [&](std::size_t b) { return lo + static_cast<double>(b) / scale; };  // a bin's lower edge
   const std::size_t t0 = otsu_split(counts, 0, bins);
   const std::size_t t1 = t0 > 0 ? otsu_split(counts, t0, bins) : 0;
