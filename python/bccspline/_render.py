@@ -122,7 +122,8 @@ def render(context, volume, filter, size=(512, 512), mode="iso", iso=None, camer
       which it must hold; by default ``bounds``. A part of a frame sets it to the frame's
       bounds and ``bounds`` to its own box, so that its samples are the frame's
       (:func:`bccspline.dask.render` composites such parts).
-    - ``termination``: in DVR a ray stops once its opacity reaches this, in (0, 1].
+    - ``termination``: in DVR a ray stops once its opacity reaches this, in (0, 1] (0.99: the
+      light behind is at most 1 % of what is left).
     - ``background``: the colour ``(r, g, b)`` behind the volume, where alpha is 0; in DVR the
       colour is the composite over it.
 
