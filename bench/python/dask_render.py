@@ -3,7 +3,8 @@ worker processes (one thread each, PoCL held to one core per worker) against one
 bccspline.render of the whole volume in memory; the composite's share of the frame and the
 bytes the parts send to it. Prints a Markdown table for docs/scaling.md.
 
-    python bench/python/dask_render.py [--size 128] [--image 256] [--filters bcc1,bcc3] [--repeats 2]
+    python bench/python/dask_render.py [--size 128] [--image 256] [--filters bcc1,bcc3] [--chunks 32,64]
+        [--repeats 2]
 
 The volume is the Marschner–Lobb signal sampled on BCC size³×2 (as data, its box framed by the
 default camera), read by the workers from a Zarr store on disk; isosurfaces at 0.5 and DVR
@@ -17,8 +18,6 @@ import time
 
 os.environ.setdefault("POCL_MAX_PTHREAD_COUNT", "1")  # before any OpenCL use: one core per process
 os.environ.setdefault("POCL_CPU_MAX_CU_COUNT", "1")
-
-import numpy as np  # noqa: E402
 
 import dask  # noqa: E402
 import distributed  # noqa: E402
