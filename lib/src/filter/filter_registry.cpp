@@ -17,10 +17,9 @@ using Family = Filter::Family;
 // The reference figures, exact over table: the benchmark's exact-vs-table/<filter>/<pattern>
 // rows, ML 64³×2 or 81³, 4 M resident points, in alternating passes, on PoCL's CPU device
 // (pthread, 2 cores of an AMD EPYC), 2026-12-25, the run of docs/benchmarks.md, "The exact
-// kernel method" (docs/bench-exact.json), after bcc2's lane form came to skip the cases no lane
-// lies in: box-linear, bcc1, box-cubic and bcc2 by their
-// point-fold forms and cc1 … cc3 by their separable sums, eight points per work-item; bcc3 by its
-// data form. The indicators run the same loop either way (the
+// kernel method" (docs/bench-exact.json), after bcc2's work-items came to sort their points by
+// case: box-linear, bcc1, box-cubic and bcc2 by their point-fold forms and cc1 … cc3 by their
+// separable sums, eight points per work-item (bcc2 128); bcc3 by its data form. The indicators run the same loop either way (the
 // exact method only skips the table), so 1 by construction.
 //
 // DVR, table over exact: the bench's render-table/ and render-exact/<filter>/dvr rows (the
@@ -36,17 +35,17 @@ const std::vector<FilterEntry>& registry() {
   static const std::vector<FilterEntry> entries = {
   // name          family                  n  interp spatial exact form            ident         header                          point-fold                                data              exact/table       DVR
     {"bcc0",       Family::bcc_spline,     0, true,  true,  ExactForm::indicator, "",           nullptr,                        nullptr,                                  nullptr,          {1.0, 1.0},       0},
-    {"bcc1",       Family::bcc_spline,     1, true,  true,  ExactForm::header,    "bcc1",       &kernels::exact_bcc1_clh,       &kernels::exact_pointfold_bcc1_clh,       nullptr,          {6.35, 7.81},      0},
-    {"bcc2",       Family::bcc_spline,     2, false, false, ExactForm::header,    "bcc2",       &kernels::exact_bcc2_clh,       &kernels::exact_pointfold_bcc2_clh,       &exact_data_bcc2, {1.34, 1.40},      0.818},
-    {"bcc3",       Family::bcc_spline,     3, false, false, ExactForm::data,      "",           nullptr,                        nullptr,                                  &exact_data_bcc3, {0.0790, 0.0759}, 0},
+    {"bcc1",       Family::bcc_spline,     1, true,  true,  ExactForm::header,    "bcc1",       &kernels::exact_bcc1_clh,       &kernels::exact_pointfold_bcc1_clh,       nullptr,          {7.56, 8.67},      0},
+    {"bcc2",       Family::bcc_spline,     2, false, false, ExactForm::header,    "bcc2",       &kernels::exact_bcc2_clh,       &kernels::exact_pointfold_bcc2_clh,       &exact_data_bcc2, {2.36, 2.49},      0.818},
+    {"bcc3",       Family::bcc_spline,     3, false, false, ExactForm::data,      "",           nullptr,                        nullptr,                                  &exact_data_bcc3, {0.0877, 0.0752}, 0},
     {"bcc4",       Family::bcc_spline,     4, false, false, ExactForm::none,      "",           nullptr,                        nullptr,                                  nullptr,          {0, 0},           0},
     {"bcc5",       Family::bcc_spline,     5, false, false, ExactForm::none,      "",           nullptr,                        nullptr,                                  nullptr,          {0, 0},           0},
-    {"box-linear", Family::box_spline,     1, true,  true,  ExactForm::header,    "box_linear", &kernels::exact_box_linear_clh, &kernels::exact_pointfold_box_linear_clh, nullptr,          {8.26, 9.63},     0},
-    {"box-cubic",  Family::box_spline,     2, false, false, ExactForm::header,    "box_cubic",  &kernels::exact_box_cubic_clh,  &kernels::exact_pointfold_box_cubic_clh,  nullptr,          {6.65, 10.2},      1.64},
+    {"box-linear", Family::box_spline,     1, true,  true,  ExactForm::header,    "box_linear", &kernels::exact_box_linear_clh, &kernels::exact_pointfold_box_linear_clh, nullptr,          {8.45, 10.0},     0},
+    {"box-cubic",  Family::box_spline,     2, false, false, ExactForm::header,    "box_cubic",  &kernels::exact_box_cubic_clh,  &kernels::exact_pointfold_box_cubic_clh,  nullptr,          {8.66, 10.6},      1.64},
     {"cc0",        Family::tensor_bspline, 0, true,  true,  ExactForm::indicator, "cc0",        &kernels::exact_cc_clh,         nullptr,                                  nullptr,          {1.0, 1.0},       0},
-    {"cc1",        Family::tensor_bspline, 1, true,  true,  ExactForm::header,    "cc1",        &kernels::exact_cc_clh,         nullptr,                                  nullptr,          {7.19, 9.70},     0},
-    {"cc2",        Family::tensor_bspline, 2, false, true,  ExactForm::header,    "cc2",        &kernels::exact_cc_clh,         nullptr,                                  nullptr,          {13.0, 23.8},     2.1},
-    {"cc3",        Family::tensor_bspline, 3, false, true,  ExactForm::header,    "cc3",        &kernels::exact_cc_clh,         nullptr,                                  nullptr,          {9.99, 13.6},     2.32},
+    {"cc1",        Family::tensor_bspline, 1, true,  true,  ExactForm::header,    "cc1",        &kernels::exact_cc_clh,         nullptr,                                  nullptr,          {7.05, 9.61},     0},
+    {"cc2",        Family::tensor_bspline, 2, false, true,  ExactForm::header,    "cc2",        &kernels::exact_cc_clh,         nullptr,                                  nullptr,          {18.1, 22.5},     2.1},
+    {"cc3",        Family::tensor_bspline, 3, false, true,  ExactForm::header,    "cc3",        &kernels::exact_cc_clh,         nullptr,                                  nullptr,          {11.0, 14.9},     2.32},
   };
   // clang-format on
   return entries;
