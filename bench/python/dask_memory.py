@@ -1,10 +1,13 @@
-"""A BCC volume several times larger than a worker's memory limit, resampled onto a CC grid by a
-LocalCluster whose workers are limited to a few hundred MB each: each task reads the Zarr chunks
-its halo reaches and writes its output block straight to a Zarr store, so no worker holds more
-than a few chunks. Reports each worker's peak resident memory (getrusage's ru_maxrss of the
-worker process) and whether any worker died (the worker processes' ids before and after).
+"""A BCC volume several times larger than a worker's memory limit, resampled onto a CC grid (or
+rendered sort-last) by a LocalCluster whose workers are limited to a few hundred MB each: each
+resampling task reads the Zarr chunks its halo reaches and writes its output block straight to a
+Zarr store, each rendering task casts one chunk's part of the frame and each merge joins two
+parts, so no worker holds more than a few chunks or two images. Reports each worker's peak
+resident memory (getrusage's ru_maxrss of the worker process) and whether any worker died (the
+worker processes' ids before and after).
 
     python bench/python/dask_memory.py --size 512 --limit 400MB --workers 2 --filter bcc1
+    python bench/python/dask_memory.py --size 512 --limit 400MB --workers 2 --filter bcc1 --render 256
 
 The volume (2 × size³ float32 samples: 1 GiB at 512) is made chunk by chunk into DIR/in.zarr
 (smooth waves plus noise, reproducible from the chunk's position), so the client never holds it
@@ -43,6 +46,30 @@ def peak_rss_bytes():
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
 
 
+def render_within_limit(volume, args):
+    """The sort-last isosurface of the whole volume on the limited cluster: its tasks, time, the
+    workers' peaks and the image's coverage."""
+    lazy = bd.render(volume, args.filter, size=args.render, mode="iso", iso=0.0, method=args.method, compute=False)
+    tasks = len(lazy.__dask_graph__())
+    with distributed.LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True,
+                                  memory_limit=args.limit, dashboard_address=None,
+                                  host="127.0.0.1") as cluster, distributed.Client(cluster) as client:
+        before = client.run(os.getpid)
+        base = client.run(peak_rss_bytes)
+        began = time.perf_counter()
+        image = client.compute(lazy).result()
+        took = time.perf_counter() - began
+        after = client.run(os.getpid)
+        peaks = client.run(peak_rss_bytes)
+    died = sorted(set(before.values()) ^ set(after.values()))
+    print(f"rendered by {args.filter} ({args.method}) at {args.render}² in {took:.0f} s, {tasks} tasks, on "
+          f"{args.workers} workers limited to {args.limit} each; workers died: {len(died) // 2 if died else 0}")
+    for address in sorted(peaks):
+        print(f"  worker {address}: peak RSS {peaks[address] / 1e6:.0f} MB "
+              f"(at start, before any task: {base[address] / 1e6:.0f} MB)")
+    print(f"  the surface covers {np.mean(image[..., 3] > 0):.0%} of the image")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--size", type=int, default=512, help="samples per axis of each sub-lattice")
@@ -52,6 +79,8 @@ def main():
     parser.add_argument("--filter", default="bcc1")
     parser.add_argument("--method", default="table")
     parser.add_argument("--spacing", type=float, default=1.0, help="output spacing in units of the volume's")
+    parser.add_argument("--render", type=int, default=0, metavar="SIDE",
+                        help="render an isosurface (at 0) of SIDE² pixels sort-last instead of resampling")
     parser.add_argument("--dir", default=None)
     args = parser.parse_args()
     folder = args.dir or tempfile.mkdtemp(prefix="bccspline-memory-")
@@ -66,6 +95,9 @@ def main():
         print(f"input: BCC {n}³×2 float32, {source.nbytes / 2**30:.2f} GiB in Zarr chunks of 2×{c}³, "
               f"written in {time.perf_counter() - began:.0f} s")
         volume = bd.open_volume(os.path.join(folder, "in.zarr"))
+        if args.render:
+            render_within_limit(volume, args)
+            return
         lazy = bd.resample(volume, args.filter, spacing=args.spacing, chunks=c, method=args.method)
         print(f"output: CC {'×'.join(map(str, lazy.shape[::-1]))} float32, {lazy.nbytes / 2**30:.2f} GiB, "
               f"{lazy.npartitions} tasks of {c}³ points")

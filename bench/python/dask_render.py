@@ -12,6 +12,7 @@ through a ramp, termination 1 (the exact composite), step ½.
 """
 
 import argparse
+import functools
 import os
 import tempfile
 import time
@@ -59,12 +60,13 @@ def frame_seconds(client, lazy, repeats):
 
 
 def composite_figures(lazy, mode, repeats):
-    """The number of parts, the final task's seconds alone (its parts computed first, here) and
-    the MiB of images they send it (premultiplied RGBA and depth, float32, per part)."""
+    """The number of parts, the seconds of the composite's merges alone (its parts computed first,
+    here: P − 1 merges of two images, the work of the render's tree of merges, timed as one chain)
+    and the MiB of images the parts send (premultiplied RGBA and depth, float32, per part)."""
     graph = lazy.__dask_graph__()
     keys = [k for k in graph if str(k).startswith("_render_part")]
     parts = list(dask.compute(*[Delayed(k, graph) for k in keys], scheduler="threads"))
-    seconds, _ = timed(lambda: bd._composite(parts, mode, (0.0, 0.0, 0.0), False), repeats)
+    seconds, _ = timed(lambda: functools.reduce(lambda a, b: bd._merge(a, b, mode), parts), repeats)
     return len(parts), seconds, sum(rgba.nbytes + depth.nbytes for rgba, depth in parts) / 2 ** 20
 
 

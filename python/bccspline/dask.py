@@ -15,9 +15,10 @@ puts a CC volume on BCC by the FCC low-pass chunk by chunk, each output chunk fr
 region and a margin: there the result differs from the global FFT's by the ideal kernel's tail
 beyond the margin (measured in docs/scaling.md). :func:`render` casts a frame sort-last: each
 chunk renders the rays through its own box, with the whole frame's samples, from its samples
-and a halo, into premultiplied RGBA and depth, and a last task composites the parts per pixel in
-depth order; the image is the one machine's ``bccspline.render`` to float rounding (DVR within
-the documented bound of its early ray termination, exactly with ``termination=1``).
+and a halo, into premultiplied RGBA and depth, and the parts are composited per pixel in depth
+order, two adjacent ones a task in a tree; the image is the one machine's ``bccspline.render``
+to float rounding (DVR within the documented bound of its early ray termination, exactly with
+``termination=1``).
 
 Storage: :func:`to_zarr` writes a volume as one Zarr array, chunked along Z, Y and X with both
 BCC sub-lattices in each chunk, and its attributes ``{"bccspline": {"version": 1, "lattice":
@@ -656,26 +657,53 @@ def _histogram_transfer(array):
     return dask.delayed(_core.transfer_from_histogram, pure=True)(dask.delayed(sum)(counts), lo, hi)
 
 
-def _composite(parts, mode, background, with_depth):
-    """The final task: the parts composited per pixel in the order of their depths (NaN, nothing
-    there, last): DVR front to back, C = C + (1 − A)·c and A likewise, then the background behind
-    and the colour clamped to [0, 1]; isosurfaces take the nearest hit, the background where none
-    is. Returns the RGBA image, and the nearest depth with ``with_depth``."""
-    rgba = np.stack([p[0] for p in parts])
-    depth = np.stack([p[1] for p in parts])
-    nearest = np.fmin.reduce(depth, axis=0)
-    order = np.argsort(np.where(np.isnan(depth), np.inf, depth), axis=0, kind="stable")
-    ordered = np.take_along_axis(rgba, order[..., None], axis=0)
+def _merge(a, b, mode):
+    """One task of the composite: two parts whose boxes are adjacent, as one part of their union
+    box (premultiplied RGBA over black, unclamped, and depth). Along a ray their chords do not
+    overlap, so per pixel the part of the smaller depth lies in front (NaN, nothing there,
+    behind): DVR C = C_front + (1 − A_front)·C_back and A likewise, isosurfaces the nearer hit
+    (where neither hit, both are misses); the union's depth is the nearer. The union of two
+    adjacent boxes of the grid is a box again, so parts merge pairwise along each axis in a tree,
+    and no task holds more than two images."""
+    (rgba_a, depth_a), (rgba_b, depth_b) = a, b
+    a_in_front = ((depth_a <= depth_b) | np.isnan(depth_b))[..., None]
+    front = np.where(a_in_front, rgba_a, rgba_b)
+    if mode == "dvr":
+        front += (1.0 - front[..., 3:]) * np.where(a_in_front, rgba_b, rgba_a)
+    return front, np.fmin(depth_a, depth_b)
+
+
+def _merge_line(parts, merge):
+    """The parts of one line of adjacent boxes merged pairwise, neighbours first, into one."""
+    while len(parts) > 1:
+        parts = [merge(parts[i], parts[i + 1]) if i + 1 < len(parts) else parts[i] for i in range(0, len(parts), 2)]
+    return parts[0]
+
+
+def _merge_grid(grid, merge):
+    """A grid of parts ({(ix, iy, iz): part}, a contiguous block of indices) merged into one, line
+    by line along z, then y, then x: every merge joins two adjacent boxes."""
+    for axis in (2, 1, 0):
+        lines = {}
+        for index in sorted(grid):
+            lines.setdefault(index[:axis] + index[axis + 1:], []).append(grid[index])
+        grid = {key[:axis] + (0,) + key[axis:]: _merge_line(line, merge) for key, line in lines.items()}
+    (part,) = grid.values()
+    return part
+
+
+def _finish(part, mode, background, with_depth):
+    """The composite of all parts as the image: the background behind (DVR C + (1 − A)·b, the
+    colour clamped to [0, 1] once; isosurfaces the background where no part hit), and the nearest
+    depth with ``with_depth``."""
+    rgba, nearest = part
+    out = rgba.astype(np.float64)
     background = np.asarray(background, dtype=np.float64)
     if mode == "iso":
-        out = ordered[0].astype(np.float64)
         miss = np.isnan(nearest)
         out[miss, :3] = background
         out[miss, 3] = 0.0
     else:
-        out = np.zeros(rgba.shape[1:], dtype=np.float64)
-        for part in ordered:
-            out += (1.0 - out[..., 3:]) * part
         out[..., :3] = np.clip(out[..., :3] + (1.0 - out[..., 3:]) * background, 0.0, 1.0)
     image = out.astype(np.float32)
     return (image, nearest) if with_depth else image
@@ -700,9 +728,10 @@ def render(volume, filter, size=(512, 512), mode="iso", iso=None, camera=None, *
     or by default the volume's own chunks) casts the rays through its box, its cells clipped to
     ``bounds``, with the whole frame's samples (the ``sample_box`` of ``bccspline.render``), from
     the samples of its box and a halo (the filter's support, the prefilter's reach, a step, the
-    shading gradient's reach), into premultiplied RGBA over black and depth. A last task
-    composites the parts per pixel by their depths (DVR front to back, isosurfaces the nearest
-    hit) and puts ``background`` behind. An isosurface is the one machine's frame to float
+    shading gradient's reach), into premultiplied RGBA over black and depth. Tasks of two
+    adjacent parts each composite them per pixel by their depths, pairwise along z, y and x in a
+    tree, so that no task holds more than two images (DVR front to back, isosurfaces the nearest
+    hit), and a last one puts ``background`` behind. An isosurface is the one machine's frame to float
     rounding; so is DVR with ``termination=1``. Each part stops its rays at ``termination`` of its
     own opacity, so with termination below 1 the composite has the whole ray's light and up to
     (1 − termination) × the brightest shaded colour more per channel (1 − termination in alpha):
@@ -747,16 +776,18 @@ def render(volume, filter, size=(512, 512), mode="iso", iso=None, camera=None, *
     faces = [_part_faces(starts[a], dims[a], halo, "xyz"[a]) for a in range(3)]
     coordinates = [volume.origin[a] + volume.spacing * np.asarray(faces[a], dtype=np.float64) for a in range(3)]
     task = dask.delayed(_render_part, pure=True)
-    parts = []
+    parts = {}
     for index in itertools.product(*(range(len(axis) - 1) for axis in faces)):  # x, y, z
         part_lo = np.maximum(lo, [coordinates[a][index[a]] for a in range(3)])
         part_hi = np.minimum(hi, [coordinates[a][index[a] + 1] for a in range(3)])
         if (part_lo >= part_hi).any():
-            continue  # outside the bounds
+            continue  # outside the bounds (the parts inside are a contiguous block of the grid)
         samples, cut_origin = _cut(volume, *_index_range(np.array([part_lo, part_hi]), volume, halo))
         part = dict(arguments, bounds=(tuple(part_lo), tuple(part_hi)))
-        parts.append(task(samples, volume.lattice, volume.spacing, cut_origin, f.name, cam, part))
-    image = dask.delayed(_composite, pure=True)(parts, mode, background, bool(depth))
+        parts[index] = task(samples, volume.lattice, volume.spacing, cut_origin, f.name, cam, part)
+    merge = dask.delayed(_merge, pure=True)
+    whole_frame = _merge_grid(parts, lambda a, b: merge(a, b, mode))
+    image = dask.delayed(_finish, pure=True)(whole_frame, mode, background, bool(depth))
     if not compute:
         return image
     (result,) = dask.compute(image, scheduler=scheduler)
