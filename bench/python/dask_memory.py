@@ -46,27 +46,35 @@ def peak_rss_bytes():
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
 
 
-def render_within_limit(volume, args):
-    """The sort-last isosurface of the whole volume on the limited cluster: its tasks, time, the
-    workers' peaks and the image's coverage."""
-    lazy = bd.render(volume, args.filter, size=args.render, mode="iso", iso=0.0, method=args.method, compute=False)
-    tasks = len(lazy.__dask_graph__())
+def on_limited_cluster(args, what, work):
+    """Runs work(client) on a LocalCluster of args.workers processes of one thread each, limited
+    to args.limit, and prints what it took, whether a worker died and each worker's peak; returns
+    work's result."""
     with distributed.LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True,
                                   memory_limit=args.limit, dashboard_address=None,
                                   host="127.0.0.1") as cluster, distributed.Client(cluster) as client:
         before = client.run(os.getpid)
         base = client.run(peak_rss_bytes)
         began = time.perf_counter()
-        image = client.compute(lazy).result()
+        result = work(client)
         took = time.perf_counter() - began
         after = client.run(os.getpid)
         peaks = client.run(peak_rss_bytes)
     died = sorted(set(before.values()) ^ set(after.values()))
-    print(f"rendered by {args.filter} ({args.method}) at {args.render}² in {took:.0f} s, {tasks} tasks, on "
-          f"{args.workers} workers limited to {args.limit} each; workers died: {len(died) // 2 if died else 0}")
+    print(f"{what} in {took:.0f} s on {args.workers} workers limited to {args.limit} each; "
+          f"workers died: {len(died) // 2 if died else 0}")
     for address in sorted(peaks):
         print(f"  worker {address}: peak RSS {peaks[address] / 1e6:.0f} MB "
               f"(at start, before any task: {base[address] / 1e6:.0f} MB)")
+    return result
+
+
+def render_within_limit(volume, args):
+    """The sort-last isosurface of the whole volume on the limited cluster, and its coverage."""
+    lazy = bd.render(volume, args.filter, size=args.render, mode="iso", iso=0.0, method=args.method, compute=False)
+    what = (f"rendered by {args.filter} ({args.method}) at {args.render}², "
+            f"{len(lazy.__dask_graph__())} tasks,")
+    image = on_limited_cluster(args, what, lambda client: client.compute(lazy).result())
     print(f"  the surface covers {np.mean(image[..., 3] > 0):.0%} of the image")
 
 
@@ -101,28 +109,15 @@ def main():
         lazy = bd.resample(volume, args.filter, spacing=args.spacing, chunks=c, method=args.method)
         print(f"output: CC {'×'.join(map(str, lazy.shape[::-1]))} float32, {lazy.nbytes / 2**30:.2f} GiB, "
               f"{lazy.npartitions} tasks of {c}³ points")
-        with distributed.LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True,
-                                      memory_limit=args.limit, dashboard_address=None,
-                                      host="127.0.0.1") as cluster, distributed.Client(cluster) as client:
-            before = client.run(os.getpid)
-            base = client.run(peak_rss_bytes)
-            began = time.perf_counter()
-            lazy.to_zarr(os.path.join(folder, "out.zarr"), overwrite=True, compute=True)
-            took = time.perf_counter() - began
-            after = client.run(os.getpid)
-            peaks = client.run(peak_rss_bytes)
-        died = sorted(set(before.values()) ^ set(after.values()))
-        print(f"resampled by {args.filter} ({args.method}) in {took:.0f} s on {args.workers} workers limited to "
-              f"{args.limit} each; workers died: {len(died) // 2 if died else 0}")
-        for address in sorted(peaks):
-            print(f"  worker {address}: peak RSS {peaks[address] / 1e6:.0f} MB "
-                  f"(at start, before any task: {base[address] / 1e6:.0f} MB)")
+        out = os.path.join(folder, "out.zarr")
+        on_limited_cluster(args, f"resampled by {args.filter} ({args.method})",
+                           lambda client: lazy.to_zarr(out, overwrite=True, compute=True))
         # The output against one machine's, on a corner block that fits (the whole would not).
         import bccspline
         corner = volume.array[:, :2 * c, :2 * c, :2 * c].compute()
         small = bccspline.Volume.from_array(corner, "bcc", volume.spacing, volume.origin)
         expected = bccspline.resample(small, args.filter, shape=(c, c, c), spacing=args.spacing, method=args.method)
-        got = da.from_zarr(os.path.join(folder, "out.zarr"))[:c, :c, :c].compute()
+        got = da.from_zarr(out)[:c, :c, :c].compute()
         print(f"  corner {c}³ against bccspline.resample of the corner's samples: max |difference| "
               f"{np.abs(got - expected).max():.1e}")
     finally:
