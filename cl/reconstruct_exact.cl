@@ -12,8 +12,9 @@
 // EXACT_POINTS_PER_ITEM points per work-item (a multiple of eight), in groups of eight in the
 // lanes of exact_reconstruct8_at. With EXACT_SORTS_BY_CASE the groups take the item's points in
 // the order of their cases (a counting sort by exact_case_of), so that a group meets few of the
-// cases its lane form evaluates; otherwise in their own order. The last group of the last item
-// repeats its last point in the lanes past `count`, and each lane stores only its own point.
+// cases its lane form evaluates; otherwise in their own order. A group short of eight points (at
+// the end of `count`) repeats its last point in the lanes past it, and each lane stores only its
+// own point.
 #if EXACT_POINTS_PER_ITEM % 8 != 0
 #error "EXACT_POINTS_PER_ITEM must be a multiple of eight"
 #endif
@@ -23,7 +24,8 @@ HOT_INLINE float3 exact_point(__global const float* points, float4 origin_h, uin
 }
 
 // The item's n points (from `first`) in the order its groups take them: order[i] is the offset
-// from `first` of the i-th point.
+// from `first` of the i-th point. Without EXACT_SORTS_BY_CASE it is left unset and unread: the
+// groups take the points in their own order (EXACT_ITEM_POINT).
 HOT_INLINE void exact_item_order(__global const float* points, float4 origin_h, uint first, int n, ushort* order) {
 #if EXACT_SORTS_BY_CASE
   uchar kase[EXACT_POINTS_PER_ITEM];
