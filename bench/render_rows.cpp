@@ -22,16 +22,21 @@ namespace {
 // The brain that Debian's mricron-data installs: Colin27, 181×217×181 at 1 mm.
 const char* const brain_path = kColin27Path;
 
-// Device seconds of one frame. A small frame first builds the programs; the full frame is timed
+// Device seconds of one frame. A warm-up frame first builds the programs: of the same size, so
+// that PoCL also compiles the kernels for the frame's launch (it compiles anew for a launch
+// geometry it has not seen, inside the launch: after a 16² warm-up, a first 512² frame of an
+// exact-method isosurface took 0.42 s with PoCL's kernel cache empty and 0.08 s with it full),
+// but through a box far from the volume, which every ray misses at once. The full frame is timed
 // once only, since a DVR frame of the brain takes seconds to tens of seconds on a CPU device and
 // the whole run has to stay within minutes.
-// With RenderOptions::gradient precomputed, the small frame also makes the gradient volume:
+// With RenderOptions::gradient precomputed, the warm-up frame also makes the gradient volume:
 // *gradient_volume_seconds gets its time.
 double frame_seconds(Renderer& renderer, const Camera& camera, const RenderOptions& options,
                      double* gradient_volume_seconds = nullptr) {
-  RenderOptions small = options;
-  small.width = small.height = 16;
-  const RenderResult first = renderer.render(camera, small);
+  RenderOptions warm_up = options;
+  warm_up.bounds = Box{{1e6, 1e6, 1e6}, {1e6 + 1.0, 1e6 + 1.0, 1e6 + 1.0}};
+  warm_up.sample_box.reset();
+  const RenderResult first = renderer.render(camera, warm_up);
   if (gradient_volume_seconds) *gradient_volume_seconds = first.gradient_volume_seconds;
   return renderer.render(camera, options).seconds;
 }
