@@ -199,6 +199,20 @@ double covered(const Image& color, float level) {
   return static_cast<double>(n) / (color.width * color.height);
 }
 
+// The DVR frame of `renderer` against the host's composite of the same samples: within the
+// tolerance, and farther than it from the composite with the per-h opacity uncorrected (the
+// comparison sees a wrong opacity).
+void check_dvr_against_host(Renderer& renderer, Reconstructor& values, const Volume& v, const Camera& camera,
+                            const RenderOptions& o) {
+  const RenderResult frame = renderer.render(camera, o);
+  REQUIRE(covered(frame.color, 0.3f) > 0.05);
+  const Difference d = difference(frame.color, reference_dvr(values, v, camera, o));
+  INFO("mean " << d.mean * 255.0 << "/255, largest " << d.max * 255.0 << "/255");
+  CHECK(d.mean <= kMeanTolerance);
+  CHECK(d.max <= kMaxTolerance);
+  CHECK(difference(frame.color, reference_dvr(values, v, camera, o, false)).max > kMaxTolerance);
+}
+
 }  // namespace
 
 TEST_CASE("ray-cast DVR against the host's composite with the step's pow at every sample", "[render][raycast]") {
@@ -214,14 +228,7 @@ TEST_CASE("ray-cast DVR against the host's composite with the step's pow at ever
       INFO("step " << step);
       RenderOptions o = signal_options(RenderMode::dvr, signal);
       o.step = step;
-      const RenderResult frame = renderer.render(camera, o);
-      REQUIRE(covered(frame.color, 0.3f) > 0.05);
-      const Difference d = difference(frame.color, reference_dvr(values, v, camera, o));
-      INFO("mean " << d.mean * 255.0 << "/255, largest " << d.max * 255.0 << "/255");
-      CHECK(d.mean <= kMeanTolerance);
-      CHECK(d.max <= kMaxTolerance);
-      // The comparison sees a wrong opacity: the per-h one composited uncorrected.
-      CHECK(difference(frame.color, reference_dvr(values, v, camera, o, false)).max > kMaxTolerance);
+      check_dvr_against_host(renderer, values, v, camera, o);
     }
   }
 }
@@ -229,13 +236,10 @@ TEST_CASE("ray-cast DVR against the host's composite with the step's pow at ever
 TEST_CASE("ray-cast DVR of the brain against the host's composite", "[render][raycast][brain]") {
   // Real data, as the figures and the bench render it: the Colin27 brain (Debian's mricron-data)
   // on its CC grid for cc1 and on BCC by the FCC low-pass for bcc1 and bcc3, through the bench's
-  // grey ramp (opacity 0 → 0.3 → 0.8 per millimetre at 30, 100, 160) in an oblique orthographic
+  // grey ramp (colin27_transfer_function) in an oblique orthographic
   // view that frames the whole head; most of its blocks are empty and skipped.
-  const char* const path = "/usr/share/mricron/templates/ch2.nii.gz";
-  const Volume cc = read_volume(path);
+  const Volume cc = read_volume(kColin27Path);
   const Volume bcc = downsample_to_bcc(context(), cc, 2);
-  TransferFunction per_mm;
-  per_mm.points = {{30.0, {0.3, 0.3, 0.3}, 0.0}, {100.0, {0.7, 0.7, 0.7}, 0.3}, {160.0, {1.0, 1.0, 1.0}, 0.8}};
   for (const char* name : {"cc1", "bcc1", "bcc3"}) {
     INFO(name);
     const Volume& v = Filter::parse(name).lattice() == Lattice::cc ? cc : bcc;
@@ -245,14 +249,8 @@ TEST_CASE("ray-cast DVR of the brain against the host's composite", "[render][ra
     camera.projection = Projection::orthographic;
     RenderOptions o = signal_options(RenderMode::dvr);
     o.bounds = volume_box(v);
-    o.transfer = per_mm.with_opacity_per(1.0, v.spacing);
-    const RenderResult frame = renderer.render(camera, o);
-    REQUIRE(covered(frame.color, 0.3f) > 0.05);
-    const Difference d = difference(frame.color, reference_dvr(values, v, camera, o));
-    INFO("mean " << d.mean * 255.0 << "/255, largest " << d.max * 255.0 << "/255");
-    CHECK(d.mean <= kMeanTolerance);
-    CHECK(d.max <= kMaxTolerance);
-    CHECK(difference(frame.color, reference_dvr(values, v, camera, o, false)).max > kMaxTolerance);
+    o.transfer = colin27_transfer_function(v.spacing);
+    check_dvr_against_host(renderer, values, v, camera, o);
   }
 }
 
