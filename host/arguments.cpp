@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <sstream>
@@ -153,6 +154,20 @@ QueryPoints query_points(const std::vector<std::string>& texts, const std::array
 QueryPoints mirrored_query_points(const std::vector<std::string>& texts, const std::array<double, 3>& lo,
                                   const std::array<double, 3>& hi) {
   return folded_query_points(texts, [&](const std::array<double, 3>& p) { return mirror_into(p, lo, hi); });
+}
+
+QueryPoints boxed_query_points(const std::vector<std::string>& texts, const std::array<double, 3>& lo,
+                               const std::array<double, 3>& hi, const std::string& why) {
+  return folded_query_points(texts, [&](const std::array<double, 3>& p) {
+    for (int i = 0; i < 3; ++i)
+      if (!(p[i] >= lo[i] && p[i] <= hi[i])) {
+        char text[160];
+        std::snprintf(text, sizeof text, "the point %.9g,%.9g,%.9g lies outside the samples' box (%c in [%.9g, %.9g]): ",
+                      p[0], p[1], p[2], "xyz"[i], lo[i], hi[i]);
+        throw Error(text + why);
+      }
+    return p;
+  });
 }
 
 std::array<double, 3> mirror_into(const std::array<double, 3>& p, const std::array<double, 3>& lo,

@@ -77,6 +77,11 @@ std::array<double, 3> mirror_into(const std::array<double, 3>& p, const std::arr
 // The query points of a reconstruction: as query_points, folded by mirror_into.
 QueryPoints mirrored_query_points(const std::vector<std::string>& texts, const std::array<double, 3>& lo,
                                   const std::array<double, 3>& hi);
+// The query points of a reconstruction that holds f̃ inside [lo, hi] only (--boundary
+// extrapolate): as query_points, unfolded; throws Error naming the first point outside, the axis
+// and the interval, and `why`.
+QueryPoints boxed_query_points(const std::vector<std::string>& texts, const std::array<double, 3>& lo,
+                               const std::array<double, 3>& hi, const std::string& why);
 // Parses a whole integer; throws Error naming the option (and the range, for one beyond int).
 int parse_int(const std::string& text, const std::string& what);
 // Parses a whole number from 0 to 2^64 - 1 (a seed); throws Error naming the option and range.

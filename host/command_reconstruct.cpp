@@ -25,6 +25,8 @@ int run_reconstruct(const std::vector<std::string>& args) {
   TableOptions table_options{a.get_int("table-size", 256), table_method(a)};
   resolve_table_method(filter, table_options);
   const Prefilter prefilter_kind = parse_prefilter(a.get("prefilter", "none"));
+  const Boundary boundary = parse_boundary(a.get("boundary", "mirror"));
+  const bool coefficients = prefilter_kind != Prefilter::none || boundary == Boundary::extrapolate;
   std::optional<Signal> signal;
   SignalGrid grid;
   int resolution = 0;
@@ -61,7 +63,11 @@ int run_reconstruct(const std::vector<std::string>& args) {
   }
   // Points outside the samples are reflected into them in double (the mirror extension keeps
   // their value) before they become floats, which far out would lose their place within a cell.
-  const QueryPoints query = mirrored_query_points(a.positional(), lo, hi);
+  // The extrapolated coefficients hold f̃ inside the box only.
+  const QueryPoints query =
+      boundary == Boundary::mirror
+          ? mirrored_query_points(a.positional(), lo, hi)
+          : boxed_query_points(a.positional(), lo, hi, "--boundary extrapolate holds f̃ inside it only");
   const std::vector<Point>& points = query.folded;
   const auto& given = query.given;  // printed as the user wrote them
   Neighbours neighbours = parse_neighbours(a.get("neighbours", "table"));
@@ -92,9 +98,8 @@ int run_reconstruct(const std::vector<std::string>& args) {
     PreciseVolume samples = scanned ? PreciseVolume::from(volume) : sample_signal_precise(*signal, grid);
     std::vector<double> values;
     std::optional<Context> context;
-    if ((filter.has_exact_method() && !filter.has_exact_spatial_form()) || prefilter_kind != Prefilter::none)
-      context.emplace(a.get("device", ""));
-    if (prefilter_kind != Prefilter::none) samples = prefilter(*context, samples, PreciseKernel(filter), prefilter_kind);
+    if ((filter.has_exact_method() && !filter.has_exact_spatial_form()) || coefficients) context.emplace(a.get("device", ""));
+    if (coefficients) samples = prefilter(*context, samples, PreciseKernel(filter), prefilter_kind, boundary);
     if (context && device_precise_filter(*context, filter))
       values = PreciseDeviceReconstructor(*context, filter, samples).values(points);
     else
@@ -110,8 +115,9 @@ int run_reconstruct(const std::vector<std::string>& args) {
   if (!scanned) volume = sample_signal(context, *signal, grid);
   std::optional<KernelTable> table;
   if (method != KernelMethod::exact) table = tabulate(context, filter, table_options);
-  if (prefilter_kind != Prefilter::none)
-    volume = table ? prefilter(context, volume, *table, prefilter_kind) : prefilter(context, volume, filter, prefilter_kind);
+  if (coefficients)
+    volume = table ? prefilter(context, volume, *table, prefilter_kind, boundary)
+                   : prefilter(context, volume, filter, prefilter_kind, boundary);
   Reconstructor reconstructor = table ? Reconstructor(context, *table, volume, neighbours)
                                       : Reconstructor(context, filter, volume, KernelMethod::exact);
   const std::vector<float> values = reconstructor.values(points);
@@ -133,10 +139,11 @@ const Command& reconstruct_command() {
       "reconstruct", run_reconstruct,
       "reconstruct (--signal S --resolution N | --volume FILE [raw options]) --filter F\n"
       "            [--lattice bcc|cc] [--precise] [--method M] [--neighbours table|filter]\n"
-      "            [--prefilter none|interp|quasi]\n"
+      "            [--prefilter none|interp|quasi] [--boundary mirror|extrapolate]\n"
       "            [--gradient analytic | --gradient central [--offset S]] x,y,z [x,y,z ...]",
       "f̃ at each point, from an analytic signal's samples or a volume file: x y z value\n"
-      "(beyond the faces the volume is mirrored about its outermost lattice planes); with\n"
+      "(beyond the faces the volume is mirrored about its outermost lattice planes, or with\n"
+      "--boundary extrapolate extended polynomially, for points inside its box); with\n"
       "--gradient three more columns: analytic: ∇f̃, by either method (the table's from a\n"
       "derivative table; not bcc0, cc0); central: (f̃(x + S·e) − f̃(x − S·e)) / 2S along each\n"
       "axis, S world units (default h/2)",
@@ -149,6 +156,7 @@ const Command& reconstruct_command() {
          {"precise", "", "double precision on the host: the values with 17 significant digits"},
          neighbours_option(),
          prefilter_option(),
+         boundary_option(),
          {"gradient", "analytic|central", "three more columns: ∇f̃ (analytic), or the central differences of f̃"},
          {"offset", "S", "the offset of --gradient central, in world units (default h/2)"}}},
        raw_volume_options(),

@@ -50,6 +50,12 @@ Option prefilter_option() {
   return {"prefilter", "none|interp|quasi", "plain (default), interpolating or quasi-interpolating reconstruction"};
 }
 
+Option boundary_option() {
+  return {"boundary", "mirror|extrapolate",
+          "beyond the faces: the mirrored volume (default), or the samples extended by polynomial extrapolation "
+          "before the prefilter, which keeps its order up to the faces (inside the volume's box only)"};
+}
+
 Option neighbours_option() {
   return {"neighbours", "table|filter",
           "visit every lattice point with a non-zero table weight (default) or only those in the support (the "

@@ -25,6 +25,7 @@ OptionGroup common_options(std::vector<Option> options);
 // Shared by a few commands, which list them among their own options.
 Option lattice_option();     // --lattice bcc|cc
 Option prefilter_option();   // --prefilter none|interp|quasi
+Option boundary_option();    // --boundary mirror|extrapolate
 Option neighbours_option();  // --neighbours table|filter
 Option json_option();        // --json
 

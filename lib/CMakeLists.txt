@@ -34,6 +34,7 @@ set(BCCSPLINE_CORE_SOURCES
   reconstruct/precise.cpp
   reconstruct/precise_device.cpp
   prefilter/prefilter.cpp
+  prefilter/boundary_extrapolate.cpp
   prefilter/lattice_convolution.cpp
   prefilter/prefilter_interpolate.cpp
   prefilter/prefilter_precise.cpp

@@ -12,6 +12,7 @@ add_executable(bccspline_tests
   test_frequency_response.cpp
   test_precise.cpp
   test_prefilter.cpp
+  test_prefilter_boundary.cpp
   test_reconstruct.cpp
   test_render.cpp
   test_render_exact.cpp

@@ -54,8 +54,11 @@ class Reconstructor:
     piecewise-polynomial kernel and its gradient; bcc0 … bcc3, box-linear, box-cubic, cc0 … cc3) or
     ``"automatic"`` (exact where it is faster); None is ``"automatic"``, as in the C++ API (the
     CLI's default is ``"table"``). ``prefilter``: ``"none"`` (c = f, the paper's), ``"interp"`` or
-    ``"quasi"`` (docs/prefilters.md). Beyond its faces the volume is mirrored about its
-    outermost lattice planes, as the prefilters extend it (docs/mathematics.md).
+    ``"quasi"`` (docs/prefilters.md). ``boundary``: what the coefficients see beyond the faces:
+    ``"mirror"`` (the default), the volume mirrored about its outermost lattice planes, or
+    ``"extrapolate"``, the samples extended by polynomial extrapolation before the prefilter, so
+    that the prefilter keeps its order up to the faces (docs/mathematics.md, "Beyond the faces").
+    Either way ``values`` answers points outside the volume by ``mode``.
 
     The volume is uploaded when the Reconstructor is made; changing the volume's array later does
     not change it.
@@ -63,17 +66,18 @@ class Reconstructor:
 
     __slots__ = ("_handle", "_lo", "_hi")
 
-    def __init__(self, context, filter, volume, method=None, prefilter="none", *, table_size=256):
+    def __init__(self, context, filter, volume, method=None, prefilter="none", *, table_size=256, boundary="mirror"):
         self._handle = _core.Reconstructor(handle_of(context), filter, check_volume(volume),
-                                           "automatic" if method is None else method, prefilter, int(table_size))
+                                           "automatic" if method is None else method, prefilter, int(table_size),
+                                           boundary)
         self._lo, self._hi = mirror_planes(volume)
 
     @classmethod
-    def _from_tables(cls, context, tables, volume, prefilter="none"):
+    def _from_tables(cls, context, tables, volume, prefilter="none", boundary="mirror"):
         """The table method with kernel tables made beforehand (``_core.KernelTables``), which
         many reconstructors may share: the chunks of a volume reconstructed task by task."""
         r = object.__new__(cls)
-        r._handle = _core.Reconstructor(handle_of(context), tables, check_volume(volume), prefilter)
+        r._handle = _core.Reconstructor(handle_of(context), tables, check_volume(volume), prefilter, boundary)
         r._lo, r._hi = mirror_planes(volume)
         return r
 
@@ -93,6 +97,11 @@ class Reconstructor:
     @property
     def prefilter(self):
         return self._handle.prefilter
+
+    @property
+    def boundary(self):
+        """``"mirror"`` or ``"extrapolate"``."""
+        return self._handle.boundary
 
     def values(self, points, *, mode="mirror", cval=0.0):
         """f̃ at ``points`` (an ``(n, 3)`` array of x, y, z in world coordinates), as an ``(n,)``
@@ -139,7 +148,8 @@ class Reconstructor:
         return in_pieces(self._handle.neighbour_counts, as_points(points))
 
     def __repr__(self):
-        return f"Reconstructor(filter='{self.filter.name}', method='{self.method}', prefilter='{self.prefilter}')"
+        return (f"Reconstructor(filter='{self.filter.name}', method='{self.method}', prefilter='{self.prefilter}', "
+                f"boundary='{self.boundary}')")
 
 
 def check_mode(mode):

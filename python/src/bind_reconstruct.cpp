@@ -25,21 +25,24 @@ struct ReconstructorHandle {
   SharedContext context;
   Filter filter;
   Prefilter prefilter;
+  Boundary boundary;
   std::optional<Reconstructor> reconstructor;
 };
 
 std::shared_ptr<ReconstructorHandle> make_reconstructor(SharedContext context, py::handle filter_arg,
                                                         const VolumeHandle& volume, const std::string& method_name,
-                                                        const std::string& prefilter_name, int table_size) {
+                                                        const std::string& prefilter_name, int table_size,
+                                                        const std::string& boundary_name) {
   const Filter filter = filter_from(filter_arg);
   const KernelMethod method = parse_kernel_method(method_name);
   const Prefilter prefilter_kind = parse_prefilter(prefilter_name);
-  auto handle = std::make_shared<ReconstructorHandle>(ReconstructorHandle{context, filter, prefilter_kind, {}});
+  const Boundary boundary = parse_boundary(boundary_name);
+  auto handle = std::make_shared<ReconstructorHandle>(ReconstructorHandle{context, filter, prefilter_kind, boundary, {}});
   check_lattice(filter, volume.volume);
   const TableOptions table_options = table_options_of(table_size);
   DeviceWork work(*context);
   Context& c = context->context;
-  if (prefilter_kind == Prefilter::none) {
+  if (prefilter_kind == Prefilter::none && boundary == Boundary::mirror) {
     handle->reconstructor.emplace(c, filter, volume.volume, method, table_options);
   } else {
     // The coefficients from the table the reconstruction will use, so that interpolation meets
@@ -47,9 +50,10 @@ std::shared_ptr<ReconstructorHandle> make_reconstructor(SharedContext context, p
     // The exact method's coefficients divide by its own lattice values (no table is made).
     if (resolve_kernel_method(c, filter, method) == KernelMethod::table) {
       KernelTable table = tabulate(c, filter, table_options);
-      handle->reconstructor.emplace(c, table, prefilter(c, volume.volume, table, prefilter_kind));
+      handle->reconstructor.emplace(c, table, prefilter(c, volume.volume, table, prefilter_kind, boundary));
     } else {
-      handle->reconstructor.emplace(c, filter, prefilter(c, volume.volume, filter, prefilter_kind), KernelMethod::exact);
+      handle->reconstructor.emplace(c, filter, prefilter(c, volume.volume, filter, prefilter_kind, boundary),
+                                    KernelMethod::exact);
     }
   }
   return handle;
@@ -71,16 +75,19 @@ std::shared_ptr<TablesHandle> make_tables(SharedContext context, py::handle filt
 
 std::shared_ptr<ReconstructorHandle> reconstructor_from_tables(SharedContext context, const TablesHandle& tables,
                                                                const VolumeHandle& volume,
-                                                               const std::string& prefilter_name) {
+                                                               const std::string& prefilter_name,
+                                                               const std::string& boundary_name) {
   const Prefilter prefilter_kind = parse_prefilter(prefilter_name);
+  const Boundary boundary = parse_boundary(boundary_name);
   check_lattice(tables.filter, volume.volume);
-  auto handle = std::make_shared<ReconstructorHandle>(ReconstructorHandle{context, tables.filter, prefilter_kind, {}});
+  auto handle =
+      std::make_shared<ReconstructorHandle>(ReconstructorHandle{context, tables.filter, prefilter_kind, boundary, {}});
   DeviceWork work(*context);
   Context& c = context->context;
-  if (prefilter_kind == Prefilter::none)
+  if (prefilter_kind == Prefilter::none && boundary == Boundary::mirror)
     handle->reconstructor.emplace(c, tables.table, volume.volume);
   else
-    handle->reconstructor.emplace(c, tables.table, prefilter(c, volume.volume, tables.table, prefilter_kind));
+    handle->reconstructor.emplace(c, tables.table, prefilter(c, volume.volume, tables.table, prefilter_kind, boundary));
   if (tables.derivative) handle->reconstructor->use_derivative_table(*tables.derivative);
   return handle;
 }
@@ -169,12 +176,13 @@ void bind_reconstruct(py::module_& m) {
       });
   py::class_<ReconstructorHandle, std::shared_ptr<ReconstructorHandle>>(m, "Reconstructor")
       .def(py::init(&make_reconstructor), py::arg("context"), py::arg("filter"), py::arg("volume"),
-           py::arg("method"), py::arg("prefilter"), py::arg("table_size"))
+           py::arg("method"), py::arg("prefilter"), py::arg("table_size"), py::arg("boundary"))
       .def(py::init(&reconstructor_from_tables), py::arg("context"), py::arg("tables"), py::arg("volume"),
-           py::arg("prefilter"))
+           py::arg("prefilter"), py::arg("boundary"))
       .def_property_readonly("method", [](const ReconstructorHandle& h) { return to_string(h.reconstructor->method()); })
       .def_property_readonly("filter", [](const ReconstructorHandle& h) { return h.filter; })
       .def_property_readonly("prefilter", [](const ReconstructorHandle& h) { return to_string(h.prefilter); })
+      .def_property_readonly("boundary", [](const ReconstructorHandle& h) { return to_string(h.boundary); })
       .def_property_readonly("context", [](const ReconstructorHandle& h) { return h.context; })
       .def("values", &at_points<float, &Reconstructor::values, 1>, py::arg("points").noconvert())
       .def("gradients", &at_points<Point, &Reconstructor::gradients, 3>, py::arg("points").noconvert())

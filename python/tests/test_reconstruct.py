@@ -105,6 +105,34 @@ def test_interpolating_prefilter_meets_the_samples(context):
     assert np.abs(plain - expected).max() > 1e-2  # the plain reconstruction smooths
 
 
+def test_extrapolated_boundary_reproduces_a_quadratic_on_the_faces(context):
+    # bcc2 has order 3: quasi-interpolation reproduces quadratics, on the faces only when the
+    # samples are continued beyond them (docs/prefilters.md); mirrored, the faces miss.
+    def quadratic(p):
+        x, y, z = p[..., 0], p[..., 1], p[..., 2]
+        return 0.3 * x * x - 0.5 * x * y + 0.2 * z * z - 0.7 * y + 0.1 * z + 1.0
+
+    template = bccspline.Volume.from_array(np.zeros((2, 6, 7, 8), np.float32), "bcc", spacing=0.25,
+                                           origin=(-0.5, 0.25, 0.0))
+    volume = bccspline.Volume.from_array(quadratic(template.coordinates()), "bcc", spacing=0.25, origin=(-0.5, 0.25, 0.0))
+    lo, hi = volume.box
+    rng = np.random.default_rng(3)
+    inside = lo + rng.random((300, 3)) * (np.asarray(hi) - lo)
+    on_faces = inside.copy()
+    axis = np.arange(300) % 3
+    ends = np.where((np.arange(300) // 3) % 2 == 1, np.asarray(hi)[axis], np.asarray(lo)[axis])
+    on_faces[np.arange(300), axis] = ends  # each point on a face, a third of them per axis
+    faces = on_faces.astype(np.float32)
+    r = bccspline.Reconstructor(context, "bcc2", volume, method="exact", prefilter="quasi", boundary="extrapolate")
+    assert r.boundary == "extrapolate" and "boundary='extrapolate'" in repr(r)
+    np.testing.assert_allclose(r.values(faces), quadratic(faces.astype(np.float64)), atol=5e-5)
+    mirrored = bccspline.Reconstructor(context, "bcc2", volume, method="exact", prefilter="quasi")
+    assert mirrored.boundary == "mirror"
+    assert np.abs(mirrored.values(faces) - quadratic(faces.astype(np.float64))).max() > 1e-2
+    with pytest.raises(ValueError, match="unknown boundary rule 'clamp'"):
+        bccspline.Reconstructor(context, "bcc2", volume, prefilter="quasi", boundary="clamp")
+
+
 def test_points_cross_without_copy_and_other_layouts_convert(context, points):
     volume = bccspline.sample_signal("ml", "bcc", 12, filter="bcc1", context=context)
     r = bccspline.Reconstructor(context, "bcc1", volume, method="table")

@@ -21,7 +21,8 @@ class Context;
 //   quasi        a small FIR filter on the lattice neighbours, chosen so that f̃ reproduces
 //                every polynomial of degree below the filter's approximation order
 // Both non-trivial prefilters extend the volume by mirroring about its outermost lattice planes
-// (see prefilter()), so no periodic wrap-around enters the coefficients.
+// (see prefilter()), so no periodic wrap-around enters the coefficients, or, asked for by
+// Boundary::extrapolate, by polynomial extrapolation of the samples.
 enum class Prefilter { none, interpolate, quasi };
 
 // "none", "interp" or "quasi"; throws Error otherwise.
@@ -92,9 +93,47 @@ Volume prefilter(Context& context, const Volume& samples, const KernelTable& tab
 // The same for a filter: its table is tabulated (default TableOptions, on-disk cache) when
 // interpolation needs the lattice values.
 Volume prefilter(Context& context, const Volume& samples, const Filter& filter, Prefilter prefilter);
+// What the coefficients see beyond the volume's faces (docs/mathematics.md, "Beyond the faces").
+//   mirror       the volume mirrored about its outermost lattice planes, the one rule every
+//                reconstruction reads beyond the faces (the default). Interpolation meets every
+//                sample, but f̃'s normal derivative is zero on the faces, so for data whose own is
+//                not, the error within the filter's reach of a face falls only as h.
+//   extrapolate  the samples are first extended beyond every face by polynomial extrapolation of
+//                degree L − 1 (L = approximation_order; per sub-lattice, axis by axis, from the
+//                L samples nearest the face), then prefiltered, and the coefficients are returned
+//                with a band of kernel_reach() spacings around the volume: polynomials of degree
+//                below L are reproduced up to the faces, so every prefilter keeps its order there.
+//                The coefficient volume is larger than the samples (dims + 2·reach, origin shifted
+//                by −reach·h); reconstruct it inside the samples' box. Extrapolation amplifies
+//                noise near the faces (the weights of a cubic grow as the cube of the distance).
+enum class Boundary { mirror, extrapolate };
+
+// "mirror" or "extrapolate"; throws Error otherwise.
+Boundary parse_boundary(const std::string& name);
+std::string to_string(Boundary boundary);
+
+// Lattice spacings a kernel reaches beyond a point: ⌈B⌉ for the support's half-width B, the
+// band of coefficients kept around the volume by Boundary::extrapolate.
+int kernel_reach(const Filter& filter);
+
+// The samples extended by `padding` samples beyond every face by polynomial extrapolation of
+// `degree` (per sub-lattice and axis, from the degree + 1 samples nearest the face; an axis of
+// n ≤ degree samples extrapolates with degree n − 1), origin shifted by −padding·h. Exact for
+// polynomials of total degree ≤ degree. Throws Error for a negative padding or degree.
+Volume extrapolate_samples(const Volume& samples, int padding, int degree);
+
+// prefilter() with a boundary rule: Boundary::mirror is prefilter() above; Boundary::extrapolate
+// extends the samples by kernel_reach + prefilter_margin spacings before the prefilter (none
+// included: the plain reconstruction then reproduces linear functions up to the faces) and
+// keeps the band of kernel_reach.
+Volume prefilter(Context& context, const Volume& samples, const KernelTable& table, Prefilter prefilter, Boundary boundary);
+Volume prefilter(Context& context, const Volume& samples, const Filter& filter, Prefilter prefilter, Boundary boundary);
+
 // Precise mode: coefficients in double. quasi runs on the host; interp solves on the device in
 // single precision and refines the solution twice against the double residual Σ_p c(p) φ(q − p)
 // − f(q), with φ(p) from the precise kernel (lib/src/prefilter_precise.cpp).
 PreciseVolume prefilter(Context& context, const PreciseVolume& samples, const PreciseKernel& kernel, Prefilter prefilter);
+PreciseVolume prefilter(Context& context, const PreciseVolume& samples, const PreciseKernel& kernel, Prefilter prefilter,
+                        Boundary boundary);
 
 }  // namespace bccspline

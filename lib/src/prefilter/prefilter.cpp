@@ -1,6 +1,7 @@
 // prefilter(): checks, and the choice between the quasi-interpolation FIR
 // (prefilter_quasi.cpp) and generalized interpolation in the frequency domain
-// (prefilter_interpolate.cpp).
+// (prefilter_interpolate.cpp), beyond the faces mirrored or extrapolated
+// (boundary_extrapolate.cpp).
 #include "bccspline/prefilter.hpp"
 
 #include <cstdio>
@@ -36,27 +37,38 @@ void check_invertible(const Filter& filter, const std::vector<LatticeTap>& sampl
 }
 
 Volume run(Context& context, const Volume& samples, const Filter& filter, Prefilter prefilter,
-           const std::vector<LatticeTap>* lattice_values) {
+           const std::vector<LatticeTap>* lattice_values, Boundary boundary) {
   check_volume(samples, filter);
+  if (prefilter == Prefilter::interpolate) check_invertible(filter, *lattice_values);
+  if (boundary == Boundary::extrapolate) {
+    const PreciseVolume c =
+        detail::extrapolated_coefficients(context, PreciseVolume::from(samples), filter, prefilter, *lattice_values);
+    Volume out;
+    out.lattice = c.lattice;
+    out.dims = c.dims;
+    out.spacing = c.spacing;
+    out.origin = c.origin;
+    out.samples.assign(c.samples.begin(), c.samples.end());
+    return out;
+  }
   switch (prefilter) {
     case Prefilter::none: return samples;
     case Prefilter::quasi: return detail::quasi_interpolate(context, samples, filter);
-    case Prefilter::interpolate:
-      check_invertible(filter, *lattice_values);
-      return detail::interpolate(context, samples, filter, *lattice_values);
+    case Prefilter::interpolate: return detail::interpolate(context, samples, filter, *lattice_values);
   }
   throw InvalidArgument("internal: unknown prefilter");
 }
 
 }  // namespace
 
-Volume prefilter(Context& context, const Volume& samples, const KernelTable& table, Prefilter prefilter) {
+Volume prefilter(Context& context, const Volume& samples, const KernelTable& table, Prefilter prefilter,
+                 Boundary boundary) {
   std::vector<LatticeTap> values;
   if (prefilter == Prefilter::interpolate) values = lattice_samples(table);
-  return run(context, samples, table.filter, prefilter, &values);
+  return run(context, samples, table.filter, prefilter, &values, boundary);
 }
 
-Volume prefilter(Context& context, const Volume& samples, const Filter& filter, Prefilter prefilter) {
+Volume prefilter(Context& context, const Volume& samples, const Filter& filter, Prefilter prefilter, Boundary boundary) {
   std::vector<LatticeTap> values;
   if (prefilter == Prefilter::interpolate) {
     // The closed forms give the lattice values in double; the piecewise polynomials of the exact
@@ -75,7 +87,15 @@ Volume prefilter(Context& context, const Volume& samples, const Filter& filter, 
       values = lattice_samples(tabulate(context, filter));
     }
   }
-  return run(context, samples, filter, prefilter, &values);
+  return run(context, samples, filter, prefilter, &values, boundary);
+}
+
+Volume prefilter(Context& context, const Volume& samples, const KernelTable& table, Prefilter prefilter) {
+  return bccspline::prefilter(context, samples, table, prefilter, Boundary::mirror);
+}
+
+Volume prefilter(Context& context, const Volume& samples, const Filter& filter, Prefilter prefilter) {
+  return bccspline::prefilter(context, samples, filter, prefilter, Boundary::mirror);
 }
 
 }  // namespace bccspline

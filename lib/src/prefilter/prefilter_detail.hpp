@@ -2,6 +2,7 @@
 #include <array>
 #include <vector>
 
+#include "bccspline/precise.hpp"
 #include "bccspline/prefilter.hpp"
 #include "core/mirror_index.hpp"
 
@@ -23,5 +24,12 @@ int interpolation_decay_length(const Filter& filter);
 Volume quasi_interpolate(Context& context, const Volume& samples, const Filter& filter);
 Volume interpolate(Context& context, const Volume& samples, const Filter& filter,
                    const std::vector<LatticeTap>& lattice_samples);
+
+// Boundary::extrapolate (boundary_extrapolate.cpp): the samples continued by extrapolation over
+// kernel_reach + prefilter_margin spacings, prefiltered in double (the interpolation by float
+// solves refined against the double residual with `lattice_values`; unused otherwise), and the
+// coefficients of the band of kernel_reach spacings around the volume.
+PreciseVolume extrapolated_coefficients(Context& context, const PreciseVolume& samples, const Filter& filter,
+                                        Prefilter kind, const std::vector<LatticeTap>& lattice_values);
 
 }  // namespace bccspline::detail
