@@ -99,6 +99,9 @@ int run_render(const std::vector<std::string>& args) {
   // A scanned volume is framed once it is read (its box); an analytic signal lies in [−1, 1]³.
   Camera camera = camera_from(a);
   Prefilter prefilter_kind = parse_prefilter(a.get("prefilter", "none"));
+  const Boundary boundary = parse_boundary(a.get("boundary", "mirror"));
+  if (boundary == Boundary::extrapolate && analytic)
+    throw Error("--boundary extrapolate applies to a --volume: an analytic signal is sampled beyond the rendered cube");
 
   std::optional<Signal> signal;
   int resolution = 0;
@@ -127,6 +130,8 @@ int run_render(const std::vector<std::string>& args) {
                     (volume.lattice == Lattice::bcc ? "×2" : "") + ": rendering needs at least 2 along each axis (" +
                     "xyz"[axis] + " has 1, so the volume has no extent there)");
     apply_render_defaults(options, nullptr, &volume, a.has("iso"), a.has("transfer"), "--iso V");
+    // Extrapolated coefficients reach beyond the samples' box, which stays the box rays cross.
+    if (boundary == Boundary::extrapolate && !options.bounds) options.bounds = volume_box(volume);
     camera = camera_from(a, options.bounds ? *options.bounds : volume_box(volume));
   }
   options.validate();
@@ -183,7 +188,7 @@ int run_render(const std::vector<std::string>& args) {
     method = tiled->method();
     progress.step("sampling and uploading the volume");
     if (analytic) load_signal(*tiled, *signal, resolution, prefilter_kind);
-    else tiled->load_volume(volume, prefilter_kind);
+    else tiled->load_volume(volume, prefilter_kind, boundary);
     progress.step("rendering on " + std::to_string(tiled->devices()) + " devices");
     render_band = [&](int row0, int row1) { return tiled->render_rows(camera, band_options, row0, row1); };
     angles_of = [&](const RenderResult& band) { return angular_error_image(tiled->context(0), band, *signal); };
@@ -201,8 +206,9 @@ int run_render(const std::vector<std::string>& args) {
     if (analytic) {
       volume = table ? sample_coefficients(*context, *signal, *table, resolution, prefilter_kind)
                      : sample_coefficients(*context, *signal, filter, resolution, prefilter_kind);
-    } else if (prefilter_kind != Prefilter::none) {
-      volume = table ? prefilter(*context, volume, *table, prefilter_kind) : prefilter(*context, volume, filter, prefilter_kind);
+    } else if (prefilter_kind != Prefilter::none || boundary == Boundary::extrapolate) {
+      volume = table ? prefilter(*context, volume, *table, prefilter_kind, boundary)
+                     : prefilter(*context, volume, filter, prefilter_kind, boundary);
     }
     progress.step("building the ray caster");
     if (table) renderer.emplace(*context, *table, volume);
@@ -269,7 +275,7 @@ const Command& render_command() {
       "render (--signal S --resolution N | --volume FILE [raw options]) --filter F\n"
       "       [--mode iso|dvr] [--iso V] [--size W[xH]] [--step S] [--transfer FILE]\n"
       "       [camera options] -o IMAGE [--error-image IMAGE] [--depth-image IMAGE.exr]\n"
-      "       [--method M] [--prefilter none|interp|quasi]\n"
+      "       [--method M] [--prefilter none|interp|quasi] [--boundary mirror|extrapolate]\n"
       "       [--gradient automatic|central|analytic|precomputed]\n"
       "       [--no-skipping] [--jitter SEED] [--devices all] [--band-rows N]",
       "ray-cast an isosurface or a volume rendering (.png/.exr)",
@@ -289,6 +295,7 @@ const Command& render_command() {
           "white, misses blue; .exr the degrees"},
          {"depth-image", "IMAGE.exr", "the ray distance to the hit, NaN for misses"},
          prefilter_option(),
+         boundary_option(),
          {"gradient", "automatic|central|analytic|precomputed",
           "automatic (default): analytic with the exact method (from the value's pass) for the filters of order >= "
           "2; otherwise DVR: precomputed, isosurfaces: central differences. precomputed: the gradients at the "

@@ -56,13 +56,14 @@ def _box(box, what):
 
 
 def _frame_arguments(size, mode, iso, step, transfer, skipping, gradient, method, prefilter, table_size,
-                     jitter, bounds, sample_box, termination, background):
+                     jitter, bounds, sample_box, termination, background, boundary="mirror"):
     """render()'s arguments after the volume and the camera, checked, as _cast takes them."""
     width, height = _size(size)
     rows, transfer_file = _transfer_rows(transfer)
     return dict(width=width, height=height, mode=mode, iso=None if iso is None else float(iso), step=float(step),
                 transfer=rows, transfer_file=transfer_file, skipping=bool(skipping), gradient=gradient,
-                method="automatic" if method is None else method, prefilter=prefilter, table_size=int(table_size),
+                method="automatic" if method is None else method, prefilter=prefilter, boundary=boundary,
+                table_size=int(table_size),
                 jitter=_jitter_seed(jitter), bounds=_box(bounds, "bounds"), sample_box=_box(sample_box, "sample_box"),
                 termination=float(termination), background=as_triple(background, "background"))
 
@@ -80,7 +81,7 @@ def render(context, volume, filter, size=(512, 512), mode="iso", iso=None, camer
            position=None, look_at=None, up=None, azimuth=None, elevation=None, distance=None, fov=None,
            view_height=None, step=0.5, transfer=None, skipping=True, gradient="automatic", method=None, prefilter="none",
            table_size=256, error_image=False, jitter=0, bounds=None, sample_box=None, termination=0.99,
-           background=(0.0, 0.0, 0.0), depth=False):
+           background=(0.0, 0.0, 0.0), depth=False, boundary="mirror"):
     """Casts one frame of ``volume`` reconstructed with ``filter``, as ``bccspline render`` does.
 
     Returns the colour image, an ``(h, w, 4)`` float32 RGBA array in [0, 1] (rows top to bottom; alpha 1
@@ -113,7 +114,8 @@ def render(context, volume, filter, size=(512, 512), mode="iso", iso=None, camer
       ``"automatic"`` the faster for the mode on the context's device, as bccspline render
       chooses (``Context.method_timings`` says by what);
       ``"exact"``, ``"table"``), ``prefilter`` (``"none"``,
-      ``"interp"``, ``"quasi"``), ``table_size``, ``jitter`` (a seed: each ray starts a hashed
+      ``"interp"``, ``"quasi"``), ``boundary`` (``"mirror"`` or ``"extrapolate"``, as the
+      Reconstructor's; rays then cross the volume's box by default), ``table_size``, ``jitter`` (a seed: each ray starts a hashed
       fraction of a step later, which removes DVR's banding reproducibly; 0, the default, off).
     - ``bounds``: the box ``(lo, hi)`` (world coordinates) rays are cast through; by default
       the volume's box, [−1, 1]³ for an analytic signal.
@@ -131,7 +133,7 @@ def render(context, volume, filter, size=(512, 512), mode="iso", iso=None, camer
     """
     handle = check_volume(volume)
     arguments = _frame_arguments(size, mode, iso, step, transfer, skipping, gradient, method, prefilter, table_size,
-                                 jitter, bounds, sample_box, termination, background)
+                                 jitter, bounds, sample_box, termination, background, boundary)
     frame = None if handle.signal is not None else (arguments["bounds"] or volume.box)
     cam = camera_from(camera, frame, projection=projection, position=position, look_at=look_at, up=up,
                       azimuth=azimuth, elevation=elevation, distance=distance, fov=fov, view_height=view_height)

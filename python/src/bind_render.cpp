@@ -45,8 +45,8 @@ py::tuple render_frame(SharedContext context, const VolumeHandle& volume, py::ha
                        int width, int height, const std::string& mode, std::optional<double> iso, double step,
                        std::optional<std::vector<std::array<double, 5>>> transfer,
                        std::optional<std::string> transfer_file, bool skipping, const std::string& gradient,
-                       const std::string& method_name, const std::string& prefilter_name, int table_size,
-                       bool error_image, std::uint32_t jitter, std::optional<BoxCorners> bounds,
+                       const std::string& method_name, const std::string& prefilter_name,
+                       const std::string& boundary_name, int table_size, bool error_image, std::uint32_t jitter, std::optional<BoxCorners> bounds,
                        std::optional<BoxCorners> sample_box, double termination, std::array<float, 3> background,
                        bool clamp, const TablesHandle* tables, bool interruptible) {
   const Filter filter = filter_from(filter_arg);
@@ -57,6 +57,8 @@ py::tuple render_frame(SharedContext context, const VolumeHandle& volume, py::ha
                           std::to_string(tables->table_size) + ", the frame's of " + filter.name() + " at " +
                           std::to_string(table_size));
   const Prefilter prefilter_kind = parse_prefilter(prefilter_name);
+  const Boundary boundary = parse_boundary(boundary_name);
+  const bool coefficients_needed = prefilter_kind != Prefilter::none || boundary == Boundary::extrapolate;
   const bool analytic = !volume.signal.empty();
   RenderOptions options;
   options.width = width;
@@ -91,6 +93,8 @@ py::tuple render_frame(SharedContext context, const VolumeHandle& volume, py::ha
   options.surface_outputs = error_image;
   options.jitter_seed = jitter;
   if (bounds) options.bounds = Box{bounds->first, bounds->second};  // the signal's [−1, 1]³ otherwise
+  // Extrapolated coefficients reach beyond the samples' box, which stays the box rays cross.
+  if (!options.bounds && boundary == Boundary::extrapolate) options.bounds = volume_box(volume.volume);
   if (sample_box) options.sample_box = Box{sample_box->first, sample_box->second};
   options.termination_opacity = termination;
   options.background = background;
@@ -118,10 +122,10 @@ py::tuple render_frame(SharedContext context, const VolumeHandle& volume, py::ha
     const KernelTable* table = method != KernelMethod::table ? nullptr : tables ? &tables->table : &*made;
     // The samples are prefiltered as they are given (bccspline render --signal widens an analytic
     // signal's grid by the prefilter's margin first; here the caller chose the volume).
-    Volume coefficients = prefilter_kind == Prefilter::none ? Volume{}
-                          : table ? prefilter(c, volume.volume, *table, prefilter_kind)
-                                  : prefilter(c, volume.volume, filter, prefilter_kind);
-    const Volume& data = prefilter_kind == Prefilter::none ? volume.volume : coefficients;
+    Volume coefficients = !coefficients_needed ? Volume{}
+                          : table ? prefilter(c, volume.volume, *table, prefilter_kind, boundary)
+                                  : prefilter(c, volume.volume, filter, prefilter_kind, boundary);
+    const Volume& data = coefficients_needed ? coefficients : volume.volume;
     Renderer renderer = table ? Renderer(c, *table, data) : Renderer(c, filter, data, KernelMethod::exact);
     frame = renderer.render(camera, options);
     if (error_image) angles = angular_error_image(c, frame, *signal);
@@ -205,7 +209,7 @@ void bind_render(py::module_& m) {
   m.def("render", &render_frame, py::arg("context"), py::arg("volume"), py::arg("filter"), py::arg("camera"),
         py::arg("width"), py::arg("height"), py::arg("mode"), py::arg("iso"), py::arg("step"), py::arg("transfer"),
         py::arg("transfer_file"), py::arg("skipping"), py::arg("gradient"), py::arg("method"), py::arg("prefilter"),
-        py::arg("table_size"), py::arg("error_image"), py::arg("jitter"), py::arg("bounds"), py::arg("sample_box"),
+        py::arg("boundary"), py::arg("table_size"), py::arg("error_image"), py::arg("jitter"), py::arg("bounds"), py::arg("sample_box"),
         py::arg("termination"), py::arg("background"), py::arg("clamp"), py::arg("tables").none(true),
         py::arg("interruptible"));
 

@@ -72,6 +72,21 @@ def test_dvr_of_data_is_the_clis(context, cli, tmp_path):
         bccspline.render(context, volume, "box-cubic", size=16, mode="dvr", jitter=-1)
 
 
+def test_extrapolated_boundary_renders_as_the_cli(context, cli, tmp_path):
+    volume = bccspline.downsample_to_bcc(bccspline.sample_signal("gauss", "cc", 20, context=context), context=context)
+    path = tmp_path / "gauss.nrrd"
+    bccspline.write_volume(volume, path)
+    image = bccspline.render(context, volume, "bcc2", size=24, mode="dvr", prefilter="quasi", boundary="extrapolate")
+    expected, _ = cli_render(cli, tmp_path, "--volume", path, "--filter", "bcc2", "--size", 24, "--mode", "dvr",
+                             "--prefilter", "quasi", "--boundary", "extrapolate")
+    np.testing.assert_array_equal(image, expected)
+    assert image[..., 3].max() > 0.1  # the volume is seen through its own box
+    mirrored = bccspline.render(context, volume, "bcc2", size=24, mode="dvr", prefilter="quasi")
+    assert not np.array_equal(image, mirrored)  # the faces differ
+    with pytest.raises(ValueError, match="unknown boundary rule"):
+        bccspline.render(context, volume, "bcc2", size=8, boundary="clamp")
+
+
 def test_bounds_sample_box_termination_background_and_depth(context):
     volume = bccspline.sample_signal("ml", "bcc", 16, filter="bcc1", context=context)
     rgba = bccspline.render(context, volume, "bcc1", size=32)

@@ -31,8 +31,9 @@ class TiledRenderer {
 
   // The data to render: a volume uploaded to every device, prefiltered on each device
   // (prefilter.hpp; interpolation by the lattice values of the method's kernel) unless
-  // `prefilter` is none.
-  void load_volume(const Volume& volume, Prefilter prefilter = Prefilter::none);
+  // `prefilter` is none (and `boundary` mirror). Extrapolated coefficients reach beyond the
+  // volume's box: cast through it with RenderOptions::bounds = volume_box(volume).
+  void load_volume(const Volume& volume, Prefilter prefilter = Prefilter::none, Boundary boundary = Boundary::mirror);
 
   // Renders the whole frame; `seconds` is the wall time of the frame. What the frame needs once per
   // device (Renderer::prepare: the gradient volume) is made first, side by side, and its wall time

@@ -83,15 +83,14 @@ const KernelTable& TiledRenderer::table(int device) const {
   return *impl_->devices[device].table;
 }
 
-void TiledRenderer::load_volume(const Volume& volume, Prefilter prefilter_kind) {
+void TiledRenderer::load_volume(const Volume& volume, Prefilter prefilter_kind, Boundary boundary) {
   const Filter& f = impl_->filter;
+  const bool plain = prefilter_kind == Prefilter::none && boundary == Boundary::mirror;
   for (auto& d : impl_->devices) {
     if (d.table) {
-      d.renderer.emplace(*d.context, *d.table,
-                         prefilter_kind == Prefilter::none ? volume : prefilter(*d.context, volume, *d.table, prefilter_kind));
+      d.renderer.emplace(*d.context, *d.table, plain ? volume : prefilter(*d.context, volume, *d.table, prefilter_kind, boundary));
     } else {
-      d.renderer.emplace(*d.context, f,
-                         prefilter_kind == Prefilter::none ? volume : prefilter(*d.context, volume, f, prefilter_kind),
+      d.renderer.emplace(*d.context, f, plain ? volume : prefilter(*d.context, volume, f, prefilter_kind, boundary),
                          KernelMethod::exact);
     }
   }
