@@ -80,6 +80,18 @@ inline Volume random_volume(Lattice lattice, unsigned seed) {
   return Volume::sample(lattice, {12, 10, 11}, 0.25, {-1.2, -1.0, -0.8}, [&](double, double, double) { return u(rng); });
 }
 
+// Every sample's position (as float) and value: where an interpolating f̃ must meet the data.
+inline void every_sample(const Volume& v, std::vector<Point>& points, std::vector<double>& expected) {
+  for (int s = 0; s < v.sublattices(); ++s)
+    for (int k = 0; k < v.dims[2]; ++k)
+      for (int j = 0; j < v.dims[1]; ++j)
+        for (int i = 0; i < v.dims[0]; ++i) {
+          auto p = v.position(s, i, j, k);
+          points.push_back({static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])});
+          expected.push_back(v.samples[v.index(s, i, j, k)]);
+        }
+}
+
 // The sample index that index i of sub-lattice s reads beyond the faces of an axis of n samples:
 // the mirror extension (docs/mathematics.md, "Beyond the faces"), written independently of the
 // library's as repeated reflections of the half position q = 2i + s about 0 and the top plane.

@@ -340,17 +340,6 @@ TEST_CASE("interpolation for the exact method: its reconstruction meets the samp
 namespace {
 
 // Every sample position of v, as points, with the samples themselves.
-void every_sample(const Volume& v, std::vector<Point>& points, std::vector<double>& expected) {
-  for (int s = 0; s < v.sublattices(); ++s)
-    for (int k = 0; k < v.dims[2]; ++k)
-      for (int j = 0; j < v.dims[1]; ++j)
-        for (int i = 0; i < v.dims[0]; ++i) {
-          auto p = v.position(s, i, j, k);
-          points.push_back({static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])});
-          expected.push_back(v.samples[v.index(s, i, j, k)]);
-        }
-}
-
 double worst_miss(const std::vector<float>& values, const std::vector<double>& expected) {
   double worst = 0.0;
   for (std::size_t n = 0; n < values.size(); ++n) worst = std::max(worst, std::abs(values[n] - expected[n]));
@@ -377,7 +366,7 @@ TEST_CASE("interpolation meets every sample, faces, edges and corners included",
           Volume::sample(f.lattice(), dims, 0.1, {-0.3, 0.2, -0.1}, [&](double, double, double) { return u(rng); });
       std::vector<Point> points;
       std::vector<double> expected;
-      every_sample(samples, points, expected);
+      testing::every_sample(samples, points, expected);
       const Volume c = prefilter(context(), samples, table, Prefilter::interpolate);
       const double by_table = worst_miss(Reconstructor(context(), table, c).values(points), expected);
       const double plain = worst_miss(Reconstructor(context(), table, samples).values(points), expected);
@@ -405,7 +394,7 @@ TEST_CASE("the precise interpolation meets every sample, faces included", "[pref
         Volume::sample(f.lattice(), {9, 11, 7}, 0.125, {0.0, 0.0, 0.0}, [&](double, double, double) { return u(rng); });
     std::vector<Point> points;  // exact in float: multiples of 1/16
     std::vector<double> expected;
-    every_sample(samples, points, expected);
+    testing::every_sample(samples, points, expected);
     const PreciseKernel kernel(f);
     const PreciseVolume c = prefilter(context(), PreciseVolume::from(samples), kernel, Prefilter::interpolate);
     const std::vector<double> values = PreciseReconstructor(kernel, c).values(points);

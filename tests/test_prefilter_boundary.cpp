@@ -164,14 +164,7 @@ TEST_CASE("extrapolated interpolation still meets every sample", "[prefilter][bo
                                           [&](double, double, double) { return u(rng); });
     std::vector<Point> points;
     std::vector<double> expected;
-    for (int s = 0; s < samples.sublattices(); ++s)
-      for (int k = 0; k < samples.dims[2]; ++k)
-        for (int j = 0; j < samples.dims[1]; ++j)
-          for (int i = 0; i < samples.dims[0]; ++i) {
-            const auto x = samples.position(s, i, j, k);
-            points.push_back({static_cast<float>(x[0]), static_cast<float>(x[1]), static_cast<float>(x[2])});
-            expected.push_back(samples.samples[samples.index(s, i, j, k)]);
-          }
+    testing::every_sample(samples, points, expected);
     const Volume c = prefilter(context(), samples, f, Prefilter::interpolate, Boundary::extrapolate);
     const std::vector<float> values = Reconstructor(context(), f, c, KernelMethod::exact).values(points);
     double worst = 0.0, largest = 0.0;

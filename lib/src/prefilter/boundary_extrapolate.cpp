@@ -126,17 +126,20 @@ int kernel_reach(const Filter& filter) { return static_cast<int>(std::ceil(filte
 Volume extrapolate_samples(const Volume& samples, int padding, int degree) {
   samples.validate();
   // In double, rounded once: each axis's pass would otherwise round values it then amplifies.
-  const PreciseVolume padded = extrapolate(PreciseVolume::from(samples), padding, degree);
-  Volume out;
-  out.lattice = padded.lattice;
-  out.dims = padded.dims;
-  out.spacing = padded.spacing;
-  out.origin = padded.origin;
-  out.samples.assign(padded.samples.begin(), padded.samples.end());
-  return out;
+  return detail::single_precision(extrapolate(PreciseVolume::from(samples), padding, degree));
 }
 
 namespace detail {
+
+Volume single_precision(const PreciseVolume& volume) {
+  Volume out;
+  out.lattice = volume.lattice;
+  out.dims = volume.dims;
+  out.spacing = volume.spacing;
+  out.origin = volume.origin;
+  out.samples.assign(volume.samples.begin(), volume.samples.end());
+  return out;
+}
 
 PreciseVolume extrapolated_coefficients(Context& context, const PreciseVolume& samples, const Filter& filter,
                                         Prefilter kind, const std::vector<LatticeTap>& lattice_values) {
@@ -154,12 +157,7 @@ PreciseVolume extrapolated_coefficients(Context& context, const PreciseVolume& s
     // against the double residual, each float solve multiplying the error by about 1e-6: three
     // solves bring it below the float rounding of the band that is kept.
     std::fill(c.samples.begin(), c.samples.end(), 0.0);
-    Volume residual;
-    residual.lattice = f.lattice;
-    residual.dims = f.dims;
-    residual.spacing = f.spacing;
-    residual.origin = f.origin;
-    residual.samples.resize(f.samples.size());
+    Volume residual = single_precision(f);
     for (int step = 0; step < 3; ++step) {
       const std::vector<double> fitted =
           step == 0 ? std::vector<double>(f.samples.size(), 0.0) : convolve_lattice(f.lattice, f.dims, c.samples, lattice_values);

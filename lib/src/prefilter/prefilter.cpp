@@ -41,15 +41,8 @@ Volume run(Context& context, const Volume& samples, const Filter& filter, Prefil
   check_volume(samples, filter);
   if (prefilter == Prefilter::interpolate) check_invertible(filter, *lattice_values);
   if (boundary == Boundary::extrapolate) {
-    const PreciseVolume c =
-        detail::extrapolated_coefficients(context, PreciseVolume::from(samples), filter, prefilter, *lattice_values);
-    Volume out;
-    out.lattice = c.lattice;
-    out.dims = c.dims;
-    out.spacing = c.spacing;
-    out.origin = c.origin;
-    out.samples.assign(c.samples.begin(), c.samples.end());
-    return out;
+    return detail::single_precision(
+        detail::extrapolated_coefficients(context, PreciseVolume::from(samples), filter, prefilter, *lattice_values));
   }
   switch (prefilter) {
     case Prefilter::none: return samples;

@@ -25,6 +25,9 @@ Volume quasi_interpolate(Context& context, const Volume& samples, const Filter& 
 Volume interpolate(Context& context, const Volume& samples, const Filter& filter,
                    const std::vector<LatticeTap>& lattice_samples);
 
+// A double volume rounded to float: the same lattice, dims, spacing and origin.
+Volume single_precision(const PreciseVolume& volume);
+
 // Boundary::extrapolate (boundary_extrapolate.cpp): the samples continued by extrapolation over
 // kernel_reach + prefilter_margin spacings, prefiltered in double (the interpolation by float
 // solves refined against the double residual with `lattice_values`; unused otherwise), and the
