@@ -735,6 +735,19 @@ TEST_CASE("TransferFunction::from_histogram: transparent background, a faint vei
   for (std::size_t half : {0, 1})
     for (std::size_t i = half * samples.size() / 2; i < (half + 1) * samples.size() / 2; ++i)
       counts[std::min(bins - 1, static_cast<std::size_t>((samples[i] - lo) * (bins / (hi - lo))))] += 1.0;
+  // The library's own counting, piece by piece, bin for bin the same.
+  std::vector<double> pieces(bins, 0.0);
+  TransferFunction::count_histogram(samples.data(), samples.size() / 2, lo, hi, pieces);
+  TransferFunction::count_histogram(samples.data() + samples.size() / 2, samples.size() - samples.size() / 2, lo, hi,
+                                    pieces);
+  CHECK(pieces == counts);
+  std::vector<double> none(bins, 0.0);
+  TransferFunction::count_histogram(samples.data(), samples.size(), 5.0, 5.0, none);  // no range: nothing counted
+  CHECK(std::count(none.begin(), none.end(), 0.0) == static_cast<long>(bins));
+  CHECK_THROWS_MATCHES(TransferFunction::count_histogram(samples.data(), samples.size(), lo + 1.0, hi, none),
+                       InvalidArgument, testing::Says(Catch::Contains("outside the range counted")));
+  std::vector<double> short_counts(3, 0.0);
+  CHECK_THROWS_AS(TransferFunction::count_histogram(samples.data(), 1, lo, hi, short_counts), InvalidArgument);
   const TransferFunction counted = TransferFunction::from_histogram(counts, lo, hi);
   REQUIRE(counted.points.size() == tf.points.size());
   for (std::size_t p = 0; p < tf.points.size(); ++p) {

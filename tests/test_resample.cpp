@@ -8,6 +8,7 @@
 
 #include "device/context_impl.hpp"
 #include "reconstruct/resample_detail.hpp"
+#include "bccspline/advanced/fft_length.hpp"
 #include "support.hpp"
 
 using namespace bccspline;
@@ -170,6 +171,8 @@ TEST_CASE("3D FFT plans of non-power-of-two sizes agree with a direct DFT, both 
   CHECK(detail::fft_length_at_least(181) == 182);
   CHECK(detail::fft_length_at_least(217) == 220);
   CHECK(detail::fft_length_at_least(19) == 20);
+  CHECK(fft_length_at_least(181) == 182);  // the public form, which bccspline.dask pads with
+  CHECK(fft_length_at_least(0) == 1);
   CHECK(detail::padded_dims({181, 217, 181}) == std::array<int, 3>{182, 220, 182});
   CHECK_THROWS_MATCHES(cl.fft_plan({17, 8, 8}), InvalidArgument, testing::Says(Catch::Contains("cannot transform length 17")));
 }

@@ -439,20 +439,6 @@ def reconstruct(volume, filter, points, *, gradients=False, method=None, prefilt
 
 # CC → BCC by the FCC low-pass, chunk by chunk -------------------------------------------------
 
-def _fft_length_at_least(n):
-    """The smallest length ≥ n whose prime factors are among 2, 3, 5, 7, 11, 13: the lengths the
-    library's FFT transforms as they are (it pads any other length, by mirroring, to this)."""
-    m = max(int(n), 1)
-    while True:
-        r = m
-        for p in (2, 3, 5, 7, 11, 13):
-            while r % p == 0:
-                r //= p
-        if r == 1:
-            return m
-        m += 1
-
-
 def _runs(indices):
     """Consecutive runs of an index array (step +1 or −1) as slices, in order."""
     runs, start, n = [], 0, len(indices)
@@ -542,7 +528,7 @@ def downsample_to_bcc(volume, factor=2, *, margin=16, chunks=64, taper=None):
             raise ValueError(f"factor {factor} leaves {n} sample(s) along {axis} (the volume has "
                              f"{dims_zyx['zyx'.index(axis)]}); at least 2 per axis are needed")
     spec = _chunk_spec("cc", chunks)
-    period = tuple(_fft_length_at_least(n) for n in dims_zyx)
+    period = tuple(_core.fft_length_at_least(n) for n in dims_zyx)
     reach = factor * -(-margin // factor)  # the margin in whole output spacings
 
     def axis_plan(axis, o0, count):
@@ -550,7 +536,7 @@ def downsample_to_bcc(volume, factor=2, *, margin=16, chunks=64, taper=None):
         n, p = dims_zyx[axis], period[axis]
         # One cut length per axis, that of a whole chunk (a last, smaller chunk takes more on its
         # far side), so that the tasks share one FFT plan.
-        length = _fft_length_at_least(factor * spec[axis] + 2 * reach)
+        length = _core.fft_length_at_least(factor * spec[axis] + 2 * reach)
         if length >= p:
             start, length = 0, p
         else:
@@ -636,15 +622,11 @@ def _render_part(samples, lattice, spacing, origin, filter, camera, arguments):
     return rgba, depth
 
 
-def _bin_counts(block, lo, hi, bins):
+def _bin_counts(block, lo, hi):
     """One task: the histogram of a chunk's samples in the bins TransferFunction::from_histogram
-    counts over [lo, hi], the whole volume's extremes (none where those are not a finite range:
-    the library refuses such a volume itself)."""
-    counts = np.zeros(bins)
-    if math.isfinite(lo) and math.isfinite(hi) and lo < hi:
-        index = ((np.asarray(block, dtype=np.float64) - lo) * (bins / (hi - lo))).astype(np.int64)
-        counts += np.bincount(np.minimum(index, bins - 1).ravel(), minlength=bins)
-    return counts
+    counts over [lo, hi], the whole volume's extremes, counted by the library (none where those
+    are not a finite range: the library refuses such a volume itself)."""
+    return np.asarray(_core.histogram_counts(np.asarray(block, dtype=np.float32), lo, hi))
 
 
 def _histogram_transfer(array):
@@ -652,8 +634,7 @@ def _histogram_transfer(array):
     TransferFunction::from_histogram over all its samples, from a histogram counted chunk by
     chunk (a Delayed)."""
     lo, hi = (dask.delayed(float)(extreme) for extreme in (array.min(), array.max()))
-    bins = _core.histogram_bins
-    counts = [dask.delayed(_bin_counts, pure=True)(block, lo, hi, bins) for block in array.to_delayed().ravel()]
+    counts = [dask.delayed(_bin_counts, pure=True)(block, lo, hi) for block in array.to_delayed().ravel()]
     return dask.delayed(_core.transfer_from_histogram, pure=True)(dask.delayed(sum)(counts), lo, hi)
 
 

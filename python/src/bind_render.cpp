@@ -214,8 +214,7 @@ void bind_render(py::module_& m) {
         py::arg("interruptible"));
 
   // TransferFunction::from_histogram of counts made elsewhere (bccspline.dask counts a chunked
-  // volume's chunk by chunk), as the control points render() takes.
-  m.attr("histogram_bins") = TransferFunction::kHistogramBins;
+  // volume's chunk by chunk with histogram_counts), as the control points render() takes.
   m.def(
       "transfer_from_histogram",
       [](const std::vector<double>& counts, double min, double max) {
@@ -225,6 +224,14 @@ void bind_render(py::module_& m) {
         return rows;
       },
       py::arg("counts"), py::arg("min"), py::arg("max"));
+  m.def(
+      "histogram_counts",
+      [](const py::array_t<float, py::array::c_style | py::array::forcecast>& samples, double min, double max) {
+        std::vector<double> counts(TransferFunction::kHistogramBins, 0.0);
+        TransferFunction::count_histogram(samples.data(), static_cast<std::size_t>(samples.size()), min, max, counts);
+        return counts;
+      },
+      py::arg("samples"), py::arg("min"), py::arg("max"));
 
   // The kernel method render() takes for this filter, mode and gradient on the context's device
   // (resolve_render_method): bccspline.dask lends its tasks' renders a kernel table only where

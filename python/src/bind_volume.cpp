@@ -1,6 +1,8 @@
 // Volumes: numpy arrays in and out, files, the analytic signals' samples, downsampling.
 #include "bindings.hpp"
 
+#include "bccspline/advanced/fft_length.hpp"
+
 #include <pybind11/stl.h>
 
 #include <algorithm>
@@ -108,6 +110,8 @@ void bind_volume(py::module_& m) {
     }
     return wrap(std::move(v), signal.name());
   });
+  // The lengths the library's FFTs transform as they are: bccspline.dask pads its cuts to them.
+  m.def("fft_length_at_least", &fft_length_at_least, py::arg("n"));
   m.def("downsample_to_bcc", [](SharedContext context, const VolumeHandle& h, int factor) {
     Volume v;
     {

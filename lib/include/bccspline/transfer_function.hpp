@@ -56,6 +56,12 @@ struct TransferFunction {
   // precision, as the overload above counts them).
   static constexpr std::size_t kHistogramBins = 256;
   static TransferFunction from_histogram(const std::vector<double>& counts, double min, double max);
+  // Adds `count` samples to `counts` (kHistogramBins bins over [min, max], as above), the
+  // histogram from_histogram takes: the samples of a volume counted piece by piece. Nothing is
+  // counted unless min < max, both finite (from_histogram refuses such a range itself); a
+  // sample outside [min, max] or not finite is an InvalidArgument.
+  static void count_histogram(const float* samples, std::size_t count, double min, double max,
+                              std::vector<double>& counts);
   // The same function with its opacities, given for a slab `from` thick, converted to a slab `to`
   // thick: α' = 1 − (1 − α)^(to / from). The library's opacities are per lattice spacing h, so a
   // transfer function specified per millimetre (as VTK's unit distance) becomes, for a volume of

@@ -6,6 +6,7 @@
 #include <set>
 #include <string>
 
+#include "bccspline/advanced/fft_length.hpp"
 #include "bccspline/error.hpp"
 #include "device/context_impl.hpp"
 #include "device/quiet_stderr.hpp"
@@ -78,11 +79,7 @@ bool fft_length_supported(int n) {
   return n == 1;
 }
 
-int fft_length_at_least(int n) {
-  if (n < 1) n = 1;
-  while (!fft_length_supported(n)) ++n;
-  return n;
-}
+int fft_length_at_least(int n) { return bccspline::fft_length_at_least(n); }
 
 FftPlan::FftPlan(cl::Context& context, cl::CommandQueue& queue, std::array<int, 3> dims)
     : FftPlan(context, queue, dims, false) {}
@@ -195,6 +192,16 @@ detail::FftPlan& Context::Impl::fft_line_plan(int length, int count) {
   build_seconds += seconds;
   announce_build(what, true, seconds);
   return *fft_line_plans_.emplace(std::make_pair(length, count), std::move(plan)).first->second;
+}
+
+}  // namespace bccspline
+
+namespace bccspline {
+
+int fft_length_at_least(int n) {
+  if (n < 1) n = 1;
+  while (!detail::fft_length_supported(n)) ++n;
+  return n;
 }
 
 }  // namespace bccspline

@@ -207,10 +207,24 @@ TransferFunction TransferFunction::from_histogram(const float* samples, std::siz
   }
   if (!(lo < hi)) return ramp(lo, hi);  // the constant volume's clear error
   std::vector<double> counts(kHistogramBins, 0.0);
-  const double scale = kHistogramBins / (hi - lo);
-  for (std::size_t i = 0; i < count; ++i)
-    ++counts[std::min(kHistogramBins - 1, static_cast<std::size_t>((samples[i] - lo) * scale))];
+  count_histogram(samples, count, lo, hi, counts);
   return from_histogram(counts, lo, hi);
+}
+
+void TransferFunction::count_histogram(const float* samples, std::size_t count, double lo, double hi,
+                                       std::vector<double>& counts) {
+  if (counts.size() != kHistogramBins)
+    throw InvalidArgument("a histogram for the default transfer function has " + std::to_string(kHistogramBins) +
+                          " bins, got " + std::to_string(counts.size()));
+  if (!(std::isfinite(lo) && std::isfinite(hi) && lo < hi)) return;
+  const double scale = kHistogramBins / (hi - lo);
+  for (std::size_t i = 0; i < count; ++i) {
+    const double v = samples[i];
+    if (!(v >= lo && v <= hi))
+      throw InvalidArgument("a histogram sample (" + std::to_string(v) + ") lies outside the range counted, [" +
+                            std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    ++counts[std::min(kHistogramBins - 1, static_cast<std::size_t>((v - lo) * scale))];
+  }
 }
 
 TransferFunction TransferFunction::from_histogram(const std::vector<double>& counts, double lo, double hi) {
