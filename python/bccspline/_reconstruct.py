@@ -184,20 +184,20 @@ def resample_grid(volume, shape, spacing, origin):
 
 
 def resample(volume, filter, shape=None, *, spacing=None, origin=None, method=None, prefilter="none",
-             table_size=256, mode="mirror", cval=0.0, context=None):
+             table_size=256, mode="mirror", cval=0.0, context=None, boundary="mirror"):
     """f̃ of ``volume`` reconstructed with ``filter`` on a cubic grid, as a ``(Z, Y, X)`` float32
     array: ``out[k, j, i] = f̃(origin + spacing·(i, j, k))``, the layout of a CC Volume's array
     (``Volume.from_array(out, "cc", spacing, origin)`` makes it one).
 
     ``spacing`` defaults to the volume's, ``origin`` to its origin, and ``shape`` ``(Z, Y, X)``
     to the grid that covers the volume's box at that spacing (for a CC volume, its own grid).
-    ``method``, ``prefilter`` and ``table_size`` are the Reconstructor's, ``mode`` and ``cval``
+    ``method``, ``prefilter``, ``table_size`` and ``boundary`` are the Reconstructor's, ``mode`` and ``cval``
     those of Reconstructor.values (for grid points beyond the volume). The grid is reconstructed
     slab by slab, so memory stays bounded and Ctrl-C stops it between slabs."""
     check_volume(volume)
     shape, h, o = resample_grid(volume, shape, spacing, origin)
     nz, ny, nx = shape
-    r = Reconstructor(context, filter, volume, method, prefilter, table_size=table_size)
+    r = Reconstructor(context, filter, volume, method, prefilter, table_size=table_size, boundary=boundary)
     out = np.empty(shape, dtype=np.float32)
     x = o[0] + h * np.arange(nx)
     y = o[1] + h * np.arange(ny)

@@ -131,6 +131,12 @@ def test_extrapolated_boundary_reproduces_a_quadratic_on_the_faces(context):
     assert np.abs(mirrored.values(faces) - quadratic(faces.astype(np.float64))).max() > 1e-2
     with pytest.raises(ValueError, match="unknown boundary rule 'clamp'"):
         bccspline.Reconstructor(context, "bcc2", volume, prefilter="quasi", boundary="clamp")
+    # resample() takes the rule too: its grid over the box, faces included, meets the quadratic.
+    grid = bccspline.resample(volume, "bcc2", method="exact", prefilter="quasi", boundary="extrapolate",
+                              context=context)
+    z, y, x = np.meshgrid(*(volume.origin[a] + volume.spacing * np.arange(n) for a, n in
+                            zip((2, 1, 0), grid.shape)), indexing="ij")
+    np.testing.assert_allclose(grid, quadratic(np.stack([x, y, z], axis=-1)), atol=5e-5)
 
 
 def test_points_cross_without_copy_and_other_layouts_convert(context, points):
