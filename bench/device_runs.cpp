@@ -84,12 +84,12 @@ DeviceReconstruction::DeviceReconstruction(Context& context, const KernelTable& 
 }
 
 DeviceReconstruction::DeviceReconstruction(Context& context, const Filter& filter, const Volume& volume,
-                                           const std::vector<Point>& points, bool data_form)
+                                           const std::vector<Point>& points, bool data_form, bool per_neighbour)
     : impl_(std::make_unique<Impl>()) {
   impl_->cl = &detail::impl_of(context);
   const detail::ExactData* data = data_form ? detail::exact_data_of(filter.name()) : nullptr;
   if (data_form && !data) throw Error("filter " + filter.name() + " has no data form");
-  impl_->pass = std::make_unique<detail::ResidentReconstruction>(*impl_->cl, filter, volume, points, data);
+  impl_->pass = std::make_unique<detail::ResidentReconstruction>(*impl_->cl, filter, volume, points, data, per_neighbour);
 }
 
 DeviceReconstruction::~DeviceReconstruction() = default;

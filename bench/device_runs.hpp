@@ -40,8 +40,9 @@ class DeviceReconstruction {
   // The exact method's exact_values kernel (cl/reconstruct_exact.cl), as Reconstructor sets it;
   // data_form: from the filter's data form (cl/exact/exact_data.clh) even where its exact method
   // uses a generated header (bcc2), to compare the two.
+  // per_neighbour: the per-neighbour sum where the filter has a point-fold form (the tests' oracle).
   DeviceReconstruction(Context& context, const Filter& filter, const Volume& volume, const std::vector<Point>& points,
-                       bool data_form = false);
+                       bool data_form = false, bool per_neighbour = false);
   ~DeviceReconstruction();
   // Median seconds of one pass over all points (the kernel is built and run once before).
   double seconds(int repeats);

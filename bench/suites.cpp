@@ -50,6 +50,13 @@ std::vector<const char*> exact_form_filters() {
   return names;
 }
 
+std::vector<const char*> pointfold_data_filters() {
+  std::vector<const char*> names;
+  for (const detail::FilterEntry& e : detail::filter_registry())
+    if (e.pointfold_data) names.push_back(e.name);
+  return names;
+}
+
 std::vector<const char*> two_form_filters() {
   std::vector<const char*> names;
   for (const detail::FilterEntry& e : detail::filter_registry())
@@ -380,6 +387,7 @@ void exact_rows(Run& run, const std::map<std::string, double>& closed) {
     }
   }
   exact_data_rows(run);
+  exact_pointfold_rows(run);
 }
 
 void exact_data_rows(Run& run) {
@@ -430,6 +438,46 @@ void exact_data_rows(Run& run) {
                        {"build_seconds_data", build_data},
                        {"build_seconds_generated", build_generated},
                        {"max_abs_difference", worst}},
+                      note});
+    }
+  }
+}
+
+void exact_pointfold_rows(Run& run) {
+  // A filter whose point-fold form is data (bcc3): its exact method (the point-fold form) against
+  // the per-neighbour sum over its pieces' data form (what the exact method ran before, and the
+  // tests' oracle), over the same resident points in alternating passes.
+  const Options& o = run.options;
+  for (const char* name : pointfold_data_filters()) {
+    const std::string stem = std::string("exact-pointfold/") + name;
+    if (!run.wants(stem)) continue;
+    const Filter f = Filter::parse(name);
+    const Volume volume = marschner_lobb_volume(f.lattice(), o.volume_size);
+    for (const char* pattern : {"random", "ray"}) {
+      const std::string row = stem + "/" + pattern;
+      progress(row);
+      const std::vector<Point> points = reconstruction_points(pattern, o.points, o.volume_size);
+      DeviceReconstruction fold(run.context, f, volume, points);
+      DeviceReconstruction by_neighbour(run.context, f, volume, points, false, true);
+      fold.seconds_once();
+      by_neighbour.seconds_once();
+      std::vector<double> fold_t, neighbour_t;
+      for (int i = 0; i < o.repeats; ++i) {
+        fold_t.push_back(fold.seconds_once());
+        neighbour_t.push_back(by_neighbour.seconds_once());
+      }
+      const double n = static_cast<double>(points.size());
+      const double r = n / median(fold_t), neighbour_r = n / median(neighbour_t);
+      const std::vector<float> a = fold.values(), b = by_neighbour.values();
+      double worst = 0.0;
+      for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, static_cast<double>(std::abs(a[i] - b[i])));
+      char note[200];
+      std::snprintf(note, sizeof note,
+                    "%s by its point-fold form as data against the per-neighbour sum over its data form, %s; "
+                    "|point-fold - per-neighbour| <= %.1e",
+                    name, pattern, worst);
+      run.report.add({row, run.device, r, "samples/s", std::string("exact/") + name + "/" + pattern + " (per neighbour)",
+                      r / neighbour_r, {{"baseline_value", neighbour_r}, {"max_abs_difference", worst}, {"points", n}},
                       note});
     }
   }

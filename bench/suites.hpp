@@ -42,11 +42,14 @@ void reconstruct_rows(Run& run, const std::map<std::string, double>& closed);
 // exact/<filter>/<random|ray> (the exact method against the closed-form CC loop of its order)
 // and exact-vs-table/<filter>/<random|ray> (against the table path, in alternating passes), for
 // cc1, cc3, box-linear, bcc1, box-cubic and bcc2 (and cc2, for KernelMethod::automatic's table)
-// (exact_data_rows last)
+// (exact_data_rows and exact_pointfold_rows last)
 void exact_rows(Run& run, const std::map<std::string, double>& closed);
 // exact-data/bcc2/<random|ray>: bcc2 from its data form against its generated header (build
 // seconds and rates, alternating passes)
 void exact_data_rows(Run& run);
+// exact-pointfold/bcc3/<random|ray>: bcc3 by its point-fold form as data (its exact method)
+// against the per-neighbour sum over its data form (alternating passes)
+void exact_pointfold_rows(Run& run);
 // render/<filter>/iso (ML 64³×2) and render/<filter>/dvr (the brain): seconds per frame
 void render_rows(Run& run);
 // startup/cold, startup/warm, startup/first: fresh processes getting their tables

@@ -28,6 +28,7 @@ bccspline_kernel_sources(bccspline_kernels
     exact/exact_reconstruct.clh
     exact/exact_cc.clh
     exact/exact_pointfold.clh
+    exact/exact_pointfold_data.clh
     ${exact_generated_headers}
     exact/exact_data.clh)
 

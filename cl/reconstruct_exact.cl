@@ -26,13 +26,14 @@ HOT_INLINE float3 exact_point(__global const float* points, float4 origin_h, uin
 // The item's n points (from `first`) in the order its groups take them: order[i] is the offset
 // from `first` of the i-th point. Without EXACT_SORTS_BY_CASE it is left unset and unread: the
 // groups take the points in their own order (EXACT_ITEM_POINT).
-HOT_INLINE void exact_item_order(__global const float* points, float4 origin_h, uint first, int n, ushort* order) {
+HOT_INLINE void exact_item_order(__global const float* exact_data, __global const float* points, float4 origin_h,
+                                 uint first, int n, ushort* order) {
 #if EXACT_SORTS_BY_CASE
   uchar kase[EXACT_POINTS_PER_ITEM];
   int start[EXACT_CASES + 1];
   for (int c = 0; c <= EXACT_CASES; ++c) start[c] = 0;
   for (int i = 0; i < n; ++i) {
-    kase[i] = (uchar)exact_case_of(exact_point(points, origin_h, first + i));
+    kase[i] = (uchar)exact_case_of(exact_data, exact_point(points, origin_h, first + i));
     ++start[kase[i] + 1];
   }
   for (int c = 1; c <= EXACT_CASES; ++c) start[c] += start[c - 1];
@@ -68,12 +69,12 @@ __kernel void exact_values(__global const float* volume, int4 dims, float4 origi
   if (first >= count) return;
   const int n = (int)min(count - first, (uint)EXACT_POINTS_PER_ITEM);
   ushort order[EXACT_POINTS_PER_ITEM];
-  exact_item_order(points, origin_h, first, n, order);
+  exact_item_order(exact_data, points, origin_h, first, n, order);
   for (int group = 0; 8 * group < n; ++group) {
     float8 ux, uy, uz, unused;
     exact_group8(points, origin_h, first, n, order, group, &ux, &uy, &uz);
     float v[8];
-    vstore8(exact_reconstruct8_at(volume, dims, ux, uy, uz, false, &unused, &unused, &unused), 0, v);
+    vstore8(exact_reconstruct8_at(volume, dims, exact_data, ux, uy, uz, false, &unused, &unused, &unused), 0, v);
     for (int l = 0; l < 8 && 8 * group + l < n; ++l) values[first + EXACT_ITEM_POINT(order, 8 * group + l)] = v[l];
   }
 }
@@ -85,12 +86,12 @@ __kernel void exact_values_gradients(__global const float* volume, int4 dims, fl
   if (first >= count) return;
   const int n = (int)min(count - first, (uint)EXACT_POINTS_PER_ITEM);
   ushort order[EXACT_POINTS_PER_ITEM];
-  exact_item_order(points, origin_h, first, n, order);
+  exact_item_order(exact_data, points, origin_h, first, n, order);
   for (int group = 0; 8 * group < n; ++group) {
     float8 ux, uy, uz, gx, gy, gz;
     exact_group8(points, origin_h, first, n, order, group, &ux, &uy, &uz);
     float v[8], x[8], y[8], z[8];
-    vstore8(exact_reconstruct8_at(volume, dims, ux, uy, uz, true, &gx, &gy, &gz), 0, v);
+    vstore8(exact_reconstruct8_at(volume, dims, exact_data, ux, uy, uz, true, &gx, &gy, &gz), 0, v);
     vstore8(gx / origin_h.w, 0, x);
     vstore8(gy / origin_h.w, 0, y);
     vstore8(gz / origin_h.w, 0, z);

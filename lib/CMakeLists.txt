@@ -28,6 +28,7 @@ set(BCCSPLINE_CORE_SOURCES
   table/tabulate.cpp
   table/tabulate_derivative.cpp
   exact/exact_data.cpp
+  exact/exact_pointfold_data.cpp
   method/kernel_method.cpp
   method/method_measurement.cpp
   reconstruct/gradient_reconstruct.cpp
@@ -57,8 +58,10 @@ set(BCCSPLINE_CORE_SOURCES
   io/volume_io_nrrd.cpp
   io/volume_io_raw.cpp)
 list(TRANSFORM BCCSPLINE_CORE_SOURCES PREPEND src/)
-# The data forms of the exact kernels, whatever scripts/exact/generate.py has written there.
-file(GLOB BCCSPLINE_EXACT_DATA_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/exact/generated/exact_data_*.cpp)
+# The data forms of the exact kernels and the point-fold forms as data, whatever
+# scripts/exact/generate.py has written there.
+file(GLOB BCCSPLINE_EXACT_DATA_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/exact/generated/exact_data_*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/exact/generated/exact_pointfold_data_*.cpp)
 list(APPEND BCCSPLINE_CORE_SOURCES ${BCCSPLINE_EXACT_DATA_SOURCES})
 set(BCCSPLINE_STUDY_SOURCES
   study/angular_error.cpp

@@ -3,7 +3,8 @@
 // the point by the lattice's symmetry, against the per-neighbour sum over the kernel's pieces
 // (the same program without the point-fold header, ExactSum::per_neighbour), which shares none
 // of its fold, stencil, cases or coefficients (bcc2's in work-items of many points, sorted by
-// case into lanes of eight); and the lane forms (eight points per work-item) of the separable
+// case into lanes of eight; bcc3's point-fold form as data, exact_pointfold_data.clh, against the
+// per-neighbour sum over its pieces' data form); and the lane forms (eight points per work-item) of the separable
 // cc<n> against their one-point sums.
 #include <catch2/catch.hpp>
 #include <algorithm>
@@ -117,13 +118,16 @@ TEST_CASE("exact point-fold form: equals the per-neighbour sum, values and gradi
   Context::Impl& cl = detail::impl_of(context());
   int with_form = 0;
   for (const detail::FilterEntry& entry : detail::filter_registry()) {
-    if (!entry.pointfold_header) continue;
+    if (!entry.pointfold_header && !entry.pointfold_data) continue;
     ++with_form;
     const Filter f = Filter::parse(entry.name);
     INFO(f.name());
     const detail::ExactProgram fold = detail::exact_program(cl, f);
     const detail::ExactProgram oracle = detail::exact_program(cl, f, false, nullptr, detail::ExactSum::per_neighbour);
-    CHECK(fold.options.find("-DEXACT_POINTFOLD=1") != std::string::npos);
+    // bcc3's point-fold form is data (exact_pointfold_data.clh), its oracle the per-neighbour sum
+    // over its pieces' data form.
+    CHECK(fold.options.find(entry.pointfold_data ? "-DEXACT_POINTFOLD_DATA=1" : "-DEXACT_POINTFOLD=1") !=
+          std::string::npos);
     CHECK(oracle.options.find("EXACT_POINTFOLD") == std::string::npos);
 
     std::mt19937 rng(41);
@@ -143,7 +147,7 @@ TEST_CASE("exact point-fold form: equals the per-neighbour sum, values and gradi
                   << w.value << ", gradient " << w.gradient);
     // Work-items of several lane groups (bcc2's, sorted by case) that the point count leaves
     // partly filled: each point's result still lands at its own index.
-    CHECK(fold.points_per_item == (f.name() == "bcc2" ? detail::kCaseSortedPoints : 8));
+    CHECK(fold.points_per_item == (f.name() == "bcc2" || entry.pointfold_data ? detail::kCaseSortedPoints : 8));
     for (std::size_t n : {std::size_t{1}, std::size_t{7}, std::size_t{9}, fold.points_per_item + 2}) {
       INFO(n << " points");
       const std::vector<Point> few(points.begin(), points.begin() + n);
@@ -152,13 +156,13 @@ TEST_CASE("exact point-fold form: equals the per-neighbour sum, values and gradi
       CHECK(wf.gradient <= 1e-6 * 8 / h);
     }
   }
-  CHECK(with_form >= 4);  // box-linear, bcc1, box-cubic, bcc2
+  CHECK(with_form >= 5);  // box-linear, bcc1, box-cubic, bcc2, bcc3
 }
 
 TEST_CASE("exact point-fold form: partition of unity and the linear signal", "[exact][pointfold]") {
   Context::Impl& cl = detail::impl_of(context());
   for (const detail::FilterEntry& entry : detail::filter_registry()) {
-    if (!entry.pointfold_header) continue;
+    if (!entry.pointfold_header && !entry.pointfold_data) continue;
     const Filter f = Filter::parse(entry.name);
     INFO(f.name());
     const detail::ExactProgram fold = detail::exact_program(cl, f);

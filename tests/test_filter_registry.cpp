@@ -9,6 +9,7 @@
 #include "filter/filter_registry.hpp"
 #include "kernel_source.hpp"
 #include "exact/exact_data.hpp"
+#include "exact/exact_pointfold_data.hpp"
 #include "support.hpp"
 
 using namespace bccspline;
@@ -96,6 +97,29 @@ TEST_CASE("the registry's exact forms name headers and data that exist for the f
         REQUIRE(e.data != nullptr);
         CHECK(e.exact_header == nullptr);
         break;
+    }
+    // The point-fold form as data: beside a data form (its program reads both from one buffer),
+    // never beside a generated point-fold header; of this filter and its degree, a stencil of
+    // three integers per sample within its reach, columns for every sample a case reads.
+    if (const detail::PointfoldData* pf = e.pointfold_data) {
+      CHECK(e.exact == ExactForm::data);
+      CHECK(e.pointfold_header == nullptr);
+      CHECK(std::string(pf->filter) == e.name);
+      CHECK(pf->degree == 3 * e.order);
+      CHECK(pf->terms == (pf->degree + 1) * (pf->degree + 2) * (pf->degree + 3) / 6);
+      CHECK(pf->columns % 8 == 0);
+      CHECK(pf->columns >= pf->samples);
+      CHECK(pf->samples <= pf->stencil);
+      CHECK(pf->size == pf->matrix_offset + pf->cases * pf->terms * pf->columns);
+      CHECK(pf->code_count == pf->index_offset + pf->cases * pf->columns);
+      int reach = 0;
+      for (int i = 0; i < 3 * pf->stencil; ++i) reach = std::max(reach, std::abs(pf->stencil_offsets[i]));
+      CHECK(reach == pf->reach2);
+      bool columns_in_stencil = true;
+      for (int i = pf->index_offset; i < pf->code_count; ++i)
+        columns_in_stencil = columns_in_stencil && pf->codes[i] >= 0 && pf->codes[i] < pf->stencil;
+      CHECK(columns_in_stencil);
+      CHECK(detail::pointfold_data(f) == pf);
     }
     if (e.exact != ExactForm::none) {
       CHECK(e.exact_over_table.random > 0);

@@ -10,12 +10,13 @@ usage: python3 scripts/exact/generate.py [--out DIR] [--headers DIR] [--data DIR
  about 7 min; bcc3 only when named, from bcc2's committed pieces, needs python-flint: --jobs 2 and
  --checkpoint FILE recommended. --from-pieces writes the files again from the committed
  pieces_<filter>.json without re-deriving them: seconds. The data-only filters (DATA_ONLY: bcc3)
- get a data form and no header)
+ get a data form and no header, and their point-fold form as data (POINTFOLD_DATA: bcc3) beside it)
 """
 import sys
 
 sys.dont_write_bytecode = True
 import argparse
+import json
 import os
 import time
 
@@ -29,6 +30,7 @@ DATA = os.path.normpath(os.path.join(HERE, "..", "..", "lib", "src", "exact", "g
 import emit  # noqa: E402
 import emit_data  # noqa: E402
 import emit_pointfold  # noqa: E402
+import emit_pointfold_data  # noqa: E402
 import pieces as Q  # noqa: E402
 import pointfold as PF  # noqa: E402
 
@@ -41,6 +43,10 @@ DATA_ONLY = ["bcc3"]
 # The filters with a point-fold form (pointfold.py: f̃ as one polynomial per point, derived from
 # the pieces in seconds): pointfold_<filter>.json and cl/exact/generated/exact_pointfold_<ident>.clh.
 POINTFOLD = ["box-linear", "bcc1", "box-cubic", "bcc2"]
+# The point-fold forms as data (emit_pointfold_data.py, evaluated by cl/exact/exact_pointfold_data.clh):
+# pointfold_<filter>.json and lib/src/exact/generated/exact_pointfold_data_<ident>.cpp, no header
+# (bcc3: 10 cases of up to 13 879 coefficient terms; derived from its committed pieces in about 20 s).
+POINTFOLD_DATA = ["bcc3"]
 
 
 def data_name(name):
@@ -53,6 +59,26 @@ def write_data(name, pieces_path, data_dir):
     text = emit_data.cpp_source(emit_data.load(pieces_path))
     with open(os.path.join(data_dir, data_name(name)), "w", encoding="utf-8", newline="\n") as f:
         f.write(text)
+
+
+def pointfold_data_name(name):
+    return "exact_pointfold_data_%s.cpp" % emit_data.ident(name)
+
+
+def write_pointfold_data(pc, out_dir, data_dir):
+    """pointfold_<filter>.json into out_dir and, from it alone, the data form of the point-fold
+    form into data_dir; the PointFold kept on pc (pc.pointfold) for the checks."""
+    pf = PF.PointFold(pc)
+    pc.pointfold = pf
+    text = emit_pointfold.pointfold_json(pf)
+    os.makedirs(out_dir, exist_ok=True)
+    os.makedirs(data_dir, exist_ok=True)
+    with open(os.path.join(out_dir, pointfold_json_name(pc.spec.name)), "w", encoding="utf-8", newline="\n") as f:
+        f.write(text)
+    src = emit_pointfold_data.cpp_source(json.loads(text))
+    with open(os.path.join(data_dir, pointfold_data_name(pc.spec.name)), "w", encoding="utf-8", newline="\n") as f:
+        f.write(src)
+    return pf
 
 
 def header_name(pc):
@@ -80,6 +106,7 @@ def write(pc, out_dir, header_dir):
     pf = None
     if pc.spec.name in POINTFOLD:
         pf = PF.PointFold(pc)
+        pc.pointfold = pf
         paths += [os.path.join(out_dir, pointfold_json_name(pc.spec.name)), os.path.join(header_dir, pointfold_header_name(pc))]
         texts += [emit_pointfold.pointfold_json(pf), emit_pointfold.opencl_header(pf)]
     for path, text in zip(paths, texts):
@@ -97,6 +124,8 @@ def generate(out_dir, header_dir, names=DEFAULT, log=print, progress=None, data_
         write(pc, out_dir, header_dir)
         if name in DATA_FORMS + DATA_ONLY:
             write_data(name, os.path.join(out_dir, "pieces_%s.json" % name), data_dir)
+        if name in POINTFOLD_DATA:
+            write_pointfold_data(pc, out_dir, data_dir)
         log("%-10s %3d wedge cells, %3d pieces, %.1f s" % (name, len(pc.cells), len(pc.polys), time.time() - t0))
     return built
 
@@ -117,6 +146,8 @@ def rewrite(out_dir, header_dir, names, log=print, data_dir=DATA):
         write(pc, out_dir, header_dir)
         if name in DATA_FORMS + DATA_ONLY:
             write_data(name, committed, data_dir)
+        if name in POINTFOLD_DATA:
+            write_pointfold_data(pc, out_dir, data_dir)
         log("%-10s written from its committed pieces, %.1f s" % (name, time.time() - t0))
     return built
 

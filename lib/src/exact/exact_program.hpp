@@ -13,6 +13,7 @@
 #include "filter/filter_program.hpp"
 #include "filter/filter_registry.hpp"
 #include "exact/exact_data.hpp"
+#include "exact/exact_pointfold_data.hpp"
 
 namespace bccspline::detail {
 
@@ -31,7 +32,7 @@ inline std::string exact_ident(const Filter& filter) {
 // (the filter's exact form: the generated cl/exact/generated/exact_<ident>.clh, the hand-written
 // exact_cc.clh or the data evaluator exact_data.clh; then exact_reconstruct.clh), and the data
 // array every exact kernel takes (`exact_data`): the data form's floats for a data-driven
-// filter, a one-number stand-in, never read, for the others; `data_double` likewise for the
+// filter (then, for bcc3, its point-fold form as data), a one-number stand-in, never read, for the others; `data_double` likewise for the
 // double programs when asked for.
 struct ExactProgram {
   std::string options;
@@ -44,14 +45,15 @@ struct ExactProgram {
   std::size_t points_per_item = 1;
 };
 
-// Points per work-item where the point-fold form's lanes skip the cases no lane lies in (bcc2):
+// Points per work-item where the point-fold form's lanes skip the cases no lane lies in (bcc2,
+// and the point-fold forms as data, bcc3):
 // the work-item sorts them by case before it fills its lanes, eight at a time
 // (cl/reconstruct_exact.cl), so that more points give groups of fewer cases, against private
 // arrays that grow with them.
 constexpr std::size_t kCaseSortedPoints = 128;
 
 // How exact_reconstruct_at sums: by the point-fold form where the filter has one (one
-// polynomial per point) and eight points per work-item where there are lanes for it, or
+// polynomial per point; generated, or as data for bcc3) and eight points per work-item where there are lanes for it, or
 // neighbour by neighbour over the kernel's pieces, one point per work-item (the tests' oracle).
 enum class ExactSum { fastest, per_neighbour };
 
@@ -77,7 +79,19 @@ inline ExactProgram exact_program(Context::Impl& cl, const Filter& filter, bool 
   if (data) {
     p.options += " " + exact_data_build_options(*data);
     p.headers.push_back(&kernels::exact_data_clh);
-    const std::vector<unsigned char> bytes = exact_data_bytes(*data, false);
+    std::vector<unsigned char> bytes = exact_data_bytes(*data, false);
+    // The point-fold form as data (bcc3) after the pieces in the same buffer: reconstruction by
+    // it, kernel queries and the precise mode by the pieces.
+    const PointfoldData* fold = sum == ExactSum::fastest ? registry_entry(filter).pointfold_data : nullptr;
+    if (fold) {
+      const std::vector<unsigned char> more = pointfold_data_bytes(*fold);
+      p.options += " " + pointfold_data_build_options(*fold, bytes.size() / sizeof(float));
+      bytes.insert(bytes.end(), more.begin(), more.end());
+      p.headers.push_back(&kernels::exact_pointfold_clh);
+      p.headers.push_back(&kernels::exact_pointfold_data_clh);
+      p.points_per_item = kCaseSortedPoints;
+      p.options += " -DEXACT_CASE_SORTED_POINTS=" + std::to_string(kCaseSortedPoints);
+    }
     p.data = cl.buffer(CL_MEM_READ_ONLY, bytes.size(), "the exact pieces of " + filter.name(), bytes.data());
     if (with_double) {
       const std::vector<unsigned char> d = exact_data_bytes(*data, true);

@@ -3,12 +3,15 @@
 #include "bccspline/error.hpp"
 #include "kernel_sources.hpp"
 #include "exact/exact_data.hpp"
+#include "exact/exact_pointfold_data.hpp"
 
 namespace bccspline::detail {
 
 // The data forms (lib/src/exact/generated/exact_data_<ident>.cpp).
 extern const ExactData exact_data_bcc2;
 extern const ExactData exact_data_bcc3;
+// The point-fold forms as data (lib/src/exact/generated/exact_pointfold_data_<ident>.cpp).
+extern const PointfoldData exact_pointfold_data_bcc3;
 
 namespace {
 
@@ -33,19 +36,19 @@ using Family = Filter::Family;
 const std::vector<FilterEntry>& registry() {
   // clang-format off
   static const std::vector<FilterEntry> entries = {
-  // name          family                  n  interp spatial exact form            ident         header                          point-fold                                data              exact/table       DVR
-    {"bcc0",       Family::bcc_spline,     0, true,  true,  ExactForm::indicator, "",           nullptr,                        nullptr,                                  nullptr,          {1.0, 1.0},       0},
-    {"bcc1",       Family::bcc_spline,     1, true,  true,  ExactForm::header,    "bcc1",       &kernels::exact_bcc1_clh,       &kernels::exact_pointfold_bcc1_clh,       nullptr,          {7.56, 8.67},      0},
-    {"bcc2",       Family::bcc_spline,     2, false, false, ExactForm::header,    "bcc2",       &kernels::exact_bcc2_clh,       &kernels::exact_pointfold_bcc2_clh,       &exact_data_bcc2, {2.36, 2.49},      0.818},
-    {"bcc3",       Family::bcc_spline,     3, false, false, ExactForm::data,      "",           nullptr,                        nullptr,                                  &exact_data_bcc3, {0.0877, 0.0752}, 0},
-    {"bcc4",       Family::bcc_spline,     4, false, false, ExactForm::none,      "",           nullptr,                        nullptr,                                  nullptr,          {0, 0},           0},
-    {"bcc5",       Family::bcc_spline,     5, false, false, ExactForm::none,      "",           nullptr,                        nullptr,                                  nullptr,          {0, 0},           0},
-    {"box-linear", Family::box_spline,     1, true,  true,  ExactForm::header,    "box_linear", &kernels::exact_box_linear_clh, &kernels::exact_pointfold_box_linear_clh, nullptr,          {8.45, 10.0},     0},
-    {"box-cubic",  Family::box_spline,     2, false, false, ExactForm::header,    "box_cubic",  &kernels::exact_box_cubic_clh,  &kernels::exact_pointfold_box_cubic_clh,  nullptr,          {8.66, 10.6},      1.64},
-    {"cc0",        Family::tensor_bspline, 0, true,  true,  ExactForm::indicator, "cc0",        &kernels::exact_cc_clh,         nullptr,                                  nullptr,          {1.0, 1.0},       0},
-    {"cc1",        Family::tensor_bspline, 1, true,  true,  ExactForm::header,    "cc1",        &kernels::exact_cc_clh,         nullptr,                                  nullptr,          {7.05, 9.61},     0},
-    {"cc2",        Family::tensor_bspline, 2, false, true,  ExactForm::header,    "cc2",        &kernels::exact_cc_clh,         nullptr,                                  nullptr,          {18.1, 22.5},     2.1},
-    {"cc3",        Family::tensor_bspline, 3, false, true,  ExactForm::header,    "cc3",        &kernels::exact_cc_clh,         nullptr,                                  nullptr,          {11.0, 14.9},     2.32},
+  // name          family                  n  interp spatial exact form            ident         header                          point-fold                                point-fold data             data              exact/table       DVR
+    {"bcc0",       Family::bcc_spline,     0, true,  true,  ExactForm::indicator, "",           nullptr,                        nullptr,                                  nullptr,                    nullptr,          {1.0, 1.0},       0},
+    {"bcc1",       Family::bcc_spline,     1, true,  true,  ExactForm::header,    "bcc1",       &kernels::exact_bcc1_clh,       &kernels::exact_pointfold_bcc1_clh,       nullptr,                    nullptr,          {7.56, 8.67},     0},
+    {"bcc2",       Family::bcc_spline,     2, false, false, ExactForm::header,    "bcc2",       &kernels::exact_bcc2_clh,       &kernels::exact_pointfold_bcc2_clh,       nullptr,                    &exact_data_bcc2, {2.36, 2.49},     0.818},
+    {"bcc3",       Family::bcc_spline,     3, false, false, ExactForm::data,      "",           nullptr,                        nullptr,                                  &exact_pointfold_data_bcc3, &exact_data_bcc3, {0.0877, 0.0752}, 0},
+    {"bcc4",       Family::bcc_spline,     4, false, false, ExactForm::none,      "",           nullptr,                        nullptr,                                  nullptr,                    nullptr,          {0, 0},           0},
+    {"bcc5",       Family::bcc_spline,     5, false, false, ExactForm::none,      "",           nullptr,                        nullptr,                                  nullptr,                    nullptr,          {0, 0},           0},
+    {"box-linear", Family::box_spline,     1, true,  true,  ExactForm::header,    "box_linear", &kernels::exact_box_linear_clh, &kernels::exact_pointfold_box_linear_clh, nullptr,                    nullptr,          {8.45, 10.0},     0},
+    {"box-cubic",  Family::box_spline,     2, false, false, ExactForm::header,    "box_cubic",  &kernels::exact_box_cubic_clh,  &kernels::exact_pointfold_box_cubic_clh,  nullptr,                    nullptr,          {8.66, 10.6},     1.64},
+    {"cc0",        Family::tensor_bspline, 0, true,  true,  ExactForm::indicator, "cc0",        &kernels::exact_cc_clh,         nullptr,                                  nullptr,                    nullptr,          {1.0, 1.0},       0},
+    {"cc1",        Family::tensor_bspline, 1, true,  true,  ExactForm::header,    "cc1",        &kernels::exact_cc_clh,         nullptr,                                  nullptr,                    nullptr,          {7.05, 9.61},     0},
+    {"cc2",        Family::tensor_bspline, 2, false, true,  ExactForm::header,    "cc2",        &kernels::exact_cc_clh,         nullptr,                                  nullptr,                    nullptr,          {18.1, 22.5},     2.1},
+    {"cc3",        Family::tensor_bspline, 3, false, true,  ExactForm::header,    "cc3",        &kernels::exact_cc_clh,         nullptr,                                  nullptr,                    nullptr,          {11.0, 14.9},     2.32},
   };
   // clang-format on
   return entries;

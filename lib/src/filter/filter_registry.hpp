@@ -20,6 +20,7 @@ struct KernelSource;
 namespace bccspline::detail {
 
 struct ExactData;
+struct PointfoldData;
 
 // How the exact method (KernelMethod::exact) evaluates a filter.
 enum class ExactForm {
@@ -51,6 +52,11 @@ struct FilterEntry {
   // method evaluates in place of the per-neighbour sum over the header's kernel; null where none
   // is derived.
   const KernelSource* pointfold_header;
+  // The point-fold form as data (exact/exact_pointfold_data.hpp), for a data-driven filter whose
+  // point-fold cases are too large for generated code (bcc3): evaluated by
+  // cl/exact/exact_pointfold_data.clh in place of the per-neighbour sum over `data`; null where
+  // none.
+  const PointfoldData* pointfold_data;
   // The data form of the pieces: what ExactForm::data evaluates, or for a filter with a header
   // as well (bcc2) a second form the tests and the bench compare with the header.
   const ExactData* data;

@@ -51,11 +51,12 @@ ResidentReconstruction::ResidentReconstruction(Context::Impl& cl, const KernelTa
 }
 
 ResidentReconstruction::ResidentReconstruction(Context::Impl& cl, const Filter& filter, const Volume& volume,
-                                               const std::vector<Point>& points, const ExactData* data)
+                                               const std::vector<Point>& points, const ExactData* data,
+                                               bool per_neighbour)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.cl = &cl;
-  m.exact = exact_program(cl, filter, false, data);
+  m.exact = exact_program(cl, filter, false, data, per_neighbour ? ExactSum::per_neighbour : ExactSum::fastest);
   m.kernel = cl.kernel(kernels::reconstruct_exact_cl, m.exact.options, "exact_values", m.exact.headers);
   m.upload(volume, points);
   set_args(m.kernel, m.volume, dims_of(volume), placement_of(volume), m.exact.data, m.points, m.result,

@@ -20,9 +20,11 @@ class ResidentReconstruction {
                          const std::vector<Point>& points, const KernelSource* source = nullptr,
                          const char* kernel = "reconstruct_values");
   // The exact method: exact_values of cl/reconstruct_exact.cl as Reconstructor sets it, from
-  // `data` where given (a filter's data form in place of its generated header, to compare them).
+  // `data` where given (a filter's data form in place of its generated header, to compare them);
+  // per_neighbour: the per-neighbour sum where the filter has a point-fold form (ExactSum).
   ResidentReconstruction(Context::Impl& cl, const Filter& filter, const Volume& volume,
-                         const std::vector<Point>& points, const ExactData* data = nullptr);
+                         const std::vector<Point>& points, const ExactData* data = nullptr,
+                         bool per_neighbour = false);
   ~ResidentReconstruction();
 
   // Seconds of one pass over all points, finished (no untimed pass first: interleave passes of
