@@ -48,6 +48,7 @@ sys.path.insert(0, HERE)
 
 import emit  # noqa: E402
 import emit_data  # noqa: E402
+import emit_pointfold_data  # noqa: E402
 import generate  # noqa: E402
 import kernels as K  # noqa: E402
 import pieces as Q  # noqa: E402
@@ -612,12 +613,17 @@ def check_data(name, quick):
           (n, inside, err["vd"], err["vf"], err["gd"], err["gf"], time.time() - t0))
 
 
+# Random points of check_pointfold with --quick: bcc3's per-neighbour sum evaluates some 90 pieces
+# of degree 9 exactly, about a second a point.
+POINTFOLD_POINTS = {"bcc3": 4}
+
+
 def check_pointfold(pc, quick):
     """The point-fold form (pointfold.py), exactly: every case's partition of unity and linear
     reproduction, and f̃ and ∇f̃ against the per-neighbour sum at random rational points, half of
     them within 1/4096 of a case boundary, with random rational samples."""
     t0 = time.time()
-    pf = PF.PointFold(pc)
+    pf = getattr(pc, "pointfold", None) or PF.PointFold(pc)  # generate.write keeps the one it wrote
     name = pc.spec.name
     for case in range(len(pf.cases)):
         for what in PF.case_identities(pf, case):
@@ -630,7 +636,7 @@ def check_pointfold(pc, quick):
             samples[p] = F(rng.randint(-1000, 1000), 997)
         return samples[p]
 
-    n = 12 if quick else 200
+    n = POINTFOLD_POINTS.get(name, 12) if quick else 200
     mismatches = 0
     for i in range(n):
         u = rand_point(rng, 3)
@@ -652,6 +658,47 @@ def check_pointfold(pc, quick):
           "%d points (half near a case boundary) equal to the per-neighbour sum, values and gradients "
           "(%d mismatches, %.1f s)" % (name, c["cases"], c["stencil"], c["nonzeros_min"], c["nonzeros_max"], n,
                                        mismatches, time.time() - t0))
+
+
+def check_pointfold_data(pc, quick):
+    """The point-fold form as data (emit_pointfold_data.py), as the device reads it: the tree of
+    the data against the form's own tree at random rational points of R, and the device's
+    evaluation (weights rounded to float, double arithmetic otherwise) against the exact polynomial
+    of the case, value and folded gradient, at random points of R (half of them within 1/4096 of
+    a case plane) with random samples in [−1, 1]."""
+    t0 = time.time()
+    name = pc.spec.name
+    pf = getattr(pc, "pointfold", None) or PF.PointFold(pc)
+    doc = emit_pointfold_data.load(os.path.join(HERE, generate.pointfold_json_name(name)))
+    L = emit_pointfold_data.layout(doc)
+    rng = random.Random(sum(map(ord, name)) + 7)
+    region = [tuple(F(v) for v in vert) for vert in PF.Polytope(PF.REGION).vertices]
+    n = 40 if quick else 400
+    worst_v = worst_g = 0.0
+    for t in range(n):
+        near = PF.point_near_case_boundary(pf, rng) if t % 2 else None
+        if near is None:
+            w = [rng.randint(1, 50) for _ in region]
+            near = tuple(sum(F(wi) * v[i] for wi, v in zip(w, region)) / sum(w) for i in range(3))
+        case = pf.case_at(near)
+        check(emit_pointfold_data.case_of(L, near) == case,
+              "%s point-fold data: the tree of the data picks another case at %s" % (name, near))
+        samples = [F(rng.randint(-1000, 1000), 1000) for _ in pf.stencil]
+        value, grad = emit_pointfold_data.evaluate(L, case, [float(v) for v in near], [float(v) for v in samples])
+        poly = {}
+        for e, row in pf.cases[case].items():
+            c = sum(v * x for v, x in zip(row, samples) if v)
+            if c:
+                poly[e] = c
+        worst_v = max(worst_v, abs(value - float(P.evaluate(poly, near))))
+        worst_g = max(worst_g, max(abs(grad[k] - float(P.evaluate(P.deriv(poly, k), near))) for k in range(3)))
+    check(worst_v < 1e-6, "%s point-fold data: value %g from the exact polynomial" % (name, worst_v))
+    check(worst_g < 1e-5, "%s point-fold data: gradient %g from the exact polynomial" % (name, worst_g))
+    print("  %-10s point-fold data: %d numbers + %d codes, %d cases of %d x %d weights; at %d points of R (half near "
+          "a case plane) the data's tree picks the form's case and its evaluation (float weights) is within %.2g "
+          "in value, %.2g in gradient of the exact polynomial (%.1f s)" %
+          (name, len(L["values"]), len(L["codes"]), L["cases"], L["terms"], L["columns"], n, worst_v, worst_g,
+           time.time() - t0))
 
 
 def main():
@@ -706,6 +753,16 @@ def main():
                 eq = os.path.exists(a) and os.path.exists(b) and filecmp.cmp(a, b, shallow=False)
                 same &= check(eq, "%s differs from a fresh generation (run generate.py --from-pieces %s)" %
                               (os.path.relpath(b), name))
+            if name in generate.POINTFOLD_DATA:
+                # The point-fold form re-derived from the committed pieces, and its data emitted
+                # again from that JSON: both byte for byte.
+                for a, b in ((os.path.join(tmp, generate.pointfold_json_name(name)),
+                              os.path.join(HERE, generate.pointfold_json_name(name))),
+                             (os.path.join(tmp_data, generate.pointfold_data_name(name)),
+                              os.path.join(generate.DATA, generate.pointfold_data_name(name)))):
+                    eq = os.path.exists(a) and os.path.exists(b) and filecmp.cmp(a, b, shallow=False)
+                    same &= check(eq, "%s differs from a fresh generation (run generate.py --from-pieces %s)" %
+                                  (os.path.relpath(b), name))
             if name not in built:
                 continue
             header = "exact_%s.clh" % Q.SPECS[name].ident
@@ -724,8 +781,10 @@ def main():
         for name in args.filters:
             if name in built:
                 check_filter(built[name], args, tmp)
-            if name in built and name in generate.POINTFOLD:
+            if name in built and name in generate.POINTFOLD + generate.POINTFOLD_DATA:
                 check_pointfold(built[name], args.quick)
+            if name in built and name in generate.POINTFOLD_DATA:
+                check_pointfold_data(built[name], args.quick)
             if name in generate.DATA_FORMS + generate.DATA_ONLY:
                 check_data(name, args.quick)
     finally:

@@ -51,6 +51,8 @@ struct ExactProgram {
 // (cl/reconstruct_exact.cl), so that more points give groups of fewer cases, against private
 // arrays that grow with them.
 constexpr std::size_t kCaseSortedPoints = 128;
+// The same for the point-fold forms as data (bcc3: 10 cases, each of them some 14 000 terms).
+constexpr std::size_t kCaseSortedDataPoints = 256;
 
 // How exact_reconstruct_at sums: by the point-fold form where the filter has one (one
 // polynomial per point; generated, or as data for bcc3) and eight points per work-item where there are lanes for it, or
@@ -89,8 +91,8 @@ inline ExactProgram exact_program(Context::Impl& cl, const Filter& filter, bool 
       bytes.insert(bytes.end(), more.begin(), more.end());
       p.headers.push_back(&kernels::exact_pointfold_clh);
       p.headers.push_back(&kernels::exact_pointfold_data_clh);
-      p.points_per_item = kCaseSortedPoints;
-      p.options += " -DEXACT_CASE_SORTED_POINTS=" + std::to_string(kCaseSortedPoints);
+      p.points_per_item = kCaseSortedDataPoints;
+      p.options += " -DEXACT_CASE_SORTED_POINTS=" + std::to_string(kCaseSortedDataPoints);
     }
     p.data = cl.buffer(CL_MEM_READ_ONLY, bytes.size(), "the exact pieces of " + filter.name(), bytes.data());
     if (with_double) {
