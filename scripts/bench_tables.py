@@ -8,7 +8,7 @@ Every measured figure of docs/benchmarks.md sits between a pair of marker commen
     <!-- bench-tables:end NAME -->
 
 and is made here from the JSON that `bccspline-bench --json` wrote for that run
-(docs/bench-render.json, docs/bench-exact.json), or, for the ray caster's levers,
+(docs/bench-render.json, docs/bench-exact.json, docs/bench-pointfold-bcc3.json), or, for the ray caster's levers,
 docs/bench-raycast.json: {"passes": [{build: rows, …}, …]}, each pass one such run per build in
 turn. Other pages link to these sections instead of repeating the figures.
 
@@ -402,6 +402,22 @@ def exact_targets(run):
     return table(["target", "measured", ""], rows)
 
 
+def exact_bcc3(run):
+    """bcc3's exact method (its point-fold form as data) against its table, its per-neighbour data
+    form and the closed-form tricubic loop (bench-pointfold-bcc3.json)."""
+    rows = []
+    for pattern in PATTERNS:
+        row = run[f"exact/bcc3/{pattern}"]
+        versus = run[f"exact-pointfold/bcc3/{pattern}"]
+        loop = run[f"closed-cpp/tricubic/{pattern}"]
+        rows.append([pattern, rate(row["value"]), rate(row["table_value"]), f"**{sig(row['exact_over_table'])}**",
+                     f"{rate(versus['value'])} / {rate(versus['baseline_value'])}", f"**{sig(versus['ratio'])}**",
+                     rate(loop["value"]), sig(row["ratio"]), sig(row["table_value"] / loop["value"])])
+    return table(["pattern", "point-fold samples/s", "table samples/s", "point-fold / table",
+                  "point-fold / per-neighbour samples/s", "point-fold / per-neighbour", "tricubic CC loop",
+                  "point-fold / loop", "table / loop"], rows)
+
+
 BLOCKS = {
     "render-vtk": ("bench-render.json", render_vtk),
     "render-brain": ("bench-render.json", render_brain),
@@ -416,6 +432,7 @@ BLOCKS = {
     "reconstruct-rows": ("bench-exact.json", reconstruct_rows),
     "exact": ("bench-exact.json", exact),
     "exact-targets": ("bench-exact.json", exact_targets),
+    "exact-bcc3": ("bench-pointfold-bcc3.json", exact_bcc3),
 }
 
 

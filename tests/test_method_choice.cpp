@@ -190,12 +190,15 @@ TEST_CASE("automatic chooses by the figures recorded for the device, else the re
     CHECK(fresh.cache.files() == 0);
   }
   // Figures recorded for this device that reverse the reference choice (as a device where the
-  // table is the faster for cc3 and the exact method for bcc3 would have them).
+  // table is the faster for cc3, and for bcc3 the other method than its reference figures pick
+  // is, would have them).
   REQUIRE(resolve_kernel_method(cc3, KernelMethod::automatic) == KernelMethod::exact);
-  REQUIRE(resolve_kernel_method(bcc3, KernelMethod::automatic) == KernelMethod::table);
+  const KernelMethod bcc3_reference = resolve_kernel_method(bcc3, KernelMethod::automatic);
+  const KernelMethod bcc3_reversed =
+      bcc3_reference == KernelMethod::exact ? KernelMethod::table : KernelMethod::exact;
   detail::record_measurement(c.device(), "exact-over-table/cc3/random", 0.8);
   detail::record_measurement(c.device(), "exact-over-table/cc3/ray", 1.5);
-  detail::record_measurement(c.device(), "exact-over-table/bcc3/random", 1.1);
+  detail::record_measurement(c.device(), "exact-over-table/bcc3/random", bcc3_reversed == KernelMethod::exact ? 1.1 : 0.9);
   detail::record_measurement(c.device(), "exact-over-table/bcc3/ray", 1.2);
   detail::forget_measurements_in_memory();
   const MethodSpeedRatios t = method_speed_ratios(c, cc3);
@@ -204,11 +207,11 @@ TEST_CASE("automatic chooses by the figures recorded for the device, else the re
   CHECK(t.ray == 1.5);
   CHECK_FALSE(t.exact_is_faster());  // both patterns must be at least as fast
   CHECK(resolve_kernel_method(c, cc3, KernelMethod::automatic) == KernelMethod::table);
-  CHECK(resolve_kernel_method(c, bcc3, KernelMethod::automatic) == KernelMethod::exact);
+  CHECK(resolve_kernel_method(c, bcc3, KernelMethod::automatic) == bcc3_reversed);
   // The Reconstructor and the Renderer take the device's choice.
   const Volume v = Volume::sample(Lattice::bcc, {8, 8, 8}, 0.25, {-1, -1, -1}, [](double x, double, double) { return x; });
-  CHECK(Reconstructor(c, bcc3, v).method() == KernelMethod::exact);
-  CHECK(Renderer(c, bcc3, v).method() == KernelMethod::exact);
+  CHECK(Reconstructor(c, bcc3, v).method() == bcc3_reversed);
+  CHECK(Renderer(c, bcc3, v).method() == bcc3_reversed);
   // An explicit method is never overridden; a filter without an exact form stays on its table.
   CHECK(resolve_kernel_method(c, bcc3, KernelMethod::table) == KernelMethod::table);
   CHECK(resolve_kernel_method(c, Filter::parse("bcc4"), KernelMethod::automatic) == KernelMethod::table);
@@ -217,7 +220,7 @@ TEST_CASE("automatic chooses by the figures recorded for the device, else the re
   {
     MethodChoice reference("reference");  // the built-in figures, whatever is recorded
     CHECK(method_speed_ratios(c, cc3).source == Source::reference);
-    CHECK(resolve_kernel_method(c, bcc3, KernelMethod::automatic) == KernelMethod::table);
+    CHECK(resolve_kernel_method(c, bcc3, KernelMethod::automatic) == bcc3_reference);
   }
   // bcc0 and cc0 run the same indicator loop by either method: 1, never measured or recorded.
   const MethodSpeedRatios indicator = method_speed_ratios(c, Filter::parse("bcc0"));
@@ -231,11 +234,11 @@ TEST_CASE("DVR chooses by the device's DVR figure, and the analytic gradient by 
   const Filter cc2 = Filter::parse("cc2"), bcc2 = Filter::parse("bcc2"), bcc1 = Filter::parse("bcc1"),
                bcc3 = Filter::parse("bcc3");
   REQUIRE(resolve_render_method(cc2, KernelMethod::automatic, RenderMode::dvr) == KernelMethod::exact);
-  // No DVR figure: by values, the reference exact / table (bcc3 about 0.08).
-  CHECK_FALSE(DvrSpeedRatio::reference(bcc3).table_over_exact);
-  REQUIRE(resolve_render_method(bcc3, KernelMethod::automatic, RenderMode::dvr) ==
-          resolve_kernel_method(bcc3, KernelMethod::automatic));
-  REQUIRE(resolve_render_method(bcc3, KernelMethod::automatic, RenderMode::dvr) == KernelMethod::table);
+  // A DVR figure decides DVR, above 1 for the exact method: bcc3's (its point-fold form's one-pass
+  // frame against the table's from its gradient volume).
+  REQUIRE(DvrSpeedRatio::reference(bcc3).table_over_exact);
+  CHECK(resolve_render_method(bcc3, KernelMethod::automatic, RenderMode::dvr) ==
+        (*DvrSpeedRatio::reference(bcc3).table_over_exact > 1.0 ? KernelMethod::exact : KernelMethod::table));
   // A DVR figure against the values' choice: bcc2's values are faster by the exact method, its
   // DVR frame by the table.
   REQUIRE(DvrSpeedRatio::reference(bcc2).table_over_exact);

@@ -213,14 +213,14 @@ TEST_CASE("exact ray casting refuses what it cannot do", "[render][exact][errors
 TEST_CASE("resolve_render_method: DVR by the exact method where its one pass measured faster",
           "[render][exact]") {
   const auto dvr = RenderMode::dvr, iso = RenderMode::isosurface;
-  for (const char* name : {"bcc1", "box-linear", "box-cubic", "cc1", "cc2", "cc3"}) {
+  for (const char* name : {"bcc1", "box-linear", "box-cubic", "bcc3", "cc1", "cc2", "cc3"}) {
     const Filter f = Filter::parse(name);
     CAPTURE(name);
     // automatic: the exact method where its one-pass DVR measured faster than the table's
-    // gradient volume (cc2, cc3, box-cubic); otherwise, the C⁰ filters (the gradient volume by
-    // either method) among them, the choice by values.
+    // gradient volume (cc2, cc3, box-cubic, bcc3 by its point-fold form); otherwise, the C⁰
+    // filters (the gradient volume by either method) among them, the choice by values.
     const std::string n = name;
-    const bool measured_faster = n == "cc2" || n == "cc3" || n == "box-cubic";
+    const bool measured_faster = n == "cc2" || n == "cc3" || n == "box-cubic" || n == "bcc3";
     CHECK(resolve_render_method(f, KernelMethod::automatic, dvr) ==
           (measured_faster ? KernelMethod::exact : resolve_kernel_method(f, KernelMethod::automatic)));
     CHECK(resolve_render_method(f, KernelMethod::automatic, dvr, ShadingGradient::analytic) == KernelMethod::exact);
@@ -233,15 +233,13 @@ TEST_CASE("resolve_render_method: DVR by the exact method where its one pass mea
   // bcc2's DVR frame measured faster by its table, its values by the exact method.
   CHECK(resolve_kernel_method(Filter::parse("bcc2"), KernelMethod::automatic) == KernelMethod::exact);
   CHECK(resolve_render_method(Filter::parse("bcc2"), KernelMethod::automatic, dvr) == KernelMethod::table);
-  // bcc3's exact method is far slower than its table, bcc0 and cc0 have no gradient pass to gain.
-  for (const char* name : {"bcc3", "bcc0", "cc0"}) {
+  // bcc0 and cc0 have no gradient pass to gain.
+  for (const char* name : {"bcc0", "cc0"}) {
     const Filter f = Filter::parse(name);
     CAPTURE(name);
     CHECK(resolve_render_method(f, KernelMethod::automatic, dvr) == resolve_kernel_method(f, KernelMethod::automatic));
   }
-  CHECK(resolve_render_method(Filter::parse("bcc3"), KernelMethod::automatic, dvr) == KernelMethod::table);
-  CHECK(resolve_render_method(Filter::parse("bcc3"), KernelMethod::automatic, dvr, ShadingGradient::analytic) ==
-        KernelMethod::table);
+  CHECK(resolve_render_method(Filter::parse("bcc3"), KernelMethod::table, dvr) == KernelMethod::table);
   CHECK(resolve_render_method(Filter::parse("bcc3"), KernelMethod::exact, dvr) == KernelMethod::exact);
   CHECK_THROWS_AS(resolve_render_method(Filter::parse("bcc4"), KernelMethod::exact, dvr), InvalidArgument);
 }

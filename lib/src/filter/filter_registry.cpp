@@ -22,16 +22,19 @@ using Family = Filter::Family;
 // (pthread, 2 cores of an AMD EPYC), 2026-12-25, the run of docs/benchmarks.md, "The exact
 // kernel method" (docs/bench-exact.json), after bcc2's work-items came to sort their points by
 // case: box-linear, bcc1, box-cubic and bcc2 by their point-fold forms and cc1 … cc3 by their
-// separable sums, eight points per work-item (bcc2 128); bcc3 by its data form. The indicators run the same loop either way (the
-// exact method only skips the table), so 1 by construction.
+// separable sums, eight points per work-item (bcc2 128). bcc3 from a later run the same day, by
+// its point-fold form as data (256 points per work-item sorted by case; `bccspline-bench --only
+// closed-cpp/,exact/bcc3,exact-vs-table/bcc3,exact-pointfold/bcc3`, docs/bench-pointfold-bcc3.json).
+// The indicators run the same loop either way (the exact method only skips the table), so 1 by
+// construction.
 //
 // DVR, table over exact: the bench's render-table/ and render-exact/<filter>/dvr rows (the
 // brain, 512², the same device, 2026-12-16, docs/benchmarks.md), cc2 from two pairs of 256² CLI
 // frames of the same brain; box-cubic from the same rows on 2026-12-25 (`bccspline-bench --only
 // render-table/box-cubic/dvr,render-exact/box-cubic/dvr`, 2 cores of an AMD EPYC), after its
 // point-fold form; bcc2 from `bccspline calibrate` on the same machine and day (docs/exact.md,
-// "Choosing the method on each device"). bcc3 has none: it keeps the choice by values (its
-// table by far).
+// "Choosing the method on each device"); bcc3 from the same rows on 2026-12-25 after its
+// point-fold form as data (`bccspline-bench --only 'render-table/bcc3/dvr$,render-exact/bcc3/dvr$'`).
 // In a function, so that it exists before any static initialiser elsewhere asks for it.
 const std::vector<FilterEntry>& registry() {
   // clang-format off
@@ -40,7 +43,7 @@ const std::vector<FilterEntry>& registry() {
     {"bcc0",       Family::bcc_spline,     0, true,  true,  ExactForm::indicator, "",           nullptr,                        nullptr,                                  nullptr,                    nullptr,          {1.0, 1.0},       0},
     {"bcc1",       Family::bcc_spline,     1, true,  true,  ExactForm::header,    "bcc1",       &kernels::exact_bcc1_clh,       &kernels::exact_pointfold_bcc1_clh,       nullptr,                    nullptr,          {7.56, 8.67},     0},
     {"bcc2",       Family::bcc_spline,     2, false, false, ExactForm::header,    "bcc2",       &kernels::exact_bcc2_clh,       &kernels::exact_pointfold_bcc2_clh,       nullptr,                    &exact_data_bcc2, {2.36, 2.49},     0.818},
-    {"bcc3",       Family::bcc_spline,     3, false, false, ExactForm::data,      "",           nullptr,                        nullptr,                                  &exact_pointfold_data_bcc3, &exact_data_bcc3, {0.0877, 0.0752}, 0},
+    {"bcc3",       Family::bcc_spline,     3, false, false, ExactForm::data,      "",           nullptr,                        nullptr,                                  &exact_pointfold_data_bcc3, &exact_data_bcc3, {1.07, 1.22},     1.23},
     {"bcc4",       Family::bcc_spline,     4, false, false, ExactForm::none,      "",           nullptr,                        nullptr,                                  nullptr,                    nullptr,          {0, 0},           0},
     {"bcc5",       Family::bcc_spline,     5, false, false, ExactForm::none,      "",           nullptr,                        nullptr,                                  nullptr,                    nullptr,          {0, 0},           0},
     {"box-linear", Family::box_spline,     1, true,  true,  ExactForm::header,    "box_linear", &kernels::exact_box_linear_clh, &kernels::exact_pointfold_box_linear_clh, nullptr,                    nullptr,          {8.45, 10.0},     0},
