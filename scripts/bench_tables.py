@@ -418,6 +418,16 @@ def exact_bcc3(run):
                   "point-fold / loop", "table / loop"], rows)
 
 
+def exact_bcc3_render(run):
+    """bcc3's frames by its table and by its exact method (bench-pointfold-bcc3.json)."""
+    rows = []
+    for mode, what in (("dvr", "DVR, the brain 90×108×90×2"), ("iso", "isosurface, ML 64³×2")):
+        table_s = run.value(f"render-table/bcc3/{mode}")
+        exact = run[f"render-exact/bcc3/{mode}"]
+        rows.append([what, f"{sig(table_s)} s", f"{sig(exact['value'])} s", f"**{sig(exact['ratio'])}**"])
+    return table(["512² frame", "table", "exact (point-fold)", "table / exact time"], rows)
+
+
 BLOCKS = {
     "render-vtk": ("bench-render.json", render_vtk),
     "render-brain": ("bench-render.json", render_brain),
@@ -433,6 +443,7 @@ BLOCKS = {
     "exact": ("bench-exact.json", exact),
     "exact-targets": ("bench-exact.json", exact_targets),
     "exact-bcc3": ("bench-pointfold-bcc3.json", exact_bcc3),
+    "exact-bcc3-render": ("bench-pointfold-bcc3.json", exact_bcc3_render),
 }
 
 
