@@ -145,9 +145,11 @@ TEST_CASE("exact point-fold form: equals the per-neighbour sum, values and gradi
     CHECK(w.gradient <= 1e-6 * 8 / h);
     WARN(f.name() << ": point-fold against per-neighbour over " << points.size() << " points: value "
                   << w.value << ", gradient " << w.gradient);
-    // Work-items of several lane groups (bcc2's, sorted by case) that the point count leaves
+    // Work-items of several lane groups (bcc2's and bcc3's, sorted by case) that the point count leaves
     // partly filled: each point's result still lands at its own index.
-    CHECK(fold.points_per_item == (f.name() == "bcc2" || entry.pointfold_data ? detail::kCaseSortedPoints : 8));
+    CHECK(fold.points_per_item == (entry.pointfold_data       ? detail::kCaseSortedDataPoints
+                                   : f.name() == "bcc2" ? detail::kCaseSortedPoints
+                                                        : 8));
     for (std::size_t n : {std::size_t{1}, std::size_t{7}, std::size_t{9}, fold.points_per_item + 2}) {
       INFO(n << " points");
       const std::vector<Point> few(points.begin(), points.begin() + n);
