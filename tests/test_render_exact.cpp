@@ -51,7 +51,9 @@ double length(const Point& p) { return std::sqrt(double(p[0]) * p[0] + double(p[
 TEST_CASE("exact ray casting: the hits lie on the isosurface and their gradients are the exact Reconstructor's",
           "[render][exact]") {
   const int size = 24;
-  for (const char* name : {"cc1", "cc3", "box-linear", "bcc1", "box-cubic", "bcc2"}) {
+  // bcc3: the ray caster's point-fold form as data one point at a time against the Reconstructor's
+  // in lanes of eight sorted points.
+  for (const char* name : {"cc1", "cc3", "box-linear", "bcc1", "box-cubic", "bcc2", "bcc3"}) {
     INFO(name);
     Filter filter = Filter::parse(name);
     Volume v = signal_volume("ml", name, 12);
@@ -94,7 +96,7 @@ TEST_CASE("exact ray casting reproduces the linear signal's plane for every exac
   // 0.2x − 0.3y + 0.4z = 0 is the isosurface f = ½, hit along −z from z = 3 at depth
   // 3 − (0.3y − 0.2x)/0.4; with no table, box-linear is exact here too (its table errs by 8e-3).
   const int size = 16;
-  for (const char* name : {"cc1", "cc2", "cc3", "box-linear", "bcc1", "box-cubic", "bcc2"}) {
+  for (const char* name : {"cc1", "cc2", "cc3", "box-linear", "bcc1", "box-cubic", "bcc2", "bcc3"}) {
     INFO(name);
     Renderer renderer(context(), Filter::parse(name), signal_volume("linear", name, 12), KernelMethod::exact);
     RenderOptions o = analytic_options("linear", size);
