@@ -447,8 +447,9 @@ void exact_pointfold_rows(Run& run) {
   // A filter whose point-fold form is data (bcc3): its exact method (the point-fold form) against
   // the per-neighbour sum over its pieces' data form (what the exact method ran before, and the
   // tests' oracle), over the same resident points in alternating passes.
+  // Not in a smoke run: bcc3's two programs are the largest exact builds.
   const Options& o = run.options;
-  for (const char* name : pointfold_data_filters()) {
+  for (const char* name : run.filters(pointfold_data_filters(), {})) {
     const std::string stem = std::string("exact-pointfold/") + name;
     if (!run.wants(stem)) continue;
     const Filter f = Filter::parse(name);

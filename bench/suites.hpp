@@ -48,7 +48,7 @@ void exact_rows(Run& run, const std::map<std::string, double>& closed);
 // seconds and rates, alternating passes)
 void exact_data_rows(Run& run);
 // exact-pointfold/bcc3/<random|ray>: bcc3 by its point-fold form as data (its exact method)
-// against the per-neighbour sum over its data form (alternating passes)
+// against the per-neighbour sum over its data form (alternating passes); none in a smoke run
 void exact_pointfold_rows(Run& run);
 // render/<filter>/iso (ML 64³×2) and render/<filter>/dvr (the brain): seconds per frame
 void render_rows(Run& run);
