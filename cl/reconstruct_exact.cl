@@ -4,7 +4,7 @@
 // (and ∇φ) at points y in units of h. origin_h = (origin, h). `exact_data` is the data form's
 // array of a data-driven filter (cl/exact/exact_data.clh); the other filters ignore it. A filter
 // with lanes (a point-fold form that has them, the separable cc<n>) takes EXACT_POINTS_PER_ITEM
-// points per work-item (8; bcc2's point-fold form more, sorted by case) in exact_values,
+// points per work-item (8; bcc2's point-fold form and bcc3's as data more, sorted by case) in exact_values,
 // exact_values_gradients and exact_neighbour_counts, and the host launches a work-item per
 // EXACT_POINTS_PER_ITEM (ExactProgram::points_per_item).
 

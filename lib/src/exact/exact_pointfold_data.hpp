@@ -20,6 +20,7 @@
 //   [index_offset, + cases·columns)        per case, the stencil index each column reads
 // A code ≥ 0 is a node, a code < 0 the leaf of case −(code + 1). Columns past a case's `samples`
 // read sample 0 with weight 0 (columns is a multiple of 8).
+#include <cstddef>
 #include <string>
 #include <vector>
 
