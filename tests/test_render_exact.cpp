@@ -51,7 +51,9 @@ double length(const Point& p) { return std::sqrt(double(p[0]) * p[0] + double(p[
 TEST_CASE("exact ray casting: the hits lie on the isosurface and their gradients are the exact Reconstructor's",
           "[render][exact]") {
   const int size = 24;
-  for (const char* name : {"cc1", "cc3", "box-linear", "bcc1", "box-cubic", "bcc2"}) {
+  // bcc3: the ray caster's point-fold form as data one point at a time against the Reconstructor's
+  // in lanes of eight sorted points.
+  for (const char* name : {"cc1", "cc3", "box-linear", "bcc1", "box-cubic", "bcc2", "bcc3"}) {
     INFO(name);
     Filter filter = Filter::parse(name);
     Volume v = signal_volume("ml", name, 12);
@@ -94,7 +96,7 @@ TEST_CASE("exact ray casting reproduces the linear signal's plane for every exac
   // 0.2x − 0.3y + 0.4z = 0 is the isosurface f = ½, hit along −z from z = 3 at depth
   // 3 − (0.3y − 0.2x)/0.4; with no table, box-linear is exact here too (its table errs by 8e-3).
   const int size = 16;
-  for (const char* name : {"cc1", "cc2", "cc3", "box-linear", "bcc1", "box-cubic", "bcc2"}) {
+  for (const char* name : {"cc1", "cc2", "cc3", "box-linear", "bcc1", "box-cubic", "bcc2", "bcc3"}) {
     INFO(name);
     Renderer renderer(context(), Filter::parse(name), signal_volume("linear", name, 12), KernelMethod::exact);
     RenderOptions o = analytic_options("linear", size);
@@ -213,14 +215,14 @@ TEST_CASE("exact ray casting refuses what it cannot do", "[render][exact][errors
 TEST_CASE("resolve_render_method: DVR by the exact method where its one pass measured faster",
           "[render][exact]") {
   const auto dvr = RenderMode::dvr, iso = RenderMode::isosurface;
-  for (const char* name : {"bcc1", "box-linear", "box-cubic", "cc1", "cc2", "cc3"}) {
+  for (const char* name : {"bcc1", "box-linear", "box-cubic", "bcc3", "cc1", "cc2", "cc3"}) {
     const Filter f = Filter::parse(name);
     CAPTURE(name);
     // automatic: the exact method where its one-pass DVR measured faster than the table's
-    // gradient volume (cc2, cc3, box-cubic); otherwise, the C⁰ filters (the gradient volume by
-    // either method) among them, the choice by values.
+    // gradient volume (cc2, cc3, box-cubic, bcc3 by its point-fold form); otherwise, the C⁰
+    // filters (the gradient volume by either method) among them, the choice by values.
     const std::string n = name;
-    const bool measured_faster = n == "cc2" || n == "cc3" || n == "box-cubic";
+    const bool measured_faster = n == "cc2" || n == "cc3" || n == "box-cubic" || n == "bcc3";
     CHECK(resolve_render_method(f, KernelMethod::automatic, dvr) ==
           (measured_faster ? KernelMethod::exact : resolve_kernel_method(f, KernelMethod::automatic)));
     CHECK(resolve_render_method(f, KernelMethod::automatic, dvr, ShadingGradient::analytic) == KernelMethod::exact);
@@ -233,15 +235,13 @@ TEST_CASE("resolve_render_method: DVR by the exact method where its one pass mea
   // bcc2's DVR frame measured faster by its table, its values by the exact method.
   CHECK(resolve_kernel_method(Filter::parse("bcc2"), KernelMethod::automatic) == KernelMethod::exact);
   CHECK(resolve_render_method(Filter::parse("bcc2"), KernelMethod::automatic, dvr) == KernelMethod::table);
-  // bcc3's exact method is far slower than its table, bcc0 and cc0 have no gradient pass to gain.
-  for (const char* name : {"bcc3", "bcc0", "cc0"}) {
+  // bcc0 and cc0 have no gradient pass to gain.
+  for (const char* name : {"bcc0", "cc0"}) {
     const Filter f = Filter::parse(name);
     CAPTURE(name);
     CHECK(resolve_render_method(f, KernelMethod::automatic, dvr) == resolve_kernel_method(f, KernelMethod::automatic));
   }
-  CHECK(resolve_render_method(Filter::parse("bcc3"), KernelMethod::automatic, dvr) == KernelMethod::table);
-  CHECK(resolve_render_method(Filter::parse("bcc3"), KernelMethod::automatic, dvr, ShadingGradient::analytic) ==
-        KernelMethod::table);
+  CHECK(resolve_render_method(Filter::parse("bcc3"), KernelMethod::table, dvr) == KernelMethod::table);
   CHECK(resolve_render_method(Filter::parse("bcc3"), KernelMethod::exact, dvr) == KernelMethod::exact);
   CHECK_THROWS_AS(resolve_render_method(Filter::parse("bcc4"), KernelMethod::exact, dvr), InvalidArgument);
 }
