@@ -34,7 +34,7 @@ def test_a_volume_file_reconstructs_as_the_cli_does(context, cli, points, tmp_pa
     inside = points * 1.2
     values = bccspline.Reconstructor(context, "bcc3", volume, method="table").values(inside)
     printed = cli_values(cli("reconstruct", "--volume", tmp_path / "noise.nrrd", "--filter", "bcc3",
-                             *point_arguments(inside)))
+                             "--method", "table", *point_arguments(inside)))
     np.testing.assert_array_equal(values, printed.astype(np.float32))
 
 

@@ -45,7 +45,7 @@ def test_rms_from_the_packages_pieces(context):
     volume = bccspline.sample_signal("ml", "bcc", 24, filter="bcc3", context=context)
     values = bccspline.Reconstructor(context, "bcc3", volume, method="table").values(points)
     difference = values - bccspline.signal_values("ml", points)
-    figures = bccspline.error_figures("ml", "bcc3", 24, points=20000, context=context)
+    figures = bccspline.error_figures("ml", "bcc3", 24, points=20000, method="table", context=context)
     assert figures["rms"] == pytest.approx(np.sqrt(np.mean(difference ** 2)), rel=1e-9)
     assert figures["max"] == pytest.approx(np.abs(difference).max(), rel=1e-9)
     assert figures["samples"] == 2 * 24 ** 3
