@@ -261,6 +261,17 @@ TEST_CASE("DVR chooses by the device's DVR figure, and the analytic gradient by 
   CHECK(resolve_render_method(bcc2, KernelMethod::automatic, RenderMode::dvr, ShadingGradient::analytic) ==
         KernelMethod::exact);  // the reference, about 1
   CHECK(resolve_render_method(c, cc2, KernelMethod::exact, RenderMode::dvr) == KernelMethod::exact);
+  // bcc3's isosurface frames measured faster by its table on this device kind, though its values
+  // (recorded here) are faster by the exact method: the frames decide on the reference device;
+  // where the figures are measured on the device instead, the values do.
+  detail::record_measurement(c.device(), "exact-over-table/bcc3/random", 2.0);
+  detail::record_measurement(c.device(), "exact-over-table/bcc3/ray", 2.0);
+  CHECK(resolve_kernel_method(c, bcc3, KernelMethod::automatic) == KernelMethod::exact);
+  CHECK(resolve_render_method(c, bcc3, KernelMethod::automatic, RenderMode::isosurface) == KernelMethod::table);
+  {
+    MethodChoice measure("measure");
+    CHECK(resolve_render_method(c, bcc3, KernelMethod::automatic, RenderMode::isosurface) == KernelMethod::exact);
+  }
 }
 
 TEST_CASE("measuring the methods on this device times both and records the figures", "[method-choice]") {

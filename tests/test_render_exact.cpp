@@ -229,7 +229,10 @@ TEST_CASE("resolve_render_method: DVR by the exact method where its one pass mea
     // Central differences make seven value reconstructions either way: the choice by values.
     CHECK(resolve_render_method(f, KernelMethod::automatic, dvr, ShadingGradient::central) ==
           resolve_kernel_method(f, KernelMethod::automatic));
-    CHECK(resolve_render_method(f, KernelMethod::automatic, iso) == resolve_kernel_method(f, KernelMethod::automatic));
+    // Isosurfaces by the measured frames where there are some: bcc3's table, though its values
+    // are faster by the exact method; by values elsewhere (the same choice for these filters).
+    CHECK(resolve_render_method(f, KernelMethod::automatic, iso) ==
+          (n == "bcc3" ? KernelMethod::table : resolve_kernel_method(f, KernelMethod::automatic)));
     CHECK(resolve_render_method(f, KernelMethod::table, dvr) == KernelMethod::table);
   }
   // bcc2's DVR frame measured faster by its table, its values by the exact method.
@@ -241,6 +244,10 @@ TEST_CASE("resolve_render_method: DVR by the exact method where its one pass mea
     CAPTURE(name);
     CHECK(resolve_render_method(f, KernelMethod::automatic, dvr) == resolve_kernel_method(f, KernelMethod::automatic));
   }
+  CHECK(resolve_kernel_method(Filter::parse("bcc3"), KernelMethod::automatic) == KernelMethod::exact);
+  CHECK(resolve_render_method(testing::context(), Filter::parse("bcc3"), KernelMethod::automatic, iso) ==
+        KernelMethod::table);  // PoCL's CPU device: the reference figures
+  CHECK(resolve_render_method(Filter::parse("bcc3"), KernelMethod::exact, iso) == KernelMethod::exact);
   CHECK(resolve_render_method(Filter::parse("bcc3"), KernelMethod::table, dvr) == KernelMethod::table);
   CHECK(resolve_render_method(Filter::parse("bcc3"), KernelMethod::exact, dvr) == KernelMethod::exact);
   CHECK_THROWS_AS(resolve_render_method(Filter::parse("bcc4"), KernelMethod::exact, dvr), InvalidArgument);

@@ -73,8 +73,11 @@ std::string to_string(ShadingGradient gradient);
 //     the table's analytic gradient reads three derivative tables besides the value's).
 //   gradient automatic, for the filters shaded analytically (order ≥ 2): the faster DVR frame
 //     by dvr_speed_ratio; where no DVR figure is known for the filter, the choice by values.
-// Otherwise, and for isosurfaces (whose march is values; the one gradient per ray at the hit
-// hardly counts): resolve_kernel_method's choice, by the speed of values. The
+// For isosurfaces, whose march is values one point per work-item (the one gradient per ray at
+// the hit hardly counts): on the reference device (PoCL's CPU device, unless
+// BCCSPLINE_METHOD_CHOICE=measure) the faster isosurface frame where the filter registry holds
+// one (bcc3's table is faster there, its values by the exact method in lanes of many points).
+// Otherwise: resolve_kernel_method's choice, by the speed of values. The
 // Renderer(…, KernelMethod::automatic) constructor cannot know the mode and takes
 // resolve_kernel_method's choice; the CLI and the Python package render with this one. Which
 // filters these rules give the exact method on PoCL's CPU device: docs/exact.md, "Choosing the

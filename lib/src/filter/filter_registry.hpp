@@ -65,6 +65,10 @@ struct FilterEntry {
   // DVR frame time by the table method over that by the exact method, each shaded as automatic
   // shades it (DvrSpeedRatio::reference); 0 where not measured.
   double dvr_table_over_exact;
+  // The same for isosurface frames, on the reference device only (iso_table_over_exact in
+  // render.cpp): the ray caster marches one point per work-item, where the values' figures come
+  // from lanes of many points; 0 where not measured (the choice then follows the values').
+  double iso_table_over_exact;
 };
 
 // Every filter, in the order of Filter::all().

@@ -171,10 +171,21 @@ DvrSpeedRatio dvr_speed_ratio(Context& context, const Filter& filter) {
 
 namespace {
 
-// resolve_render_method's rule, from the figures of one device.
+// The isosurface frames' figure of a filter on the reference device (the registry's), if measured.
+// An isosurface marches on values one point per work-item, where the values' figures come from
+// lanes of many points, so a measured frame decides; elsewhere the values' figures do.
+std::optional<double> iso_table_over_exact(const Filter& filter) {
+  if (!filter.has_exact_method()) return std::nullopt;
+  const double ratio = detail::registry_entry(filter).iso_table_over_exact;
+  return ratio > 0 ? std::optional<double>(ratio) : std::nullopt;
+}
+
+// resolve_render_method's rule, from the figures of one device (`iso_figure`: the isosurface
+// frames' figure where it applies there).
 template <class ExactOverTable, class DvrTableOverExact>
 KernelMethod render_method(const Filter& filter, KernelMethod method, RenderMode mode, ShadingGradient gradient,
-                           ExactOverTable&& exact_over_table, DvrTableOverExact&& dvr_table_over_exact) {
+                           ExactOverTable&& exact_over_table, DvrTableOverExact&& dvr_table_over_exact,
+                           std::optional<double> iso_figure) {
   if (method == KernelMethod::automatic && mode == RenderMode::dvr && filter.has_exact_method() &&
       !filter.piecewise_constant()) {
     if (gradient == ShadingGradient::analytic)
@@ -184,6 +195,8 @@ KernelMethod render_method(const Filter& filter, KernelMethod method, RenderMode
       if (ratio) return *ratio > 1.0 ? KernelMethod::exact : KernelMethod::table;
     }
   }
+  if (method == KernelMethod::automatic && mode == RenderMode::isosurface && iso_figure)
+    return *iso_figure > 1.0 ? KernelMethod::exact : KernelMethod::table;
   return KernelMethod::automatic;  // the choice by values
 }
 
@@ -193,15 +206,18 @@ KernelMethod resolve_render_method(const Filter& filter, KernelMethod method, Re
                                    ShadingGradient gradient) {
   const KernelMethod chosen =
       render_method(filter, method, mode, gradient, [&] { return MethodSpeedRatios::reference(filter); },
-                    [&] { return DvrSpeedRatio::reference(filter); });
+                    [&] { return DvrSpeedRatio::reference(filter); }, iso_table_over_exact(filter));
   return chosen == KernelMethod::automatic ? resolve_kernel_method(filter, method) : chosen;
 }
 
 KernelMethod resolve_render_method(Context& context, const Filter& filter, KernelMethod method, RenderMode mode,
                                    ShadingGradient gradient) {
+  // The isosurface figures were measured on the reference device and are not recorded per device.
+  const bool reference_device = detail::figure_source(context.device()) != detail::FigureSource::recorded_else_measure;
   const KernelMethod chosen =
       render_method(filter, method, mode, gradient, [&] { return method_speed_ratios(context, filter); },
-                    [&] { return dvr_speed_ratio(context, filter); });
+                    [&] { return dvr_speed_ratio(context, filter); },
+                    reference_device ? iso_table_over_exact(filter) : std::nullopt);
   return chosen == KernelMethod::automatic ? resolve_kernel_method(context, filter, method) : chosen;
 }
 
