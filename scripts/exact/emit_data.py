@@ -63,6 +63,28 @@ def shift(p, o):
     return p
 
 
+def horner_value_gradient(c, d, u, v, w):
+    """The device's nested Horner scheme in float arithmetic: the polynomial of degree d whose
+    coefficients come from the iterator c in horner_order(d) (u^i v^j w^k, i, j, k descending),
+    at (u, v, w), with its three derivatives: (value, [d/du, d/dv, d/dw])."""
+    P = Pu = Pv = Pw = 0.0
+    for i in range(d, -1, -1):
+        R = Rv = Rw = 0.0
+        for j in range(d - i, -1, -1):
+            Q = Qw = 0.0
+            for k in range(d - i - j, -1, -1):
+                Qw = Qw * w + Q
+                Q = Q * w + next(c)
+            Rv = Rv * v + R
+            R = R * v + Q
+            Rw = Rw * v + Qw
+        Pu = Pu * u + P
+        P = P * u + R
+        Pv = Pv * u + Rv
+        Pw = Pw * u + Rw
+    return P, [Pu, Pv, Pw]
+
+
 def horner_order(d):
     """The monomials (i, j, k), i + j + k ≤ d, in the order the device evaluator reads them."""
     return [(i, j, k) for i in range(d, -1, -1) for j in range(d - i, -1, -1) for k in range(d - i - j, -1, -1)]
@@ -249,22 +271,7 @@ def evaluate(L, p, kind="f"):
     u, v, w = x - o[0], y - o[1], z - o[2]
     c = iter(rnd(t) for t in vals[base + 4: base + 4 + L["terms"]])
     d = L["degree"]
-    P = Pu = Pv = Pw = 0.0
-    for i in range(d, -1, -1):
-        R = Rv = Rw = 0.0
-        for j in range(d - i, -1, -1):
-            Q = Qw = 0.0
-            for k in range(d - i - j, -1, -1):
-                Qw = Qw * w + Q
-                Q = Q * w + next(c)
-            Rv = Rv * v + R
-            R = R * v + Q
-            Rw = Rw * v + Qw
-        Pu = Pu * u + P
-        P = P * u + R
-        Pv = Pv * u + Rv
-        Pw = Pw * u + Rw
-    g = [Pu, Pv, Pw]
+    P, g = horner_value_gradient(c, d, u, v, w)
     if s3:
         g[0], g[1] = g[1], g[0]
     if s2:

@@ -164,21 +164,4 @@ def evaluate(L, case, d, samples):
         row = L["values"][base + e * C: base + (e + 1) * C]
         coeffs.append(sum(float(emit.round_binary(m, 24)) * samples[j] for m, j in zip(row, cols) if m))
     u, v, w = d
-    c = iter(coeffs)
-    deg = L["degree"]
-    P = Pu = Pv = Pw = 0.0
-    for i in range(deg, -1, -1):
-        R = Rv = Rw = 0.0
-        for j in range(deg - i, -1, -1):
-            Q = Qw = 0.0
-            for k in range(deg - i - j, -1, -1):
-                Qw = Qw * w + Q
-                Q = Q * w + next(c)
-            Rv = Rv * v + R
-            R = R * v + Q
-            Rw = Rw * v + Qw
-        Pu = Pu * u + P
-        P = P * u + R
-        Pv = Pv * u + Rv
-        Pw = Pw * u + Rw
-    return P, [Pu, Pv, Pw]
+    return emit_data.horner_value_gradient(iter(coeffs), L["degree"], u, v, w)

@@ -64,10 +64,21 @@ enum class ExactSum { fastest, per_neighbour };
 // by its separable weights, the point-fold forms that have a channels form
 // (POINTFOLD_HAS_CHANNELS: box-linear, bcc1, box-cubic). The ray caster then interleaves its
 // gradient volume with the value (cl/raycast.cl, CHANNELS_WITH_VALUE).
+// Whether a generated header marks that its form has `feature` (`#define <feature> 1`): the
+// generator writes what each point-fold form has (lanes, skipped cases, channels) so.
+inline bool header_marks(const KernelSource& header, const char* feature) {
+  return std::strstr(header.text, (std::string("#define ") + feature + " 1").c_str()) != nullptr;
+}
+
+// cc1 … cc3: separable sums, eight points per work-item in lanes, with three more channels.
+inline bool separable_sums(const FilterEntry& entry) {
+  return entry.family == Filter::Family::tensor_bspline && entry.exact == ExactForm::header && entry.order >= 1;
+}
+
 inline bool exact_reconstructs_channels(const Filter& filter) {
   const FilterEntry& entry = registry_entry(filter);
-  if (entry.family == Filter::Family::tensor_bspline) return entry.exact == ExactForm::header && entry.order >= 1;
-  return entry.pointfold_header && std::strstr(entry.pointfold_header->text, "#define POINTFOLD_HAS_CHANNELS 1");
+  if (entry.family == Filter::Family::tensor_bspline) return separable_sums(entry);
+  return entry.pointfold_header && header_marks(*entry.pointfold_header, "POINTFOLD_HAS_CHANNELS");
 }
 
 // The exact program of `filter`, evaluated from `data` (by default the filter's own data form
@@ -110,8 +121,8 @@ inline ExactProgram exact_program(Context::Impl& cl, const Filter& filter, bool 
       p.headers.push_back(pointfold);
       p.headers.push_back(&kernels::exact_pointfold_clh);
       // The generated header says whether it has lanes.
-      if (std::strstr(pointfold->text, "#define POINTFOLD_HAS_LANES 1")) p.points_per_item = 8;
-      if (std::strstr(pointfold->text, "#define POINTFOLD_SKIPS_CASES 1")) {
+      if (header_marks(*pointfold, "POINTFOLD_HAS_LANES")) p.points_per_item = 8;
+      if (header_marks(*pointfold, "POINTFOLD_SKIPS_CASES")) {
         p.points_per_item = kCaseSortedPoints;
         p.options += " -DEXACT_CASE_SORTED_POINTS=" + std::to_string(kCaseSortedPoints);
       }
@@ -123,7 +134,7 @@ inline ExactProgram exact_program(Context::Impl& cl, const Filter& filter, bool 
   }
   // The separable sums of cc1 … cc3 take eight points per work-item in lanes too.
   const FilterEntry& entry = registry_entry(filter);
-  if (entry.family == Filter::Family::tensor_bspline && entry.exact == ExactForm::header && entry.order >= 1 &&
+  if (separable_sums(entry) &&
       sum == ExactSum::fastest) {
     p.options += " -DEXACT_SEPARABLE_LANES=1";
     p.points_per_item = 8;

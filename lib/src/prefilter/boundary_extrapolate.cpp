@@ -13,8 +13,9 @@
 // does not reach the band that is kept (prefilter_margin).
 #include <algorithm>
 #include <cmath>
-#include <type_traits>
 #include <string>
+#include <type_traits>
+#include <vector>
 
 #include "bccspline/error.hpp"
 #include "bccspline/precise.hpp"
