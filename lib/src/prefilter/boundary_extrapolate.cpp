@@ -14,7 +14,6 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
-#include <type_traits>
 #include <vector>
 
 #include "bccspline/error.hpp"
@@ -37,10 +36,8 @@ std::vector<double> lagrange_weights(int degree, double t) {
 
 // One axis padded: every line of samples along `axis` (per sub-lattice) gets `padding` samples
 // before its first and after its last, extrapolated from the nearest ones.
-template <typename V>
-V pad_axis(const V& in, int axis, int padding, int degree) {
-  using Sample = typename std::decay_t<decltype(in.samples)>::value_type;
-  V out = in;
+PreciseVolume pad_axis(const PreciseVolume& in, int axis, int padding, int degree) {
+  PreciseVolume out{in.lattice, in.dims, in.spacing, in.origin, {}};  // the samples below
   out.dims[axis] += 2 * padding;
   out.origin[axis] -= padding * in.spacing;
   const int n = in.dims[axis];
@@ -65,10 +62,8 @@ V pad_axis(const V& in, int axis, int padding, int degree) {
     for (std::size_t inner = 0; inner < lines_before; ++inner) {
       const std::size_t base_in = outer * n * stride_in + inner;
       const std::size_t base_out = outer * dout[axis] * stride_out + inner;
-      auto at = [&](int i) { return static_cast<double>(in.samples[base_in + static_cast<std::size_t>(i) * stride_in]); };
-      auto put = [&](int i, double v) {
-        out.samples[base_out + static_cast<std::size_t>(i + padding) * stride_out] = static_cast<Sample>(v);
-      };
+      auto at = [&](int i) { return in.samples[base_in + static_cast<std::size_t>(i) * stride_in]; };
+      auto put = [&](int i, double v) { out.samples[base_out + static_cast<std::size_t>(i + padding) * stride_out] = v; };
       for (int i = 0; i < n; ++i) put(i, at(i));
       for (int k = 1; k <= padding; ++k) {
         double low = 0.0, high = 0.0;
@@ -83,20 +78,18 @@ V pad_axis(const V& in, int axis, int padding, int degree) {
   return out;
 }
 
-template <typename V>
-V extrapolate(const V& samples, int padding, int degree) {
+PreciseVolume extrapolate(const PreciseVolume& samples, int padding, int degree) {
   if (padding < 0 || degree < 0)
     throw InvalidArgument("extrapolate_samples: the padding (" + std::to_string(padding) + ") and the degree (" +
                           std::to_string(degree) + ") must not be negative");
-  V out = samples;
+  PreciseVolume out = samples;
   for (int axis = 0; axis < 3; ++axis) out = pad_axis(out, axis, padding, degree);
   return out;
 }
 
 // `cut` samples off both ends of every axis.
-template <typename V>
-V crop(const V& in, int cut) {
-  V out = in;
+PreciseVolume crop(const PreciseVolume& in, int cut) {
+  PreciseVolume out{in.lattice, in.dims, in.spacing, in.origin, {}};  // the samples below
   for (int a = 0; a < 3; ++a) {
     out.dims[a] -= 2 * cut;
     out.origin[a] += cut * in.spacing;
@@ -132,13 +125,13 @@ Volume extrapolate_samples(const Volume& samples, int padding, int degree) {
 
 namespace detail {
 
-Volume single_precision(const PreciseVolume& volume) {
+Volume single_precision(const PreciseVolume& layout, const std::vector<double>& values) {
   Volume out;
-  out.lattice = volume.lattice;
-  out.dims = volume.dims;
-  out.spacing = volume.spacing;
-  out.origin = volume.origin;
-  out.samples.assign(volume.samples.begin(), volume.samples.end());
+  out.lattice = layout.lattice;
+  out.dims = layout.dims;
+  out.spacing = layout.spacing;
+  out.origin = layout.origin;
+  out.samples.assign(values.begin(), values.end());
   return out;
 }
 
@@ -158,11 +151,12 @@ PreciseVolume extrapolated_coefficients(Context& context, const PreciseVolume& s
     // against the double residual, each float solve multiplying the error by about 1e-6: three
     // solves bring it below the float rounding of the band that is kept.
     std::fill(c.samples.begin(), c.samples.end(), 0.0);
-    Volume residual = single_precision(f);
+    Volume residual = single_precision(f);  // c = 0: the first residual is f itself
     for (int step = 0; step < 3; ++step) {
-      const std::vector<double> fitted =
-          step == 0 ? std::vector<double>(f.samples.size(), 0.0) : convolve_lattice(f.lattice, f.dims, c.samples, lattice_values);
-      for (std::size_t n = 0; n < fitted.size(); ++n) residual.samples[n] = static_cast<float>(f.samples[n] - fitted[n]);
+      if (step > 0) {
+        const std::vector<double> fitted = convolve_lattice(f.lattice, f.dims, c.samples, lattice_values);
+        for (std::size_t n = 0; n < fitted.size(); ++n) residual.samples[n] = static_cast<float>(f.samples[n] - fitted[n]);
+      }
       const Volume correction = interpolate(context, residual, filter, lattice_values);
       for (std::size_t n = 0; n < c.samples.size(); ++n) c.samples[n] += correction.samples[n];
     }

@@ -25,8 +25,10 @@ Volume quasi_interpolate(Context& context, const Volume& samples, const Filter& 
 Volume interpolate(Context& context, const Volume& samples, const Filter& filter,
                    const std::vector<LatticeTap>& lattice_samples);
 
-// A double volume rounded to float: the same lattice, dims, spacing and origin.
-Volume single_precision(const PreciseVolume& volume);
+// `values` (a double volume's samples, or others of its layout) rounded to float, with the
+// volume's lattice, dims, spacing and origin.
+Volume single_precision(const PreciseVolume& layout, const std::vector<double>& values);
+inline Volume single_precision(const PreciseVolume& volume) { return single_precision(volume, volume.samples); }
 
 // Boundary::extrapolate (boundary_extrapolate.cpp): the samples continued by extrapolation over
 // kernel_reach + prefilter_margin spacings, prefiltered in double (the interpolation by float

@@ -23,16 +23,6 @@ std::vector<double> apply_taps(const PreciseVolume& v, const std::vector<Lattice
   return detail::convolve_lattice(v.lattice, v.dims, v.samples, taps);
 }
 
-Volume to_float(const PreciseVolume& v, const std::vector<double>& values) {
-  Volume f;
-  f.lattice = v.lattice;
-  f.dims = v.dims;
-  f.spacing = v.spacing;
-  f.origin = v.origin;
-  f.samples.assign(values.begin(), values.end());
-  return f;
-}
-
 // Every lattice point where the kernel that reconstructs is non-zero: a tabulated precise
 // kernel (bcc3 and the others without a closed form) reaches a little past the support, and
 // leaving those values out would leave their share (about 1e-8) in f̃ − f at the samples.
@@ -77,13 +67,13 @@ PreciseVolume prefilter(Context& context, const PreciseVolume& samples, const Pr
   }
   if (boundary == Boundary::extrapolate) return detail::extrapolated_coefficients(context, samples, filter, prefilter, values);
   PreciseVolume out = samples;
-  Volume c = detail::interpolate(context, to_float(samples, samples.samples), filter, values);
+  Volume c = detail::interpolate(context, detail::single_precision(samples), filter, values);
   out.samples.assign(c.samples.begin(), c.samples.end());
   for (int step = 0; step < 2; ++step) {
     std::vector<double> fitted = apply_taps(out, values);
     std::vector<double> residual(fitted.size());
     for (std::size_t n = 0; n < fitted.size(); ++n) residual[n] = samples.samples[n] - fitted[n];
-    Volume correction = detail::interpolate(context, to_float(samples, residual), filter, values);
+    Volume correction = detail::interpolate(context, detail::single_precision(samples, residual), filter, values);
     for (std::size_t n = 0; n < fitted.size(); ++n) out.samples[n] += correction.samples[n];
   }
   return out;
